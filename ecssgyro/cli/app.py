@@ -1,0 +1,73 @@
+"""The `ecssgyro` command: one typer app, one module per command, all of them thin.
+
+Every command raises `EcssGyroError` on bad input; `main` turns it into one line on stderr
+and the error's exit code (2 for unusable input). ``--debug`` shows the traceback instead.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import typer
+
+from ecssgyro import __version__
+from ecssgyro.errors import EcssGyroError
+
+app = typer.Typer(
+    name="ecssgyro",
+    help="ECSS-E-ST-60-21C gyro specifications: check, verify, report.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+_state = {"debug": False}
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"ecssgyro {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    debug: bool = typer.Option(False, "--debug", help="Show the traceback of an error."),
+    version: bool = typer.Option(
+        False, "--version", callback=_version, is_eager=True, help="Print the version."
+    ),
+) -> None:
+    _state["debug"] = debug
+
+
+def _register() -> None:
+    """Attach each command module; a module exposes `register(app)`."""
+    from ecssgyro.cli import commands
+
+    for module in commands.MODULES:
+        module.register(app)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the console script; returns the exit code."""
+    _register()
+    import click
+
+    try:
+        result = app(args=argv, standalone_mode=False)
+    except EcssGyroError as error:
+        if _state["debug"]:
+            raise
+        typer.echo(f"error: {error}", err=True)
+        return error.exit_code
+    except click.exceptions.UsageError as usage:
+        usage.show()
+        return 2
+    except click.exceptions.Abort:
+        typer.echo("error: aborted", err=True)
+        return 2
+    return result if isinstance(result, int) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,7 @@
+"""The list of command modules; each adds its commands to the app in `register(app)`."""
+
+from __future__ import annotations
+
+from types import ModuleType
+
+MODULES: list[ModuleType] = []
