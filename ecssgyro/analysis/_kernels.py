@@ -1,0 +1,87 @@
+"""Compiled inner loops of the Allan-family variances: one fused pass over the data per tau.
+
+numpy slicing computes ``x[2m:] - 2 x[m:] + x[:-2m]`` with several full-length temporaries
+per tau; these loops read each sample once per tau and keep nothing but a running sum,
+which is what makes a dense tau grid on 1e7 samples cheap and keeps the extra memory at the
+one phase array. Partial sums are accumulated per block so that rounding stays at the level
+of a pairwise sum.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+import numpy.typing as npt
+
+_FAST = {"reassoc", "nsz", "contract"}
+_BLOCK = 4096
+
+
+@numba.njit(cache=True, fastmath=_FAST, nogil=True)
+def phase_from_rate(
+    rate: npt.NDArray[np.float64], dt: float, mean: float
+) -> npt.NDArray[np.float64]:
+    """x[0] = 0, x[k] = dt * sum(rate[:k] - mean): the angle with the mean rate removed."""
+    n = rate.shape[0]
+    phase = np.empty(n + 1, dtype=np.float64)
+    phase[0] = 0.0
+    acc = 0.0
+    for i in range(n):
+        acc += rate[i] - mean
+        phase[i + 1] = acc * dt
+    return phase
+
+
+@numba.njit(cache=True, fastmath=_FAST, nogil=True)
+def sum_second_difference_squared(x: npt.NDArray[np.float64], m: int, stride: int) -> float:
+    """sum over i = 0, stride, 2 stride, ... of (x[i+2m] - 2 x[i+m] + x[i])**2."""
+    count = (x.shape[0] - 2 * m - 1) // stride + 1
+    total = 0.0
+    for start in range(0, count, _BLOCK):
+        stop = min(start + _BLOCK, count)
+        block = 0.0
+        for k in range(start, stop):
+            i = k * stride
+            d = x[i + 2 * m] - 2.0 * x[i + m] + x[i]
+            block += d * d
+        total += block
+    return total
+
+
+@numba.njit(cache=True, fastmath=_FAST, nogil=True)
+def sum_third_difference_squared(x: npt.NDArray[np.float64], m: int, stride: int) -> float:
+    """sum over i = 0, stride, ... of (x[i+3m] - 3 x[i+2m] + 3 x[i+m] - x[i])**2 (Hadamard)."""
+    count = (x.shape[0] - 3 * m - 1) // stride + 1
+    total = 0.0
+    for start in range(0, count, _BLOCK):
+        stop = min(start + _BLOCK, count)
+        block = 0.0
+        for k in range(start, stop):
+            i = k * stride
+            d = x[i + 3 * m] - 3.0 * x[i + 2 * m] + 3.0 * x[i + m] - x[i]
+            block += d * d
+        total += block
+    return total
+
+
+@numba.njit(cache=True, fastmath=_FAST, nogil=True)
+def sum_modified_squared(x: npt.NDArray[np.float64], m: int) -> float:
+    """Modified Allan sum: sum over j of (sum_{i=j}^{j+m-1} x[i+2m] - 2 x[i+m] + x[i])**2.
+
+    The inner sum over m terms is carried as a running sum: each step adds the term entering
+    the window and removes the one leaving it (the update of adev_lib.c / allantools).
+    """
+    count = x.shape[0] - 3 * m + 1
+    inner = 0.0
+    for i in range(m):
+        inner += x[i + 2 * m] - 2.0 * x[i + m] + x[i]
+    total = inner * inner
+    block = 0.0
+    for j in range(1, count):
+        i = j - 1
+        inner += x[i + 3 * m] - 3.0 * x[i + 2 * m] + 3.0 * x[i + m] - x[i]
+        block += inner * inner
+        if j % _BLOCK == 0:
+            total += block
+            block = 0.0
+    return total + block

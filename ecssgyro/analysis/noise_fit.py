@@ -1,0 +1,418 @@
+"""Noise coefficients Q, N, B, K, R from the Allan variance, and template checks (5.4.3).
+
+The Allan variance of the rate is the sum of the IEEE 952 terms,
+
+    sigma**2(tau) = 3 Q**2 / tau**2 + N**2 / tau + (2 ln 2 / pi) B**2
+                    + K**2 tau / 3 + R**2 tau**2 / 2,
+
+linear in the squared coefficients. They are fitted by non-negative least squares weighted by
+the chi-square variance of each Allan variance point (2 sigma**4 / EDF, with the EDF of the
+model's dominant noise type at that tau, iterated), so no term comes out negative or NaN. The
+uncertainty of each squared coefficient comes from the weighted normal equations, counted on
+one independent point per octave (neighbouring taus of a dense grid share most of their data).
+A term whose interval reaches zero is not observable in this record and is reported as an
+upper bound (5.4.3.2b lists the six contributors a spec may limit).
+
+The slope method of IEEE 952 (read each term where the curve has its slope) is given as a
+cross-check. Templates of ADEV (5.4.3.2a.2) and PSD (5.4.3.2a.1) are checked point by point
+with the confidence interval the spec's confidence level asks for (5.4.3.1a).
+
+SI in and out: Q rad, N rad/s**0.5, B rad/s, K rad/s**1.5, R rad/s**2, tau s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import StrEnum
+
+import numpy as np
+import numpy.typing as npt
+from scipy import optimize, stats
+
+from ecssgyro.analysis.allan import (
+    ALPHA_OF_TERM,
+    AllanDeviation,
+    ConfidenceBand,
+    edf_of,
+)
+from ecssgyro.analysis.psd import RatePsd
+from ecssgyro.errors import AnalysisError
+
+FloatArray = npt.NDArray[np.float64]
+
+TERMS = ("Q", "N", "B", "K", "R")
+#: SI unit of each coefficient.
+SI_UNITS = {"Q": "rad", "N": "rad/s**0.5", "B": "rad/s", "K": "rad/s**1.5", "R": "rad/s**2"}
+#: Slope of each term on the log-log ADEV plot.
+SLOPES = {"Q": -1.0, "N": -0.5, "B": 0.0, "K": 0.5, "R": 1.0}
+FLICKER_FLOOR = math.sqrt(2.0 * math.log(2.0) / math.pi)  # 0.664: ADEV floor / B
+
+
+def basis(tau: FloatArray) -> FloatArray:
+    """Allan variance of each term with unit coefficient: columns Q, N, B, K, R."""
+    t = np.asarray(tau, dtype=np.float64)
+    return np.column_stack(
+        [3.0 / t**2, 1.0 / t, np.full_like(t, 2.0 * math.log(2.0) / math.pi), t / 3.0, t**2 / 2.0]
+    )
+
+
+@dataclass(frozen=True)
+class Coefficient:
+    """One noise term: value with its interval, or an upper bound when not observable.
+
+    For an observable term `value` is the fit and [low, high] its interval at `level`; for a
+    term the record cannot show, `observable` is False, `value` and `high` are the upper bound
+    and `low` is 0. `slope_value` is the slope-method reading (None where the curve never
+    shows the term's slope).
+    """
+
+    name: str
+    value: float
+    low: float
+    high: float
+    observable: bool
+    level: float
+    slope_value: float | None = None
+
+    @property
+    def unit(self) -> str:
+        return SI_UNITS[self.name]
+
+
+@dataclass(frozen=True)
+class NoiseModel:
+    """The fitted IEEE 952 model and the tau range it was fitted on."""
+
+    coefficients: dict[str, Coefficient]
+    squared: FloatArray
+    """Fitted squared coefficients Q**2, N**2, B**2, K**2, R**2 (the least-squares solution)."""
+    covariance: FloatArray
+    tau_min: float
+    tau_max: float
+    level: float
+    sample_interval: float
+
+    def allan_variance(self, tau: FloatArray) -> FloatArray:
+        return np.asarray(basis(tau) @ self.squared, dtype=np.float64)
+
+    def allan_deviation(self, tau: FloatArray) -> FloatArray:
+        return np.sqrt(self.allan_variance(tau))
+
+    def term_deviation(self, term: str, tau: FloatArray) -> FloatArray:
+        """The asymptote of one term, rad/s."""
+        k = TERMS.index(term)
+        return np.asarray(np.sqrt(basis(tau)[:, k] * self.squared[k]), dtype=np.float64)
+
+    def dominant_alpha(self, tau: FloatArray) -> npt.NDArray[np.int64]:
+        """Power-law exponent of the term that dominates the model at each tau (for the EDF)."""
+        contributions = basis(tau) * self.squared
+        dominant = np.argmax(contributions, axis=1)
+        table = np.array([ALPHA_OF_TERM[t] for t in TERMS], dtype=np.int64)
+        return np.asarray(table[dominant], dtype=np.int64)
+
+    def angular_white_noise(self, sampling_frequency: float) -> Coefficient:
+        """Angular white noise at a sampling frequency (5.4.3.2b.1), rad.
+
+        The Q term of the record is white angle noise of standard deviation Q at the record's
+        rate 1/dt; white angle noise read at fs has standard deviation Q sqrt(fs dt).
+        """
+        if sampling_frequency <= 0:
+            raise AnalysisError(f"sampling frequency {sampling_frequency} Hz is not positive")
+        scale = math.sqrt(sampling_frequency * self.sample_interval)
+        q = self.coefficients["Q"]
+        return Coefficient(
+            "Q",
+            q.value * scale,
+            q.low * scale,
+            q.high * scale,
+            q.observable,
+            q.level,
+            None if q.slope_value is None else q.slope_value * scale,
+        )
+
+
+def fit_noise_model(
+    result: AllanDeviation,
+    *,
+    tau_min: float | None = None,
+    tau_max: float | None = None,
+    level: float = 0.683,
+    terms: tuple[str, ...] = TERMS,
+    iterations: int = 4,
+) -> NoiseModel:
+    """Fit Q, N, B, K, R to an Allan deviation curve over [tau_min, tau_max].
+
+    The default range is the whole curve (which `allan_deviation` limits to T/9). `terms`
+    restricts the model (the others are fixed at zero and reported as not observable).
+    """
+    tau = result.tau
+    low = tau[0] if tau_min is None else tau_min
+    high = tau[-1] if tau_max is None else tau_max
+    inside = (tau >= low * (1 - 1e-12)) & (tau <= high * (1 + 1e-12))
+    if np.count_nonzero(inside) < 3:
+        raise AnalysisError(
+            f"only {np.count_nonzero(inside)} Allan points between {low:g} s and {high:g} s",
+            hint="widen the fit range or use a denser tau grid",
+        )
+    t = tau[inside]
+    measured = result.variance[inside]
+    design = basis(t)
+    active = np.array([name in terms for name in TERMS])
+    alphas = np.zeros(t.size, dtype=np.int64)
+    sub = _subset(result, inside)
+    squared = np.zeros(len(TERMS))
+    variance = 2.0 * measured**2 / edf_of(sub, alphas)
+    for _ in range(iterations):
+        weights = 1.0 / np.sqrt(variance)
+        solution, _ = optimize.nnls(design[:, active] * weights[:, None], measured * weights)
+        squared = np.zeros(len(TERMS))
+        squared[active] = solution
+        model = design @ squared
+        contributions = design * squared
+        table = np.array([ALPHA_OF_TERM[n] for n in TERMS], dtype=np.int64)
+        alphas = table[np.argmax(contributions, axis=1)]
+        variance = 2.0 * np.maximum(model, 1e-300) ** 2 / edf_of(sub, alphas)
+    covariance = np.zeros((len(TERMS), len(TERMS)))
+    covariance[np.ix_(active, active)] = _sandwich_covariance(
+        design[:, active], variance, t, alphas
+    )
+    z = float(stats.norm.ppf(0.5 + level / 2.0))
+    slopes = slope_method(result)
+    coefficients: dict[str, Coefficient] = {}
+    for k, name in enumerate(TERMS):
+        sigma = math.sqrt(max(covariance[k, k], 0.0))
+        if not active[k]:
+            sigma = math.inf
+        c = squared[k]
+        upper = c + z * sigma
+        lower = c - z * sigma
+        slope_value = slopes.get(name)
+        if lower > 0.0 and math.isfinite(upper):
+            coefficients[name] = Coefficient(
+                name, math.sqrt(c), math.sqrt(lower), math.sqrt(upper), True, level, slope_value
+            )
+        else:
+            bound = (
+                math.sqrt(upper) if math.isfinite(upper) else _bound_from_curve(name, t, measured)
+            )
+            coefficients[name] = Coefficient(name, bound, 0.0, bound, False, level, slope_value)
+    return NoiseModel(
+        coefficients, squared, covariance, float(t[0]), float(t[-1]), level, result.sample_interval
+    )
+
+
+#: Correlation of overlapping Allan variance estimates at taus a factor r apart, by noise type:
+#: r**-gamma, measured by simulation of each type (white angle noise: about 0.5 at any r).
+_CORRELATION_GAMMA = {0: 1.0, -1: 0.8, -2: 0.3}
+_WHITE_ANGLE_CORRELATION = 0.5
+
+
+def _correlation(alphas: npt.NDArray[np.int64], tau: FloatArray) -> FloatArray:
+    """Model correlation matrix of the Allan variance points (see _CORRELATION_GAMMA)."""
+    distance = np.abs(np.log(tau)[:, None] - np.log(tau)[None, :])
+
+    def own(alpha: int) -> FloatArray:
+        if alpha >= 1:
+            return np.full_like(distance, _WHITE_ANGLE_CORRELATION)
+        return np.asarray(np.exp(-_CORRELATION_GAMMA[max(alpha, -2)] * distance), dtype=np.float64)
+
+    per_type = {int(a): own(int(a)) for a in np.unique(alphas)}
+    seen_from_row = np.array([per_type[int(a)][i] for i, a in enumerate(alphas)])
+    combined = np.sqrt(seen_from_row * seen_from_row.T)
+    np.fill_diagonal(combined, 1.0)
+    values, vectors = np.linalg.eigh(combined)
+    return np.asarray((vectors * np.maximum(values, 0.0)) @ vectors.T, dtype=np.float64)
+
+
+def _sandwich_covariance(
+    design: FloatArray, variance: FloatArray, tau: FloatArray, alphas: npt.NDArray[np.int64]
+) -> FloatArray:
+    """Covariance of the weighted least-squares solution when the points are correlated.
+
+    H A^T W C W A H with W = 1/variance, H = (A^T W A)^-1 and C the model covariance of the
+    Allan variance points; the weights ignore the correlation, the covariance does not.
+    """
+    weighted = design / variance[:, None]
+    bread = np.linalg.pinv(design.T @ weighted)
+    sigma = np.sqrt(variance)
+    meat_cov = _correlation(alphas, tau) * sigma[:, None] * sigma[None, :]
+    return np.asarray(bread @ (weighted.T @ meat_cov @ weighted) @ bread, dtype=np.float64)
+
+
+def _bound_from_curve(name: str, tau: FloatArray, variance: FloatArray) -> float:
+    """A term left out of the model cannot exceed what the whole curve allows."""
+    k = TERMS.index(name)
+    return float(np.sqrt(np.min(variance / basis(tau)[:, k])))
+
+
+def _subset(result: AllanDeviation, keep: npt.NDArray[np.bool_]) -> AllanDeviation:
+    return AllanDeviation(
+        variant=result.variant,
+        tau=result.tau[keep],
+        factor=result.factor[keep],
+        deviation=result.deviation[keep],
+        terms=result.terms[keep],
+        sample_interval=result.sample_interval,
+        n_phase=result.n_phase,
+    )
+
+
+def slope_method(result: AllanDeviation, *, tolerance: float = 0.1) -> dict[str, float]:
+    """IEEE 952 read-off: each term where the local log-log slope is within `tolerance` of its own.
+
+    N is read as ADEV(tau) sqrt(tau) on the -1/2 region (the value at tau = 1 s), Q as
+    ADEV tau / sqrt(3) on the -1 region, K as ADEV sqrt(3 / tau) on the +1/2 region, R as
+    ADEV sqrt(2) / tau on the +1 region (each the geometric mean over its region), B as the
+    flat minimum / 0.664.
+    """
+    if result.tau.size < 3:
+        return {}
+    log_tau = np.log(result.tau)
+    log_dev = np.log(result.deviation)
+    local = np.gradient(log_dev, log_tau)
+    readings: dict[str, float] = {}
+    k_of = {name: TERMS.index(name) for name in TERMS}
+    for name, slope in SLOPES.items():
+        region = np.abs(local - slope) < tolerance
+        if not np.any(region):
+            continue
+        if name == "B":
+            readings[name] = float(np.min(result.deviation[region]) / FLICKER_FLOOR)
+            continue
+        unit_dev = np.sqrt(basis(result.tau[region])[:, k_of[name]])
+        readings[name] = float(np.exp(np.mean(log_dev[region] - np.log(unit_dev))))
+    return readings
+
+
+# --- templates and integrated noise ---------------------------------------------------------
+
+
+class Verdict(StrEnum):
+    """Outcome of one template point at the spec's confidence level."""
+
+    PASS = "pass"
+    """The whole confidence interval lies below the template."""
+    FAIL = "fail"
+    """The whole confidence interval lies above the template."""
+    INCONCLUSIVE = "inconclusive"
+    """The interval straddles the template: the record is too short to decide."""
+
+
+@dataclass(frozen=True)
+class TemplateCheck:
+    """A template checked point by point; `margin` is measured / template."""
+
+    x: FloatArray
+    measured: FloatArray
+    limit: FloatArray
+    low: FloatArray
+    high: FloatArray
+    verdicts: list[Verdict]
+    level: float
+
+    @property
+    def verdict(self) -> Verdict:
+        if Verdict.FAIL in self.verdicts:
+            return Verdict.FAIL
+        if Verdict.INCONCLUSIVE in self.verdicts:
+            return Verdict.INCONCLUSIVE
+        return Verdict.PASS
+
+    @property
+    def margin(self) -> FloatArray:
+        return np.asarray(self.measured / self.limit, dtype=np.float64)
+
+
+def loglog_interpolate(x_points: FloatArray, y_points: FloatArray, x: FloatArray) -> FloatArray:
+    """Straight lines between template points on log-log axes; NaN outside the template."""
+    xp = np.log(np.asarray(x_points, dtype=np.float64))
+    yp = np.log(np.asarray(y_points, dtype=np.float64))
+    if np.any(np.diff(xp) <= 0):
+        raise AnalysisError(
+            "template points are not in increasing order", hint="sort them by tau or f"
+        )
+    values = np.exp(np.interp(np.log(x), xp, yp))
+    outside = (np.log(x) < xp[0] - 1e-12) | (np.log(x) > xp[-1] + 1e-12)
+    return np.asarray(np.where(outside, np.nan, values), dtype=np.float64)
+
+
+def _verdicts(low: FloatArray, high: FloatArray, limit: FloatArray) -> list[Verdict]:
+    return [
+        Verdict.PASS if h <= lim else Verdict.FAIL if lo > lim else Verdict.INCONCLUSIVE
+        for lo, h, lim in zip(low, high, limit, strict=True)
+    ]
+
+
+def check_adev_template(
+    result: AllanDeviation,
+    band: ConfidenceBand,
+    template_tau: FloatArray,
+    template_adev: FloatArray,
+) -> TemplateCheck:
+    """Check every measured tau inside the template's range against its interpolated limit."""
+    limit = loglog_interpolate(template_tau, template_adev, result.tau)
+    inside = np.isfinite(limit)
+    if not np.any(inside):
+        raise AnalysisError(
+            "no measured tau lies inside the ADEV template",
+            hint=f"the curve spans {result.tau[0]:g}..{result.tau[-1]:g} s",
+        )
+    return TemplateCheck(
+        result.tau[inside],
+        result.deviation[inside],
+        limit[inside],
+        band.low[inside],
+        band.high[inside],
+        _verdicts(band.low[inside], band.high[inside], limit[inside]),
+        band.level,
+    )
+
+
+def check_psd_template(
+    result: RatePsd, template_f: FloatArray, template_psd: FloatArray, level: float = 0.683
+) -> TemplateCheck:
+    """Check every PSD frequency inside the template's range (one-sided densities)."""
+    if result.two_sided:
+        raise AnalysisError(
+            "the PSD template of 5.4.3.2a.1 is one-sided", hint="use a one-sided PSD"
+        )
+    positive = result.frequency > 0
+    f = result.frequency[positive]
+    limit = loglog_interpolate(template_f, template_psd, f)
+    inside = np.isfinite(limit)
+    if not np.any(inside):
+        raise AnalysisError("no PSD frequency lies inside the template")
+    low, high = result.confidence(level)
+    low, high = low[positive][inside], high[positive][inside]
+    return TemplateCheck(
+        f[inside],
+        result.psd[positive][inside],
+        limit[inside],
+        low,
+        high,
+        _verdicts(low, high, limit[inside]),
+        level,
+    )
+
+
+def integrated_angle_noise(rate: FloatArray, sample_interval: float, period: float) -> float:
+    """Standard deviation of the angle accumulated over consecutive periods, rad (5.4.3.2b n.3).
+
+    The mean rate of the whole record (the bias) is removed first; the record is cut into
+    whole periods and the angle of each is its summed rate times dt. For pure ARW this is
+    N sqrt(period).
+    """
+    m = max(1, round(period / sample_interval))
+    count = rate.shape[0] // m
+    if m < 1 or count < 2:
+        raise AnalysisError(
+            f"a period of {period:g} s needs a record of at least two periods",
+            hint="shorten the period or use a longer record",
+        )
+    mean = float(np.mean(rate))
+    angles = np.add.reduceat(
+        np.asarray(rate[: count * m], dtype=np.float64), np.arange(0, count * m, m)
+    )
+    angles = (angles - mean * m) * sample_interval
+    return float(np.sqrt(np.mean(angles**2)))
