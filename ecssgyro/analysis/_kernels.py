@@ -33,35 +33,52 @@ def phase_from_rate(
 
 
 @numba.njit(cache=True, fastmath=_FAST, nogil=True)
-def sum_second_difference_squared(x: npt.NDArray[np.float64], m: int, stride: int) -> float:
-    """sum over i = 0, stride, 2 stride, ... of (x[i+2m] - 2 x[i+m] + x[i])**2."""
-    count = (x.shape[0] - 2 * m - 1) // stride + 1
+def _blocked_sum(
+    x0: npt.NDArray[np.float64],
+    x1: npt.NDArray[np.float64],
+    x2: npt.NDArray[np.float64],
+    x3: npt.NDArray[np.float64],
+    order: int,
+) -> float:
+    count = x0.shape[0]
     total = 0.0
     for start in range(0, count, _BLOCK):
         stop = min(start + _BLOCK, count)
         block = 0.0
-        for k in range(start, stop):
-            i = k * stride
-            d = x[i + 2 * m] - 2.0 * x[i + m] + x[i]
-            block += d * d
+        if order == 2:
+            for i in range(start, stop):
+                d = x2[i] - 2.0 * x1[i] + x0[i]
+                block += d * d
+        else:
+            for i in range(start, stop):
+                d = x3[i] - 3.0 * x2[i] + 3.0 * x1[i] - x0[i]
+                block += d * d
         total += block
     return total
 
 
 @numba.njit(cache=True, fastmath=_FAST, nogil=True)
-def sum_third_difference_squared(x: npt.NDArray[np.float64], m: int, stride: int) -> float:
-    """sum over i = 0, stride, ... of (x[i+3m] - 3 x[i+2m] + 3 x[i+m] - x[i])**2 (Hadamard)."""
-    count = (x.shape[0] - 3 * m - 1) // stride + 1
-    total = 0.0
-    for start in range(0, count, _BLOCK):
-        stop = min(start + _BLOCK, count)
-        block = 0.0
-        for k in range(start, stop):
-            i = k * stride
-            d = x[i + 3 * m] - 3.0 * x[i + 2 * m] + 3.0 * x[i + m] - x[i]
-            block += d * d
-        total += block
-    return total
+def sum_difference_squared(x: npt.NDArray[np.float64], m: int, stride: int, order: int) -> float:
+    """sum over i = 0, stride, 2 stride, ... of the squared order-th difference at spacing m.
+
+    order 2: (x[i+2m] - 2 x[i+m] + x[i])**2 (Allan); order 3:
+    (x[i+3m] - 3 x[i+2m] + 3 x[i+m] - x[i])**2 (Hadamard). The overlapping case (stride 1)
+    runs on shifted contiguous views, which the compiler vectorises.
+    """
+    count = (x.shape[0] - order * m - 1) // stride + 1
+    last = order * m if order == 3 else 0
+    if stride == 1:
+        return _blocked_sum(
+            x[:count], x[m : m + count], x[2 * m : 2 * m + count], x[last : last + count], order
+        )
+    span = (count - 1) * stride + 1
+    return _blocked_sum(
+        x[:span:stride],
+        x[m : m + span : stride],
+        x[2 * m : 2 * m + span : stride],
+        x[last : last + span : stride],
+        order,
+    )
 
 
 @numba.njit(cache=True, fastmath=_FAST, nogil=True)

@@ -158,9 +158,10 @@ def detrend_angle(angle: FloatArray) -> FloatArray:
 
 
 def allan_deviation(
-    rate: FloatArray,
+    data: FloatArray,
     sample_interval: float,
     *,
+    of: str = "rate",
     variant: Variant | str = Variant.OVERLAPPING,
     grid: TauGrid | str = TauGrid.DENSE,
     per_decade: int = 10,
@@ -168,38 +169,21 @@ def allan_deviation(
     factors: IntArray | None = None,
     progress: Progress | None = None,
 ) -> AllanDeviation:
-    """The Allan-family deviation of a rate series (rad/s) sampled every `sample_interval` s.
+    """The Allan-family deviation (rad/s) of a series sampled every `sample_interval` s.
 
-    `max_tau` defaults to T/9 (T the record length); give a larger one to see further with
-    wider confidence intervals. `factors` overrides the grid with explicit m values.
+    `data` is the rate (rad/s) when `of` is ``'rate'``, or the angle (rad, n + 1 points for
+    n rates) when `of` is ``'angle'``. `max_tau` defaults to T/9 (T the record length); give a
+    larger one to see further with wider confidence intervals. `factors` overrides the grid
+    with explicit m values.
     """
-    if rate.shape[0] < 3:
-        raise AnalysisError(f"{rate.shape[0]} samples are too few for an Allan deviation")
-    phase = rate_to_phase(rate, sample_interval)
-    return allan_deviation_of_angle(
-        phase,
-        sample_interval,
-        variant=variant,
-        grid=grid,
-        per_decade=per_decade,
-        max_tau=max_tau,
-        factors=factors,
-        progress=progress,
-    )
-
-
-def allan_deviation_of_angle(
-    angle: FloatArray,
-    sample_interval: float,
-    *,
-    variant: Variant | str = Variant.OVERLAPPING,
-    grid: TauGrid | str = TauGrid.DENSE,
-    per_decade: int = 10,
-    max_tau: float | None = None,
-    factors: IntArray | None = None,
-    progress: Progress | None = None,
-) -> AllanDeviation:
-    """Same as `allan_deviation`, from the angle (phase) series, rad: n + 1 points for n rates."""
+    if data.shape[0] < 3:
+        raise AnalysisError(f"{data.shape[0]} samples are too few for an Allan deviation")
+    if of == "rate":
+        angle = rate_to_phase(data, sample_interval)
+    elif of == "angle":
+        angle = data
+    else:
+        raise AnalysisError(f"unknown series kind '{of}'", hint="use of='rate' or of='angle'")
     variant = Variant(variant)
     x = np.ascontiguousarray(angle, dtype=np.float64)
     n_phase = int(x.shape[0])
@@ -241,22 +225,16 @@ def _one_tau(x: FloatArray, m: int, dt: float, variant: Variant) -> tuple[float,
     n = x.shape[0]
     if variant is Variant.OVERLAPPING:
         count = n - 2 * m
-        return math.sqrt(
-            _kernels.sum_second_difference_squared(x, m, 1) / (2.0 * count)
-        ) / tau, count
+        return math.sqrt(_kernels.sum_difference_squared(x, m, 1, 2) / (2.0 * count)) / tau, count
     if variant is Variant.NON_OVERLAPPING:
         count = (n - 2 * m - 1) // m + 1
-        return math.sqrt(
-            _kernels.sum_second_difference_squared(x, m, m) / (2.0 * count)
-        ) / tau, count
+        return math.sqrt(_kernels.sum_difference_squared(x, m, m, 2) / (2.0 * count)) / tau, count
     if variant is Variant.MODIFIED:
         count = n - 3 * m + 1
         return math.sqrt(_kernels.sum_modified_squared(x, m) / (2.0 * m * m * count)) / tau, count
     stride = 1 if variant is Variant.HADAMARD else m
     count = (n - 3 * m - 1) // stride + 1
-    return math.sqrt(
-        _kernels.sum_third_difference_squared(x, m, stride) / (6.0 * count)
-    ) / tau, count
+    return math.sqrt(_kernels.sum_difference_squared(x, m, stride, 3) / (6.0 * count)) / tau, count
 
 
 # --- equivalent degrees of freedom (Greenhall and Riley 2003) -------------------------------

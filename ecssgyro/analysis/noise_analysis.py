@@ -20,7 +20,7 @@ from ecssgyro.analysis.allan import (
     Progress,
     TauGrid,
     Variant,
-    allan_deviation_of_angle,
+    allan_deviation,
     confidence_band,
     detrend_angle,
     identified_alphas,
@@ -73,9 +73,10 @@ def analyse_noise(
             hint="analyse the valid stretch only; ecssgyro never fills gaps",
         )
     angle = _angle_of(record)
-    adev = allan_deviation_of_angle(
+    adev = allan_deviation(
         angle,
         record.sample_interval,
+        of="angle",
         variant=Variant.OVERLAPPING,
         grid=grid,
         per_decade=per_decade,
