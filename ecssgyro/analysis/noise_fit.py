@@ -159,24 +159,22 @@ def fit_noise_model(
     measured = result.variance[inside]
     design = basis(t)
     active = np.array([name in terms for name in TERMS])
-    alphas = np.zeros(t.size, dtype=np.int64)
     sub = _subset(result, inside)
+    # EDF of each point as if one term alone were present (Greenhall-Riley, per noise type).
+    edf_by_alpha = {a: edf_of(sub, a) for a in sorted(set(ALPHA_OF_TERM.values()))}
+    term_edf = np.column_stack([edf_by_alpha[ALPHA_OF_TERM[name]] for name in TERMS])
     squared = np.zeros(len(TERMS))
-    variance = 2.0 * measured**2 / edf_of(sub, alphas)
+    spread = measured * np.sqrt(2.0 / edf_by_alpha[0])
     for _ in range(iterations):
-        weights = 1.0 / np.sqrt(variance)
-        solution, _ = optimize.nnls(design[:, active] * weights[:, None], measured * weights)
+        whitened = design[:, active] / spread[:, None]
+        column_scale = 1.0 / np.linalg.norm(whitened, axis=0)  # terms span many decades
+        solution, _ = optimize.nnls(whitened * column_scale, measured / spread)
         squared = np.zeros(len(TERMS))
-        squared[active] = solution
-        model = design @ squared
-        contributions = design * squared
-        table = np.array([ALPHA_OF_TERM[n] for n in TERMS], dtype=np.int64)
-        alphas = table[np.argmax(contributions, axis=1)]
-        variance = 2.0 * np.maximum(model, 1e-300) ** 2 / edf_of(sub, alphas)
+        squared[active] = solution * column_scale
+        parts = _term_spreads(design, squared, term_edf)
+        spread = np.maximum(parts.sum(axis=1), 1e-300)
     covariance = np.zeros((len(TERMS), len(TERMS)))
-    covariance[np.ix_(active, active)] = _sandwich_covariance(
-        design[:, active], variance, t, alphas
-    )
+    covariance[np.ix_(active, active)] = _sandwich_covariance(design[:, active], parts, t)
     z = float(stats.norm.ppf(0.5 + level / 2.0))
     slopes = slope_method(result)
     coefficients: dict[str, Coefficient] = {}
@@ -202,42 +200,58 @@ def fit_noise_model(
     )
 
 
-#: Correlation of overlapping Allan variance estimates at taus a factor r apart, by noise type:
-#: r**-gamma, measured by simulation of each type (white angle noise: about 0.5 at any r).
-_CORRELATION_GAMMA = {0: 1.0, -1: 0.8, -2: 0.3}
+#: Correlation of overlapping Allan variance estimates at taus a factor r apart, by noise type
+#: (order of TERMS): r**-gamma, measured by simulation of each type; white angle noise
+#: correlates about 0.5 at any r (every tau reads the same angle samples).
+_CORRELATION_GAMMA = (math.nan, 1.0, 0.8, 0.3, 0.3)
 _WHITE_ANGLE_CORRELATION = 0.5
 
 
-def _correlation(alphas: npt.NDArray[np.int64], tau: FloatArray) -> FloatArray:
-    """Model correlation matrix of the Allan variance points (see _CORRELATION_GAMMA)."""
+def _term_spreads(design: FloatArray, squared: FloatArray, term_edf: FloatArray) -> FloatArray:
+    """Standard deviation of each term's share of each Allan variance point, sqrt(2/EDF) A.
+
+    The standard deviation of the whole point is their sum: the variance of an estimate of
+    a sum of independent noises is the sum of the parts plus the cross terms 4 A_a A_b / EDF.
+    """
+    return np.asarray(design * squared * np.sqrt(2.0 / term_edf), dtype=np.float64)
+
+
+def _covariance_of_points(parts: FloatArray, tau: FloatArray) -> FloatArray:
+    """Model covariance of the Allan variance points from the per-term spreads.
+
+    C_ij = sum_a sum_b u_ia u_jb sqrt(rho_a rho_b), rho_a the correlation of term a across
+    taus (_CORRELATION_GAMMA); clipped to the nearest positive semi-definite matrix.
+    """
     distance = np.abs(np.log(tau)[:, None] - np.log(tau)[None, :])
-
-    def own(alpha: int) -> FloatArray:
-        if alpha >= 1:
-            return np.full_like(distance, _WHITE_ANGLE_CORRELATION)
-        return np.asarray(np.exp(-_CORRELATION_GAMMA[max(alpha, -2)] * distance), dtype=np.float64)
-
-    per_type = {int(a): own(int(a)) for a in np.unique(alphas)}
-    seen_from_row = np.array([per_type[int(a)][i] for i, a in enumerate(alphas)])
-    combined = np.sqrt(seen_from_row * seen_from_row.T)
-    np.fill_diagonal(combined, 1.0)
-    values, vectors = np.linalg.eigh(combined)
+    root = np.empty((len(TERMS), tau.size, tau.size))
+    for k in range(len(TERMS)):
+        if k == 0:
+            rho = np.where(distance > 0, _WHITE_ANGLE_CORRELATION, 1.0)
+        else:
+            rho = np.exp(-_CORRELATION_GAMMA[k] * distance)
+        root[k] = np.sqrt(rho)
+    mixed = np.einsum("ia,aij->ij", parts, root)
+    covariance = mixed * mixed.T
+    values, vectors = np.linalg.eigh(covariance)
     return np.asarray((vectors * np.maximum(values, 0.0)) @ vectors.T, dtype=np.float64)
 
 
-def _sandwich_covariance(
-    design: FloatArray, variance: FloatArray, tau: FloatArray, alphas: npt.NDArray[np.int64]
-) -> FloatArray:
+def _sandwich_covariance(design: FloatArray, parts: FloatArray, tau: FloatArray) -> FloatArray:
     """Covariance of the weighted least-squares solution when the points are correlated.
 
-    H A^T W C W A H with W = 1/variance, H = (A^T W A)^-1 and C the model covariance of the
-    Allan variance points; the weights ignore the correlation, the covariance does not.
+    H G^T R G H with G the design whitened by each point's standard deviation, H = (G^T G)^-1
+    and R the model correlation of the points; the weights ignore the correlation, the
+    covariance does not. Columns are scaled to unit norm first: the terms differ by many
+    decades and an unscaled inverse would lose the weakly determined ones.
     """
-    weighted = design / variance[:, None]
-    bread = np.linalg.pinv(design.T @ weighted)
-    sigma = np.sqrt(variance)
-    meat_cov = _correlation(alphas, tau) * sigma[:, None] * sigma[None, :]
-    return np.asarray(bread @ (weighted.T @ meat_cov @ weighted) @ bread, dtype=np.float64)
+    spread = np.maximum(parts.sum(axis=1), 1e-300)
+    whitened = design / spread[:, None]
+    scale = 1.0 / np.linalg.norm(whitened, axis=0)
+    scaled = whitened * scale
+    correlation = _covariance_of_points(parts, tau) / np.outer(spread, spread)
+    bread = np.linalg.inv(scaled.T @ scaled)
+    covariance = bread @ (scaled.T @ correlation @ scaled) @ bread
+    return np.asarray(covariance * scale[:, None] * scale[None, :], dtype=np.float64)
 
 
 def _bound_from_curve(name: str, tau: FloatArray, variance: FloatArray) -> float:
