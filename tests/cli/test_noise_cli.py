@@ -125,3 +125,47 @@ def test_invalid_samples_are_refused(tmp_path: Path, capsys: pytest.CaptureFixtu
     path.write_text("time[s],rate[deg/h],valid\n" + "\n".join(rows) + "\n")
     code, _, err = run(["noise", str(path)], capsys)
     assert code == 2 and "sample 50" in err and "invalid" in err
+
+
+def test_increment_record_and_progress_lines(
+    tmp_path: Path, rate: np.ndarray, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "inc.npz"
+    increments = rate * DT / (math.pi / 180 / 3600)  # arcsec per sample
+    np.savez(path, **{"time[s]": np.arange(rate.size) * DT, "increment[arcsec]": increments})
+    code, out, _ = run(["noise", str(path), "--format", "json", "--taus", "decade"], capsys)
+    assert code == 0
+    from_increments = json.loads(out)
+    npy = tmp_path / "r.npy"
+    np.save(npy, rate / DEG_H)
+    code, out, _ = run(
+        [
+            "noise",
+            str(npy),
+            "--sample-rate",
+            "100Hz",
+            "--unit",
+            "deg/h",
+            "--format",
+            "json",
+            "--taus",
+            "decade",
+        ],
+        capsys,
+    )
+    from_rate = json.loads(out)
+    np.testing.assert_allclose(from_increments["adev"], from_rate["adev"], rtol=1e-9)
+
+
+def test_progress_reports_on_a_stream() -> None:
+    import io
+
+    from ecssgyro.cli.noise import _Progress
+
+    stream = io.StringIO()
+    progress = _Progress(stream)
+    for done in range(1, 41):
+        progress(done, 40)
+    lines = stream.getvalue().splitlines()
+    assert lines[0].startswith("Allan deviation: 1/40") and lines[-1].endswith("(100 %)")
+    assert len(lines) == 5

@@ -57,6 +57,14 @@ def test_coverage_small() -> None:
     assert_rate(rates, 0.683, 40)
 
 
+def test_coverage_when_white_angle_noise_dominates_short_taus() -> None:
+    # Q crosses N near 0.5 s: the Q-dominated points all read the same angle samples and
+    # correlate strongly; an interval that ignored this was three times too narrow for N.
+    true = {"Q": 2e-5, "N": 5e-5}
+    rates = coverage(true, trials=30, n=2**15, level=0.683)
+    assert_rate(rates, 0.683, 30)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("level", [0.683, 0.95])
 def test_coverage_large(level: float) -> None:
