@@ -150,11 +150,20 @@ def rate_to_phase(rate: FloatArray, sample_interval: float) -> FloatArray:
 
 
 def detrend_angle(angle: FloatArray) -> FloatArray:
-    """An angle series less the straight line through its end points (same reason as above)."""
-    values = np.asarray(angle, dtype=np.float64)
-    slope = (values[-1] - values[0]) / (values.size - 1)
-    line = float(values[0]) + float(slope) * np.arange(values.size, dtype=np.float64)
-    return np.asarray(values - line, dtype=np.float64)
+    """An angle series less the straight line through its end points (same reason as above).
+
+    Computed in chunks, so a long memory-mapped record costs one output array and no more.
+    """
+    values = np.asarray(angle)
+    first = float(values[0])
+    slope = (float(values[-1]) - first) / (values.size - 1)
+    out = np.empty(values.size, dtype=np.float64)
+    chunk = 1 << 22
+    for begin in range(0, values.size, chunk):
+        stop = min(begin + chunk, values.size)
+        line = first + slope * np.arange(begin, stop, dtype=np.float64)
+        np.subtract(values[begin:stop], line, out=out[begin:stop])
+    return out
 
 
 def allan_deviation(

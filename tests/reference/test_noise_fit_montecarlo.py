@@ -25,8 +25,12 @@ from ecssgyro.analysis.noise_synthesis import synthetic_rate
 DT = 0.05
 
 
-def coverage(true: dict[str, float], trials: int, n: int, level: float) -> dict[str, float]:
+def coverage(
+    true: dict[str, float], trials: int, n: int, level: float
+) -> tuple[dict[str, float], dict[str, float]]:
+    """(fraction of records whose interval holds the true value, fraction observable)."""
     hits = dict.fromkeys(true, 0)
+    seen = dict.fromkeys(true, 0)
     for seed in range(trials):
         rate = synthetic_rate(
             n,
@@ -42,13 +46,27 @@ def coverage(true: dict[str, float], trials: int, n: int, level: float) -> dict[
             c = model.coefficients[name]
             assert math.isfinite(c.value) and c.low >= 0.0
             hits[name] += c.low <= value <= c.high
-    return {name: count / trials for name, count in hits.items()}
+            seen[name] += c.observable
+    return (
+        {name: count / trials for name, count in hits.items()},
+        {name: count / trials for name, count in seen.items()},
+    )
 
 
-def assert_rate(rates: dict[str, float], level: float, trials: int) -> None:
+def assert_rate(
+    rates: tuple[dict[str, float], dict[str, float]], level: float, trials: int
+) -> None:
+    """Never materially below the level; about the level where the term is observable.
+
+    A term near the detection limit is often reported as [0, upper bound], an interval that
+    is wider than a symmetric one, so it may cover more often than the level says.
+    """
+    covered, observable = rates
     spread = 3.0 * math.sqrt(level * (1.0 - level) / trials)
-    for name, rate in rates.items():
-        assert abs(rate - level) <= spread, f"{name}: {rate:.3f} vs {level} +- {spread:.3f}"
+    for name, rate in covered.items():
+        assert rate >= level - spread, f"{name}: {rate:.3f} < {level} - {spread:.3f}"
+        if observable[name] >= 0.9:
+            assert rate <= level + spread, f"{name}: {rate:.3f} > {level} + {spread:.3f}"
 
 
 def test_coverage_small() -> None:
@@ -70,5 +88,9 @@ def test_coverage_when_white_angle_noise_dominates_short_taus() -> None:
 def test_coverage_large(level: float) -> None:
     true = {"Q": 2e-6, "N": 1e-5, "B": 3e-6, "K": 2e-7}
     rates = coverage(true, trials=400, n=2**17, level=level)
-    print(f"level {level}: " + ", ".join(f"{k} {v:.3f}" for k, v in rates.items()))
+    covered, observable = rates
+    print(
+        f"level {level}: "
+        + ", ".join(f"{k} {v:.3f} (observable {observable[k]:.2f})" for k, v in covered.items())
+    )
     assert_rate(rates, level, 400)
