@@ -35,7 +35,7 @@ def _definitions() -> list[str]:
     return lines
 
 
-ureg: pint.UnitRegistry = pint.UnitRegistry(None, autoconvert_offset_to_baseunit=False)
+ureg: pint.UnitRegistry[Any] = pint.UnitRegistry(None, autoconvert_offset_to_baseunit=False)
 ureg.load_definitions(_definitions())
 ureg.define("LSB = [data_count] = lsb")
 
@@ -86,6 +86,7 @@ DIMENSIONS: dict[str, Dimension] = {
         Dimension("mass", "kg", "1.5 kg"),
         Dimension("length", "m", "120 mm"),
         Dimension("data", "bit", "24 bit"),
+        Dimension("scale factor", "rad/LSB", "0.1 arcsec/LSB"),
     )
 }
 
@@ -118,7 +119,9 @@ def _normalise_unit(unit: str) -> str:
     text = text.replace("%", " percent ").replace("°", "deg") if "°C" not in text else text
     if not _TEMPERATURE_ALONE.match(text):
         # In a compound unit a temperature is a difference: 0.01 deg/h/degC is per kelvin.
-        text = _TEMPERATURE_IN_COMPOUND.sub(lambda m: "delta_" + m.group(1).replace("°", "deg"), text)
+        text = _TEMPERATURE_IN_COMPOUND.sub(
+            lambda m: "delta_" + m.group(1).replace("°", "deg"), text
+        )
     return text
 
 
@@ -127,7 +130,9 @@ def parse_unit(unit: str) -> pint.Unit:
     try:
         parsed = ureg.parse_units(_normalise_unit(unit))
     except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError) as exc:
-        raise UnitError(f"unknown unit '{unit}'", hint=f"{exc}; write e.g. deg/h, arcsec, ppm") from None
+        raise UnitError(
+            f"unknown unit '{unit}'", hint=f"{exc}; write e.g. deg/h, arcsec, ppm"
+        ) from None
     except (ValueError, TypeError, AttributeError, SyntaxError, TokenError) as exc:
         raise UnitError(f"cannot read unit '{unit}': {exc}", hint="write e.g. deg/h") from None
     return parsed
@@ -136,17 +141,22 @@ def parse_unit(unit: str) -> pint.Unit:
 _NUMBER_THEN_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)$")
 
 
-def parse_quantity(text: str | float | int, dimension: str) -> pint.Quantity:
+def parse_quantity(text: str | float | int, dimension: str) -> pint.Quantity[Any]:
     """Read ``'0.005 deg/sqrt(h)'`` and check that it has the named dimension.
 
     A bare number is accepted only for a ratio (then it is a plain fraction).
     """
     expected = DIMENSIONS[dimension]
     if isinstance(text, bool):
-        raise UnitError(f"expected {_a(dimension)} with a unit, got a boolean", hint=f"write e.g. '{expected.example}'")
+        raise UnitError(
+            f"expected {_a(dimension)} with a unit, got a boolean",
+            hint=f"write e.g. '{expected.example}'",
+        )
     if isinstance(text, int | float):
         if not math.isfinite(float(text)):
-            raise UnitError(f"{text} is not a finite number", hint=f"write e.g. '{expected.example}'")
+            raise UnitError(
+                f"{text} is not a finite number", hint=f"write e.g. '{expected.example}'"
+            )
         if dimension == "ratio":
             return Quantity(float(text), "")
         raise UnitError(
@@ -183,7 +193,7 @@ def _a(noun: str) -> str:
     return f"an {noun}" if noun[:1] in "aeiou" else f"a {noun}"
 
 
-def describe_dimensionality(quantity: pint.Quantity) -> str:
+def describe_dimensionality(quantity: pint.Quantity[Any]) -> str:
     """Name a quantity's dimension in the words of DIMENSIONS where one matches."""
     for dimension in DIMENSIONS.values():
         if quantity.dimensionality == dimension.dimensionality:
@@ -191,7 +201,7 @@ def describe_dimensionality(quantity: pint.Quantity) -> str:
     return f"quantity of dimension {quantity.dimensionality}"
 
 
-def to_si(quantity: pint.Quantity) -> float:
+def to_si(quantity: pint.Quantity[Any]) -> float:
     """The magnitude in SI base units (rad, s, K, ...) as a float."""
     return float(quantity.to_base_units().magnitude)
 
@@ -217,4 +227,3 @@ def format_quantity(value_si: float, unit: str, digits: int = 4) -> str:
 DEG_PER_HOUR = math.pi / 180.0 / 3600.0
 #: The Earth's sidereal rotation rate (DESIGN.md), rad/s.
 EARTH_RATE = 7.292115e-5
-

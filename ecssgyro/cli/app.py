@@ -51,22 +51,16 @@ def _register() -> None:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script; returns the exit code."""
     _register()
-    import click
-
     try:
-        result = app(args=argv, standalone_mode=False)
+        app(args=argv, prog_name="ecssgyro")
+    except SystemExit as done:
+        return done.code if isinstance(done.code, int) else (0 if done.code is None else 2)
     except EcssGyroError as error:
         if _state["debug"]:
             raise
         typer.echo(f"error: {error}", err=True)
         return error.exit_code
-    except click.exceptions.UsageError as usage:
-        usage.show()
-        return 2
-    except click.exceptions.Abort:
-        typer.echo("error: aborted", err=True)
-        return 2
-    return result if isinstance(result, int) else 0
+    return 0
 
 
 if __name__ == "__main__":

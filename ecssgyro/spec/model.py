@@ -1,0 +1,530 @@
+"""The procurement spec: everything ECSS-E-ST-60-21C leaves for the customer to specify.
+
+Sections follow the standard's chapters (configuration and modes of 4.2-4.13, conditions of
+5.3, ensemble of 5.1); measurable requirements are a discriminated union on ``metric``, one
+class per metric of `ecssgyro.spec.metrics`. Every section is optional so that a draft spec
+validates and the checker can say what is still to be specified, rather than the schema
+refusing the file.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias, Union
+
+from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
+
+from ecssgyro.spec.metrics import METRICS, Metric
+from ecssgyro.spec.quantities import (
+    Acceleration,
+    AngleValue,
+    AngularRate,
+    AngularRateValue,
+    ConfidenceLevel,
+    Decibels,
+    Frequency,
+    FrequencyValue,
+    RatePsdValue,
+    Ratio,
+    TemperatureRange,
+    TemperatureRate,
+    Time,
+    TimeValue,
+    ToBeSpecified,
+    quantity,
+    quantity_range,
+)
+
+PerformanceType = Literal["max", "1-sigma", "68%", "95%", "99.7%", "peak-to-peak"]
+StatisticalInterpretation = Literal["temporal", "ensemble", "mixed"]
+VerificationMethod = Literal["test", "analysis", "review-of-design", "inspection"]
+Phase = Literal["measurement", "start-up", "warm-up"]
+Text = str
+
+
+class SpecModel(BaseModel):
+    """Base of every spec model: unknown keys are errors, values are immutable."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+
+
+def _text(description: str) -> Any:
+    return Field(None, description=description)
+
+
+# --- document and defaults ------------------------------------------------------------------
+
+
+class Document(SpecModel):
+    """Identification of the specification document."""
+
+    id: str = Field(description="Document identifier, e.g. 'GYR-SPEC-0001'.")
+    issue: str = Field("1", description="Issue or revision of the document.")
+    title: str | None = _text("Document title.")
+    customer: str | None = _text("Organisation that procures the gyro.")
+    supplier: str | None = _text("Gyro supplier, when known.")
+    mission: str | None = _text("Mission and orbit the gyro serves, e.g. 'GEO telecom, 15 years'.")
+    date: str | None = _text("Date of this issue (ISO 8601).")
+
+
+class Defaults(SpecModel):
+    """Values a requirement takes when it does not give its own."""
+
+    performance_type: PerformanceType | None = _text("Default performance type (5.4).")
+    confidence_level: ConfidenceLevel | None = _text("Default confidence level (5.1.1).")
+    statistical_interpretation: StatisticalInterpretation | None = _text(
+        "Default statistical interpretation: temporal, ensemble or mixed."
+    )
+    conditions: str | None = _text("Name of the default condition set in `conditions`.")
+    verification: list[VerificationMethod] | None = _text("Default verification methods.")
+    phase: Phase | None = _text("Operating phase requirements apply to by default.")
+
+
+# --- 5.1 statistical ensemble and EOL -------------------------------------------------------
+
+
+class EndOfLife(SpecModel):
+    """The EOL conditions performances are assessed in (5.1.2c)."""
+
+    lifetime: Time = Field(description="Life at which EOL values apply, e.g. '15 year'.")
+    effects: list[str] = Field(
+        default_factory=list, description="Effects included at EOL, e.g. ageing, radiation."
+    )
+    description: str | None = _text("How EOL values are obtained (allowances, analyses).")
+
+
+class Ensemble(SpecModel):
+    """The statistical ensemble performances are assessed over (5.1.2)."""
+
+    description: str | ToBeSpecified = Field(
+        description="What populates the ensemble: sensors, observations and conditions."
+    )
+    sensors: int | ToBeSpecified | None = Field(None, ge=1, description="Number of sensors.")
+    eol: EndOfLife | ToBeSpecified | None = _text("EOL conditions agreed with the supplier.")
+
+
+# --- chapter 4: functions -------------------------------------------------------------------
+
+
+class Configuration(SpecModel):
+    """Axes and reference frame (3.2.20, 3.2.29, 4.6)."""
+
+    type: Literal["single-axis", "multiple-axis"] | ToBeSpecified = Field(
+        description="Single-axis or multiple-axis configuration."
+    )
+    axes: int | None = Field(None, ge=1, le=16, description="Number of sensing axes.")
+    axis_names: list[str] | None = _text("Names of the axes, e.g. [X, Y, Z].")
+    reference_frame: Literal["MRF", "ARF"] | ToBeSpecified | None = _text(
+        "Frame of the transformation matrix: mechanical or alignment reference frame (4.6.2d)."
+    )
+    transformation_matrix: list[list[float]] | Literal["supplier"] | None = _text(
+        "Nominal sensing-axis directions (rows) in the reference frame, or 'supplier'."
+    )
+
+    @model_validator(mode="after")
+    def _axes_agree(self) -> Configuration:
+        if self.type == "single-axis" and self.axes not in (None, 1):
+            raise ValueError("a single-axis configuration has axes: 1")
+        if isinstance(self.transformation_matrix, list):
+            for row in self.transformation_matrix:
+                if len(row) != 3:
+                    raise ValueError("each transformation matrix row is a 3-vector")
+            if self.axes is not None and len(self.transformation_matrix) != self.axes:
+                raise ValueError("the transformation matrix has one row per axis")
+        return self
+
+
+class ModeTransition(SpecModel):
+    """One allowed transition between modes or phases, with its transient (4.2.1g)."""
+
+    source: str = Field(alias="from", description="Mode or phase left, e.g. 'start-up'.")
+    target: str = Field(alias="to", description="Mode or phase entered, e.g. 'measurement'.")
+    trigger: str = Field(description="What causes it: command, autonomous, time-out, ...")
+    transient: str | None = _text("Transient behaviour during the transition.")
+
+
+class Modes(SpecModel):
+    """Operating, test and programmable modes (4.2, 4.10)."""
+
+    transitions: list[ModeTransition] | ToBeSpecified = Field(
+        description="Transitions between modes and phases with their transients (4.2.1g)."
+    )
+    reset: str | ToBeSpecified | None = _text("Reset capability agreed with the supplier (4.2.1i).")
+    test_mode_in_flight: str | ToBeSpecified | None = _text(
+        "Whether and how the test mode is used in flight (4.10.1b)."
+    )
+    misuse_protection: str | ToBeSpecified | None = _text(
+        "In-flight protection of the test and programmable modes (4.10.1d)."
+    )
+
+
+class TimeTag(SpecModel):
+    """How each measurement is dated (4.5.1b-d)."""
+
+    kind: Literal["frame-counter", "time-stamp"] = Field(description="Frame counter or time stamp.")
+    counter_bits: int | None = Field(
+        None, ge=1, le=128, description="Width of the time-tag counter."
+    )
+    resolution: Time | None = _text("Least significant bit of the time tag.")
+    clock: Literal["internal", "external"] | None = _text("Clock reference of the date.")
+
+
+class Timing(SpecModel):
+    """Sampling, synchronisation and time tagging (4.5)."""
+
+    measurement_frequency: Frequency = Field(
+        description="Measurement and validity-check frequency (4.5.1a)."
+    )
+    housekeeping_frequency: Frequency | None = _text("Housekeeping sampling frequency (4.5.1a).")
+    operation: list[Literal["synchronous", "continuous"]] | None = _text(
+        "Operation modes the unit offers (4.5.1e)."
+    )
+    synchronisation_options: list[Literal["data-interface", "pulse"]] | None = _text(
+        "Synchronisation signals offered in synchronous mode (4.5.1i)."
+    )
+    time_tag: TimeTag | ToBeSpecified | None = _text("Time tag of the output (4.5.1d).")
+
+
+class Output(SpecModel):
+    """One measurement output of the unit (4.9.1)."""
+
+    name: str = Field(description="Name requirements refer to, e.g. 'rate-filtered'.")
+    kind: Literal["rate", "increment", "cumulated-increment"] = Field(
+        description="Angular rate, angular increment or cumulated angular increment."
+    )
+    processing: Literal["raw", "filtered", "compensated"] = Field(
+        "raw", description="Raw, filtered or compensated data (4.9.1c)."
+    )
+    register_bits: int | None = Field(None, ge=1, le=128, description="Output register width.")
+    signed: bool = Field(True, description="Whether the register holds a signed value.")
+
+
+class AntiAliasing(SpecModel):
+    """The anti-aliasing filter (4.11)."""
+
+    filter_frequency: Frequency = Field(description="Filter frequency Fr (4.11.1b).")
+    can_be_disabled: bool = Field(
+        False, description="Whether the filter can be switched off (4.11.1c)."
+    )
+
+
+class Stimulation(SpecModel):
+    """Electrical stimulation for ground tests (4.12)."""
+
+    acquisition_frequency: Frequency = Field(
+        description="Customer real-time acquisition frequency (4.12.1c)."
+    )
+    egse: bool | None = _text("Whether the supplier provides an EGSE for test input (4.12.1d).")
+
+
+class LifePhase(SpecModel):
+    """Duration of a life phase and the operating time within it (4.13.1a-b)."""
+
+    duration: Time = Field(description="Length of the phase, e.g. '5 year'.")
+    operating_time: Time = Field(description="Time powered within it, e.g. '2000 h'.")
+
+
+class OnOffCycles(SpecModel):
+    """Switch-on/off cycles per channel (4.13.1c)."""
+
+    ground: int | ToBeSpecified = Field(
+        description="ON/OFF cycles during ground storage and tests."
+    )
+    in_orbit: int | ToBeSpecified = Field(
+        description="ON/OFF cycles during transfer and operations."
+    )
+
+
+class Storage(SpecModel):
+    """Ground storage, handling and transport (4.13.1e)."""
+
+    temperature_range: TemperatureRange = Field(description="Storage temperature range.")
+    humidity: Ratio | None = _text("Largest relative humidity.")
+    handling: str | None = _text("Handling and transport conditions, e.g. shock and vibration.")
+
+
+class Lifetime(SpecModel):
+    """Lifetime and duty cycle (4.13)."""
+
+    ground: LifePhase | ToBeSpecified = Field(description="Ground phase (4.13.1a).")
+    in_orbit: LifePhase | ToBeSpecified = Field(
+        description="Transfer and operational life (4.13.1b)."
+    )
+    on_off_cycles: OnOffCycles | ToBeSpecified = Field(description="ON/OFF cycles (4.13.1c).")
+    storage: Storage | ToBeSpecified = Field(description="Storage conditions (4.13.1e).")
+
+
+class Interface(SpecModel):
+    """Data interface the tests are to represent (4.7)."""
+
+    data_bus: str | ToBeSpecified = Field(
+        description="Data bus and protocol, e.g. 'RS-422, 1 Mbit/s'."
+    )
+    test_connector: str | None = _text("Dedicated test connector for stimulation (4.12.1a).")
+    housekeeping_on_request: bool | None = _text("Whether housekeeping can be requested (4.7.1b).")
+
+
+# --- 5.3 general performance conditions -----------------------------------------------------
+
+
+class Conditions(SpecModel):
+    """A set of general performance conditions (5.3a items 1 to 11)."""
+
+    life: Literal["EOL", "BOL"] = Field(
+        "EOL", description="Whether these are EOL or BOL conditions."
+    )
+    description: str | None = _text("What this condition set represents.")
+    temperature_range: TemperatureRange | None = _text("Unit temperature range (5.3a.1).")
+    temperature_slope: TemperatureRate | None = _text("Largest temperature slope (5.3a.1).")
+    radiation: str | ToBeSpecified | None = _text("Radiation flux and dose envelope (5.3a.1).")
+    input_range: AngularRate | None = _text("Largest input rate magnitude (5.3a.2).")
+    measurement_ranges: list[AngularRate] | None = _text("Measurement ranges, if several (5.3a.2).")
+    max_linear_acceleration: Acceleration | None = _text("Largest linear acceleration (5.3a.3).")
+    deadband_limit: AngularRate | None = _text("Deadband limit (5.3a.4).")
+    launch_loads: str | ToBeSpecified | None = _text("Launch loads the unit has seen (5.3a.5).")
+    gravity_transition: str | ToBeSpecified | None = _text("1 g to 0 g effects (5.3a.6).")
+    see: str | ToBeSpecified | None = _text("Single event effects (5.3a.7).")
+    warm_up_effect: str | ToBeSpecified | None = _text("Warm-up effect (5.3a.8).")
+    power_line_variation: str | ToBeSpecified | None = _text("Power line variation (5.3a.9).")
+    ageing: str | ToBeSpecified | None = _text("Ageing effect (5.3a.10).")
+    other_environment: str | ToBeSpecified | None = _text(
+        "Other environments: micro-vibration, shock, magnetic field (5.3a.11)."
+    )
+
+
+# --- requirements ---------------------------------------------------------------------------
+
+
+class AdevPoint(SpecModel):
+    """One point of an Allan deviation template: the largest ADEV at an averaging time."""
+
+    tau: TimeValue = Field(description="Averaging time tau.")
+    adev: AngularRateValue = Field(description="Largest Allan deviation at tau.")
+
+
+class PsdPoint(SpecModel):
+    """One point of a one-sided rate PSD template."""
+
+    frequency: FrequencyValue = Field(description="Fourier frequency.")
+    psd: RatePsdValue = Field(description="Largest rate PSD at that frequency.")
+
+
+class FilterPoint(SpecModel):
+    """One point of an anti-aliasing template (5.4.10.2), at a multiple of Fr."""
+
+    at: float = Field(
+        ge=0, description="Frequency as a multiple of Fr: 0 static, 0.0625 for Fr/16."
+    )
+    min_gain: Decibels | None = _text("Least gain at that frequency, e.g. '-3 dB'.")
+    max_gain: Decibels | None = _text("Largest gain at that frequency, e.g. '-14 dB'.")
+    max_phase: AngleValue | None = _text("Largest phase lag, e.g. '6 deg'.")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _read_fr_multiple(cls, data: Any) -> Any:
+        if isinstance(data, dict) and isinstance(data.get("at"), str):
+            data = {**data, "at": _fr_multiple(data["at"])}
+        return data
+
+
+def _fr_multiple(text: str) -> float:
+    """'Fr/16' -> 0.0625, '6.25 Fr' -> 6.25, 'Fr' -> 1, '0' -> 0."""
+    compact = text.replace(" ", "").replace("*", "")
+    try:
+        if compact.lower() in {"0", "static", "dc"}:
+            return 0.0
+        if compact.startswith("Fr/"):
+            return 1.0 / float(compact[3:])
+        if compact.endswith("Fr"):
+            return float(compact[:-2] or 1)
+    except (ValueError, ZeroDivisionError):
+        pass
+    raise ValueError(
+        f"cannot read '{text}' as a multiple of Fr; write e.g. 'Fr/16', 'Fr', '6.25 Fr'"
+    )
+
+
+_PARAMETERS: dict[str, tuple[Any, str]] = {
+    "observation_time": (quantity("time"), "Observation time T of each estimate (5.4.2.2.2c)."),
+    "off_duration": (quantity("time"), "Time switched off between the two estimates."),
+    "on_duration": (quantity("time"), "Time switched on before the estimate."),
+    "environment": (str, "The environment applied between the estimates."),
+    "on_off_during_environment": (Literal["on", "off"], "Whether the unit is on during it."),
+    "period": (quantity("time"), "Period over which the stability applies."),
+    "temperature_range": (quantity_range("temperature"), "Temperature range it applies over."),
+    "temperature_slope": (quantity("temperature rate"), "Temperature slope applied."),
+    "magnetic_range": (quantity("magnetic flux density"), "Largest magnetic flux density applied."),
+    "acceleration_range": (quantity("acceleration"), "Largest specific force applied."),
+    "sampling_frequency": (quantity("frequency"), "Sampling frequency the value refers to."),
+    "band": (quantity_range("frequency"), "Frequency band [low, high] of the integration."),
+    "nominal": (quantity("scale factor", "ratio"), "Nominal (reference) scale factor SF0."),
+    "max_error": (quantity("ratio"), "Largest output error inside the deadband, e.g. '10 %'."),
+    "input_range": (
+        quantity_range("angular rate"),
+        "Input rate range [low, high] it applies over.",
+    ),
+    "absolute_error": (quantity("angular rate"), "Largest absolute rate error."),
+    "output": (str, "Name of the output in `outputs` it applies to."),
+    "filter_frequency": (quantity("frequency"), "Filter frequency Fr the template scales with."),
+    "text": (str, "The requirement as one verifiable sentence."),
+}
+
+_POINTS: dict[str, Any] = {
+    "noise.adev-template": list[AdevPoint],
+    "noise.psd-template": list[PsdPoint],
+    "anti-aliasing.template": list[FilterPoint],
+}
+
+
+class Requirement(SpecModel):
+    """What every requirement has, whatever its metric."""
+
+    id: str = Field(
+        pattern=r"^[A-Za-z][A-Za-z0-9_.\-]*$",
+        description="Unique identifier, e.g. 'GYR-BIAS-010' (letters, digits, '-', '_', '.').",
+    )
+    metric: str = Field(description="What is measured; see `ecssgyro clauses` and metrics.py.")
+    clause: str | None = _text("Clause of ECSS-E-ST-60-21C it traces to; defaults to the metric's.")
+    title: str | None = _text("Short title.")
+    limit: Any = _text("The limit with its unit (upper bound unless the metric says lower).")
+    performance_type: PerformanceType | None = _text(
+        "max, 1-sigma, 68%, 95%, 99.7% or peak-to-peak."
+    )
+    confidence_level: ConfidenceLevel | None = _text("Confidence level of the value (5.1.1).")
+    statistical_interpretation: StatisticalInterpretation | None = _text(
+        "temporal, ensemble or mixed."
+    )
+    conditions: str | None = _text("Name of the condition set in `conditions` it holds under.")
+    verification: list[VerificationMethod] | None = _text("Verification methods.")
+    phase: Phase | None = _text("Operating phase it applies in (warm-up values, 5.4.8.2b).")
+    rationale: str | None = _text("Why this value.")
+    note: str | None = _text("Free-text note (not part of the requirement).")
+
+    @property
+    def metric_info(self) -> Metric:
+        from ecssgyro.spec.metrics import METRICS_BY_NAME
+
+        return METRICS_BY_NAME[self.metric]
+
+    @property
+    def traced_clause(self) -> str:
+        return self.clause or self.metric_info.clause
+
+
+class AntiAliasingExtras(SpecModel):
+    """Template-wide figures of 5.4.10.2 besides its points."""
+
+    static_gain: Decibels | None = _text("Gain at zero frequency, e.g. '0 dB'.")
+    max_overshoot: Decibels | None = _text("Largest gain at any frequency, e.g. '+3 dB'.")
+
+
+def _class_name(metric: Metric) -> str:
+    words = metric.name.replace(".", "-").split("-")
+    return "".join(word.capitalize() for word in words) + "Requirement"
+
+
+def _requirement_class(metric: Metric) -> type[Requirement]:
+    fields: dict[str, Any] = {
+        "metric": (Literal[metric.name], Field(description=metric.title)),
+    }
+    if metric.dimension is not None:
+        bound = "Lower bound" if metric.bound == "lower" else "Upper bound"
+        fields["limit"] = (
+            quantity(*metric.dimensions) | None,
+            Field(None, description=f"{bound}: {' or '.join(metric.dimensions)}."),
+        )
+    else:
+        fields["limit"] = (None, Field(None, description="Not used: the points are the limit."))
+    for name in metric.required + metric.optional:
+        if name == "points":
+            field_type: Any = _POINTS[metric.name]
+            description = "Template points, each a limit of its own."
+        else:
+            field_type, description = _PARAMETERS[name]
+        if name in metric.required:
+            fields[name] = (field_type, Field(description=description))
+        else:
+            fields[name] = (field_type | None, Field(None, description=description))
+    if metric.name == "anti-aliasing.template":
+        fields["static_gain"] = (
+            Decibels | None,
+            Field(None, description="Gain at 0 Hz, e.g. '0 dB'."),
+        )
+        fields["max_overshoot"] = (
+            Decibels | None,
+            Field(None, description="Largest gain, e.g. '+3 dB'."),
+        )
+    model: type[Requirement] = create_model(
+        _class_name(metric),
+        __base__=Requirement,
+        __doc__=f"{metric.title} ({metric.clause or 'any clause'}).",
+        **fields,
+    )
+    return model
+
+
+REQUIREMENT_CLASSES: dict[str, type[Requirement]] = {m.name: _requirement_class(m) for m in METRICS}
+
+if TYPE_CHECKING:
+    AnyRequirement: TypeAlias = Requirement
+else:
+    AnyRequirement = Annotated[
+        Union[tuple(REQUIREMENT_CLASSES.values())],  # noqa: UP007
+        Field(discriminator="metric"),
+    ]
+
+
+class Tailoring(SpecModel):
+    """How one clause of the standard applies to this procurement."""
+
+    clause: str = Field(description="Clause id, e.g. '5.4.13.1a'.")
+    status: Literal["applicable", "modified", "not-applicable"] = Field(
+        description="applicable, modified (with text and rationale) or not-applicable (rationale)."
+    )
+    text: str | None = _text("The clause as modified, for status 'modified'.")
+    rationale: str | None = _text("Why it is modified or not applicable.")
+
+    @model_validator(mode="after")
+    def _explained(self) -> Tailoring:
+        if self.status == "modified" and not self.text:
+            raise ValueError("a modified clause gives its modified text in 'text'")
+        if self.status != "applicable" and not self.rationale:
+            raise ValueError(f"a clause that is {self.status} gives its 'rationale'")
+        return self
+
+
+class Spec(SpecModel):
+    """A gyro procurement specification against ECSS-E-ST-60-21C."""
+
+    ecssgyro: Literal[1] = Field(1, description="Version of the spec format.")
+    document: Document = Field(description="Document identification.")
+    defaults: Defaults = Field(default_factory=Defaults, description="Defaults of requirements.")
+    ensemble: Ensemble | None = _text("Statistical ensemble and EOL conditions (5.1).")
+    configuration: Configuration | None = _text("Axes and reference frame (4.6).")
+    modes: Modes | None = _text("Modes and transitions (4.2, 4.10).")
+    timing: Timing | None = _text("Sampling, synchronisation and time tag (4.5).")
+    outputs: list[Output] | None = _text("Measurement outputs (4.9.1).")
+    anti_aliasing: AntiAliasing | None = _text("Anti-aliasing filter (4.11).")
+    stimulation: Stimulation | None = _text("Stimulation for ground tests (4.12).")
+    lifetime: Lifetime | None = _text("Lifetime and duty cycle (4.13).")
+    interface: Interface | None = _text("Data interface (4.7).")
+    conditions: dict[str, Conditions] | None = _text("Named sets of performance conditions (5.3a).")
+    psd_sidedness: Literal["single-sided", "double-sided"] | ToBeSpecified | None = _text(
+        "Whether PSDs are one-sided or two-sided (5.3b)."
+    )
+    requirements: list[AnyRequirement] = Field(
+        default_factory=list, description="The measurable and free-text requirements."
+    )
+    tailoring: list[Tailoring] = Field(default_factory=list, description="Tailoring per clause.")
+
+    def resolved(self, requirement: Requirement, attribute: str) -> Any:
+        """A requirement's attribute, or the spec default when it has none."""
+        value = getattr(requirement, attribute, None)
+        if value is None and attribute in Defaults.model_fields:
+            value = getattr(self.defaults, attribute)
+        return value
+
+    def tailoring_of(self, clause: str) -> Tailoring | None:
+        for entry in self.tailoring:
+            if entry.clause == clause:
+                return entry
+        return None
