@@ -139,10 +139,21 @@ METRICS: tuple[Metric, ...] = (
     ),
     # 5.4.3 noise
     Metric(
-        "noise.psd-template", "5.4.3.2a", "One-sided rate PSD template", None, required=("points",)
+        "noise.psd-template",
+        "5.4.3.2a.1",
+        "One-sided rate PSD template",
+        None,
+        required=("points",),
+        also=("5.4.3.2a", "5.3b"),
     ),
     Metric(
-        "noise.adev-template", "5.4.3.2a", "Allan deviation template", None, required=("points",)
+        "noise.adev-template",
+        "5.4.3.2a.2",
+        "Allan deviation template",
+        None,
+        required=("points",),
+        optional=("test_duration", "estimate_accuracy"),
+        also=("5.4.3.2a", "5.4.3.3c"),
     ),
     Metric(
         "noise.awn",

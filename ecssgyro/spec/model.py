@@ -366,6 +366,11 @@ _PARAMETERS: dict[str, tuple[Any, str]] = {
     "output": (str, "Name of the output in `outputs` it applies to."),
     "filter_frequency": (quantity("frequency"), "Filter frequency Fr the template scales with."),
     "text": (str, "The requirement as one verifiable sentence."),
+    "test_duration": (quantity("time"), "Length of the test record the value is measured on."),
+    "estimate_accuracy": (
+        quantity("ratio"),
+        "Allowed relative error of the Allan deviation at the longest tau (default 25 %).",
+    ),
 }
 
 _POINTS: dict[str, Any] = {

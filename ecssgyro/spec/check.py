@@ -1,0 +1,46 @@
+"""Read a spec the way a reviewer would: schema first, then the rules."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from ecssgyro.spec.findings import SEVERITY_ORDER, Finding
+from ecssgyro.spec.loader import LoadedSpec, YamlDocument, read_yaml, validate_spec
+from ecssgyro.spec.model import Spec
+from ecssgyro.spec.rules import RULES, Review
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """The findings on one spec, in file order, and the spec when it validated."""
+
+    path: Path
+    spec: Spec | None
+    findings: tuple[Finding, ...]
+
+    def count(self, severity: str) -> int:
+        return sum(1 for finding in self.findings if finding.severity == severity)
+
+    @property
+    def ok(self) -> bool:
+        return self.count("error") == 0
+
+
+def check_document(document: YamlDocument, path: Path) -> CheckResult:
+    """Validate, then run every rule when the spec validates."""
+    spec, findings = validate_spec(document)
+    if spec is not None:
+        review = Review(LoadedSpec(spec, document.source, path))
+        findings = [finding for rule in RULES for finding in rule(review)]
+    ordered = sorted(
+        findings,
+        key=lambda f: (f.line or 0, f.column or 0, SEVERITY_ORDER[f.severity], f.code),
+    )
+    return CheckResult(path, spec, tuple(ordered))
+
+
+def check_file(path: Path | str) -> CheckResult:
+    """Check a spec file; a file that cannot be read or parsed raises SpecError."""
+    path = Path(path)
+    return check_document(read_yaml(path), path)

@@ -1,0 +1,680 @@
+"""The reviewer's rules: what `ecssgyro check` finds in a spec that validates.
+
+Three groups, as a reviewer reads a spec:
+- completeness: every clause where the customer has to specify something is specified in the
+  spec or tailored out (the catalogue says which spec parts fulfil which clause);
+- consistency the standard implies between values (anti-aliasing against sampling and
+  bandwidth, Allan test length, register sizes, ...);
+- wording of requirements (ECSS-E-ST-10-06 8.2 and 8.3.3): unique ids, a verification method
+  and a tolerance per requirement, none of the banned vague terms.
+Each rule is a function from a `Review` to findings; `RULES` lists them in reading order.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from fnmatch import fnmatchcase
+from typing import Any
+
+from ecssgyro.spec.findings import Finding, Severity
+from ecssgyro.spec.loader import LoadedSpec, PathKey, format_path
+from ecssgyro.spec.model import Requirement, Spec
+from ecssgyro.spec.quantities import TBS, Quantity, is_given
+from ecssgyro.standard import Reference, catalogue
+
+
+@dataclass(frozen=True)
+class Review:
+    """What the rules look at: the spec, where it was written, and the catalogue."""
+
+    loaded: LoadedSpec
+
+    @property
+    def spec(self) -> Spec:
+        return self.loaded.spec
+
+    def finding(
+        self,
+        severity: Severity,
+        code: str,
+        message: str,
+        *,
+        path: PathKey = (),
+        hint: str | None = None,
+        clause: str | None = None,
+        key: bool = False,
+    ) -> Finding:
+        where = self.loaded.source.where(path, key=key)
+        return Finding(
+            severity,
+            code,
+            message,
+            hint=hint,
+            clause=clause,
+            file=where.file,
+            line=where.line,
+            column=where.column,
+            path=format_path(path),
+        )
+
+    def requirements(self, pattern: str = "*") -> Iterator[tuple[int, Requirement]]:
+        for index, requirement in enumerate(self.spec.requirements):
+            if fnmatchcase(requirement.metric, pattern):
+                yield index, requirement
+
+    def sampling_frequency(self) -> float | None:
+        timing = self.spec.timing
+        if timing is not None and isinstance(timing.measurement_frequency, Quantity):
+            return timing.measurement_frequency.si
+        return None
+
+
+Rule = Callable[[Review], Iterator[Finding]]
+
+
+def _si(value: Any) -> float | None:
+    return value.si if isinstance(value, Quantity) else None
+
+
+# --- completeness ----------------------------------------------------------------------------
+
+
+def completeness(review: Review) -> Iterator[Finding]:
+    """Each clause the customer has to fill in: specified, or tailored out with a reason."""
+    spec = review.spec
+    for clause in catalogue().customer_clauses():
+        tailoring = spec.tailoring_of(clause.id)
+        if tailoring is not None and tailoring.status != "applicable":
+            continue
+        if any(_satisfied(reference, spec) for reference in clause.fulfilled_by):
+            continue
+        wanted = ", ".join(str(reference) for reference in clause.fulfilled_by)
+        severity: Severity = "error" if clause.form == "shall" else "info"
+        yield review.finding(
+            severity,
+            "COMPLETENESS",
+            f"to be specified: {clause.title}",
+            path=_anchor(clause.fulfilled_by),
+            clause=clause.id,
+            key=True,
+            hint=f"give {wanted}, or tailor {clause.id} out with a rationale",
+        )
+
+
+def _anchor(references: tuple[Reference, ...]) -> PathKey:
+    """Where a missing item would go: its section if the spec has one."""
+    for reference in references:
+        if reference.kind == "field":
+            return (reference.path.split(".")[0].split("[")[0],)
+    return ("requirements",)
+
+
+def _satisfied(reference: Reference, spec: Spec) -> bool:
+    if reference.kind == "field":
+        return any(is_given(value) for value in _values_at(spec, reference.path))
+    matching = [r for r in spec.requirements if fnmatchcase(r.metric, reference.target)]
+    if reference.kind == "metric":
+        return any(_has_limit(r) for r in matching)
+    if reference.kind == "each":
+        attribute = reference.attribute or ""
+        return bool(matching) and all(is_given(spec.resolved(r, attribute)) for r in matching)
+    return False
+
+
+def _has_limit(requirement: Requirement) -> bool:
+    info = requirement.metric_info
+    if info.dimension is not None:
+        return is_given(requirement.limit)
+    return all(is_given(getattr(requirement, name, None)) for name in info.required)
+
+
+def _values_at(root: Any, path: str) -> Iterator[Any]:
+    """Values at a dotted path with '*' wildcards (list items or mapping values)."""
+    parts = [p for p in path.replace("[*]", ".*").split(".") if p]
+    nodes = [root]
+    for part in parts:
+        following: list[Any] = []
+        for node in nodes:
+            if node is None or node == TBS:
+                continue
+            if part == "*":
+                if isinstance(node, dict):
+                    following.extend(node.values())
+                elif isinstance(node, list):
+                    following.extend(node)
+            elif isinstance(node, dict):
+                following.append(node.get(part))
+            else:
+                following.append(getattr(node, part, None))
+        nodes = following
+    return iter(nodes)
+
+
+def tbs_values(review: Review) -> Iterator[Finding]:
+    """Every value still marked TBS, at its line, so none is forgotten."""
+    data = review.spec.model_dump(mode="json", by_alias=True, exclude_none=True)
+    for path in _tbs_paths(data, ()):
+        yield review.finding(
+            "warning",
+            "TBS",
+            f"{format_path(path)} is still to be specified (TBS)",
+            path=path,
+            hint="replace TBS with the value",
+        )
+
+
+def _tbs_paths(node: Any, path: PathKey) -> Iterator[PathKey]:
+    if node == TBS:
+        yield path
+    elif isinstance(node, dict):
+        for key, value in node.items():
+            yield from _tbs_paths(value, (*path, key))
+    elif isinstance(node, list):
+        for index, value in enumerate(node):
+            yield from _tbs_paths(value, (*path, index))
+
+
+# --- tailoring and references ----------------------------------------------------------------
+
+
+def tailoring_entries(review: Review) -> Iterator[Finding]:
+    """Tailoring names clauses that exist, once each."""
+    seen: set[str] = set()
+    for index, entry in enumerate(review.spec.tailoring):
+        path = ("tailoring", index, "clause")
+        if catalogue().get(entry.clause) is None:
+            yield review.finding(
+                "error",
+                "TAILORING-UNKNOWN-CLAUSE",
+                f"tailoring names clause '{entry.clause}', which the standard does not have",
+                path=path,
+                hint=_clause_hint(entry.clause),
+            )
+        if entry.clause in seen:
+            yield review.finding(
+                "error",
+                "TAILORING-DUPLICATE",
+                f"clause '{entry.clause}' is tailored twice",
+                path=path,
+                hint="keep one entry per clause",
+            )
+        seen.add(entry.clause)
+
+
+def _clause_hint(clause_id: str) -> str:
+    close = catalogue().closest(clause_id)
+    return f"did you mean '{close}'?" if close else "list the clauses with `ecssgyro clauses`"
+
+
+def requirement_identity(review: Review) -> Iterator[Finding]:
+    """Unique ids; clauses that exist and fit the metric; references to named parts."""
+    seen: dict[str, int] = {}
+    spec = review.spec
+    condition_names = set(spec.conditions or {})
+    output_names = {output.name for output in spec.outputs or []}
+    for index, requirement in review.requirements():
+        base = ("requirements", index)
+        if requirement.id in seen:
+            yield review.finding(
+                "error",
+                "REQ-DUPLICATE-ID",
+                f"requirement id '{requirement.id}' is used twice (first at "
+                f"requirements[{seen[requirement.id]}])",
+                path=(*base, "id"),
+                hint="give each requirement its own id",
+            )
+        seen.setdefault(requirement.id, index)
+        clause_id = requirement.traced_clause
+        if not clause_id:
+            yield review.finding(
+                "error",
+                "REQ-UNKNOWN-CLAUSE",
+                f"{requirement.id} traces to no clause",
+                path=base,
+                hint="add 'clause:' with the clause of ECSS-E-ST-60-21C it implements",
+            )
+        elif catalogue().get(clause_id) is None:
+            yield review.finding(
+                "error",
+                "REQ-UNKNOWN-CLAUSE",
+                f"{requirement.id} traces to clause '{clause_id}', which the standard does not have",
+                path=(*base, "clause"),
+                hint=_clause_hint(clause_id),
+            )
+        elif requirement.clause and not _clause_fits(requirement):
+            info = requirement.metric_info
+            yield review.finding(
+                "warning",
+                "REQ-CLAUSE-METRIC",
+                f"{requirement.id} measures {info.name} (clause {info.clause}) but traces to "
+                f"{requirement.clause}",
+                path=(*base, "clause"),
+                clause=requirement.clause,
+                hint=f"trace it to {info.clause} or choose the metric of {requirement.clause}",
+            )
+        conditions = spec.resolved(requirement, "conditions")
+        if conditions is not None and conditions not in condition_names:
+            yield review.finding(
+                "error",
+                "REQ-UNKNOWN-CONDITIONS",
+                f"{requirement.id} holds under conditions '{conditions}', which 'conditions' "
+                "does not define",
+                path=(*base, "conditions")
+                if requirement.conditions
+                else ("defaults", "conditions"),
+                hint=f"define conditions.{conditions} or use one of: "
+                f"{', '.join(sorted(condition_names)) or '(none defined)'}",
+            )
+        output = getattr(requirement, "output", None)
+        if output is not None and output not in output_names:
+            yield review.finding(
+                "error",
+                "REQ-UNKNOWN-OUTPUT",
+                f"{requirement.id} refers to output '{output}', which 'outputs' does not list",
+                path=(*base, "output"),
+                hint=f"use one of: {', '.join(sorted(output_names)) or '(no outputs listed)'}",
+            )
+
+
+def _clause_fits(requirement: Requirement) -> bool:
+    info = requirement.metric_info
+    if not info.clause:
+        return True
+    wanted = requirement.clause or ""
+    allowed = (info.clause, *info.also)
+    return any(
+        wanted == clause or _section(wanted) == _section(clause) or clause.startswith(wanted)
+        for clause in allowed
+    )
+
+
+def _section(clause_id: str) -> str:
+    entry = catalogue().get(clause_id)
+    if entry is not None:
+        return entry.section
+    return re.sub(r"[a-z](\.\d+)?$", "", clause_id)
+
+
+# --- wording (ECSS-E-ST-10-06) ---------------------------------------------------------------
+
+#: The vague terms of ECSS-E-ST-10-06 8.3.3a, with the inflections engineers write.
+BANNED_TERMS: tuple[str, ...] = (
+    "and/or",
+    "etc",
+    "goal",
+    "shall be included but not limited to",
+    "relevant",
+    "necessary",
+    "appropriate",
+    "as far as possible",
+    "optimize",
+    "minimize",
+    "maximize",
+    "typical",
+    "rapid",
+    "user-friendly",
+    "easy",
+    "sufficient",
+    "enough",
+    "suitable",
+    "satisfactory",
+    "adequate",
+    "quick",
+    "first rate",
+    "best possible",
+    "great",
+    "small",
+    "large",
+    "state of the art",
+)
+
+_INFLECTIONS = {
+    "optimize": r"optimi[sz](?:e|es|ed|ing|ation)",
+    "minimize": r"minimi[sz](?:e|es|ed|ing|ation)",
+    "maximize": r"maximi[sz](?:e|es|ed|ing|ation)",
+    "typical": r"typical(?:ly)?",
+    "rapid": r"rapid(?:ly)?",
+    "easy": r"eas(?:y|ily|ier)",
+    "sufficient": r"sufficient(?:ly)?",
+    "suitable": r"suitabl[ey]",
+    "adequate": r"adequate(?:ly)?",
+    "quick": r"quick(?:ly|er)?",
+    "small": r"small(?:er|est)?",
+    "large": r"large(?:r|st)?",
+    "great": r"great(?:er|est|ly)?",
+    "etc": r"etc\.?",
+    "goal": r"goals?",
+    "appropriate": r"appropriate(?:ly)?",
+    "necessary": r"necessar(?:y|ily)",
+    "satisfactory": r"satisfactor(?:y|ily)",
+}
+
+
+def _banned_pattern(term: str) -> re.Pattern[str]:
+    body = _INFLECTIONS.get(term, re.escape(term).replace(r"\ ", r"\s+"))
+    return re.compile(rf"(?<![\w-]){body}(?![\w-])", re.IGNORECASE)
+
+
+_BANNED = [(term, _banned_pattern(term)) for term in BANNED_TERMS]
+
+
+def banned_terms_in(text: str) -> list[str]:
+    """The banned terms a free-text statement uses, in the order of the list."""
+    return [term for term, pattern in _BANNED if pattern.search(text)]
+
+
+def wording(review: Review) -> Iterator[Finding]:
+    """Free-text statements avoid the vague terms; every requirement can be verified."""
+    spec = review.spec
+    texts: list[tuple[PathKey, str]] = []
+    for index, requirement in review.requirements():
+        for name in ("text", "title"):
+            value = getattr(requirement, name, None)
+            if isinstance(value, str):
+                texts.append((("requirements", index, name), value))
+    for index, entry in enumerate(spec.tailoring):
+        if entry.text:
+            texts.append((("tailoring", index, "text"), entry.text))
+    for path, text in texts:
+        for term in banned_terms_in(text):
+            yield review.finding(
+                "error" if path[-1] == "text" else "warning",
+                "WORDING-BANNED-TERM",
+                f"'{term}' is too vague for a requirement (ECSS-E-ST-10-06 8.3.3a)",
+                path=path,
+                hint="state a verifiable value or condition instead",
+            )
+    for index, requirement in review.requirements():
+        base = ("requirements", index)
+        if not spec.resolved(requirement, "verification"):
+            yield review.finding(
+                "error",
+                "REQ-NO-METHOD",
+                f"{requirement.id} has no verification method",
+                path=base,
+                hint="add 'verification: [test]' (or analysis, review-of-design, inspection), "
+                "or set defaults.verification",
+            )
+        info = requirement.metric_info
+        if info.dimension is not None and requirement.limit is None:
+            yield review.finding(
+                "error",
+                "REQ-NO-TOLERANCE",
+                f"{requirement.id} ({info.name}) gives no limit",
+                path=base,
+                hint=f"add 'limit:' as {' or '.join(info.dimensions)}, or 'limit: TBS' for now",
+            )
+        if info.family in {"bias", "scale-factor", "misalignment"} and not spec.resolved(
+            requirement, "performance_type"
+        ):
+            yield review.finding(
+                "warning",
+                "REQ-NO-PERFORMANCE-TYPE",
+                f"{requirement.id} does not say whether its limit is a max, a 1-sigma, a "
+                "percentile or a peak-to-peak value",
+                path=base,
+                hint="add 'performance_type:' or set defaults.performance_type",
+            )
+
+
+# --- consistency -----------------------------------------------------------------------------
+
+#: Gaussian confidence of the percentile performance types (5.1.1 notes).
+_TYPE_CONFIDENCE = {"1-sigma": 0.6827, "68%": 0.68, "95%": 0.95, "99.7%": 0.997}
+
+
+def confidence_against_type(review: Review) -> Iterator[Finding]:
+    """A percentile performance type and a confidence level that disagree (5.1.1)."""
+    spec = review.spec
+    for index, requirement in review.requirements():
+        kind = spec.resolved(requirement, "performance_type")
+        level = spec.resolved(requirement, "confidence_level")
+        if kind in _TYPE_CONFIDENCE and level is not None:
+            implied = _TYPE_CONFIDENCE[kind]
+            if abs(level - implied) > 0.006:
+                yield review.finding(
+                    "error",
+                    "CONS-CONFIDENCE-TYPE",
+                    f"{requirement.id}: a {kind} value is a {100 * implied:g} % bound, but the "
+                    f"confidence level asked is {100 * level:g} %",
+                    path=("requirements", index),
+                    hint="make the performance type and the confidence level agree (95 % is "
+                    "2 sigma, 99.7 % is 3 sigma for a Gaussian)",
+                )
+
+
+def anti_aliasing(review: Review) -> Iterator[Finding]:
+    """Fr below half the sampling frequency and above the output bandwidth (5.4.10.1)."""
+    spec = review.spec
+    fs = review.sampling_frequency()
+    filter_frequencies: list[tuple[PathKey, float, str]] = []
+    if spec.anti_aliasing is not None and isinstance(spec.anti_aliasing.filter_frequency, Quantity):
+        filter_frequencies.append(
+            (
+                ("anti_aliasing", "filter_frequency"),
+                spec.anti_aliasing.filter_frequency.si,
+                spec.anti_aliasing.filter_frequency.text,
+            )
+        )
+    for index, requirement in review.requirements("anti-aliasing.template"):
+        value = getattr(requirement, "filter_frequency", None)
+        if isinstance(value, Quantity):
+            filter_frequencies.append(
+                (("requirements", index, "filter_frequency"), value.si, value.text)
+            )
+    if len({round(f, 9) for _, f, _ in filter_frequencies}) > 1:
+        yield review.finding(
+            "error",
+            "CONS-AA-FREQUENCY",
+            "the anti-aliasing filter frequency differs between "
+            + " and ".join(format_path(p) for p, _, _ in filter_frequencies),
+            path=filter_frequencies[-1][0],
+            hint="give one filter frequency Fr",
+        )
+    for path, fr, text in filter_frequencies:
+        if fs is not None and fr >= fs / 2:
+            yield review.finding(
+                "error",
+                "CONS-AA-NYQUIST",
+                f"filter frequency {text} is not below half the measurement frequency "
+                f"({fs / 2:g} Hz)",
+                path=path,
+                clause="5.4.10.2a",
+                hint="lower Fr or raise timing.measurement_frequency",
+            )
+    if not filter_frequencies:
+        return
+    lowest_fr = min(fr for _, fr, _ in filter_frequencies)
+    for index, requirement in review.requirements("output.bandwidth"):
+        bandwidth = _si(requirement.limit)
+        if bandwidth is not None and bandwidth > lowest_fr:
+            yield review.finding(
+                "error",
+                "CONS-AA-BANDWIDTH",
+                f"{requirement.id} asks for {requirement.limit} of bandwidth, above the "
+                f"anti-aliasing filter frequency {lowest_fr:g} Hz",
+                path=("requirements", index, "limit"),
+                clause="5.4.10.1a",
+                hint="the filter attenuates above Fr: ask for a bandwidth at or below Fr",
+            )
+
+
+def allan_test_duration(review: Review) -> Iterator[Finding]:
+    """An Allan template's test long enough for the accuracy asked (5.4.3.3c, IEEE 952 C-22)."""
+    for index, requirement in review.requirements("noise.adev-template"):
+        points = getattr(requirement, "points", [])
+        if not points:
+            continue
+        longest_tau = max(point.tau.si for point in points)
+        accuracy = _si(getattr(requirement, "estimate_accuracy", None)) or 0.25
+        needed = longest_tau * (1.0 + 1.0 / (2.0 * accuracy**2))
+        duration = _si(getattr(requirement, "test_duration", None))
+        path = ("requirements", index)
+        if duration is None:
+            yield review.finding(
+                "info",
+                "CONS-ALLAN-DURATION",
+                f"{requirement.id}: a test of at least {needed:g} s is needed for "
+                f"{100 * accuracy:g} % accuracy at tau = {longest_tau:g} s",
+                path=path,
+                clause="5.4.3.3c",
+                hint="state 'test_duration:' so the test plan is sized",
+            )
+        elif duration < needed:
+            yield review.finding(
+                "error",
+                "CONS-ALLAN-DURATION",
+                f"{requirement.id}: a {duration:g} s test gives "
+                f"{100 / math.sqrt(2 * max(duration / longest_tau - 1, 1e-9)):.0f} % accuracy at "
+                f"tau = {longest_tau:g} s; {100 * accuracy:g} % needs {needed:g} s",
+                path=(*path, "test_duration"),
+                clause="5.4.3.3c",
+                hint="lengthen the test or shorten the longest tau of the template",
+            )
+
+
+def bias_time_within_allan(review: Review) -> Iterator[Finding]:
+    """The bias observation time T within the Allan analysis interval (5.4.2.1 note)."""
+    taus = [
+        point.tau.si
+        for _, requirement in review.requirements("noise.adev-template")
+        for point in getattr(requirement, "points", [])
+    ]
+    if not taus:
+        return
+    longest = max(taus)
+    for index, requirement in review.requirements("bias.*"):
+        observation = getattr(requirement, "observation_time", None)
+        if isinstance(observation, Quantity) and observation.si > longest:
+            yield review.finding(
+                "warning",
+                "CONS-BIAS-T-TAU",
+                f"{requirement.id}: observation time {observation} is beyond the longest Allan "
+                f"tau of the noise template ({longest:g} s)",
+                path=("requirements", index, "observation_time"),
+                clause="5.4.2.1c",
+                hint="choose T within the Allan range, ideally at the Allan minimum",
+            )
+
+
+def quantisation(review: Review) -> Iterator[Finding]:
+    """The output LSB against the quantisation-noise limit and the register (5.4.11 notes)."""
+    spec = review.spec
+    fs = review.sampling_frequency()
+    outputs = {output.name: output for output in spec.outputs or []}
+    q_limits = [
+        (index, r) for index, r in review.requirements("noise.quantisation") if _si(r.limit)
+    ]
+    for index, requirement in review.requirements("output.quantisation"):
+        lsb = requirement.limit
+        if not isinstance(lsb, Quantity):
+            continue
+        output = outputs.get(getattr(requirement, "output", ""))
+        angle_lsb = lsb.si if lsb.dimension == "angle" else (lsb.si / fs if fs else None)
+        path = ("requirements", index, "limit")
+        for _, q_requirement in q_limits:
+            q_max = _si(q_requirement.limit)
+            if angle_lsb is not None and q_max is not None and angle_lsb / math.sqrt(12) > q_max:
+                yield review.finding(
+                    "error",
+                    "CONS-QUANTISATION-NOISE",
+                    f"{requirement.id}: an LSB of {lsb} alone gives Q = LSB/sqrt(12) = "
+                    f"{angle_lsb / math.sqrt(12) * 206264.806:.3g} arcsec, above "
+                    f"{q_requirement.id}'s limit {q_requirement.limit}",
+                    path=path,
+                    clause="5.4.11.1a",
+                    hint="make the data quantisation finer or relax the Q limit",
+                )
+        if output is None or output.register_bits is None:
+            continue
+        input_range = _input_range(review, requirement)
+        rate_lsb = lsb.si if lsb.dimension == "angular rate" else (lsb.si * fs if fs else None)
+        if input_range is None or rate_lsb is None:
+            continue
+        # counts per sample: the rate register holds range/LSB_rate, an increment register
+        # range/fs per sample in LSB_angle = LSB_rate/fs: the same number either way.
+        counts = input_range / rate_lsb
+        capacity = 2 ** (output.register_bits - 1 if output.signed else output.register_bits)
+        if counts > capacity:
+            needed = math.ceil(math.log2(counts)) + (1 if output.signed else 0)
+            yield review.finding(
+                "error",
+                "CONS-REGISTER-SIZE",
+                f"output '{output.name}': the input range needs {counts:.3g} LSB per sample, a "
+                f"{output.register_bits}-bit register holds {capacity:g}",
+                path=path,
+                clause="5.4.11.1a",
+                hint=f"use at least {needed} bits, a coarser LSB or a higher sampling frequency",
+            )
+
+
+def _input_range(review: Review, requirement: Requirement) -> float | None:
+    spec = review.spec
+    sets = spec.conditions or {}
+    name = spec.resolved(requirement, "conditions")
+    chosen = [sets[name]] if name in sets else list(sets.values())
+    ranges = [c.input_range.si for c in chosen if isinstance(c.input_range, Quantity)]
+    return max(ranges) if ranges else None
+
+
+def start_up_within_warm_up(review: Review) -> Iterator[Finding]:
+    """Start-up ends before warm-up does (Figure 4-1): both count from switch-on."""
+    start_ups = [(i, r) for i, r in review.requirements("start-up.duration") if _si(r.limit)]
+    warm_ups = [(i, r) for i, r in review.requirements("warm-up.duration") if _si(r.limit)]
+    for index, start_up in start_ups:
+        for _, warm_up in warm_ups:
+            if (_si(start_up.limit) or 0) > (_si(warm_up.limit) or 0):
+                yield review.finding(
+                    "error",
+                    "CONS-STARTUP-WARMUP",
+                    f"start-up duration {start_up.limit} ({start_up.id}) exceeds the warm-up "
+                    f"duration {warm_up.limit} ({warm_up.id})",
+                    path=("requirements", index, "limit"),
+                    clause="4.4.1a",
+                    hint="both count from switch-on: start-up ends within warm-up",
+                )
+
+
+RULES: tuple[Rule, ...] = (
+    completeness,
+    tbs_values,
+    tailoring_entries,
+    requirement_identity,
+    wording,
+    confidence_against_type,
+    anti_aliasing,
+    allan_test_duration,
+    bias_time_within_allan,
+    quantisation,
+    start_up_within_warm_up,
+)
+
+#: Every code a rule can give, for the documentation and the broken-spec test.
+FINDING_CODES: tuple[str, ...] = (
+    "SCHEMA",
+    "COMPLETENESS",
+    "TBS",
+    "TAILORING-UNKNOWN-CLAUSE",
+    "TAILORING-DUPLICATE",
+    "REQ-DUPLICATE-ID",
+    "REQ-UNKNOWN-CLAUSE",
+    "REQ-CLAUSE-METRIC",
+    "REQ-UNKNOWN-CONDITIONS",
+    "REQ-UNKNOWN-OUTPUT",
+    "WORDING-BANNED-TERM",
+    "REQ-NO-METHOD",
+    "REQ-NO-TOLERANCE",
+    "REQ-NO-PERFORMANCE-TYPE",
+    "CONS-CONFIDENCE-TYPE",
+    "CONS-AA-FREQUENCY",
+    "CONS-AA-NYQUIST",
+    "CONS-AA-BANDWIDTH",
+    "CONS-ALLAN-DURATION",
+    "CONS-BIAS-T-TAU",
+    "CONS-QUANTISATION-NOISE",
+    "CONS-REGISTER-SIZE",
+    "CONS-STARTUP-WARMUP",
+)
