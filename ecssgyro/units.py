@@ -80,7 +80,7 @@ DIMENSIONS: dict[str, Dimension] = {
         Dimension("rate per acceleration", "rad/s/(m/s**2)", "0.01 deg/h/g0"),
         Dimension("ratio per temperature", "1/K", "1 ppm/delta_degC"),
         Dimension("angle per temperature", "rad/K", "1 arcsec/delta_degC"),
-        Dimension("radiation dose", "Gy", "10 krad"),
+        Dimension("radiation dose", "Gy", "100 Gy"),
         Dimension("power", "W", "10 W"),
         Dimension("voltage", "V", "28 V"),
         Dimension("mass", "kg", "1.5 kg"),
@@ -91,6 +91,7 @@ DIMENSIONS: dict[str, Dimension] = {
 }
 
 _SQRT = re.compile(r"sqrt\(")
+_ROOT_SIGN = re.compile(r"√\s*\(?([A-Za-z_]+)\)?")
 _TEMPERATURE_ALONE = re.compile(r"^\s*(degC|°C|celsius|degree_Celsius|degF|°F|fahrenheit)\s*$")
 _TEMPERATURE_IN_COMPOUND = re.compile(r"(?<![A-Za-z_])(degC|°C|degF|°F)(?![A-Za-z_])")
 
@@ -98,7 +99,7 @@ _TEMPERATURE_IN_COMPOUND = re.compile(r"(?<![A-Za-z_])(degC|°C|degF|°F)(?![A-Z
 def _normalise_unit(unit: str) -> str:
     """Accept the spellings engineers write: sqrt(h), %, °, degC inside compound units."""
     text = unit.strip()
-    text = text.replace("√", "sqrt")
+    text = _ROOT_SIGN.sub(lambda m: f"({m.group(1)})**0.5", text)
     # sqrt(x) -> (x)**0.5, innermost first, without regular-expression recursion.
     while True:
         match = _SQRT.search(text)

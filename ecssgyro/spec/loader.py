@@ -229,6 +229,12 @@ def _children(node: yaml.Node) -> list[yaml.Node]:
     return []
 
 
+_PLAIN_TAGS = frozenset(
+    f"tag:yaml.org,2002:{name}"
+    for name in ("str", "int", "float", "bool", "null", "seq", "map", "timestamp", "merge")
+)
+
+
 class _Builder:
     """Turns composed nodes into dicts, lists and scalars, noting positions."""
 
@@ -242,6 +248,12 @@ class _Builder:
 
     def build(self, node: yaml.Node, path: PathKey) -> Any:
         self.source.values.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
+        if node.tag not in _PLAIN_TAGS:
+            raise SpecError(
+                f"YAML tag '{node.tag}' is not allowed in a spec",
+                where=self._where(node),
+                hint="remove the tag: a spec holds plain text, numbers, lists and mappings",
+            )
         if isinstance(node, yaml.ScalarNode):
             try:
                 return self.constructor.construct_object(node, deep=True)

@@ -1,0 +1,65 @@
+"""The unit registry: angle is a dimension, gyro units convert to SI by hand-computed values."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from ecssgyro.errors import UnitError
+from ecssgyro.units import DIMENSIONS, format_quantity, from_si, parse_quantity, si_value
+
+DEG = math.pi / 180
+
+
+@pytest.mark.parametrize(
+    ("text", "dimension", "expected"),
+    [
+        ("15 deg/h", "angular rate", 15 * DEG / 3600),
+        ("0.005 deg/sqrt(h)", "angular random walk", 0.005 * DEG / 60),
+        ("0.005 deg/√h", "angular random walk", 0.005 * DEG / 60),
+        ("0.001 deg/h/sqrt(h)", "rate random walk", 0.001 * DEG / 3600 / 60),
+        ("2 arcsec", "angle", 2 * DEG / 3600),
+        ("1 mrad", "angle", 1e-3),
+        ("100 ppm", "ratio", 1e-4),
+        ("5 %", "ratio", 0.05),
+        ("0.25", "ratio", 0.25),
+        ("20 degC", "temperature", 293.15),
+        ("1 degC/min", "temperature rate", 1 / 60),
+        ("0.01 deg/h/degC", "rate per temperature", 0.01 * DEG / 3600),
+        ("0.04 (deg/h)**2/Hz", "rate PSD", 0.04 * (DEG / 3600) ** 2),
+        ("10 g0", "acceleration", 98.0665),
+        ("15.5 year", "time", 15.5 * 365.25 * 86400),
+    ],
+)
+def test_gyro_units_convert_to_si(text: str, dimension: str, expected: float) -> None:
+    assert si_value(text, dimension) == pytest.approx(expected, rel=1e-12)
+
+
+def test_frequency_and_rate_are_different_dimensions() -> None:
+    with pytest.raises(UnitError, match="is a frequency, but an angular rate is expected"):
+        parse_quantity("10 Hz", "angular rate")
+
+
+def test_arw_written_as_a_rate_names_the_expected_dimension_and_an_example() -> None:
+    with pytest.raises(UnitError) as caught:
+        parse_quantity("0.005 deg/h", "angular random walk")
+    assert "angular rate" in caught.value.message
+    assert caught.value.hint == "write e.g. '0.005 deg/sqrt(h)'"
+
+
+@pytest.mark.parametrize("text", ["12", "1 furlong", "1 florps", "deg/h", "1e999 deg", "nan deg"])
+def test_bad_quantities_are_unit_errors(text: str) -> None:
+    with pytest.raises(UnitError):
+        parse_quantity(text, "angle")
+
+
+def test_from_si_round_trips_including_offset_temperatures() -> None:
+    assert from_si(si_value("0.01 deg/h", "angular rate"), "deg/h") == pytest.approx(0.01)
+    assert from_si(293.15, "degC") == pytest.approx(20.0)
+    assert format_quantity(7.292115e-5, "deg/h") == "15.04 deg/h"
+
+
+def test_every_dimension_example_parses_as_its_dimension() -> None:
+    for dimension in DIMENSIONS.values():
+        parse_quantity(dimension.example, dimension.name)
