@@ -240,7 +240,7 @@ def requirement_identity(review: Review) -> Iterator[Finding]:
             yield review.finding(
                 "error",
                 "REQ-UNKNOWN-CLAUSE",
-                f"{requirement.id} traces to clause '{clause_id}', which the standard does not have",
+                f"{requirement.id} traces to clause '{clause_id}', which the standard lacks",
                 path=(*base, "clause"),
                 hint=_clause_hint(clause_id),
             )

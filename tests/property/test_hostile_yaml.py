@@ -68,7 +68,7 @@ def test_arbitrary_bytes_never_crash(raw: bytes) -> None:
 
 
 YAML_ALPHABET = st.sampled_from(
-    list("abc:-[]{}&*!|>'\"#,? \n\t0123456789.e") + ["document:", "id: X", "  ", "- ", "<<: "]
+    [*list("abc:-[]{}&*!|>'\"#,? \n\t0123456789.e"), "document:", "id: X", "  ", "- ", "<<: "]
 )
 
 
