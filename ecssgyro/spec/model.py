@@ -69,9 +69,13 @@ class Document(SpecModel):
 class Defaults(SpecModel):
     """Values a requirement takes when it does not give its own."""
 
-    performance_type: PerformanceType | None = _text("Default performance type (5.4).")
-    confidence_level: ConfidenceLevel | None = _text("Default confidence level (5.1.1).")
-    statistical_interpretation: StatisticalInterpretation | None = _text(
+    performance_type: PerformanceType | ToBeSpecified | None = _text(
+        "Default performance type (5.4)."
+    )
+    confidence_level: ConfidenceLevel | ToBeSpecified | None = _text(
+        "Default confidence level (5.1.1)."
+    )
+    statistical_interpretation: StatisticalInterpretation | ToBeSpecified | None = _text(
         "Default statistical interpretation: temporal, ensemble or mixed."
     )
     conditions: str | None = _text("Name of the default condition set in `conditions`.")
@@ -116,7 +120,7 @@ class Configuration(SpecModel):
     reference_frame: Literal["MRF", "ARF"] | ToBeSpecified | None = _text(
         "Frame of the transformation matrix: mechanical or alignment reference frame (4.6.2d)."
     )
-    transformation_matrix: list[list[float]] | Literal["supplier"] | None = _text(
+    transformation_matrix: list[list[float]] | Literal["supplier"] | ToBeSpecified | None = _text(
         "Nominal sensing-axis directions (rows) in the reference frame, or 'supplier'."
     )
 
@@ -175,10 +179,10 @@ class Timing(SpecModel):
         description="Measurement and validity-check frequency (4.5.1a)."
     )
     housekeeping_frequency: Frequency | None = _text("Housekeeping sampling frequency (4.5.1a).")
-    operation: list[Literal["synchronous", "continuous"]] | None = _text(
+    operation: list[Literal["synchronous", "continuous"]] | ToBeSpecified | None = _text(
         "Operation modes the unit offers (4.5.1e)."
     )
-    synchronisation_options: list[Literal["data-interface", "pulse"]] | None = _text(
+    synchronisation_options: list[Literal["data-interface", "pulse"]] | ToBeSpecified | None = _text(
         "Synchronisation signals offered in synchronous mode (4.5.1i)."
     )
     time_tag: TimeTag | ToBeSpecified | None = _text("Time tag of the output (4.5.1d).")
@@ -213,7 +217,7 @@ class Stimulation(SpecModel):
     acquisition_frequency: Frequency = Field(
         description="Customer real-time acquisition frequency (4.12.1c)."
     )
-    egse: bool | None = _text("Whether the supplier provides an EGSE for test input (4.12.1d).")
+    egse: bool | ToBeSpecified | None = _text("Whether the supplier provides an EGSE for test input (4.12.1d).")
 
 
 class LifePhase(SpecModel):
@@ -441,7 +445,7 @@ def _requirement_class(metric: Metric) -> type[Requirement]:
         fields["limit"] = (None, Field(None, description="Not used: the points are the limit."))
     for name in metric.required + metric.optional:
         if name == "points":
-            field_type: Any = _POINTS[metric.name]
+            field_type: Any = _POINTS[metric.name] | ToBeSpecified
             description = "Template points, each a limit of its own."
         else:
             field_type, description = _PARAMETERS[name]
@@ -507,7 +511,7 @@ class Spec(SpecModel):
     configuration: Configuration | None = _text("Axes and reference frame (4.6).")
     modes: Modes | None = _text("Modes and transitions (4.2, 4.10).")
     timing: Timing | None = _text("Sampling, synchronisation and time tag (4.5).")
-    outputs: list[Output] | None = _text("Measurement outputs (4.9.1).")
+    outputs: list[Output] | ToBeSpecified | None = _text("Measurement outputs (4.9.1).")
     anti_aliasing: AntiAliasing | None = _text("Anti-aliasing filter (4.11).")
     stimulation: Stimulation | None = _text("Stimulation for ground tests (4.12).")
     lifetime: Lifetime | None = _text("Lifetime and duty cycle (4.13).")

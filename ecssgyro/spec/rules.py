@@ -75,6 +75,11 @@ class Review:
 Rule = Callable[[Review], Iterator[Finding]]
 
 
+def _listed(value: Any) -> list[Any]:
+    """A list field's items; nothing while it is TBS or absent."""
+    return value if isinstance(value, list) else []
+
+
 def _si(value: Any) -> float | None:
     return value.si if isinstance(value, Quantity) else None
 
@@ -214,7 +219,7 @@ def requirement_identity(review: Review) -> Iterator[Finding]:
     seen: dict[str, int] = {}
     spec = review.spec
     condition_names = set(spec.conditions or {})
-    output_names = {output.name for output in spec.outputs or []}
+    output_names = {output.name for output in _listed(spec.outputs)}
     for index, requirement in review.requirements():
         base = ("requirements", index)
         if requirement.id in seen:
@@ -269,7 +274,7 @@ def requirement_identity(review: Review) -> Iterator[Finding]:
                 f"{', '.join(sorted(condition_names)) or '(none defined)'}",
             )
         output = getattr(requirement, "output", None)
-        if output is not None and output not in output_names:
+        if output is not None and output not in output_names and output != TBS:
             yield review.finding(
                 "error",
                 "REQ-UNKNOWN-OUTPUT",
@@ -432,7 +437,7 @@ def confidence_against_type(review: Review) -> Iterator[Finding]:
     for index, requirement in review.requirements():
         kind = spec.resolved(requirement, "performance_type")
         level = spec.resolved(requirement, "confidence_level")
-        if kind in _TYPE_CONFIDENCE and level is not None:
+        if kind in _TYPE_CONFIDENCE and isinstance(level, float):
             implied = _TYPE_CONFIDENCE[kind]
             if abs(level - implied) > 0.006:
                 yield review.finding(
@@ -505,7 +510,7 @@ def anti_aliasing(review: Review) -> Iterator[Finding]:
 def allan_test_duration(review: Review) -> Iterator[Finding]:
     """An Allan template's test long enough for the accuracy asked (5.4.3.3c, IEEE 952 C-22)."""
     for index, requirement in review.requirements("noise.adev-template"):
-        points = getattr(requirement, "points", [])
+        points = _listed(getattr(requirement, "points", None))
         if not points:
             continue
         longest_tau = max(point.tau.si for point in points)
@@ -541,7 +546,7 @@ def bias_time_within_allan(review: Review) -> Iterator[Finding]:
     taus = [
         point.tau.si
         for _, requirement in review.requirements("noise.adev-template")
-        for point in getattr(requirement, "points", [])
+        for point in _listed(getattr(requirement, "points", None))
     ]
     if not taus:
         return
@@ -564,7 +569,7 @@ def quantisation(review: Review) -> Iterator[Finding]:
     """The output LSB against the quantisation-noise limit and the register (5.4.11 notes)."""
     spec = review.spec
     fs = review.sampling_frequency()
-    outputs = {output.name: output for output in spec.outputs or []}
+    outputs = {output.name: output for output in _listed(spec.outputs)}
     q_limits = [
         (index, r) for index, r in review.requirements("noise.quantisation") if _si(r.limit)
     ]
