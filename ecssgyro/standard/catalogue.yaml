@@ -704,3 +704,864 @@ sections:
     kind: verification
     form: shall
     actor: both
+
+- section: "5"
+  heading: Performance requirements
+
+- section: "5.1"
+  heading: Use of the statistical ensemble
+
+- section: "5.1.2"
+  heading: Provisions
+  clauses:
+  - id: 5.1.2a
+    title: Worst case taken from the worst sensor
+    summary: A worst-case figure is judged on the worst sensor of the statistical ensemble, not on an average one.
+    kind: general
+    form: shall
+    actor: supplier
+  - id: 5.1.2b
+    title: Statistical ensemble characterised and agreed
+    summary: The supplier describes the ensemble of sensors and observations behind the figures, and the customer agrees to it.
+    kind: general
+    form: shall
+    actor: both
+    customer_specifies: true
+    fulfilled_by: [field:ensemble.description, field:ensemble.sensors]
+  - id: 5.1.2c
+    title: Performance assessed at agreed EOL conditions
+    summary: Figures are assessed under the end-of-life conditions agreed with the customer, ageing and environment included.
+    kind: general
+    form: shall
+    actor: both
+    customer_specifies: true
+    fulfilled_by: [field:ensemble.eol]
+
+- section: "5.2"
+  heading: Performance verification requirements
+  clauses:
+  - id: 5.2a
+    title: Test method justified
+    summary: The supplier justifies the test method used to verify each performance.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.2b
+    title: Post-processing of raw test data validated
+    summary: The supplier shows that the processing of the raw test data is valid.
+    kind: verification
+    form: shall
+    actor: supplier
+  - id: 5.2c
+    title: Test equipment accuracy agreed
+    summary: Supplier and customer agree that the accuracy of the test equipment is fit for the figures to verify.
+    kind: verification
+    form: shall
+    actor: both
+  - id: 5.2d
+    title: Success criteria from requirements and set-up budget
+    summary: Pass criteria come from the customer figures, allowing for the error budget of the test set-up.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.2e
+    title: Test inputs give the needed observability
+    summary: Test inputs cover the operational range and give the resolution the requirement needs to be observable.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.2f
+    title: Processing tools validated on reference data
+    summary: The post-processing tools are validated against reference or simulated data sets.
+    kind: verification
+    form: shall
+    actor: supplier
+  - id: 5.2g
+    title: Earth rate accounted for in tests
+    summary: Earth rotation enters every test, either as an input rate or as a part of the raw measurement; site latitude and unit orientation are known.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.2h
+    title: Separate or combined performance tests
+    summary: Performance may be verified by one test per requirement or by tests that serve several requirements at once.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.2i
+    title: Calibration before and after environmental tests
+    summary: The unit is calibrated both before and after the complete set of environmental tests.
+    kind: verification
+    form: shall
+    actor: supplier
+  - id: 5.2j
+    title: Stable compensation parameters
+    summary: The change between the first and the last compensation parameters stays within the performance requirements.
+    kind: verification
+    form: shall
+    actor: unit
+  - id: 5.2k
+    title: Raw or compensated measurements stated
+    summary: The user says whether raw or compensated measurements are the ones used.
+    kind: verification
+    form: shall
+    actor: customer
+    fulfilled_by: [field:outputs.*.processing]
+  - id: 5.2l
+    title: Thermal sensitivity verified over the specified range
+    summary: Thermal sensitivities of the gyro errors are verified across the specified temperature range (unit, internal, electronics or sensor temperature).
+    kind: verification
+    form: shall
+    actor: supplier
+  - id: 5.2m
+    title: Testability limits declared and agreed
+    summary: The supplier states the limits of what can be tested and the customer agrees to them.
+    kind: verification
+    form: shall
+    actor: both
+
+- section: "5.3"
+  heading: General performance requirements
+  clauses:
+  - id: 5.3a
+    title: Conditions attached to every requirement
+    summary: Each requirement, or group of requirements, names the conditions it holds under, from the list 5.3a.1 to 5.3a.11.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:*:conditions]
+  - id: 5.3a.1
+    title: Ensemble conditions at EOL
+    summary: The conditions of the statistical ensemble cover end of life, with the worst cases of 5.3a.1(a) to (c); BOL values may be added.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:ensemble.eol]
+  - id: 5.3a.1(a)
+    title: Worst-case unit temperature
+    summary: The worst unit temperature inside the specified range.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.temperature_range]
+  - id: 5.3a.1(b)
+    title: Worst-case temperature slope
+    summary: The worst rate of temperature change inside the specified range.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.temperature_slope]
+  - id: 5.3a.1(c)
+    title: Worst-case radiation flux
+    summary: The worst radiation flux inside the specified range.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.radiation]
+  - id: 5.3a.2
+    title: Input rate limit and measurement ranges
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.input_range, field:conditions.*.measurement_ranges]
+  - id: 5.3a.3
+    title: Largest linear acceleration
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.max_linear_acceleration]
+  - id: 5.3a.4
+    title: Deadband limit
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.deadband_limit]
+  - id: 5.3a.5
+    title: Launch loads
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.launch_loads]
+  - id: 5.3a.6
+    title: Transition from 1 g to 0 g
+    summary: Effects of moving from ground gravity to weightlessness.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.gravity_transition]
+  - id: 5.3a.7
+    title: Single event effects
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.see]
+  - id: 5.3a.8
+    title: Warm-up effect
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.warm_up_effect]
+  - id: 5.3a.9
+    title: Power line variation
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.power_line_variation]
+  - id: 5.3a.10
+    title: Ageing
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.ageing]
+  - id: 5.3a.11
+    title: Other environments
+    summary: Further environmental effects such as micro-vibration, shock and magnetic field.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.other_environment]
+  - id: 5.3b
+    title: PSD single- or double-sided
+    summary: The customer says whether power spectral densities are one-sided or two-sided; one-sided is the recommended choice.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:psd_sidedness]
+
+- section: "5.4"
+  heading: General performance metrics
+
+- section: "5.4.2"
+  heading: Bias
+
+- section: "5.4.2.1"
+  heading: General requirements
+  clauses:
+  - id: 5.4.2.1a
+    title: Confidence level of the bias
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:bias.*:confidence_level]
+  - id: 5.4.2.1b
+    title: Statistical interpretation of the bias
+    summary: Temporal, ensemble or mixed, for every bias figure.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:bias.*:statistical_interpretation]
+  - id: 5.4.2.1c
+    title: Temperature range of the bias
+    summary: Every bias figure holds for a stated temperature range. The observation time stays inside the Allan analysis window.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:bias.*:conditions]
+
+- section: "5.4.2.2"
+  heading: Bias performance requirements
+
+- section: "5.4.2.2.1"
+  heading: General
+  clauses:
+  - id: 5.4.2.2.1a
+    title: Bias on compensated or uncompensated output
+    summary: The customer says whether the bias figures refer to the compensated or to the uncompensated output.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.compensated, metric:bias.uncompensated]
+
+- section: "5.4.2.2.2"
+  heading: Bias value
+  clauses:
+  - id: 5.4.2.2.2a
+    title: Compensated bias over T
+    summary: Largest compensated bias averaged over an observation time T, with its performance type (maximum, 1 sigma, 68 % or peak to peak).
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.compensated]
+  - id: 5.4.2.2.2b
+    title: Uncompensated bias over T
+    summary: Largest uncompensated bias averaged over an observation time T, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.uncompensated]
+  - id: 5.4.2.2.2c
+    title: Observation time T of the bias
+    summary: The customer gives T; several values, each with its conditions, are allowed.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [each:bias.*compensated:observation_time]
+
+- section: "5.4.2.2.3"
+  heading: Bias repeatability
+  clauses:
+  - id: 5.4.2.2.3a
+    title: Switch-on to switch-on bias repeatability
+    summary: Bias change between two power cycles, with its performance type; the off and on durations are given.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.repeatability.switch-on]
+  - id: 5.4.2.2.3b
+    title: Bias repeatability over mechanical environment
+    summary: Bias change from before to after the mechanical tests, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.repeatability.mechanical]
+  - id: 5.4.2.2.3c
+    title: Bias repeatability over thermal vacuum
+    summary: Bias change from before to after thermal vacuum cycling, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.repeatability.thermal-vacuum]
+  - id: 5.4.2.2.3d
+    title: Bias repeatability over irradiation
+    summary: Bias change from before to after irradiation, with its performance type. Repeatabilities may be merged into one figure.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.repeatability.irradiation]
+
+- section: "5.4.2.2.4"
+  heading: Bias stability
+  clauses:
+  - id: 5.4.2.2.4a
+    title: Largest bias over the life
+    summary: One maximum rate bias that holds for the whole life.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.max-over-life]
+  - id: 5.4.2.2.4b
+    title: Bias stability over a period
+    summary: Bias variation over a stated period (hours to months), with its performance type and the environment between the bias estimates.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.stability]
+
+- section: "5.4.2.2.5"
+  heading: Bias thermal sensitivity
+  clauses:
+  - id: 5.4.2.2.5a
+    title: Bias change over the operating temperature range
+    summary: Bias variation across the operating temperatures, or across sub-ranges of them, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.thermal-sensitivity]
+  - id: 5.4.2.2.5b
+    title: Bias sensitivity to thermal gradient
+    summary: Bias response to a temperature gradient inside a given temperature range, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.thermal-gradient-sensitivity]
+  - id: 5.4.2.2.5c
+    title: Temperature range and gradient as general conditions
+    summary: The operating temperature range and the spatial or temporal gradient are given once, among the general environmental conditions.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.temperature_range, field:conditions.*.temperature_slope]
+
+- section: "5.4.2.2.6"
+  heading: Other Bias sensitivity
+  clauses:
+  - id: 5.4.2.2.6a
+    title: Bias sensitivity to magnetic field
+    summary: Bias response to magnetic flux density over a range the customer gives, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.magnetic-sensitivity]
+  - id: 5.4.2.2.6b
+    title: Bias sensitivity to specific force
+    summary: Bias response to specific force over a range the customer gives, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.specific-force-sensitivity]
+  - id: 5.4.2.2.6c
+    title: Bias sensitivity to micro-vibration
+    summary: Bias response inside the stated micro-vibration environment, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:bias.microvibration-sensitivity]
+
+- section: "5.4.2.3"
+  heading: Bias verification
+
+- section: "5.4.2.3.2"
+  heading: Bias verification requirements
+  clauses:
+  - id: 5.4.2.3.2a
+    title: Bias test long enough for the confidence asked
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.2.3.2b
+    title: Observation time consistent with the accuracy asked
+    summary: In each test, T is chosen, with a justification, to match the bias accuracy needed; noise should stay below a third, ideally a tenth, of the criterion.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.2.3.2c
+    title: Bias repeatability validated by test
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:bias.repeatability.*]
+  - id: 5.4.2.3.2d
+    title: Procedure for switch-on bias repeatability
+    summary: Estimate the bias once stabilised after warm-up, switch off until the off state is stable, switch on, and estimate it again after start-up and warm-up.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:bias.repeatability.switch-on]
+  - id: 5.4.2.3.2e
+    title: Procedure for bias repeatability over an environment
+    summary: Estimate the bias once stabilised, apply the mechanical, thermal or irradiation test with the on/off state specified, and estimate it again once stabilised.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:bias.repeatability.mechanical, metric:bias.repeatability.thermal-vacuum, metric:bias.repeatability.irradiation]
+  - id: 5.4.2.3.2f
+    title: Procedure for bias stability
+    summary: Estimate the bias at intervals, in a stabilised state, over the periods set in 5.4.2.2.2 (value) and 5.4.2.2.4 (stability), and derive the stability from all those estimates.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:bias.stability, metric:bias.max-over-life]
+  - id: 5.4.2.3.2g
+    title: Bias sensitivities measured in a stable state
+    summary: Except the thermal gradient one, bias sensitivities are measured in a stable environment once the gyro has settled to the accuracy of the test plan.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:bias.thermal-sensitivity, metric:bias.magnetic-sensitivity, metric:bias.specific-force-sensitivity, metric:bias.microvibration-sensitivity]
+  - id: 5.4.2.3.2h
+    title: Thermal gradient sensitivity from ramps both ways
+    summary: Measured during temperature ramps with rising and falling slopes inside the specified range.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:bias.thermal-gradient-sensitivity]
+
+- section: "5.4.3"
+  heading: Noise
+
+- section: "5.4.3.1"
+  heading: General requirements
+  clauses:
+  - id: 5.4.3.1a
+    title: Confidence level of the noise terms
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:noise.*:confidence_level]
+  - id: 5.4.3.1b
+    title: Statistical interpretation of the noise terms
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:noise.*:statistical_interpretation]
+  - id: 5.4.3.1c
+    title: Noise specified under the general conditions
+    summary: Noise figures hold under the general performance conditions of 5.3 that apply to them.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:noise.*:conditions]
+
+- section: "5.4.3.2"
+  heading: Noise performance requirements
+  clauses:
+  - id: 5.4.3.2a
+    title: Noise of each channel
+    summary: The customer specifies the noise of every channel in one of three ways, 5.4.3.2a.1 to 5.4.3.2a.3.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:noise.psd-template, metric:noise.adev-template, metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp]
+  - id: 5.4.3.2a.1
+    title: One-sided PSD template
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:noise.psd-template]
+  - id: 5.4.3.2a.2
+    title: Allan deviation template
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:noise.adev-template]
+  - id: 5.4.3.2a.3
+    title: Noise contributors of 5.4.3.2b
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp]
+  - id: 5.4.3.2b
+    title: Noise coefficients met
+    summary: Whichever form 5.4.3.2a takes, the unit also meets the customer maxima 5.4.3.2b.1 to 5.4.3.2b.6; terms that do not matter for the technology or mission may be left out. Integrated noise over a period or band may be added.
+    kind: performance
+    form: shall
+    actor: unit
+    customer_specifies: true
+    fulfilled_by: [metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp]
+  - id: 5.4.3.2b.1
+    title: Angular white noise at a sampling frequency
+    summary: Largest angular white noise, for a sampling frequency the customer sets.
+    kind: performance
+    form: shall
+    actor: unit
+    customer_specifies: true
+    fulfilled_by: [metric:noise.awn]
+  - id: 5.4.3.2b.2
+    title: Angle quantisation noise Q
+    kind: performance
+    form: shall
+    actor: unit
+    customer_specifies: true
+    fulfilled_by: [metric:noise.quantisation]
+  - id: 5.4.3.2b.3
+    title: Angular random walk N
+    kind: performance
+    form: shall
+    actor: unit
+    customer_specifies: true
+    fulfilled_by: [metric:noise.arw]
+  - id: 5.4.3.2b.4
+    title: Bias instability B
+    summary: Largest rate flicker (bias instability) coefficient.
+    kind: performance
+    form: shall
+    actor: unit
+    customer_specifies: true
+    fulfilled_by: [metric:noise.bias-instability]
+  - id: 5.4.3.2b.5
+    title: Rate random walk K
+    kind: performance
+    form: shall
+    actor: unit
+    customer_specifies: true
+    fulfilled_by: [metric:noise.rrw]
+  - id: 5.4.3.2b.6
+    title: Rate ramp R
+    kind: performance
+    form: shall
+    actor: unit
+    customer_specifies: true
+    fulfilled_by: [metric:noise.rate-ramp]
+
+- section: "5.4.3.3"
+  heading: Noise performance verification requirements
+  clauses:
+  - id: 5.4.3.3a
+    title: Noise measured in ground tests
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.3.3b
+    title: Coefficients from Allan variance or PSD
+    summary: The noise model coefficients come from measured Allan variances or one-sided PSDs.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:noise.*]
+  - id: 5.4.3.3c
+    title: Allan test duration sized by the confidence
+    summary: The length of an Allan variance test follows from the confidence asked; for 25 % error it is at least nine times the longest cluster time.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:noise.adev-template]
+  - id: 5.4.3.3d
+    title: PSD test duration from resolution and averaging
+    summary: The length of a PSD test follows from the frequency resolution and the number of spectra averaged.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:noise.psd-template]
+
+- section: "5.4.4"
+  heading: Scale factor error
+
+- section: "5.4.4.1"
+  heading: General requirements
+  clauses:
+  - id: 5.4.4.1a
+    title: Confidence level of the scale factor error
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:scale-factor.*:confidence_level]
+  - id: 5.4.4.1b
+    title: Statistical interpretation of the scale factor error
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:scale-factor.*:statistical_interpretation]
+  - id: 5.4.4.1c
+    title: Scale factor error under the general conditions
+    summary: Scale factor figures hold under the general performance conditions that apply to them; 5.4.4 treats no random part.
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:scale-factor.*:conditions]
+
+- section: "5.4.4.2"
+  heading: Scale factor performance requirements
+
+- section: "5.4.4.2.1"
+  heading: Scale factor initial value
+  clauses:
+  - id: 5.4.4.2.1a
+    title: Compensated initial scale factor
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.compensated]
+  - id: 5.4.4.2.1b
+    title: Uncompensated initial scale factor
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.uncompensated]
+  - id: 5.4.4.2.1c
+    title: Accuracy of the initial scale factor
+    summary: The customer gives the accuracy to which the initial value has to be known.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.*compensated]
+
+- section: "5.4.4.2.2"
+  heading: Deadband
+  clauses:
+  - id: 5.4.4.2.2a
+    title: Deadband limits and largest error
+    summary: The rate limits of the deadband and the largest error inside it, which covers non-linearity within the deadband.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.deadband]
+  - id: 5.4.4.2.2b
+    title: Scale factor non-linearity per input range
+    summary: Non-linearity error with its performance type, for each stated range of input rates.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.non-linearity]
+  - id: 5.4.4.2.2c
+    title: Non-linearity at low rates
+    summary: Non-linearity error with its performance type for low rates just outside the deadband; the range may be set narrower than the deadband.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.low-rate-non-linearity]
+
+- section: "5.4.4.2.3"
+  heading: Scale factor repeatability
+  clauses:
+  - id: 5.4.4.2.3a
+    title: Switch-on to switch-on scale factor repeatability
+    summary: Scale factor change between two power cycles, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.repeatability.switch-on]
+  - id: 5.4.4.2.3b
+    title: Off and on durations of the switch-on test
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [each:scale-factor.repeatability.switch-on:off_duration, each:scale-factor.repeatability.switch-on:on_duration]
+  - id: 5.4.4.2.3c
+    title: Scale factor repeatability over mechanical environment
+    summary: Scale factor change across the mechanical tests, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.repeatability.mechanical]
+  - id: 5.4.4.2.3d
+    title: Scale factor repeatability over thermal vacuum
+    summary: Scale factor change across thermal vacuum cycling, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.repeatability.thermal-vacuum]
+  - id: 5.4.4.2.3e
+    title: Scale factor repeatability over irradiation
+    summary: Scale factor change across irradiation, with its performance type. Repeatabilities may be merged into one figure.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.repeatability.irradiation]
+
+- section: "5.4.4.2.4"
+  heading: Scale factor stability
+  clauses:
+  - id: 5.4.4.2.4a
+    title: Scale factor stability over a period
+    summary: Scale factor variation over a stated period with its performance type, given the environment between the estimates.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.stability]
+
+- section: "5.4.4.2.5"
+  heading: Scale factor thermal sensitivity
+  clauses:
+  - id: 5.4.4.2.5a
+    title: Scale factor change over the operating temperatures
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.thermal-sensitivity]
+  - id: 5.4.4.2.5b
+    title: Scale factor change over a sub-range of temperature
+    summary: Variation over a stated temperature interval inside the operating range, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:scale-factor.thermal-sensitivity]
+  - id: 5.4.4.2.5c
+    title: Operating temperature range for the scale factor
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.temperature_range]
+
+- section: "5.4.4.3"
+  heading: Scale factor verification requirements
+  clauses:
+  - id: 5.4.4.3a
+    title: Scale factor measured on a motion table
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.4.3b
+    title: Both signs of rate in the test sequence
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.4.3c
+    title: Bias and applied rate known in the estimate
+    summary: The scale factor estimate allows for what is known of the bias and of the applied rate (orientation to the table axis and to Earth rotation); an alignment estimate may be needed first.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.4.3d
+    title: External time reference for the estimate
+    summary: The estimate is processed against a precise time reference outside the unit, usually from the facility.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.4.3e
+    title: Gyro time tag not used for the estimate
+    summary: Keeps the time tag error out of the scale factor budget.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.4.3f
+    title: How the uncompensated scale factor is computed
+    summary: Mean over T of the applied rate (Earth rate included) divided by the uncompensated rate output.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:scale-factor.uncompensated]
+  - id: 5.4.4.3g
+    title: How the compensated scale factor is computed
+    summary: Mean over T of the applied rate (Earth rate included) divided by the compensated rate output; correct for bias unless it is ten times below the requirement.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:scale-factor.compensated]
+  - id: 5.4.4.3h
+    title: Whole input range covered
+    summary: Scale factor error is measured across the full operational input range with fine enough steps, low rates included.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:scale-factor.non-linearity, metric:scale-factor.low-rate-non-linearity]
+  - id: 5.4.4.3i
+    title: Deadband verified with fine rate steps
+    summary: Deadband range and performance are checked with enough input rate resolution and span.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:scale-factor.deadband]
+  - id: 5.4.4.3j
+    title: Procedure for switch-on scale factor repeatability
+    summary: Estimate once stabilised after warm-up, switch off until stable, switch on again with the table still turning, and estimate again after start-up and warm-up.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:scale-factor.repeatability.switch-on]
+  - id: 5.4.4.3k
+    title: Procedure for scale factor repeatability over an environment
+    summary: Estimate once stabilised, apply the environmental test with the on/off state specified, and estimate again once stabilised.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:scale-factor.repeatability.mechanical, metric:scale-factor.repeatability.thermal-vacuum, metric:scale-factor.repeatability.irradiation]
+  - id: 5.4.4.3l
+    title: Procedure for scale factor stability
+    summary: Estimate at agreed intervals over the specified periods in a stabilised state and derive the stability from all estimates.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:scale-factor.stability]
+  - id: 5.4.4.3m
+    title: Scale factor sensitivity measured in a stable state
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:scale-factor.thermal-sensitivity]
+  - id: 5.4.4.3n
+    title: Calibration set-up accuracy verified first
+    summary: No scale factor verification without first checking the measurement accuracy of the calibration set-up.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
