@@ -1565,3 +1565,716 @@ sections:
     form: shall
     actor: supplier
     verification: [test]
+
+- section: "5.4.5"
+  heading: Misalignment
+
+- section: "5.4.5.1"
+  heading: General requirements
+  clauses:
+  - id: 5.4.5.1a
+    title: Confidence level of the misalignment error
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:misalignment.*:confidence_level]
+  - id: 5.4.5.1b
+    title: Alignment errors as half-cone values
+    summary: Every alignment figure, in the spec and in the evidence, is a half-cone angle (root sum square of the two projections).
+    kind: general
+    form: shall
+    actor: both
+  - id: 5.4.5.1c
+    title: Statistical interpretation of the misalignment error
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:misalignment.*:statistical_interpretation]
+  - id: 5.4.5.1d
+    title: Misalignment verified by test
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+
+- section: "5.4.5.2"
+  heading: Misalignment performance requirements
+
+- section: "5.4.5.2.1"
+  heading: Absolute/relative alignment error
+  clauses:
+  - id: 5.4.5.2.1a
+    title: Absolute alignment error to the MRF
+    summary: Angle between each sensing axis and its nominal direction in the mechanical reference frame, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.absolute]
+  - id: 5.4.5.2.1b
+    title: Relative alignment error between axes
+    summary: Alignment error of the sensing axes with respect to one another.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.relative]
+
+- section: "5.4.5.2.2"
+  heading: Absolute/relative alignment knowledge
+  clauses:
+  - id: 5.4.5.2.2a
+    title: Alignment knowledge to the MRF
+    summary: How well the axis directions in the MRF are known, with its performance type, counting launch, zero gravity, outgassing, moisture release and thermo-elastic effects.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.knowledge.absolute]
+  - id: 5.4.5.2.2b
+    title: Alignment knowledge to the ARF at delivery
+    summary: How well the axis directions relative to the alignment cube frame are known when the unit is delivered, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.knowledge.delivery]
+
+- section: "5.4.5.2.3"
+  heading: Alignment repeatability
+  clauses:
+  - id: 5.4.5.2.3a
+    title: Absolute alignment repeatability over mechanical environment
+    summary: Change of the axes relative to the MRF across the mechanical tests, whatever the off time.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.repeatability.absolute.mechanical]
+  - id: 5.4.5.2.3b
+    title: Absolute alignment repeatability over thermal vacuum
+    summary: Change of the axes relative to the MRF across thermal vacuum cycling, whatever the off time.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.repeatability.absolute.thermal-vacuum]
+  - id: 5.4.5.2.3c
+    title: Relative alignment repeatability over mechanical environment
+    summary: Change of the axes relative to one another across the mechanical tests, whatever the off time.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.repeatability.relative.mechanical]
+  - id: 5.4.5.2.3d
+    title: Relative alignment repeatability over thermal vacuum
+    summary: Change of the axes relative to one another across thermal vacuum cycling, whatever the off time.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.repeatability.relative.thermal-vacuum]
+
+- section: "5.4.5.2.4"
+  heading: Alignment stability
+  clauses:
+  - id: 5.4.5.2.4a
+    title: Absolute alignment stability over a period
+    summary: Drift of the axes relative to the MRF over a period the customer sets, with its performance type and the environment between measurements.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.stability.absolute]
+  - id: 5.4.5.2.4b
+    title: Relative alignment stability over a period
+    summary: Drift of the axes relative to one another over a period the customer sets, with its performance type and the environment between measurements.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.stability.relative]
+
+- section: "5.4.5.2.5"
+  heading: Alignment thermal sensitivity
+  clauses:
+  - id: 5.4.5.2.5a
+    title: Absolute alignment change over the operating temperatures
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.thermal-sensitivity.absolute]
+  - id: 5.4.5.2.5b
+    title: Relative alignment change over the operating temperatures
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.thermal-sensitivity.relative]
+  - id: 5.4.5.2.5c
+    title: Absolute alignment change over a temperature sub-range
+    summary: Variation relative to the MRF over a customer interval inside the operating range, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.thermal-sensitivity.absolute]
+  - id: 5.4.5.2.5d
+    title: Relative alignment change over a temperature sub-range
+    summary: Variation between axes over a customer interval inside the operating range, with its performance type.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:misalignment.thermal-sensitivity.relative]
+  - id: 5.4.5.2.5e
+    title: Operating temperature ranges for alignment
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [field:conditions.*.temperature_range]
+
+- section: "5.4.5.3"
+  heading: Misalignment performance verification requirements
+  clauses:
+  - id: 5.4.5.3a
+    title: Alignment measured on a motion table
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.5.3b
+    title: Bias, scale factor and applied rate known in the estimate
+    summary: The alignment estimate allows for bias, scale factor and applied rate; placing the sensing axis across the table axis and turning whole revolutions is good practice.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.5.3c
+    title: Procedure for alignment repeatability over an environment
+    summary: Estimate the alignment once stabilised, apply the environmental test with the on/off state specified, and estimate it again once stabilised.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:misalignment.repeatability.*]
+  - id: 5.4.5.3d
+    title: Procedure for alignment stability
+    summary: Estimate the alignment at agreed intervals over the specified periods in a stabilised state; the stability comes from all estimates.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:misalignment.stability.*]
+  - id: 5.4.5.3e
+    title: Alignment sensitivity measured in a stable state
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:misalignment.thermal-sensitivity.*]
+  - id: 5.4.5.3f
+    title: Calibration set-up accuracy verified before alignment
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+
+- section: "5.4.6"
+  heading: Measurement datation and latency
+
+- section: "5.4.6.1"
+  heading: General requirements
+  clauses:
+  - id: 5.4.6.1a
+    title: Confidence level of datation and latency
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:datation.*:confidence_level, each:synchronisation.*:confidence_level, each:latency.*:confidence_level]
+  - id: 5.4.6.1b
+    title: Statistical interpretation of datation and latency
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:datation.*:statistical_interpretation, each:synchronisation.*:statistical_interpretation, each:latency.*:statistical_interpretation]
+
+- section: "5.4.6.2"
+  heading: Measurement datation and latency performance requirements
+
+- section: "5.4.6.2.1"
+  heading: Measurement Datation accuracy
+  clauses:
+  - id: 5.4.6.2.1a
+    title: Time tag with the output data
+    summary: The output carries the internal time at which the inertial measurement was taken.
+    kind: performance
+    form: shall
+    actor: unit
+    fulfilled_by: [field:timing.time_tag]
+  - id: 5.4.6.2.1b
+    title: Time tag quantisation
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:datation.quantisation]
+  - id: 5.4.6.2.1c
+    title: Time tag scale factor error
+    summary: May be given for several intervals and temperature ranges, each with its conditions.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:datation.scale-factor-error]
+  - id: 5.4.6.2.1d
+    title: Time tag jitter
+    summary: Largest change of the dating error from one time tag to the next.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:datation.jitter]
+
+- section: "5.4.6.2.2"
+  heading: Synchronization performances
+  clauses:
+  - id: 5.4.6.2.2a
+    title: Delay from synchronisation to measurement date
+    summary: Time from the synchronisation command (on the bus or on a dedicated line) to the date of the axis measurements.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:synchronisation.delay]
+
+- section: "5.4.6.2.3"
+  heading: Latency
+  clauses:
+  - id: 5.4.6.2.3a
+    title: Latency between data on the bus and the TM request
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:latency.tm-request]
+  - id: 5.4.6.2.3b
+    title: Latency from measurement date to bus availability
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:latency.availability]
+
+- section: "5.4.6.3"
+  heading: Measurement datation and latency verification requirements
+  clauses:
+  - id: 5.4.6.3a
+    title: Datation and latency verified by analysis
+    summary: A recommendation to verify datation and latency by analysis, the time tag scale factor apart.
+    kind: verification
+    form: should
+    actor: supplier
+    verification: [analysis]
+    fulfilled_by: [metric:datation.quantisation, metric:datation.jitter, metric:synchronisation.delay, metric:latency.*]
+  - id: 5.4.6.3b
+    title: Time tag scale factor by test
+    summary: A permission to characterise the time tag scale factor by test, following the time tag over a long period against an external time reference.
+    kind: verification
+    form: may
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:datation.scale-factor-error]
+
+- section: "5.4.7"
+  heading: Start-up performances
+
+- section: "5.4.7.1"
+  heading: General requirements
+  clauses:
+  - id: 5.4.7.1a
+    title: Confidence level of the start-up performance
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:start-up.rate-error:confidence_level]
+  - id: 5.4.7.1b
+    title: Statistical interpretation of the start-up performance
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:start-up.rate-error:statistical_interpretation]
+
+- section: "5.4.7.2"
+  heading: Start-up performance requirements
+  clauses:
+  - id: 5.4.7.2a
+    title: Rate error at the end of start-up
+    summary: Error of the rate, or of the increment over one sample interval, when start-up ends, given relative to the input rate together with a largest absolute error.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:start-up.rate-error]
+
+- section: "5.4.7.3"
+  heading: Start-up performance verification requirements
+  clauses:
+  - id: 5.4.7.3a
+    title: Start-up performance tested over range and environment
+    summary: Tested across the operational input range and the operational environment.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:start-up.rate-error]
+
+- section: "5.4.8"
+  heading: Warm-up phase performances
+
+- section: "5.4.8.1"
+  heading: General requirements
+  clauses:
+  - id: 5.4.8.1a
+    title: Confidence level of the warm-up performance
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:warm-up.integrated-drift:confidence_level]
+  - id: 5.4.8.1b
+    title: Statistical interpretation of the warm-up performance
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [each:warm-up.integrated-drift:statistical_interpretation]
+
+- section: "5.4.8.2"
+  heading: Warm-up performance requirements
+  clauses:
+  - id: 5.4.8.2a
+    title: Largest integrated drift during warm-up
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:warm-up.integrated-drift]
+  - id: 5.4.8.2b
+    title: Optional warm-up performance figures
+    summary: The customer may add figures that hold during warm-up, for the error families 5.4.8.2b.1 to 5.4.8.2b.4 (requirements with phase warm-up).
+    kind: performance
+    form: may
+    actor: customer
+    fulfilled_by: [metric:bias.*, metric:noise.*, metric:scale-factor.*, metric:misalignment.*]
+  - id: 5.4.8.2b.1
+    title: Bias during warm-up
+    kind: performance
+    form: may
+    actor: customer
+    fulfilled_by: [metric:bias.*]
+  - id: 5.4.8.2b.2
+    title: Noise during warm-up
+    kind: performance
+    form: may
+    actor: customer
+    fulfilled_by: [metric:noise.*]
+  - id: 5.4.8.2b.3
+    title: Scale factor error during warm-up
+    kind: performance
+    form: may
+    actor: customer
+    fulfilled_by: [metric:scale-factor.*]
+  - id: 5.4.8.2b.4
+    title: Misalignment during warm-up
+    kind: performance
+    form: may
+    actor: customer
+    fulfilled_by: [metric:misalignment.*]
+
+- section: "5.4.8.3"
+  heading: Warm-up performance verification requirements
+  clauses:
+  - id: 5.4.8.3a
+    title: Warm-up performance verified by test
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:warm-up.integrated-drift]
+  - id: 5.4.8.3b
+    title: Warm-up tested in a stable environment
+    summary: Unless the spec says otherwise, the environment is held stable during the warm-up test.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+  - id: 5.4.8.3c
+    title: Warm-up figures verified like the steady ones
+    summary: Warm-up figures for bias, noise, scale factor or alignment are verified with the methods the steady-state clauses prescribe for them (bias 5.4.2.3, noise 5.4.3.3, scale factor 5.4.4.3, alignment 5.4.5.3).
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+
+- section: "5.4.9"
+  heading: Measured output bandwidth
+
+- section: "5.4.9.1"
+  heading: Measured output bandwidth performance requirements
+  clauses:
+  - id: 5.4.9.1a
+    title: Measured output bandwidth
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:output.bandwidth]
+
+- section: "5.4.9.2"
+  heading: Measured output bandwidth Verification methods
+  clauses:
+  - id: 5.4.9.2a
+    title: Bandwidth tested with sine inputs
+    summary: Sinusoidal rates up to the frequency of the requirement are applied and the output is compared with the motion.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:output.bandwidth]
+
+- section: "5.4.10"
+  heading: Anti-aliasing filter
+
+- section: "5.4.10.1"
+  heading: General requirements
+  clauses:
+  - id: 5.4.10.1a
+    title: Filter consistent with sampling and bandwidth
+    summary: The anti-aliasing requirement agrees with the sampling frequency and with the output bandwidth asked (filter frequency below half the sampling frequency).
+    kind: general
+    form: shall
+    actor: customer
+    fulfilled_by: [field:anti_aliasing.filter_frequency, metric:anti-aliasing.template]
+
+- section: "5.4.10.2"
+  heading: Anti-aliasing performance requirements
+  clauses:
+  - id: 5.4.10.2a
+    title: Anti-aliasing frequency template
+    summary: The filter is given as a template of gain and phase against frequency.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:anti-aliasing.template]
+
+- section: "5.4.10.3"
+  heading: Anti-aliasing performance verification requirements
+  clauses:
+  - id: 5.4.10.3a
+    title: Anti-aliasing verified by test
+    summary: With stimuli, by comparing unfiltered and filtered data, or on the bench as for the bandwidth test.
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:anti-aliasing.template]
+
+- section: "5.4.11"
+  heading: Data quantisation
+
+- section: "5.4.11.1"
+  heading: Data quantisation performance requirements
+  clauses:
+  - id: 5.4.11.1a
+    title: Data quantisation
+    summary: Size of one output LSB; the register size fits range, frequency and quantisation, and the LSB fits the quantisation noise figure.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:output.quantisation]
+
+- section: "5.4.11.2"
+  heading: Data quantisation verification requirements
+  clauses:
+  - id: 5.4.11.2a
+    title: Data quantisation verified by test
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:output.quantisation]
+
+- section: "5.4.12"
+  heading: Failure detection efficiency
+
+- section: "5.4.12.1"
+  heading: Failure detection performance requirements
+  clauses:
+  - id: 5.4.12.1a
+    title: Failure detection coverage
+    summary: Share of failures detected in measurement mode, as a percentage.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:failure-detection.coverage]
+  - id: 5.4.12.1b
+    title: Envelope of degraded performance
+    summary: For failures that push performance beyond the specified values, the envelope of that degraded performance is stated.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:failure-detection.degraded-envelope]
+  - id: 5.4.12.1c
+    title: False alarm risk of failure detection
+    summary: Chance of a false failure alarm in measurement mode, as a percentage.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:failure-detection.false-alarm]
+
+- section: "5.4.12.2"
+  heading: Failure detection verification requirements
+  clauses:
+  - id: 5.4.12.2a
+    title: Failure detection verified by analysis
+    summary: A recommendation to verify the failure detection figures by analysis.
+    kind: verification
+    form: should
+    actor: supplier
+    verification: [analysis]
+    fulfilled_by: [metric:failure-detection.*]
+
+- section: "5.4.13"
+  heading: Stimulation
+
+- section: "5.4.13.1"
+  heading: Stimulation performance requirements
+  clauses:
+  - id: 5.4.13.1a
+    title: Stimulation performance
+    summary: The spec gives the performance of the stimulation function, for instance its resolution and its scale factor error.
+    kind: performance
+    form: shall
+    actor: customer
+    fulfilled_by: [metric:stimulation.resolution, metric:stimulation.scale-factor-error]
+
+- section: "5.4.13.2"
+  heading: Stimulation verification requirements
+  clauses:
+  - id: 5.4.13.2a
+    title: Stimulation performance verified by test
+    kind: verification
+    form: shall
+    actor: supplier
+    verification: [test]
+    fulfilled_by: [metric:stimulation.*]
+
+- section: "5.5"
+  heading: Functional and performance mathematical model
+  clauses:
+  - id: 5.5a
+    title: FMM on customer request
+    summary: The customer may ask the supplier for a time-domain functional and performance model of the gyro; the spec asks for it in a statement.
+    kind: general
+    form: may
+    actor: customer
+    fulfilled_by: [metric:statement]
+  - id: 5.5b
+    title: FMM follows the Annex A DRD
+    kind: general
+    form: shall
+    actor: supplier
+  - id: 5.5c
+    title: FMM represents the real performance
+    summary: For the specified motion profiles, the model reproduces how the actual sensor performs.
+    kind: performance
+    form: shall
+    actor: supplier
+  - id: 5.5d
+    title: FMM takes environmental parameters
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5e
+    title: FMM covers every specified error
+    summary: Each performance error named in the requirements appears in the model.
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f
+    title: Content of the FMM
+    summary: The model contains at least the items 5.5f.1 to 5.5f.14; a state machine may represent transients such as warm-up.
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.1
+    title: Stimuli
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.2
+    title: Projection into the reference frames
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.3
+    title: Measurement deadband
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.4
+    title: Anti-aliasing filter
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.5
+    title: Integration and sampling
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.6
+    title: Datation error
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.7
+    title: Delays
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.8
+    title: Misalignment and scale factor error
+    summary: With and without compensation.
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.9
+    title: Bias
+    summary: With and without compensation.
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.10
+    title: Bias dependence on the environment
+    summary: Including, where compensated, the effect of the error of the temperature measurement.
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.11
+    title: Scale factor dependence on the environment
+    summary: Including, where compensated, the effect of the error of the temperature measurement.
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.12
+    title: Noise model
+    summary: ARW, AWN, RRW, rate flicker and quantisation.
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.13
+    title: Saturation
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5f.14
+    title: Functional failures
+    summary: Such as degraded performance or frozen outputs.
+    kind: functional
+    form: shall
+    actor: supplier
+  - id: 5.5g
+    title: FMM parameters as single or nominal and worst-case values
+    kind: general
+    form: may
+    actor: supplier
+  - id: 5.5h
+    title: Naming convention for FMM parameters
+    summary: Parameters and variables of the model follow a defined naming convention.
+    kind: general
+    form: shall
+    actor: supplier
+  - id: 5.5i
+    title: FMM fidelity validated
+    summary: The model is shown to match the real time-domain behaviour of the sensor over the specified environment, with supplier-defined cases correlated with unit test results.
+    kind: verification
+    form: shall
+    actor: supplier
