@@ -2278,3 +2278,133 @@ sections:
     kind: verification
     form: shall
     actor: supplier
+
+- section: "A"
+  heading: Functional and performance mathematical model (FMM) description - DRD
+
+- section: "A.2"
+  heading: Expected response
+
+- section: "A.2.1"
+  heading: Scope and content
+
+- section: "A.2.1<1>"
+  heading: Introduction
+  clauses:
+  - id: A.2.1<1>a
+    title: Purpose and context of the FMM description
+    summary: The document says why it was written, what it is for and what it holds.
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<1>b
+    title: Open issues, assumptions and constraints
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<1>c
+    title: Model status and limitations
+    summary: A detailed account of how far the model goes and where it stops.
+    kind: DRD
+    form: shall
+    actor: supplier
+
+- section: "A.2.1<2>"
+  heading: Applicable and reference documents
+  clauses:
+  - id: A.2.1<2>a
+    title: Applicable and reference documents listed
+    kind: DRD
+    form: shall
+    actor: supplier
+
+- section: "A.2.1<3>"
+  heading: Definitions and abbreviations
+  clauses:
+  - id: A.2.1<3>a
+    title: Glossary and FMM-specific terms
+    summary: Names the glossary that applies and explains the terms and abbreviations particular to the model.
+    kind: DRD
+    form: shall
+    actor: supplier
+
+- section: "A.2.1<4>"
+  heading: Functional mathematical model (FMM)
+  clauses:
+  - id: A.2.1<4>a
+    title: Signal chain from inertial rate to outputs
+    summary: The document walks through each step from the true inertial angular rate to what the gyro outputs.
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<4>b
+    title: Minimum FMM outputs
+    summary: The model outputs at least the items A.2.1<4>b.1 and A.2.1<4>b.2.
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<4>b.1
+    title: Measured rate and its time
+    summary: The angular rate the gyro would deliver, with its date.
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<4>b.2
+    title: Health status
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<4>c
+    title: FMM outputs match the clause 4 outputs
+    summary: The model gives the gyro outputs of clause 4 that the sensor actually has.
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<4>d
+    title: FMM parameters documented
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<4>e
+    title: Modelling constraints and implementation issues
+    summary: States the limits of the modelling and the delicate points of implementing it, with their effect on performance.
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<4>f
+    title: Expected outputs for given input profiles
+    summary: Shows the time series the model is expected to produce for stated input profiles.
+    kind: DRD
+    form: shall
+    actor: supplier
+
+- section: "A.2.1<5>"
+  heading: Software tools
+  clauses:
+  - id: A.2.1<5>a
+    title: Development tools named
+    summary: The document names the software tools used to build the model.
+    kind: DRD
+    form: shall
+    actor: supplier
+
+- section: "A.2.1<6>"
+  heading: Files and lists
+  clauses:
+  - id: A.2.1<6>a
+    title: Attachments to the FMM description
+    summary: The items A.2.1<6>a.1 and A.2.1<6>a.2 come with the document.
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<6>a.1
+    title: List of delivered files
+    kind: DRD
+    form: shall
+    actor: supplier
+  - id: A.2.1<6>a.2
+    title: Source listings of the FMM
+    summary: Listings of the model sources, in the form the tools used give them.
+    kind: DRD
+    form: shall
+    actor: supplier
