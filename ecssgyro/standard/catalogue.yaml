@@ -26,7 +26,7 @@
 standard:
   id: ECSS-E-ST-60-21C
   title: Gyro terminology and performance specification
-  date: 2017-02-15
+  date: "2017-02-15"
 
 sections:
 - section: "4"
