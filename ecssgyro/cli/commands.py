@@ -4,6 +4,6 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import check, schema
+from ecssgyro.cli import check, clauses, schema
 
-MODULES: list[ModuleType] = [check, schema]
+MODULES: list[ModuleType] = [check, clauses, schema]

@@ -12,6 +12,7 @@ Each rule is a function from a `Review` to findings; `RULES` lists them in readi
 
 from __future__ import annotations
 
+import difflib
 import math
 import re
 from collections.abc import Callable, Iterator
@@ -113,13 +114,13 @@ def _anchor(references: tuple[Reference, ...]) -> PathKey:
     """Where a missing item would go: its section if the spec has one."""
     for reference in references:
         if reference.kind == "field":
-            return (reference.path.split(".")[0].split("[")[0],)
+            return (reference.path[0],)
     return ("requirements",)
 
 
 def _satisfied(reference: Reference, spec: Spec) -> bool:
     if reference.kind == "field":
-        return any(is_given(value) for value in _values_at(spec, reference.path))
+        return any(is_given(value) for value in _values_at(spec, reference.target))
     matching = [r for r in spec.requirements if fnmatchcase(r.metric, reference.target)]
     if reference.kind == "metric":
         return any(_has_limit(r) for r in matching)
@@ -210,8 +211,8 @@ def tailoring_entries(review: Review) -> Iterator[Finding]:
 
 
 def _clause_hint(clause_id: str) -> str:
-    close = catalogue().closest(clause_id)
-    return f"did you mean '{close}'?" if close else "list the clauses with `ecssgyro clauses`"
+    close = difflib.get_close_matches(clause_id, catalogue().ids(), n=1, cutoff=0.6)
+    return f"did you mean '{close[0]}'?" if close else "list the clauses with `ecssgyro clauses`"
 
 
 def requirement_identity(review: Review) -> Iterator[Finding]:
