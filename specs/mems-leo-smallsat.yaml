@@ -17,6 +17,7 @@ document:
 
 defaults:
   performance_type: 1-sigma
+  confidence_level: 68.27 %
   statistical_interpretation: mixed
   conditions: eol
   verification: [test]

@@ -182,8 +182,8 @@ class Timing(SpecModel):
     operation: list[Literal["synchronous", "continuous"]] | ToBeSpecified | None = _text(
         "Operation modes the unit offers (4.5.1e)."
     )
-    synchronisation_options: list[Literal["data-interface", "pulse"]] | ToBeSpecified | None = _text(
-        "Synchronisation signals offered in synchronous mode (4.5.1i)."
+    synchronisation_options: list[Literal["data-interface", "pulse"]] | ToBeSpecified | None = (
+        _text("Synchronisation signals offered in synchronous mode (4.5.1i).")
     )
     time_tag: TimeTag | ToBeSpecified | None = _text("Time tag of the output (4.5.1d).")
 
@@ -217,7 +217,9 @@ class Stimulation(SpecModel):
     acquisition_frequency: Frequency = Field(
         description="Customer real-time acquisition frequency (4.12.1c)."
     )
-    egse: bool | ToBeSpecified | None = _text("Whether the supplier provides an EGSE for test input (4.12.1d).")
+    egse: bool | ToBeSpecified | None = _text(
+        "Whether the supplier provides an EGSE for test input (4.12.1d)."
+    )
 
 
 class LifePhase(SpecModel):

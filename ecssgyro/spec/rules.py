@@ -97,7 +97,7 @@ def completeness(review: Review) -> Iterator[Finding]:
             continue
         if any(_satisfied(reference, spec) for reference in clause.fulfilled_by):
             continue
-        wanted = ", ".join(str(reference) for reference in clause.fulfilled_by)
+        wanted = " or ".join(describe(reference) for reference in clause.fulfilled_by)
         severity: Severity = "error" if clause.form == "shall" else "info"
         yield review.finding(
             severity,
@@ -108,6 +108,18 @@ def completeness(review: Review) -> Iterator[Finding]:
             key=True,
             hint=f"give {wanted}, or tailor {clause.id} out with a rationale",
         )
+
+
+def describe(reference: Reference) -> str:
+    """A reference in the words of a spec author."""
+    if reference.kind == "field":
+        return f"'{reference.target}'"
+    if reference.kind == "metric":
+        return f"a requirement with metric '{reference.target}'"
+    return (
+        f"'{reference.attribute}' on every '{reference.target}' requirement "
+        f"(or defaults.{reference.attribute})"
+    )
 
 
 def _anchor(references: tuple[Reference, ...]) -> PathKey:
@@ -211,7 +223,7 @@ def tailoring_entries(review: Review) -> Iterator[Finding]:
 
 
 def _clause_hint(clause_id: str) -> str:
-    close = difflib.get_close_matches(clause_id, catalogue().ids(), n=1, cutoff=0.6)
+    close = difflib.get_close_matches(clause_id, catalogue().ids, n=1, cutoff=0.6)
     return f"did you mean '{close[0]}'?" if close else "list the clauses with `ecssgyro clauses`"
 
 

@@ -1207,21 +1207,27 @@ sections:
     fulfilled_by: [metric:noise.psd-template, metric:noise.adev-template, metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp]
   - id: 5.4.3.2a.1
     title: One-sided PSD template
+    summary: One of the three alternative forms of 5.4.3.2a; the spec needs one of them, not all.
     kind: performance
     form: shall
     actor: customer
+    customer_specifies: false
     fulfilled_by: [metric:noise.psd-template]
   - id: 5.4.3.2a.2
     title: Allan deviation template
+    summary: One of the three alternative forms of 5.4.3.2a; the spec needs one of them, not all.
     kind: performance
     form: shall
     actor: customer
+    customer_specifies: false
     fulfilled_by: [metric:noise.adev-template]
   - id: 5.4.3.2a.3
     title: Noise contributors of 5.4.3.2b
+    summary: One of the three alternative forms of 5.4.3.2a; the spec needs one of them, not all.
     kind: performance
     form: shall
     actor: customer
+    customer_specifies: false
     fulfilled_by: [metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp]
   - id: 5.4.3.2b
     title: Noise coefficients met

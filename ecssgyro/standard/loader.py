@@ -152,8 +152,12 @@ def _clause(entry: _Entry, section: Section) -> Clause:
     customer_specifies = entry.flag("customer_specifies")
     if customer_specifies is None:
         customer_specifies = actor == "customer" and form == "shall"
-    if actor == "customer" and form == "shall" and not customer_specifies:
-        raise entry.error("a customer clause in the shall form is always for the spec to give")
+    alternative = "alternative" in entry.text("summary", required=False).lower()
+    if actor == "customer" and form == "shall" and not customer_specifies and not alternative:
+        raise entry.error(
+            "a customer clause in the shall form is for the spec to give",
+            "unless its summary says it is one alternative of its parent clause",
+        )
     if (actor == "customer" or customer_specifies) and not references:
         raise entry.error("the customer has to specify something here, but fulfilled_by is empty",
                           hint="add the field:, metric: or each: references that cover it")
