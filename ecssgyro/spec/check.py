@@ -33,6 +33,8 @@ def check_document(document: YamlDocument, path: Path) -> CheckResult:
     if spec is not None:
         review = Review(LoadedSpec(spec, document.source, path))
         findings = [finding for rule in RULES for finding in rule(review)]
+        gaps = {f.line for f in findings if f.code == "COMPLETENESS"}
+        findings = [f for f in findings if not (f.code == "TBS" and f.line in gaps)]
     ordered = sorted(
         findings,
         key=lambda f: (f.line or 0, f.column or 0, SEVERITY_ORDER[f.severity], f.code),

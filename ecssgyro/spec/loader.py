@@ -326,7 +326,11 @@ def validate_spec(document: YamlDocument) -> tuple[Spec | None, list[Finding]]:
     try:
         return Spec.model_validate(data), []
     except ValidationError as errors:
-        findings = [_finding_from_error(error, data, source) for error in errors.errors()]
+        findings = [
+            _finding_from_error(error, data, source)
+            for error in errors.errors()
+            if not _is_tbs_alternative(error)
+        ]
         return None, _unique(findings)
 
 
@@ -345,6 +349,16 @@ def load_spec(path: Path | str) -> LoadedSpec:
             hint=first.hint,
         )
     return LoadedSpec(spec, document.source, Path(path))
+
+
+def _is_tbs_alternative(error: Any) -> bool:
+    """The 'or TBS' branch of a union failing on a value that was never meant as TBS."""
+    expected = str(error.get("ctx", {}).get("expected", ""))
+    return (
+        error["type"] == "literal_error"
+        and expected == "'TBS'"
+        and not isinstance(error.get("input"), str)
+    )
 
 
 def _unique(findings: list[Finding]) -> list[Finding]:

@@ -103,7 +103,7 @@ def completeness(review: Review) -> Iterator[Finding]:
             severity,
             "COMPLETENESS",
             f"to be specified: {clause.title}",
-            path=_anchor(clause.fulfilled_by),
+            path=_anchor(clause.fulfilled_by, review),
             clause=clause.id,
             key=True,
             hint=f"give {wanted}, or tailor {clause.id} out with a rationale",
@@ -122,11 +122,19 @@ def describe(reference: Reference) -> str:
     )
 
 
-def _anchor(references: tuple[Reference, ...]) -> PathKey:
-    """Where a missing item would go: its section if the spec has one."""
+def _anchor(references: tuple[Reference, ...], review: Review) -> PathKey:
+    """Where a missing item is, or would go: the deepest part of its path the spec has."""
+    keys = review.loaded.source.keys
     for reference in references:
-        if reference.kind == "field":
-            return (reference.path[0],)
+        if reference.kind != "field":
+            continue
+        parts = reference.path
+        candidate: PathKey = tuple(parts[: parts.index("*")] if "*" in parts else parts)
+        while candidate and candidate not in keys:
+            candidate = candidate[:-1]
+        if candidate:
+            return candidate
+        return (parts[0],)
     return ("requirements",)
 
 

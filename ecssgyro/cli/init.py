@@ -1,0 +1,34 @@
+"""`ecssgyro init -o FILE`: start a spec with every customer item present and TBS."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from ecssgyro.errors import UsageError
+from ecssgyro.spec.draft import PRESETS, draft_text
+
+
+def init(
+    output: Path = typer.Option(..., "-o", "--output", help="The spec file to write."),
+    preset: str = typer.Option("blank", "--preset", help="blank, fog-geo or mems-leo."),
+    force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
+) -> None:
+    """Write a new spec: blank (every customer item TBS) or one of the example specs."""
+    if preset not in PRESETS:
+        choices = ", ".join(f"{name} ({what})" for name, what in PRESETS.items())
+        raise UsageError(f"unknown preset '{preset}'", hint=f"use one of: {choices}")
+    if output.exists() and not force:
+        raise UsageError(
+            f"{output} exists; not overwriting it",
+            hint="choose another file, or add --force to replace it",
+        )
+    if output.parent and not output.parent.exists():
+        raise UsageError(f"folder {output.parent} does not exist", hint="create it first")
+    output.write_text(draft_text(preset), encoding="utf-8")
+    typer.echo(f"wrote {output} ({PRESETS[preset]}); next: ecssgyro check {output}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("init")(init)
