@@ -60,7 +60,11 @@ def _blank() -> str:
     data: dict[str, Any] = {
         "ecssgyro": 1,
         "document": {"id": "TBS", "issue": "0.1", "title": "TBS", "customer": "TBS"},
-        "defaults": {"conditions": _CONDITION_SET, "verification": ["test"]},
+        "defaults": {
+            "performance_type": TBS,
+            "conditions": _CONDITION_SET,
+            "verification": ["test"],
+        },
     }
     requirements: list[tuple[Clause, dict[str, Any]]] = []
     counters: dict[str, int] = {}

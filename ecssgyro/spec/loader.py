@@ -326,10 +326,13 @@ def validate_spec(document: YamlDocument) -> tuple[Spec | None, list[Finding]]:
     try:
         return Spec.model_validate(data), []
     except ValidationError as errors:
+        details = errors.errors()
+        paths = [_data_path(error["loc"], data) for error in details]
+        crowded = {path for path in paths if paths.count(path) > 1}
         findings = [
             _finding_from_error(error, data, source)
-            for error in errors.errors()
-            if not _is_tbs_alternative(error)
+            for error, path in zip(details, paths, strict=True)
+            if not (_is_tbs_alternative(error) and (path in crowded or _not_text(error)))
         ]
         return None, _unique(findings)
 
@@ -352,13 +355,9 @@ def load_spec(path: Path | str) -> LoadedSpec:
 
 
 def _is_tbs_alternative(error: Any) -> bool:
-    """The 'or TBS' branch of a union failing on a value that was never meant as TBS."""
+    """The 'or TBS' branch of a union, failing beside the branch the user meant."""
     expected = str(error.get("ctx", {}).get("expected", ""))
-    return (
-        error["type"] == "literal_error"
-        and expected == "'TBS'"
-        and not isinstance(error.get("input"), str)
-    )
+    return error["type"] == "literal_error" and expected == "'TBS'"
 
 
 def _unique(findings: list[Finding]) -> list[Finding]:
@@ -449,16 +448,10 @@ def _data_path(loc: tuple[Any, ...], data: Any) -> PathKey:
         ):
             path.append(part)
             node = node[part]  # type: ignore[index]
-        elif (
-            isinstance(node, dict)
-            and isinstance(part, str)
-            and (
-                part in METRICS_BY_NAME
-                or part[:1].isupper()
-                or part in {"str", "list", "dict"}
-                or "[" in part
-                or part.startswith(("function-", "literal", "tagged-union"))
-            )
+        elif isinstance(part, str) and (
+            part.startswith(("function-", "literal[", "tagged-union", "list[", "dict["))
+            or part in {"str", "int", "float", "bool", "list", "dict"}
+            or (isinstance(node, dict) and (part in METRICS_BY_NAME or part[:1].isupper()))
         ):
             continue  # a union member's tag or a model name, not a key of the data
         else:
@@ -556,3 +549,7 @@ def _field_description(path: PathKey, data: Any) -> str | None:
         return None
     info = model.model_fields.get(str(path[-1]))
     return info.description if info else None
+
+
+def _not_text(error: Any) -> bool:
+    return not isinstance(error.get("input"), str)

@@ -464,8 +464,8 @@ def confidence_against_type(review: Review) -> Iterator[Finding]:
                 yield review.finding(
                     "error",
                     "CONS-CONFIDENCE-TYPE",
-                    f"{requirement.id}: a {kind} value is a {100 * implied:g} % bound, but the "
-                    f"confidence level asked is {100 * level:g} %",
+                    f"{requirement.id}: performance type {kind} means a {100 * implied:g} % bound, "
+                    f"but the confidence level asked is {100 * level:g} %",
                     path=("requirements", index),
                     hint="make the performance type and the confidence level agree (95 % is "
                     "2 sigma, 99.7 % is 3 sigma for a Gaussian)",
