@@ -19,7 +19,7 @@ demo: $(STAMP)
 	$(BIN)/ecssgyro clauses --summary
 
 lint: $(STAMP)
-	$(BIN)/ruff check ecssgyro tests benchmarks
+	$(BIN)/ruff check ecssgyro tests $(wildcard benchmarks)
 
 typecheck: $(STAMP)
 	$(BIN)/mypy --strict ecssgyro
