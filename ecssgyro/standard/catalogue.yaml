@@ -1230,7 +1230,7 @@ sections:
     form: shall
     actor: unit
     customer_specifies: true
-    fulfilled_by: [metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp]
+    fulfilled_by: [metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp, metric:noise.integrated, metric:noise.integrated-psd]
   - id: 5.4.3.2b.1
     title: Angular white noise at a sampling frequency
     summary: Largest angular white noise, for a sampling frequency the customer sets.

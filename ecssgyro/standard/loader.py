@@ -125,7 +125,7 @@ _CLAUSE_KEYS = {"id", "title", "summary", "kind", "form", "actor", "verification
                 "fulfilled_by", "customer_specifies"}
 
 
-def _clause(entry: _Entry, section: Section) -> Clause:
+def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> Clause:
     entry.only(_CLAUSE_KEYS)
     clause_id = entry.text("id")
     entry.what = f"clause {clause_id}"
@@ -149,6 +149,10 @@ def _clause(entry: _Entry, section: Section) -> Clause:
             references.append(parse_reference(str(text)))
         except CatalogueError as error:
             raise entry.error(error.message, error.hint) from None
+        reference = references[-1]
+        if reference.kind != "field" and not any(map(reference.matches_metric, metric_names)):
+            raise entry.error(f"{reference} names no metric of ecssgyro.spec.metrics",
+                              hint="use a metric name of METRICS exactly")
     customer_specifies = entry.flag("customer_specifies")
     if customer_specifies is None:
         customer_specifies = actor == "customer" and form == "shall"
@@ -172,21 +176,12 @@ def _clause(entry: _Entry, section: Section) -> Clause:
     )
 
 
-def _check_metrics(source: str, clauses: tuple[Clause, ...]) -> None:
-    """Every metric glob a reference names matches at least one metric of the metric table."""
+def _metric_names() -> tuple[str, ...]:
     # Imported here: ecssgyro.spec may one day import this package, never the other way round
     # at import time.
     from ecssgyro.spec.metrics import METRICS
 
-    names = [metric.name for metric in METRICS]
-    for clause in clauses:
-        for reference in clause.fulfilled_by:
-            if reference.kind != "field" and not any(map(reference.matches_metric, names)):
-                raise CatalogueError(
-                    f"clause {clause.id}: {reference} names no metric of ecssgyro.spec.metrics",
-                    where=Location(source),
-                    hint="use a metric name of METRICS exactly",
-                )
+    return tuple(metric.name for metric in METRICS)
 
 
 def load_catalogue(text: str, source: str = CATALOGUE_FILE) -> Catalogue:
@@ -198,6 +193,7 @@ def load_catalogue(text: str, source: str = CATALOGUE_FILE) -> Catalogue:
     sections: list[Section] = []
     clauses: list[Clause] = []
     seen: set[str] = set()
+    metric_names = _metric_names()
     for raw in top.items("sections"):
         entry = _Entry(source, raw, "section", top.line)
         entry.only({"section", "heading", "clauses"})
@@ -207,26 +203,23 @@ def load_catalogue(text: str, source: str = CATALOGUE_FILE) -> Catalogue:
             raise entry.error("listed twice")
         sections.append(section)
         for raw_clause in entry.items("clauses"):
-            clause = _clause(_Entry(source, raw_clause, "clause", entry.line), section)
+            clause_entry = _Entry(source, raw_clause, "clause", entry.line)
+            clause = _clause(clause_entry, section, metric_names)
             if clause.id in seen:
-                raise CatalogueError(f"clause {clause.id} listed twice", where=Location(source))
-            parent = clause.parent
-            if parent is not None and parent not in seen:
-                raise CatalogueError(f"clause {clause.id} comes before its parent {parent}",
-                                     where=Location(source))
+                raise clause_entry.error("listed twice")
+            if clause.parent is not None and clause.parent not in seen:
+                raise clause_entry.error(f"comes before its parent {clause.parent}")
             seen.add(clause.id)
             clauses.append(clause)
     if not clauses:
         raise top.error("no clauses")
-    catalogue = Catalogue(
+    return Catalogue(
         standard=standard.text("id"),
         title=standard.text("title"),
         date=standard.text("date"),
         clauses=tuple(clauses),
         sections=tuple(sections),
     )
-    _check_metrics(source, catalogue.clauses)
-    return catalogue
 
 
 def load_glossary(text: str, source: str = GLOSSARY_FILE) -> Glossary:
