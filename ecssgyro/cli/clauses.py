@@ -29,6 +29,7 @@ def _clause_json(clause: Clause) -> dict[str, Any]:
         "actor": clause.actor,
         "verification": list(clause.verification),
         "fulfilled_by": [str(reference) for reference in clause.fulfilled_by],
+        "alternative": clause.alternative,
         "customer_specifies": clause.customer_specifies,
     }
 

@@ -15,10 +15,22 @@
 #                       inspection (empty when it names none)
 #   fulfilled_by        spec references (docs/spec-vocabulary.md): field:<path>, metric:<name>,
 #                       each:<glob>:<attribute>; any one of them covers the clause
+#   alternative         a numbered item that is one option of an "either ... or" list
+#                       (4.9.1d.1 to .3, 5.4.3.2a.1 to .3): its lettered parent carries the
+#                       obligation, the item itself need not be in every spec
 #   customer_specifies  the spec must say something for this clause (else "to be specified").
-#                       Defaults to true for a customer clause in the shall form and to false
-#                       otherwise; set explicitly where a unit, supplier or joint clause leaves a
-#                       value for the customer to give (4.3.1a: the start-up duration).
+#                       Defaults to true for a customer clause in the shall form that is not an
+#                       alternative, and to false otherwise; set explicitly where a unit,
+#                       supplier or joint clause leaves a value for the customer to give
+#                       (4.3.1a: the start-up duration).
+#
+# How the fields were judged:
+#   kind follows what a clause asks, which is usually, not always, its section's kind
+#   (5.4.5.1d is a verification clause among general ones; 4.6.2d is a choice of frame).
+#   verification names a method only where the clause prescribes one: tested, measured or
+#   estimated from measurements is test, analysis is analysis; a clause that only asks for
+#   verification, agreement or a justification names none.
+#   "shall be specified" with no one named, in a spec-facing clause, is the customer's.
 # Entries sit under their section; an entry's section must be the one its id names.
 # Numbered steps of a measurement procedure (5.4.2.3.2d to f, 5.4.4.3j to l, 5.4.5.3c and d)
 # belong to their lettered clause and have no entries of their own.
@@ -263,7 +275,7 @@ sections:
     kind: functional
     form: shall
     actor: customer
-    fulfilled_by: [metric:synchronisation.delay, metric:datation.jitter]
+    fulfilled_by: [metric:synchronisation.delay]
   - id: 4.5.1i
     title: Choice of two synchronisation signals
     summary: In synchronous mode the unit lets the user pick the synchronisation source from the two options 4.5.1i.1 and 4.5.1i.2.
@@ -349,7 +361,7 @@ sections:
   - id: 4.6.2d
     title: Reference frame of the matrix
     summary: The customer chooses whether the matrix refers to the MRF or to the ARF.
-    kind: verification
+    kind: functional
     form: shall
     actor: customer
     fulfilled_by: [field:configuration.reference_frame]
@@ -498,6 +510,7 @@ sections:
     kind: functional
     form: shall
     actor: customer
+    alternative: true
     fulfilled_by: [metric:output.bandwidth]
   - id: 4.9.1d.2
     title: Bandwidth of the increment output
@@ -505,6 +518,7 @@ sections:
     kind: functional
     form: shall
     actor: customer
+    alternative: true
     fulfilled_by: [metric:output.bandwidth]
   - id: 4.9.1d.3
     title: Bandwidth of the cumulated increment output
@@ -512,6 +526,7 @@ sections:
     kind: functional
     form: shall
     actor: customer
+    alternative: true
     fulfilled_by: [metric:output.bandwidth]
 
 - section: "4.9.2"
@@ -1210,18 +1225,21 @@ sections:
     kind: performance
     form: shall
     actor: customer
+    alternative: true
     fulfilled_by: [metric:noise.psd-template]
   - id: 5.4.3.2a.2
     title: Allan deviation template
     kind: performance
     form: shall
     actor: customer
+    alternative: true
     fulfilled_by: [metric:noise.adev-template]
   - id: 5.4.3.2a.3
     title: Noise contributors of 5.4.3.2b
     kind: performance
     form: shall
     actor: customer
+    alternative: true
     fulfilled_by: [metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp]
   - id: 5.4.3.2b
     title: Noise coefficients met

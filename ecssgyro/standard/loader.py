@@ -29,6 +29,7 @@ from ecssgyro.standard.model import (
     Reference,
     Section,
     Term,
+    parent_of,
     parse_reference,
     section_of,
 )
@@ -40,7 +41,13 @@ _LINE = "__line__"
 _Choice = TypeVar("_Choice", bound=str)
 
 
-class _LineLoader(yaml.SafeLoader):
+try:  # libyaml's safe loader is ten times faster; both build only plain data
+    from yaml import CSafeLoader as _SafeLoader
+except ImportError:  # pragma: no cover - PyYAML built without libyaml
+    from yaml import SafeLoader as _SafeLoader  # type: ignore[assignment]
+
+
+class _LineLoader(_SafeLoader):
     """A safe loader that remembers the line of every mapping, for error messages."""
 
 
@@ -55,7 +62,7 @@ _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _map
 
 def _read(source: str, text: str) -> dict[str, Any]:
     try:
-        data = yaml.load(text, Loader=_LineLoader)  # a SafeLoader subclass
+        data = yaml.load(text, Loader=_LineLoader)  # a safe loader (subclass)
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = Location(source, mark.line + 1, mark.column + 1) if mark else Location(source)
@@ -122,7 +129,7 @@ class _Entry:
 
 
 _CLAUSE_KEYS = {"id", "title", "summary", "kind", "form", "actor", "verification",
-                "fulfilled_by", "customer_specifies"}
+                "fulfilled_by", "alternative", "customer_specifies"}
 
 
 def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> Clause:
@@ -153,11 +160,16 @@ def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> C
         if reference.kind != "field" and not any(map(reference.matches_metric, metric_names)):
             raise entry.error(f"{reference} names no metric of ecssgyro.spec.metrics",
                               hint="use a metric name of METRICS exactly")
+    alternative = bool(entry.flag("alternative"))
+    if alternative and parent_of(clause_id) is None:
+        raise entry.error("only a numbered item can be an alternative of its parent")
+    obliged = actor == "customer" and form == "shall" and not alternative
     customer_specifies = entry.flag("customer_specifies")
     if customer_specifies is None:
-        customer_specifies = actor == "customer" and form == "shall"
-    if actor == "customer" and form == "shall" and not customer_specifies:
-        raise entry.error("a customer clause in the shall form is always for the spec to give")
+        customer_specifies = obliged
+    if obliged and not customer_specifies:
+        raise entry.error("a customer clause in the shall form is always for the spec to give",
+                          hint="mark a numbered option of an 'or' list as alternative: true")
     if (actor == "customer" or customer_specifies) and not references:
         raise entry.error("the customer has to specify something here, but fulfilled_by is empty",
                           hint="add the field:, metric: or each: references that cover it")
@@ -172,6 +184,7 @@ def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> C
         actor=actor,
         verification=tuple(methods),
         fulfilled_by=tuple(references),
+        alternative=alternative,
         customer_specifies=customer_specifies,
     )
 

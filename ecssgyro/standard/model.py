@@ -142,6 +142,8 @@ class Clause:
     actor: Actor
     verification: tuple[Method, ...] = ()
     fulfilled_by: tuple[Reference, ...] = ()
+    #: One option of an "either ... or" list; the parent clause carries the obligation.
+    alternative: bool = False
     #: The spec has to give something for this clause, else it is "to be specified".
     customer_specifies: bool = False
 

@@ -57,7 +57,8 @@ def test_json_is_complete(capsys: pytest.CaptureFixture[str]) -> None:
         "id": "5.4.2.1a", "section": "5.4.2.1", "heading": "General requirements",
         "title": catalogue()["5.4.2.1a"].title, "summary": catalogue()["5.4.2.1a"].summary,
         "kind": "general", "form": "shall", "actor": "customer", "verification": [],
-        "fulfilled_by": ["each:bias.*:confidence_level"], "customer_specifies": True,
+        "fulfilled_by": ["each:bias.*:confidence_level"], "alternative": False,
+        "customer_specifies": True,
     }
 
 

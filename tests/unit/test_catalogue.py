@@ -295,7 +295,7 @@ def test_malformed_references_are_refused(text: str) -> None:
     ("4.2.1i", "both", "shall", "functional", ()),
     ("4.2.2a", "supplier", "shall", "verification", ("test",)),
     ("4.6.1a", "supplier", "shall", "functional", ()),
-    ("4.6.2d", "customer", "shall", "verification", ()),
+    ("4.6.2d", "customer", "shall", "functional", ()),
     ("4.13.2a", "both", "shall", "verification", ()),
     ("5.3b", "customer", "shall", "general", ()),
     ("5.4.2.2.2a", "customer", "shall", "performance", ()),
@@ -330,6 +330,18 @@ def test_customer_clauses_are_what_a_spec_has_to_give() -> None:
     assert {"4.2.1g", "4.3.1a", "4.5.1a", "4.13.1e", "5.3a.7", "5.4.3.2b.3", "5.4.9.1a"} <= given
     assert not given & {"5.5a", "5.4.8.2b", "4.2.1a", "5.2a"}   # optional or not the customer's
     assert all(c.form == "shall" for c in book.customer_clauses())
+
+
+def test_options_of_an_or_list_leave_the_obligation_to_their_parent() -> None:
+    book = catalogue()
+    alternatives = {c.id for c in book if c.alternative}
+    assert alternatives == {"4.9.1d.1", "4.9.1d.2", "4.9.1d.3",
+                            "5.4.3.2a.1", "5.4.3.2a.2", "5.4.3.2a.3"}
+    for clause_id in alternatives:
+        clause = book[clause_id]
+        assert not clause.customer_specifies and clause.fulfilled_by
+        assert book[clause.parent or ""].customer_specifies
+        assert set(clause.fulfilled_by) <= set(book[clause.parent or ""].fulfilled_by)
 
 
 def test_numbered_items_listed_in_the_brief_are_there() -> None:
@@ -428,6 +440,8 @@ def test_a_small_catalogue_loads() -> None:
     (("    title: A mode", "    title: ''"), "'title' is empty"),
     (("    form: shall", "    form: shall\n    customer_specifies: false"), "always for the spec"),
     (("    form: shall", "    form: shall\n    verification: [testing]"), "verification method"),
+    (("    form: shall", "    form: shall\n    alternative: true"), "only a numbered item"),
+    (("    form: shall", "    form: shall\n    alternative: yes please"), "not true or false"),
     (("sections:", "section:"), "did you mean 'sections'"),
     (("heading: Operating", "heading: [Operating"), "not valid YAML"),
 ])
