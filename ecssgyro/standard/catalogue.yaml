@@ -1814,7 +1814,7 @@ sections:
   - id: 5.4.6.2.1a
     title: Time tag with the output data
     summary: The output carries the internal time at which the inertial measurement was taken.
-    kind: performance
+    kind: functional
     form: shall
     actor: unit
     fulfilled_by: [field:timing.time_tag]
