@@ -66,7 +66,8 @@ def _read(source: str, text: str) -> dict[str, Any]:
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = Location(source, mark.line + 1, mark.column + 1) if mark else Location(source)
-        raise CatalogueError(f"not valid YAML: {error}", where=where) from None
+        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+        raise CatalogueError(f"not valid YAML: {problem}", where=where) from None
     if not isinstance(data, dict):
         raise CatalogueError("the top level is not a mapping", where=Location(source))
     return data
@@ -100,9 +101,10 @@ class _Entry:
             if required:
                 raise self.error(f"missing {key!r}")
             return ""
-        if isinstance(value, bool) or not isinstance(value, str | int | float):
-            raise self.error(f"{key!r} is not text")
-        text = str(value).strip()
+        if not isinstance(value, str):
+            # an unquoted 4.10 would read as the number 4.1: numbers are refused, not converted
+            raise self.error(f"{key!r} is not text", hint="quote it")
+        text = value.strip()
         if required and not text:
             raise self.error(f"{key!r} is empty")
         return text

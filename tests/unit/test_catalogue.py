@@ -451,6 +451,7 @@ def test_a_small_catalogue_loads() -> None:
     (("    form: shall", "    form: shall\n    alternative: true"), "only a numbered item"),
     (("    form: shall", "    form: shall\n    alternative: yes please"), "not true or false"),
     (("sections:", "section:"), "did you mean 'sections'"),
+    (('section: "4.2.1"', "section: 4.2"), "'section' is not text"),
     (("heading: Operating", "heading: [Operating"), "not valid YAML"),
 ])
 def test_a_malformed_catalogue_is_refused_with_its_line(
