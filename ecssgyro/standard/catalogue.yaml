@@ -880,24 +880,28 @@ sections:
     fulfilled_by: [field:conditions.*.radiation]
   - id: 5.3a.2
     title: Input rate limit and measurement ranges
+    summary: The largest input rate and the measurement range or ranges the figures hold over.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [field:conditions.*.input_range, field:conditions.*.measurement_ranges]
   - id: 5.3a.3
     title: Largest linear acceleration
+    summary: The largest linear acceleration under which the figures hold.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [field:conditions.*.max_linear_acceleration]
   - id: 5.3a.4
     title: Deadband limit
+    summary: The deadband limit assumed by the figures.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [field:conditions.*.deadband_limit]
   - id: 5.3a.5
     title: Launch loads
+    summary: The launch loads the unit sees before the figures apply.
     kind: general
     form: shall
     actor: customer
@@ -911,24 +915,28 @@ sections:
     fulfilled_by: [field:conditions.*.gravity_transition]
   - id: 5.3a.7
     title: Single event effects
+    summary: The single event effects the figures allow for.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [field:conditions.*.see]
   - id: 5.3a.8
     title: Warm-up effect
+    summary: How the warm-up of the unit enters the figures.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [field:conditions.*.warm_up_effect]
   - id: 5.3a.9
     title: Power line variation
+    summary: The variation of the supply line the figures allow for.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [field:conditions.*.power_line_variation]
   - id: 5.3a.10
     title: Ageing
+    summary: The ageing the figures allow for, up to end of life.
     kind: general
     form: shall
     actor: customer
@@ -959,6 +967,7 @@ sections:
   clauses:
   - id: 5.4.2.1a
     title: Confidence level of the bias
+    summary: Every bias requirement states the confidence level of its figure, its own or from the spec defaults.
     kind: general
     form: shall
     actor: customer
@@ -1192,12 +1201,14 @@ sections:
   clauses:
   - id: 5.4.3.1a
     title: Confidence level of the noise terms
+    summary: Every noise requirement states the confidence level of its figure, its own or from the spec defaults.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [each:noise.*:confidence_level]
   - id: 5.4.3.1b
     title: Statistical interpretation of the noise terms
+    summary: Temporal, ensemble or mixed, for every noise figure.
     kind: general
     form: shall
     actor: customer
@@ -1222,6 +1233,7 @@ sections:
     fulfilled_by: [metric:noise.psd-template, metric:noise.adev-template, metric:noise.awn, metric:noise.quantisation, metric:noise.arw, metric:noise.bias-instability, metric:noise.rrw, metric:noise.rate-ramp]
   - id: 5.4.3.2a.1
     title: One-sided PSD template
+    summary: A template of the one-sided rate PSD against frequency.
     kind: performance
     form: shall
     actor: customer
@@ -1229,6 +1241,7 @@ sections:
     fulfilled_by: [metric:noise.psd-template]
   - id: 5.4.3.2a.2
     title: Allan deviation template
+    summary: A template of the Allan deviation against cluster time.
     kind: performance
     form: shall
     actor: customer
@@ -1236,6 +1249,7 @@ sections:
     fulfilled_by: [metric:noise.adev-template]
   - id: 5.4.3.2a.3
     title: Noise contributors of 5.4.3.2b
+    summary: Separate maxima for the noise coefficients listed in 5.4.3.2b.
     kind: performance
     form: shall
     actor: customer
@@ -1259,6 +1273,7 @@ sections:
     fulfilled_by: [metric:noise.awn]
   - id: 5.4.3.2b.2
     title: Angle quantisation noise Q
+    summary: Largest angle quantisation noise coefficient.
     kind: performance
     form: shall
     actor: unit
@@ -1266,6 +1281,7 @@ sections:
     fulfilled_by: [metric:noise.quantisation]
   - id: 5.4.3.2b.3
     title: Angular random walk N
+    summary: Largest angular random walk coefficient (white rate noise).
     kind: performance
     form: shall
     actor: unit
@@ -1281,6 +1297,7 @@ sections:
     fulfilled_by: [metric:noise.bias-instability]
   - id: 5.4.3.2b.5
     title: Rate random walk K
+    summary: Largest rate random walk coefficient.
     kind: performance
     form: shall
     actor: unit
@@ -1288,6 +1305,7 @@ sections:
     fulfilled_by: [metric:noise.rrw]
   - id: 5.4.3.2b.6
     title: Rate ramp R
+    summary: Largest rate ramp coefficient.
     kind: performance
     form: shall
     actor: unit
@@ -1336,12 +1354,14 @@ sections:
   clauses:
   - id: 5.4.4.1a
     title: Confidence level of the scale factor error
+    summary: Every scale factor requirement states the confidence level of its figure, its own or from the spec defaults.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [each:scale-factor.*:confidence_level]
   - id: 5.4.4.1b
     title: Statistical interpretation of the scale factor error
+    summary: Temporal, ensemble or mixed, for every scale factor figure.
     kind: general
     form: shall
     actor: customer
@@ -1362,12 +1382,14 @@ sections:
   clauses:
   - id: 5.4.4.2.1a
     title: Compensated initial scale factor
+    summary: The nominal scale factor of the compensated output at the start, with the accuracy of 5.4.4.2.1c.
     kind: performance
     form: shall
     actor: customer
     fulfilled_by: [metric:scale-factor.compensated]
   - id: 5.4.4.2.1b
     title: Uncompensated initial scale factor
+    summary: The nominal scale factor of the raw output at the start, with the accuracy of 5.4.4.2.1c.
     kind: performance
     form: shall
     actor: customer
@@ -1417,6 +1439,7 @@ sections:
     fulfilled_by: [metric:scale-factor.repeatability.switch-on]
   - id: 5.4.4.2.3b
     title: Off and on durations of the switch-on test
+    summary: The switch-on repeatability figure states how long the unit stays off and then on.
     kind: performance
     form: shall
     actor: customer
@@ -1459,6 +1482,7 @@ sections:
   clauses:
   - id: 5.4.4.2.5a
     title: Scale factor change over the operating temperatures
+    summary: Scale factor variation across the whole operating temperature range, with its performance type.
     kind: performance
     form: shall
     actor: customer
@@ -1472,6 +1496,7 @@ sections:
     fulfilled_by: [metric:scale-factor.thermal-sensitivity]
   - id: 5.4.4.2.5c
     title: Operating temperature range for the scale factor
+    summary: The operating temperature range the scale factor figures refer to is given.
     kind: performance
     form: shall
     actor: customer
@@ -1592,6 +1617,7 @@ sections:
   clauses:
   - id: 5.4.5.1a
     title: Confidence level of the misalignment error
+    summary: Every alignment requirement states the confidence level of its figure, its own or from the spec defaults.
     kind: general
     form: shall
     actor: customer
@@ -1604,6 +1630,7 @@ sections:
     actor: both
   - id: 5.4.5.1c
     title: Statistical interpretation of the misalignment error
+    summary: Temporal, ensemble or mixed, for every alignment figure.
     kind: general
     form: shall
     actor: customer
@@ -1709,12 +1736,14 @@ sections:
   clauses:
   - id: 5.4.5.2.5a
     title: Absolute alignment change over the operating temperatures
+    summary: Variation of the axes relative to the MRF across the whole operating temperature range, with its performance type.
     kind: performance
     form: shall
     actor: customer
     fulfilled_by: [metric:misalignment.thermal-sensitivity.absolute]
   - id: 5.4.5.2.5b
     title: Relative alignment change over the operating temperatures
+    summary: Variation of the axes relative to one another across the whole operating temperature range, with its performance type.
     kind: performance
     form: shall
     actor: customer
@@ -1735,6 +1764,7 @@ sections:
     fulfilled_by: [metric:misalignment.thermal-sensitivity.relative]
   - id: 5.4.5.2.5e
     title: Operating temperature ranges for alignment
+    summary: The operating temperature ranges the alignment figures refer to are given.
     kind: performance
     form: shall
     actor: customer
@@ -1794,12 +1824,14 @@ sections:
   clauses:
   - id: 5.4.6.1a
     title: Confidence level of datation and latency
+    summary: Every datation, synchronisation and latency requirement states the confidence level of its figure.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [each:datation.*:confidence_level, each:synchronisation.*:confidence_level, each:latency.*:confidence_level]
   - id: 5.4.6.1b
     title: Statistical interpretation of datation and latency
+    summary: Temporal, ensemble or mixed, for every datation, synchronisation and latency figure.
     kind: general
     form: shall
     actor: customer
@@ -1820,6 +1852,7 @@ sections:
     fulfilled_by: [field:timing.time_tag]
   - id: 5.4.6.2.1b
     title: Time tag quantisation
+    summary: The smallest step of the time tag.
     kind: performance
     form: shall
     actor: customer
@@ -1855,12 +1888,14 @@ sections:
   clauses:
   - id: 5.4.6.2.3a
     title: Latency between data on the bus and the TM request
+    summary: Time between a measurement being ready on the bus and the arrival of the telemetry request.
     kind: performance
     form: shall
     actor: customer
     fulfilled_by: [metric:latency.tm-request]
   - id: 5.4.6.2.3b
     title: Latency from measurement date to bus availability
+    summary: Time from the date of a measurement to the moment it can be read on the bus.
     kind: performance
     form: shall
     actor: customer
@@ -1894,12 +1929,14 @@ sections:
   clauses:
   - id: 5.4.7.1a
     title: Confidence level of the start-up performance
+    summary: The start-up rate error figure states its confidence level.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [each:start-up.rate-error:confidence_level]
   - id: 5.4.7.1b
     title: Statistical interpretation of the start-up performance
+    summary: Temporal, ensemble or mixed, for the start-up rate error.
     kind: general
     form: shall
     actor: customer
@@ -1936,12 +1973,14 @@ sections:
   clauses:
   - id: 5.4.8.1a
     title: Confidence level of the warm-up performance
+    summary: The warm-up drift figure states its confidence level.
     kind: general
     form: shall
     actor: customer
     fulfilled_by: [each:warm-up.integrated-drift:confidence_level]
   - id: 5.4.8.1b
     title: Statistical interpretation of the warm-up performance
+    summary: Temporal, ensemble or mixed, for the warm-up drift.
     kind: general
     form: shall
     actor: customer
@@ -1952,6 +1991,7 @@ sections:
   clauses:
   - id: 5.4.8.2a
     title: Largest integrated drift during warm-up
+    summary: The angle accumulated from drift during the whole warm-up stays under a customer maximum.
     kind: performance
     form: shall
     actor: customer
@@ -1965,24 +2005,28 @@ sections:
     fulfilled_by: [metric:bias.*, metric:noise.*, metric:scale-factor.*, metric:misalignment.*]
   - id: 5.4.8.2b.1
     title: Bias during warm-up
+    summary: Bias figures of 5.4.2 that hold during warm-up.
     kind: performance
     form: may
     actor: customer
     fulfilled_by: [metric:bias.*]
   - id: 5.4.8.2b.2
     title: Noise during warm-up
+    summary: Noise figures of 5.4.3 that hold during warm-up.
     kind: performance
     form: may
     actor: customer
     fulfilled_by: [metric:noise.*]
   - id: 5.4.8.2b.3
     title: Scale factor error during warm-up
+    summary: Scale factor figures of 5.4.4 that hold during warm-up.
     kind: performance
     form: may
     actor: customer
     fulfilled_by: [metric:scale-factor.*]
   - id: 5.4.8.2b.4
     title: Misalignment during warm-up
+    summary: Alignment figures of 5.4.5 that hold during warm-up.
     kind: performance
     form: may
     actor: customer
@@ -2021,6 +2065,7 @@ sections:
   clauses:
   - id: 5.4.9.1a
     title: Measured output bandwidth
+    summary: The lowest bandwidth each output has to reach, as measured with sine inputs (5.4.9.2).
     kind: performance
     form: shall
     actor: customer

@@ -214,10 +214,9 @@ def test_titles_are_short_and_every_customer_clause_has_a_summary() -> None:
     for clause in catalogue():
         assert 2 <= len(clause.title) <= 72, clause.id
         assert not clause.title.endswith("."), clause.id
-    unexplained = [c.id for c in catalogue() if c.actor == "customer" and not c.parent
-                   and not c.summary and "Confidence level" not in c.title
-                   and "Statistical interpretation" not in c.title]
-    assert len(unexplained) <= 20, unexplained
+    unexplained = [c.id for c in catalogue()
+                   if (c.actor == "customer" or c.customer_specifies) and not c.summary]
+    assert not unexplained, f"customer clauses without a summary: {unexplained}"
 
 
 # --- references and metrics ----------------------------------------------------------------
