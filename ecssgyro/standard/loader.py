@@ -29,6 +29,7 @@ from ecssgyro.standard.model import (
     Reference,
     Section,
     Term,
+    parent_of,
     parse_reference,
     section_of,
 )
@@ -40,7 +41,13 @@ _LINE = "__line__"
 _Choice = TypeVar("_Choice", bound=str)
 
 
-class _LineLoader(yaml.SafeLoader):
+try:  # libyaml's safe loader is ten times faster; both build only plain data
+    from yaml import CSafeLoader as _SafeLoader
+except ImportError:  # pragma: no cover - PyYAML built without libyaml
+    from yaml import SafeLoader as _SafeLoader  # type: ignore[assignment]
+
+
+class _LineLoader(_SafeLoader):
     """A safe loader that remembers the line of every mapping, for error messages."""
 
 
@@ -55,11 +62,12 @@ _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _map
 
 def _read(source: str, text: str) -> dict[str, Any]:
     try:
-        data = yaml.load(text, Loader=_LineLoader)  # a SafeLoader subclass
+        data = yaml.load(text, Loader=_LineLoader)  # a safe loader (subclass)
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = Location(source, mark.line + 1, mark.column + 1) if mark else Location(source)
-        raise CatalogueError(f"not valid YAML: {error}", where=where) from None
+        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+        raise CatalogueError(f"not valid YAML: {problem}", where=where) from None
     if not isinstance(data, dict):
         raise CatalogueError("the top level is not a mapping", where=Location(source))
     return data
@@ -93,9 +101,10 @@ class _Entry:
             if required:
                 raise self.error(f"missing {key!r}")
             return ""
-        if isinstance(value, bool) or not isinstance(value, str | int | float):
-            raise self.error(f"{key!r} is not text")
-        text = str(value).strip()
+        if not isinstance(value, str):
+            # an unquoted 4.10 would read as the number 4.1: numbers are refused, not converted
+            raise self.error(f"{key!r} is not text", hint="quote it")
+        text = value.strip()
         if required and not text:
             raise self.error(f"{key!r} is empty")
         return text
@@ -122,10 +131,10 @@ class _Entry:
 
 
 _CLAUSE_KEYS = {"id", "title", "summary", "kind", "form", "actor", "verification",
-                "fulfilled_by", "customer_specifies"}
+                "fulfilled_by", "alternative", "customer_specifies"}
 
 
-def _clause(entry: _Entry, section: Section) -> Clause:
+def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> Clause:
     entry.only(_CLAUSE_KEYS)
     clause_id = entry.text("id")
     entry.what = f"clause {clause_id}"
@@ -149,15 +158,20 @@ def _clause(entry: _Entry, section: Section) -> Clause:
             references.append(parse_reference(str(text)))
         except CatalogueError as error:
             raise entry.error(error.message, error.hint) from None
+        reference = references[-1]
+        if reference.kind != "field" and not any(map(reference.matches_metric, metric_names)):
+            raise entry.error(f"{reference} names no metric of ecssgyro.spec.metrics",
+                              hint="use a metric name of METRICS exactly")
+    alternative = bool(entry.flag("alternative"))
+    if alternative and parent_of(clause_id) is None:
+        raise entry.error("only a numbered item can be an alternative of its parent")
+    obliged = actor == "customer" and form == "shall" and not alternative
     customer_specifies = entry.flag("customer_specifies")
     if customer_specifies is None:
-        customer_specifies = actor == "customer" and form == "shall"
-    alternative = "alternative" in entry.text("summary", required=False).lower()
-    if actor == "customer" and form == "shall" and not customer_specifies and not alternative:
-        raise entry.error(
-            "a customer clause in the shall form is for the spec to give",
-            "unless its summary says it is one alternative of its parent clause",
-        )
+        customer_specifies = obliged
+    if obliged and not customer_specifies:
+        raise entry.error("a customer clause in the shall form is always for the spec to give",
+                          hint="mark a numbered option of an 'or' list as alternative: true")
     if (actor == "customer" or customer_specifies) and not references:
         raise entry.error("the customer has to specify something here, but fulfilled_by is empty",
                           hint="add the field:, metric: or each: references that cover it")
@@ -172,25 +186,17 @@ def _clause(entry: _Entry, section: Section) -> Clause:
         actor=actor,
         verification=tuple(methods),
         fulfilled_by=tuple(references),
+        alternative=alternative,
         customer_specifies=customer_specifies,
     )
 
 
-def _check_metrics(source: str, clauses: tuple[Clause, ...]) -> None:
-    """Every metric glob a reference names matches at least one metric of the metric table."""
+def _metric_names() -> tuple[str, ...]:
     # Imported here: ecssgyro.spec may one day import this package, never the other way round
     # at import time.
     from ecssgyro.spec.metrics import METRICS
 
-    names = [metric.name for metric in METRICS]
-    for clause in clauses:
-        for reference in clause.fulfilled_by:
-            if reference.kind != "field" and not any(map(reference.matches_metric, names)):
-                raise CatalogueError(
-                    f"clause {clause.id}: {reference} names no metric of ecssgyro.spec.metrics",
-                    where=Location(source),
-                    hint="use a metric name of METRICS exactly",
-                )
+    return tuple(metric.name for metric in METRICS)
 
 
 def load_catalogue(text: str, source: str = CATALOGUE_FILE) -> Catalogue:
@@ -202,6 +208,7 @@ def load_catalogue(text: str, source: str = CATALOGUE_FILE) -> Catalogue:
     sections: list[Section] = []
     clauses: list[Clause] = []
     seen: set[str] = set()
+    metric_names = _metric_names()
     for raw in top.items("sections"):
         entry = _Entry(source, raw, "section", top.line)
         entry.only({"section", "heading", "clauses"})
@@ -211,26 +218,23 @@ def load_catalogue(text: str, source: str = CATALOGUE_FILE) -> Catalogue:
             raise entry.error("listed twice")
         sections.append(section)
         for raw_clause in entry.items("clauses"):
-            clause = _clause(_Entry(source, raw_clause, "clause", entry.line), section)
+            clause_entry = _Entry(source, raw_clause, "clause", entry.line)
+            clause = _clause(clause_entry, section, metric_names)
             if clause.id in seen:
-                raise CatalogueError(f"clause {clause.id} listed twice", where=Location(source))
-            parent = clause.parent
-            if parent is not None and parent not in seen:
-                raise CatalogueError(f"clause {clause.id} comes before its parent {parent}",
-                                     where=Location(source))
+                raise clause_entry.error("listed twice")
+            if clause.parent is not None and clause.parent not in seen:
+                raise clause_entry.error(f"comes before its parent {clause.parent}")
             seen.add(clause.id)
             clauses.append(clause)
     if not clauses:
         raise top.error("no clauses")
-    catalogue = Catalogue(
+    return Catalogue(
         standard=standard.text("id"),
         title=standard.text("title"),
         date=standard.text("date"),
         clauses=tuple(clauses),
         sections=tuple(sections),
     )
-    _check_metrics(source, catalogue.clauses)
-    return catalogue
 
 
 def load_glossary(text: str, source: str = GLOSSARY_FILE) -> Glossary:
