@@ -79,7 +79,8 @@ def _print_list(clauses: tuple[Clause, ...]) -> None:
         typer.echo(f"  {clause.id:<{width}}  {clause.actor:<8}  {clause.form:<6}  {spec:<4}  "
                    f"{clause.title}")
     given = sum(c.customer_specifies for c in clauses)
-    typer.echo(f"{len(clauses)} clauses; 'spec' marks the {given} a procurement spec has to give")
+    noun = "clause" if len(clauses) == 1 else "clauses"
+    typer.echo(f"{len(clauses)} {noun}; 'spec' marks the {given} a procurement spec has to give")
 
 
 def clauses_command(

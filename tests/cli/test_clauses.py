@@ -54,10 +54,17 @@ def test_json_is_complete(capsys: pytest.CaptureFixture[str]) -> None:
     assert [c["id"] for c in clauses] == list(catalogue().ids)
     entry = next(c for c in clauses if c["id"] == "5.4.2.1a")
     assert entry == {
-        "id": "5.4.2.1a", "section": "5.4.2.1", "heading": "General requirements",
-        "title": catalogue()["5.4.2.1a"].title, "summary": catalogue()["5.4.2.1a"].summary,
-        "kind": "general", "form": "shall", "actor": "customer", "verification": [],
-        "fulfilled_by": ["each:bias.*:confidence_level"], "alternative": False,
+        "id": "5.4.2.1a",
+        "section": "5.4.2.1",
+        "heading": "General requirements",
+        "title": catalogue()["5.4.2.1a"].title,
+        "summary": catalogue()["5.4.2.1a"].summary,
+        "kind": "general",
+        "form": "shall",
+        "actor": "customer",
+        "verification": [],
+        "fulfilled_by": ["each:bias.*:confidence_level"],
+        "alternative": False,
         "customer_specifies": True,
     }
 
@@ -75,8 +82,11 @@ def test_summary_counts_per_chapter_kind_actor_form(capsys: pytest.CaptureFixtur
     assert f"{len(book)} clauses, {len(book.customer_clauses())} for the spec to give" in out
     for heading in ("by chapter", "by kind", "by actor", "by form"):
         assert heading in out
-    counts = {" ".join(line.split()[:-1]): int(line.split()[-1])
-              for line in out.splitlines() if line.startswith("  ")}
+    counts = {
+        " ".join(line.split()[:-1]): int(line.split()[-1])
+        for line in out.splitlines()
+        if line.startswith("  ")
+    }
     assert counts["4 Functional requirements"] == len(book.in_section("4"))
     assert counts["should"] == sum(c.form == "should" for c in book)
     assert counts["customer"] == sum(c.actor == "customer" for c in book)

@@ -30,18 +30,28 @@ STANDARD_NAME = "ECSS-E-ST-60-21C.txt"
 
 #: Lettered clauses whose numbered items are the steps of one measurement procedure, not
 #: requirements of their own: the catalogue has the lettered clause only.
-PROCEDURES = frozenset({
-    "5.4.2.3.2d", "5.4.2.3.2e", "5.4.2.3.2f", "5.4.4.3j", "5.4.4.3k", "5.4.4.3l",
-    "5.4.5.3c", "5.4.5.3d",
-})
+PROCEDURES = frozenset(
+    {
+        "5.4.2.3.2d",
+        "5.4.2.3.2e",
+        "5.4.2.3.2f",
+        "5.4.4.3j",
+        "5.4.4.3k",
+        "5.4.4.3l",
+        "5.4.5.3c",
+        "5.4.5.3d",
+    }
+)
 
 
 def _standard_path() -> Path | None:
     override = os.environ.get("ECSSGYRO_STANDARD_TEXT")
     candidates = [Path(override)] if override else []
     # the main checkout sits beside shared/; a git worktree one level further down
-    candidates += [ROOT.parent / "shared" / STANDARD_NAME,
-                   ROOT.parent.parent / "shared" / STANDARD_NAME]
+    candidates += [
+        ROOT.parent / "shared" / STANDARD_NAME,
+        ROOT.parent.parent / "shared" / STANDARD_NAME,
+    ]
     return next((path for path in candidates if path.is_file()), None)
 
 
@@ -49,8 +59,10 @@ def _standard_path() -> Path | None:
 def standard_text() -> str:
     path = _standard_path()
     if path is None:
-        pytest.skip(f"the standard's text is absent: put it at {ROOT.parent / 'shared'}/"
-                    f"{STANDARD_NAME} or name it in ECSSGYRO_STANDARD_TEXT")
+        pytest.skip(
+            f"the standard's text is absent: put it at {ROOT.parent / 'shared'}/"
+            f"{STANDARD_NAME} or name it in ECSSGYRO_STANDARD_TEXT"
+        )
     return path.read_text(encoding="utf-8", errors="replace")
 
 
@@ -126,6 +138,7 @@ def _parent(clause_id: str) -> str | None:
 
 # --- completeness against the text ---------------------------------------------------------
 
+
 def test_the_text_parser_sees_every_letter_and_number_in_sequence(standard_text: str) -> None:
     """A guard on the parser itself: a and b and c, 1 and 2 and 3, with nothing skipped."""
     previous: dict[str, str] = {}
@@ -138,8 +151,10 @@ def test_the_text_parser_sees_every_letter_and_number_in_sequence(standard_text:
             key, value, first = f"{match['section']}{match['letter']}", match["item"], "1"
         else:
             key, value, first = match["section"], match["letter"], "a"
-        expected = first if key not in previous else (
-            str(int(previous[key]) + 1) if value.isdigit() else chr(ord(previous[key]) + 1)
+        expected = (
+            first
+            if key not in previous
+            else (str(int(previous[key]) + 1) if value.isdigit() else chr(ord(previous[key]) + 1))
         )
         assert value == expected, f"{clause_id}: expected item {expected} after {previous.get(key)}"
         previous[key] = value
@@ -172,7 +187,7 @@ def test_section_headings_are_the_standard_ones(standard_text: str) -> None:
     text_headings = {n: h for what, n, h in _walk(standard_text) if what == "heading"}
     book = catalogue()
     for section in book.sections:
-        if "." not in section.number:   # chapter and annex titles stand on lines of their own
+        if "." not in section.number:  # chapter and annex titles stand on lines of their own
             assert section.heading in standard_text, section
             continue
         assert text_headings.get(section.number) == section.heading, section.number
@@ -182,13 +197,14 @@ def test_section_headings_are_the_standard_ones(standard_text: str) -> None:
 
 # --- own words -----------------------------------------------------------------------------
 
+
 def _words(text: str) -> list[str]:
     return re.findall(r"[a-z0-9]+", text.lower())
 
 
 def _shingles(text: str, size: int = 10) -> set[str]:
     words = _words(text)
-    return {" ".join(words[i:i + size]) for i in range(len(words) - size + 1)}
+    return {" ".join(words[i : i + size]) for i in range(len(words) - size + 1)}
 
 
 def test_no_title_or_summary_repeats_the_standard(standard_text: str) -> None:
@@ -214,12 +230,16 @@ def test_titles_are_short_and_every_customer_clause_has_a_summary() -> None:
     for clause in catalogue():
         assert 2 <= len(clause.title) <= 72, clause.id
         assert not clause.title.endswith("."), clause.id
-    unexplained = [c.id for c in catalogue()
-                   if (c.actor == "customer" or c.customer_specifies) and not c.summary]
+    unexplained = [
+        c.id
+        for c in catalogue()
+        if (c.actor == "customer" or c.customer_specifies) and not c.summary
+    ]
     assert not unexplained, f"customer clauses without a summary: {unexplained}"
 
 
 # --- references and metrics ----------------------------------------------------------------
+
 
 def test_every_customer_clause_names_what_fulfils_it() -> None:
     for clause in catalogue():
@@ -270,17 +290,32 @@ def test_field_references_expose_their_path() -> None:
 def test_each_references_carry_glob_and_attribute() -> None:
     reference = parse_reference("each:bias.*:confidence_level")
     assert (reference.kind, reference.target, reference.attribute) == (
-        "each", "bias.*", "confidence_level")
+        "each",
+        "bias.*",
+        "confidence_level",
+    )
     assert reference.matches_metric("bias.repeatability.switch-on")
     assert not reference.matches_metric("noise.arw")
     with pytest.raises(ValueError):
         _ = reference.path
 
 
-@pytest.mark.parametrize("text", [
-    "", "field:", "field:Outputs", "field:a..b", "metric:", "metric:Bias", "each:bias.*",
-    "each:bias.*:", "each::confidence_level", "spec:bias", "field:a b",
-])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "",
+        "field:",
+        "field:Outputs",
+        "field:a..b",
+        "metric:",
+        "metric:Bias",
+        "each:bias.*",
+        "each:bias.*:",
+        "each::confidence_level",
+        "spec:bias",
+        "field:a b",
+    ],
+)
 def test_malformed_references_are_refused(text: str) -> None:
     with pytest.raises(CatalogueError, match="malformed reference"):
         parse_reference(text)
@@ -288,46 +323,61 @@ def test_malformed_references_are_refused(text: str) -> None:
 
 # --- precise facts the rest of the project relies on ---------------------------------------
 
-@pytest.mark.parametrize(("clause_id", "actor", "form", "kind", "methods"), [
-    ("4.2.1a", "unit", "shall", "functional", ()),
-    ("4.2.1g", "customer", "shall", "functional", ()),
-    ("4.2.1i", "both", "shall", "functional", ()),
-    ("4.2.2a", "supplier", "shall", "verification", ("test",)),
-    ("4.6.1a", "supplier", "shall", "functional", ()),
-    ("4.6.2d", "customer", "shall", "functional", ()),
-    ("4.13.2a", "both", "shall", "verification", ()),
-    ("4.5.1a", "unit", "shall", "functional", ()),
-    ("4.7.2a", "supplier", "shall", "verification", ("test",)),
-    ("5.1.2b", "both", "shall", "general", ()),
-    ("5.2k", "customer", "shall", "verification", ()),
-    ("5.3a.1(a)", "customer", "shall", "general", ()),
-    ("5.3b", "customer", "shall", "general", ()),
-    ("5.4.3.2b.3", "unit", "shall", "performance", ()),
-    ("5.4.5.1d", "supplier", "shall", "verification", ("test",)),
-    ("5.4.6.2.1a", "unit", "shall", "functional", ()),
-    ("5.4.2.2.2a", "customer", "shall", "performance", ()),
-    ("5.4.6.3a", "supplier", "should", "verification", ("analysis",)),
-    ("5.4.6.3b", "supplier", "may", "verification", ("test",)),
-    ("5.4.8.2b", "customer", "may", "performance", ()),
-    ("5.4.12.2a", "supplier", "should", "verification", ("analysis",)),
-    ("5.5a", "customer", "may", "general", ()),
-    ("5.5g", "supplier", "may", "general", ()),
-    ("A.2.1<4>b.1", "supplier", "shall", "DRD", ()),
-])
+
+@pytest.mark.parametrize(
+    ("clause_id", "actor", "form", "kind", "methods"),
+    [
+        ("4.2.1a", "unit", "shall", "functional", ()),
+        ("4.2.1g", "customer", "shall", "functional", ()),
+        ("4.2.1i", "both", "shall", "functional", ()),
+        ("4.2.2a", "supplier", "shall", "verification", ("test",)),
+        ("4.6.1a", "supplier", "shall", "functional", ()),
+        ("4.6.2d", "customer", "shall", "functional", ()),
+        ("4.13.2a", "both", "shall", "verification", ()),
+        ("4.5.1a", "unit", "shall", "functional", ()),
+        ("4.7.2a", "supplier", "shall", "verification", ("test",)),
+        ("5.1.2b", "both", "shall", "general", ()),
+        ("5.2k", "customer", "shall", "verification", ()),
+        ("5.3a.1(a)", "customer", "shall", "general", ()),
+        ("5.3b", "customer", "shall", "general", ()),
+        ("5.4.3.2b.3", "unit", "shall", "performance", ()),
+        ("5.4.5.1d", "supplier", "shall", "verification", ("test",)),
+        ("5.4.6.2.1a", "unit", "shall", "functional", ()),
+        ("5.4.2.2.2a", "customer", "shall", "performance", ()),
+        ("5.4.6.3a", "supplier", "should", "verification", ("analysis",)),
+        ("5.4.6.3b", "supplier", "may", "verification", ("test",)),
+        ("5.4.8.2b", "customer", "may", "performance", ()),
+        ("5.4.12.2a", "supplier", "should", "verification", ("analysis",)),
+        ("5.5a", "customer", "may", "general", ()),
+        ("5.5g", "supplier", "may", "general", ()),
+        ("A.2.1<4>b.1", "supplier", "shall", "DRD", ()),
+    ],
+)
 def test_actor_form_kind_and_method_of_key_clauses(
     clause_id: str, actor: str, form: str, kind: str, methods: tuple[str, ...]
 ) -> None:
     clause = catalogue()[clause_id]
     assert (clause.actor, clause.form, clause.kind, clause.verification) == (
-        actor, form, kind, methods)
+        actor,
+        form,
+        kind,
+        methods,
+    )
 
 
 def test_the_only_non_shall_clauses() -> None:
     forms = {c.id: c.form for c in catalogue() if c.form != "shall"}
     assert forms == {
-        "5.4.6.3a": "should", "5.4.6.3b": "may", "5.4.8.2b": "may", "5.4.8.2b.1": "may",
-        "5.4.8.2b.2": "may", "5.4.8.2b.3": "may", "5.4.8.2b.4": "may",
-        "5.4.12.2a": "should", "5.5a": "may", "5.5g": "may",
+        "5.4.6.3a": "should",
+        "5.4.6.3b": "may",
+        "5.4.8.2b": "may",
+        "5.4.8.2b.1": "may",
+        "5.4.8.2b.2": "may",
+        "5.4.8.2b.3": "may",
+        "5.4.8.2b.4": "may",
+        "5.4.12.2a": "should",
+        "5.5a": "may",
+        "5.5g": "may",
     }
 
 
@@ -335,15 +385,21 @@ def test_customer_clauses_are_what_a_spec_has_to_give() -> None:
     book = catalogue()
     given = {c.id for c in book.customer_clauses()}
     assert {"4.2.1g", "4.3.1a", "4.5.1a", "4.13.1e", "5.3a.7", "5.4.3.2b.3", "5.4.9.1a"} <= given
-    assert not given & {"5.5a", "5.4.8.2b", "4.2.1a", "5.2a"}   # optional or not the customer's
+    assert not given & {"5.5a", "5.4.8.2b", "4.2.1a", "5.2a"}  # optional or not the customer's
     assert all(c.form == "shall" for c in book.customer_clauses())
 
 
 def test_options_of_an_or_list_leave_the_obligation_to_their_parent() -> None:
     book = catalogue()
     alternatives = {c.id for c in book if c.alternative}
-    assert alternatives == {"4.9.1d.1", "4.9.1d.2", "4.9.1d.3",
-                            "5.4.3.2a.1", "5.4.3.2a.2", "5.4.3.2a.3"}
+    assert alternatives == {
+        "4.9.1d.1",
+        "4.9.1d.2",
+        "4.9.1d.3",
+        "5.4.3.2a.1",
+        "5.4.3.2a.2",
+        "5.4.3.2a.3",
+    }
     for clause_id in alternatives:
         clause = book[clause_id]
         assert not clause.customer_specifies and clause.fulfilled_by
@@ -353,17 +409,43 @@ def test_options_of_an_or_list_leave_the_obligation_to_their_parent() -> None:
 
 def test_numbered_items_listed_in_the_brief_are_there() -> None:
     book = catalogue()
-    counts = {parent: len(book.items_of(parent)) for parent in [
-        "4.2.1d", "4.5.1i", "4.8.1a", "4.9.1a", "4.9.1d", "5.3a", "5.3a.1", "5.4.3.2a",
-        "5.4.3.2b", "5.4.8.2b", "5.5f", "A.2.1<4>b", "A.2.1<6>a"]}
+    counts = {
+        parent: len(book.items_of(parent))
+        for parent in [
+            "4.2.1d",
+            "4.5.1i",
+            "4.8.1a",
+            "4.9.1a",
+            "4.9.1d",
+            "5.3a",
+            "5.3a.1",
+            "5.4.3.2a",
+            "5.4.3.2b",
+            "5.4.8.2b",
+            "5.5f",
+            "A.2.1<4>b",
+            "A.2.1<6>a",
+        ]
+    }
     assert counts == {
-        "4.2.1d": 4, "4.5.1i": 2, "4.8.1a": 2, "4.9.1a": 4, "4.9.1d": 3, "5.3a": 11,
-        "5.3a.1": 3, "5.4.3.2a": 3, "5.4.3.2b": 6, "5.4.8.2b": 4, "5.5f": 14,
-        "A.2.1<4>b": 2, "A.2.1<6>a": 2,
+        "4.2.1d": 4,
+        "4.5.1i": 2,
+        "4.8.1a": 2,
+        "4.9.1a": 4,
+        "4.9.1d": 3,
+        "5.3a": 11,
+        "5.3a.1": 3,
+        "5.4.3.2a": 3,
+        "5.4.3.2b": 6,
+        "5.4.8.2b": 4,
+        "5.5f": 14,
+        "A.2.1<4>b": 2,
+        "A.2.1<6>a": 2,
     }
 
 
 # --- the catalogue as a data structure -----------------------------------------------------
+
 
 def _natural_key(clause_id: str) -> tuple[object, ...]:
     match = CLAUSE_ID.match(clause_id)
@@ -392,10 +474,14 @@ def test_lookups() -> None:
         book["9.9z"]
     assert book.heading("5.4.2.2.3") == "Bias repeatability"
     assert {c.id for c in book.in_section("5.4.2.2.3")} == {
-        "5.4.2.2.3a", "5.4.2.2.3b", "5.4.2.2.3c", "5.4.2.2.3d"}
+        "5.4.2.2.3a",
+        "5.4.2.2.3b",
+        "5.4.2.2.3c",
+        "5.4.2.2.3d",
+    }
     assert all(c.id.startswith("5.4.2") for c in book.in_section("5.4.2"))
     assert book["5.3a.1(b)"].parent == "5.3a.1" and book["5.3a.1"].parent == "5.3a"
-    assert book is catalogue()     # read once
+    assert book is catalogue()  # read once
 
 
 def test_grep_is_case_insensitive_and_searches_references() -> None:
@@ -434,25 +520,34 @@ def test_a_small_catalogue_loads() -> None:
     assert book.ids == ("4.2.1a",) and book["4.2.1a"].customer_specifies
 
 
-@pytest.mark.parametrize(("change", "message"), [
-    (("    kind: functional", "    kind: functionnal"), "'kind' is 'functionnal'"),
-    (("    form: shall", "    from: shall"), "did you mean 'form'"),
-    (("    actor: customer", "    actor: vendor"), "'actor' is 'vendor'"),
-    (("[field:modes.transitions]", "[feld:modes]"), "malformed reference"),
-    (("[field:modes.transitions]", "[metric:bias.nonexistent]"), "names no metric"),
-    (("    fulfilled_by: [field:modes.transitions]\n", ""), "fulfilled_by is empty"),
-    (("  - id: 4.2.1a", "  - id: 4.2.2a"), "its id names 4.2.2"),
-    (("  - id: 4.2.1a", "  - id: 4.2.1"), "malformed clause id"),
-    (("  - id: 4.2.1a", "  - id: 4.2.1a.1"), "before its parent"),
-    (("    title: A mode", "    title: ''"), "'title' is empty"),
-    (("    form: shall", "    form: shall\n    customer_specifies: false"), "always for the spec"),
-    (("    form: shall", "    form: shall\n    verification: [testing]"), "verification method"),
-    (("    form: shall", "    form: shall\n    alternative: true"), "only a numbered item"),
-    (("    form: shall", "    form: shall\n    alternative: yes please"), "not true or false"),
-    (("sections:", "section:"), "did you mean 'sections'"),
-    (('section: "4.2.1"', "section: 4.2"), "'section' is not text"),
-    (("heading: Operating", "heading: [Operating"), "not valid YAML"),
-])
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (("    kind: functional", "    kind: functionnal"), "'kind' is 'functionnal'"),
+        (("    form: shall", "    from: shall"), "did you mean 'form'"),
+        (("    actor: customer", "    actor: vendor"), "'actor' is 'vendor'"),
+        (("[field:modes.transitions]", "[feld:modes]"), "malformed reference"),
+        (("[field:modes.transitions]", "[metric:bias.nonexistent]"), "names no metric"),
+        (("    fulfilled_by: [field:modes.transitions]\n", ""), "fulfilled_by is empty"),
+        (("  - id: 4.2.1a", "  - id: 4.2.2a"), "its id names 4.2.2"),
+        (("  - id: 4.2.1a", "  - id: 4.2.1"), "malformed clause id"),
+        (("  - id: 4.2.1a", "  - id: 4.2.1a.1"), "before its parent"),
+        (("    title: A mode", "    title: ''"), "'title' is empty"),
+        (
+            ("    form: shall", "    form: shall\n    customer_specifies: false"),
+            "always for the spec",
+        ),
+        (
+            ("    form: shall", "    form: shall\n    verification: [testing]"),
+            "verification method",
+        ),
+        (("    form: shall", "    form: shall\n    alternative: true"), "only a numbered item"),
+        (("    form: shall", "    form: shall\n    alternative: yes please"), "not true or false"),
+        (("sections:", "section:"), "did you mean 'sections'"),
+        (('section: "4.2.1"', "section: 4.2"), "'section' is not text"),
+        (("heading: Operating", "heading: [Operating"), "not valid YAML"),
+    ],
+)
 def test_a_malformed_catalogue_is_refused_with_its_line(
     change: tuple[str, str], message: str
 ) -> None:
@@ -465,7 +560,7 @@ def test_a_malformed_catalogue_is_refused_with_its_line(
 
 
 def test_a_clause_listed_twice_is_refused() -> None:
-    twice = _GOOD + _GOOD[_GOOD.index("  - id: 4.2.1a"):]
+    twice = _GOOD + _GOOD[_GOOD.index("  - id: 4.2.1a") :]
     with pytest.raises(CatalogueError, match="listed twice"):
         load_catalogue(twice, "bad.yaml")
 
@@ -481,15 +576,17 @@ def test_glossary_has_every_term_of_3_2(standard_text: str) -> None:
         if match := _TERM.match(line.strip()):
             term = match[2].strip(" *")
             abbreviation = re.search(r"\(([A-Z]+)\)$", term)
-            in_text[match[1]] = (re.sub(r"\s*\([A-Z]+\)$", "", term),
-                                 abbreviation[1] if abbreviation else None)
+            in_text[match[1]] = (
+                re.sub(r"\s*\([A-Z]+\)$", "", term),
+                abbreviation[1] if abbreviation else None,
+            )
     terms = {t.id: (t.term, t.abbreviation) for t in glossary().terms}
     assert terms == in_text
     assert [t.id for t in glossary().terms] == [f"3.2.{n}" for n in range(1, 35)]
 
 
 def test_glossary_has_every_abbreviation_of_3_3(standard_text: str) -> None:
-    table = standard_text[standard_text.index("## 3.3 Abbreviated terms"):]
+    table = standard_text[standard_text.index("## 3.3 Abbreviated terms") :]
     table = table[: table.index("Functional requirements")]
     in_text = set(re.findall(r"^(?:<b>)?([A-Za-z.]+?)(?:</b>)?\t", table, re.M)) - {"Abbreviation"}
     assert {a.abbreviation for a in glossary().abbreviations} == in_text
