@@ -9,6 +9,7 @@ from typing import Annotated, Any
 
 import typer
 
+from ecssgyro.spec.metrics import METRICS, Metric
 from ecssgyro.standard import Catalogue, Clause, catalogue
 
 
@@ -83,6 +84,35 @@ def _print_list(clauses: tuple[Clause, ...]) -> None:
     typer.echo(f"{len(clauses)} {noun}; 'spec' marks the {given} a procurement spec has to give")
 
 
+def _metric_json(metric: Metric) -> dict[str, Any]:
+    return {
+        "metric": metric.name,
+        "clause": metric.clause,
+        "also": list(metric.also),
+        "title": metric.title,
+        "limit": list(metric.dimensions),
+        "bound": metric.bound,
+        "required": list(metric.required),
+        "optional": list(metric.optional),
+    }
+
+
+def _print_metrics(grep: str | None, output: OutputFormat) -> None:
+    needle = (grep or "").lower()
+    chosen = [m for m in METRICS if needle in f"{m.name} {m.clause} {m.title}".lower()]
+    if output is OutputFormat.json:
+        typer.echo(json.dumps({"metrics": [_metric_json(m) for m in chosen]}, indent=2))
+        return
+    width = max((len(m.name) for m in chosen), default=0)
+    for metric in chosen:
+        limit = " or ".join(metric.dimensions) or "points/text"
+        extra = ", ".join((*metric.required, *(f"[{o}]" for o in metric.optional)))
+        typer.echo(f"  {metric.name:<{width}}  {metric.clause or '-':<11}  {metric.title}")
+        typer.echo(f"  {'':<{width}}  {'':<11}  limit: {limit} ({metric.bound} bound)"
+                   + (f"; with {extra}" if extra else ""))
+    typer.echo(f"{len(chosen)} metrics")
+
+
 def clauses_command(
     grep: Annotated[str | None, typer.Option(
         "--grep", metavar="TEXT",
@@ -94,8 +124,14 @@ def clauses_command(
     show_summary: Annotated[bool, typer.Option(
         "--summary", help="Count the clauses per chapter, kind, actor and form."
     )] = False,
+    show_metrics: Annotated[bool, typer.Option(
+        "--metrics", help="List the requirement metrics a spec can use, with their clauses."
+    )] = False,
 ) -> None:
     """List the clauses of ECSS-E-ST-60-21C: id, who acts, verbal form and our own title."""
+    if show_metrics:
+        _print_metrics(grep, output)
+        return
     book = catalogue()
     selected = book.grep(grep) if grep else book.clauses
     if output is OutputFormat.json:

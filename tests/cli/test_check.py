@@ -145,3 +145,11 @@ def test_committed_schemas_are_current(tmp_path: Path, root: Path) -> None:
         assert committed.read_text() == generated.read_text(), (
             f"run `make schemas`: {generated.name} is stale"
         )
+
+
+def test_clauses_lists_metrics_with_their_clause_and_dimension(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    assert main(["clauses", "--metrics", "--grep", "noise.arw", "--format", "json"]) == 0
+    (metric,) = json.loads(capsys.readouterr().out)["metrics"]
+    assert metric["clause"] == "5.4.3.2b.3" and metric["limit"] == ["angular random walk"]
