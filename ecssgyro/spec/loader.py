@@ -286,7 +286,7 @@ class _Builder:
                         where=self._where(key_node),
                         hint="keys are plain names",
                     )
-                key = str(self.constructor.construct_object(key_node))
+                key = str(self.build(key_node, (*path, "<key>")))
                 if key in result:
                     raise SpecError(
                         f"duplicate key '{key}'",

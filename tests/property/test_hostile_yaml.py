@@ -80,3 +80,10 @@ def test_yaml_like_text_never_crashes(text: str) -> None:
     except SpecError:
         return
     validate_spec(document)
+
+
+@pytest.mark.parametrize("text", ["!a <<: ", "!a key: 1", "? !!python/name:os.system\n: 1"])
+def test_tagged_keys_are_refused(text: str) -> None:
+    """Found by the fuzz test: a tag on a mapping key once escaped the tag check."""
+    with pytest.raises(SpecError):
+        parse_yaml(text.encode(), "tagged.yaml")
