@@ -1,0 +1,163 @@
+"""The results of a verification: one verdict per requirement and a status per clause.
+
+The results JSON is the one input of every report, so it carries everything a report shows
+(values in the spec's own units, limits, margins, justifications, evidence with file hashes,
+plot data) and what it traces back to (spec and campaign hashes, tool version). It holds no
+time stamp: the same inputs give byte-identical JSON.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+Verdict = Literal[
+    "compliant",
+    "partially-compliant",
+    "non-compliant",
+    "not-applicable",
+    "not-verified",
+    "to-be-specified",
+]
+
+#: Short forms used in tables (ECSS-E-ST-10-02 compliance words, plus the open states).
+VERDICT_ABBREVIATIONS: dict[str, str] = {
+    "compliant": "C",
+    "partially-compliant": "PC",
+    "non-compliant": "NC",
+    "not-applicable": "NA",
+    "not-verified": "NV",
+    "to-be-specified": "TBS",
+}
+
+#: Worst first: a clause takes the worst verdict of its requirements.
+VERDICT_ORDER: tuple[str, ...] = (
+    "non-compliant",
+    "to-be-specified",
+    "not-verified",
+    "partially-compliant",
+    "compliant",
+    "not-applicable",
+)
+
+
+class ResultModel(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Measured(ResultModel):
+    """A value with its uncertainty, in SI and as text in the user's unit."""
+
+    si: float = Field(description="Value in SI units (rad, s, rad/s, ...).")
+    text: str = Field(description="Value printed in the unit of the spec's limit.")
+    uncertainty_si: float | None = Field(None, description="Standard uncertainty, SI.")
+    uncertainty_text: str | None = Field(None, description="Uncertainty in the limit's unit.")
+
+
+class UnitValue(ResultModel):
+    """The value found for one unit of the ensemble."""
+
+    unit: str = Field(description="Unit serial.")
+    value: Measured = Field(description="Its value.")
+    records: list[str] = Field(default_factory=list, description="Record files used.")
+
+
+class RecordEvidence(ResultModel):
+    """A test record that a verdict rests on."""
+
+    file: str = Field(description="Record file, as the campaign names it.")
+    sha256: str = Field(description="SHA-256 of the file's bytes.")
+    unit: str = Field(description="Unit serial.")
+    role: str = Field(description="Campaign role of the record.")
+    kernel: str = Field(description="Analysis applied, e.g. 'allan.overlapping + noise_fit'.")
+    parameters: dict[str, Any] = Field(
+        default_factory=dict, description="Parameters such as T or the tau range, SI."
+    )
+
+
+class DocumentEvidence(ResultModel):
+    """A document a verdict by analysis, review of design or inspection rests on."""
+
+    document: str = Field(description="Document reference.")
+    issue: str = Field(description="Document issue.")
+    method: str = Field(description="analysis, review-of-design, inspection or test.")
+    responsible: str = Field(description="Responsible entity.")
+    declared: str | None = Field(None, description="Declared value or verdict.")
+
+
+class RequirementResult(ResultModel):
+    """The verdict on one requirement, with the values and evidence behind it."""
+
+    id: str = Field(description="Requirement id.")
+    clause: str = Field(description="Clause it traces to.")
+    metric: str = Field(description="Metric.")
+    title: str = Field(description="Title (the spec's, or the metric's).")
+    methods: list[str] = Field(description="Verification methods asked.")
+    verdict: Verdict = Field(description="Compliance verdict.")
+    justification: str = Field(description="Why this verdict; required for every non-C one.")
+    limit: str | None = Field(None, description="Limit as the spec wrote it.")
+    limit_si: float | None = Field(None, description="Limit in SI.")
+    bound: Literal["upper", "lower"] = Field("upper", description="Direction of the limit.")
+    measured: Measured | None = Field(None, description="Value compared with the limit.")
+    margin: Measured | None = Field(
+        None, description="Limit minus value for an upper bound, value minus limit for a lower."
+    )
+    margin_percent: float | None = Field(None, description="Margin as a percentage of the limit.")
+    performance_type: str | None = Field(None, description="max, 1-sigma, 95%, ...")
+    statistical_interpretation: str | None = Field(None, description="temporal, ensemble, mixed.")
+    confidence_level: float | None = Field(None, description="Confidence level, as a fraction.")
+    eol_allowance: Measured | None = Field(None, description="EOL allowances added, if any.")
+    worst_unit: str | None = Field(None, description="Serial of the worst-case unit (5.1.2a).")
+    per_unit: list[UnitValue] = Field(default_factory=list, description="Value of each unit.")
+    records: list[RecordEvidence] = Field(default_factory=list, description="Test evidence.")
+    documents: list[DocumentEvidence] = Field(
+        default_factory=list, description="Evidence by analysis, review or inspection."
+    )
+    plot: dict[str, Any] | None = Field(None, description="Data for the report's plot, SI.")
+
+
+class ClauseStatus(ResultModel):
+    """How one clause of the standard stands, rolled up from tailoring and requirements."""
+
+    id: str = Field(description="Clause id.")
+    title: str = Field(description="Our own title of the clause.")
+    actor: str = Field(description="customer, supplier, unit or both.")
+    tailoring: Literal["applicable", "modified", "not-applicable"] = Field(
+        description="Tailoring of the clause in the spec."
+    )
+    requirements: list[str] = Field(default_factory=list, description="Requirements tracing here.")
+    status: Verdict | Literal["no-requirement"] = Field(
+        description="Worst verdict of its requirements; 'no-requirement' when none traces here."
+    )
+    note: str | None = Field(None, description="Tailoring rationale or why the status.")
+
+
+class Source(ResultModel):
+    """An input file the results trace back to."""
+
+    path: str = Field(description="Path as given.")
+    sha256: str = Field(description="SHA-256 of its bytes.")
+    id: str | None = Field(None, description="Document id or campaign name.")
+    issue: str | None = Field(None, description="Document issue.")
+
+
+class Results(ResultModel):
+    """Everything `ecssgyro verify` found, the input of every report."""
+
+    format: Literal["ecssgyro-results/1"] = Field(
+        "ecssgyro-results/1", description="Version of this format."
+    )
+    tool: str = Field(description="Tool name and version that made it.")
+    standard: str = Field("ECSS-E-ST-60-21C", description="Standard verified against.")
+    spec: Source = Field(description="The procurement spec.")
+    campaign: Source = Field(description="The test campaign.")
+    summary: dict[str, int] = Field(description="Number of requirements per verdict.")
+    requirements: list[RequirementResult] = Field(description="One result per requirement.")
+    clauses: list[ClauseStatus] = Field(description="One status per clause of the standard.")
+
+    def requirement(self, requirement_id: str) -> RequirementResult:
+        for result in self.requirements:
+            if result.id == requirement_id:
+                return result
+        raise KeyError(requirement_id)
