@@ -1,0 +1,501 @@
+"""Bias estimators of clause 5.4.2.3: value over an observation time, repeatability,
+stability, maximum over life and sensitivities.
+
+A bias estimate is the mean output rate over T minus the rate applied on the sensing axis,
+Earth rate included (5.4.2.3.1); the same formula gives the compensated or the uncompensated
+bias depending on which output is passed. Rates in rad/s, times in s, temperatures in K.
+
+Uncertainty of a mean over T: the largest of ADEV(tau) * sqrt(tau / T) for tau up to T/8.
+For white rate noise every term equals N / sqrt(T), the exact standard error; for flicker or
+random walk the long-tau terms dominate, so the figure stays on the safe side.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from ecssgyro.analysis.common import (
+    FloatArray,
+    NoiseCheck,
+    Spread,
+    as_array,
+    broadcast,
+    line_fit,
+    noise_check,
+    same_length,
+    spread_of,
+)
+from ecssgyro.errors import AnalysisError
+
+#: Fewest samples a bias estimate accepts (its uncertainty needs ADEV up to T/8).
+MIN_SAMPLES = 16
+
+
+def sample_period(time: FloatArray, what: str = "the record") -> float:
+    """The median sampling interval of strictly increasing time stamps."""
+    if len(time) < 2:
+        raise AnalysisError(f"{what} has fewer than two samples")
+    steps = np.diff(time)
+    if np.any(steps <= 0):
+        raise AnalysisError(
+            f"time stamps of {what} do not increase strictly",
+            hint="sort the record by time and remove repeated samples",
+        )
+    return float(np.median(steps))
+
+
+def _overlapping_adev(
+    rate: FloatArray, period: float, clusters: npt.NDArray[np.int64]
+) -> FloatArray:
+    """Overlapping Allan deviation of a rate series at cluster sizes m (private, small).
+
+    Kept local so the bias estimators stand alone; the full ADEV module replaces it.
+    """
+    phase = np.concatenate([[0.0], np.cumsum(rate) * period])
+    out = np.empty(len(clusters))
+    for i, m in enumerate(clusters):
+        second = phase[2 * m :] - 2.0 * phase[m:-m] + phase[: -2 * m]
+        tau = m * period
+        out[i] = math.sqrt(float(np.mean(second**2)) / (2.0 * tau**2))
+    return out
+
+
+def _cluster_sizes(samples: int, largest: int) -> npt.NDArray[np.int64]:
+    sizes = np.unique(np.round(np.logspace(0, math.log10(max(largest, 1)), 40)).astype(np.int64))
+    return sizes[(sizes >= 1) & (sizes <= largest) & (2 * sizes < samples)]
+
+
+def mean_uncertainty(rate: FloatArray, period: float) -> float:
+    """1-sigma uncertainty of the mean of `rate` over the record (see module docstring)."""
+    n = len(rate)
+    clusters = _cluster_sizes(n, n // 8)
+    if len(clusters) == 0:
+        return float(np.std(rate, ddof=1) / math.sqrt(n)) if n > 1 else 0.0
+    adev = _overlapping_adev(rate - float(np.mean(rate)), period, clusters)
+    return float(np.max(adev * np.sqrt(clusters / n)))
+
+
+@dataclass(frozen=True)
+class BiasEstimate:
+    """One bias estimate over an observation time (5.4.2.3.1)."""
+
+    estimate: float
+    uncertainty: float
+    observation_time: float
+    start_time: float
+    samples: int
+    mean_output: float
+    mean_applied_rate: float
+    earth_rate: float
+    compensated: bool
+    noise: NoiseCheck | None
+
+
+def estimate_bias(
+    time: npt.ArrayLike,
+    rate: npt.ArrayLike,
+    *,
+    applied_rate: float | npt.ArrayLike = 0.0,
+    earth_rate: float = 0.0,
+    compensated: bool = False,
+    criterion: float | None = None,
+) -> BiasEstimate:
+    """Mean output minus applied rate minus Earth rate on the axis (5.4.2.3.1).
+
+    `compensated` only labels which output was given. `criterion` is the bias test criterion;
+    the result then says whether the noise part is under a third and a tenth of it.
+    """
+    t = as_array(time, "time")
+    omega = as_array(rate, "rate")
+    n = same_length(time=t, rate=omega)
+    if n < MIN_SAMPLES:
+        raise AnalysisError(
+            f"a bias estimate needs at least {MIN_SAMPLES} samples, got {n}",
+            hint="the test must contain a longer static run",
+        )
+    period = sample_period(t)
+    applied = broadcast(applied_rate, n, "applied_rate")
+    error = omega - applied
+    uncertainty = mean_uncertainty(error, period)
+    return BiasEstimate(
+        estimate=float(np.mean(error)) - earth_rate,
+        uncertainty=uncertainty,
+        observation_time=n * period,
+        start_time=float(t[0]),
+        samples=n,
+        mean_output=float(np.mean(omega)),
+        mean_applied_rate=float(np.mean(applied)),
+        earth_rate=earth_rate,
+        compensated=compensated,
+        noise=noise_check(uncertainty, criterion),
+    )
+
+
+@dataclass(frozen=True)
+class WindowedBias:
+    """Bias over consecutive windows of length T (5.4.2.2.2, 5.4.2.3.2f)."""
+
+    window: float
+    estimates: tuple[BiasEstimate, ...]
+    spread: Spread
+
+    @property
+    def values(self) -> FloatArray:
+        return np.array([e.estimate for e in self.estimates])
+
+    @property
+    def start_times(self) -> FloatArray:
+        return np.array([e.start_time for e in self.estimates])
+
+
+def bias_per_window(
+    time: npt.ArrayLike,
+    rate: npt.ArrayLike,
+    window: float,
+    *,
+    applied_rate: float | npt.ArrayLike = 0.0,
+    earth_rate: float = 0.0,
+    compensated: bool = False,
+    criterion: float | None = None,
+) -> WindowedBias:
+    """One bias estimate per whole window of `window` seconds; a partial tail is dropped."""
+    t = as_array(time, "time")
+    omega = as_array(rate, "rate")
+    n = same_length(time=t, rate=omega)
+    period = sample_period(t)
+    per_window = round(window / period)
+    if per_window < MIN_SAMPLES:
+        raise AnalysisError(
+            f"window {window:g} s holds {per_window} samples, fewer than {MIN_SAMPLES}",
+            hint="choose a longer window or sample faster",
+        )
+    count = n // per_window
+    if count < 1:
+        raise AnalysisError(
+            f"the record ({n * period:g} s) is shorter than one window ({window:g} s)",
+            hint="the test must last at least one observation time T",
+        )
+    applied = broadcast(applied_rate, n, "applied_rate")
+    estimates = tuple(
+        estimate_bias(
+            t[k * per_window : (k + 1) * per_window],
+            omega[k * per_window : (k + 1) * per_window],
+            applied_rate=applied[k * per_window : (k + 1) * per_window],
+            earth_rate=earth_rate,
+            compensated=compensated,
+            criterion=criterion,
+        )
+        for k in range(count)
+    )
+    spread = spread_of(
+        [e.estimate for e in estimates], [e.uncertainty for e in estimates], what="", at_least=1
+    )
+    return WindowedBias(window=per_window * period, estimates=estimates, spread=spread)
+
+
+@dataclass(frozen=True)
+class AdvisedObservationTime:
+    """The T at which the Allan deviation is lowest (5.4.2.1 note): the best bias estimate.
+
+    `reached_minimum` is False when the deviation still falls at the longest tau analysed
+    (T/9 of the record): then the record is too short to show the minimum and
+    `observation_time` is only a lower bound.
+    """
+
+    observation_time: float
+    minimum_adev: float
+    minimum_adev_uncertainty: float
+    reached_minimum: bool
+    taus: FloatArray
+    adevs: FloatArray
+
+
+def advised_observation_time(time: npt.ArrayLike, rate: npt.ArrayLike) -> AdvisedObservationTime:
+    """Scan the overlapping ADEV up to a ninth of the record and return its minimum."""
+    t = as_array(time, "time")
+    omega = as_array(rate, "rate")
+    n = same_length(time=t, rate=omega)
+    period = sample_period(t)
+    clusters = _cluster_sizes(n, n // 9)
+    if len(clusters) < 3:
+        raise AnalysisError(
+            f"{n} samples are too few to locate the Allan deviation minimum",
+            hint="the test must contain at least 27 samples, far more for a useful T",
+        )
+    adevs = _overlapping_adev(omega, period, clusters)
+    best = int(np.argmin(adevs))
+    taus = clusters * period
+    relative = 1.0 / math.sqrt(2.0 * (n * period / taus[best] - 1.0))
+    return AdvisedObservationTime(
+        observation_time=float(taus[best]),
+        minimum_adev=float(adevs[best]),
+        minimum_adev_uncertainty=float(adevs[best]) * relative,
+        reached_minimum=best < len(clusters) - 1,
+        taus=taus.astype(np.float64),
+        adevs=adevs,
+    )
+
+
+@dataclass(frozen=True)
+class BiasSpread:
+    """Repeatability or stability from a set of bias estimates (5.4.2.3.2d, f).
+
+    `estimate` is the peak to peak with its uncertainty; `spread` also gives the maximum
+    deviation from the mean and the 1-sigma, for the performance type the spec names.
+    """
+
+    kind: str
+    estimate: float
+    uncertainty: float
+    spread: Spread
+    noise: NoiseCheck | None
+
+
+def _spread_result(
+    kind: str, estimates: Sequence[BiasEstimate], criterion: float | None, what: str
+) -> BiasSpread:
+    spread = spread_of(
+        [e.estimate for e in estimates], [e.uncertainty for e in estimates], what=what
+    )
+    return BiasSpread(
+        kind=kind,
+        estimate=spread.peak_to_peak,
+        uncertainty=spread.peak_to_peak_uncertainty,
+        spread=spread,
+        noise=noise_check(spread.peak_to_peak_uncertainty, criterion),
+    )
+
+
+def switch_on_repeatability(
+    estimates: Sequence[BiasEstimate], *, criterion: float | None = None
+) -> BiasSpread:
+    """Switch-on to switch-on repeatability: one stabilised estimate per switch-on (5.4.2.3.2d)."""
+    return _spread_result(
+        "switch-on repeatability", estimates, criterion, "switch-on repeatability"
+    )
+
+
+def bias_stability(
+    estimates: Sequence[BiasEstimate], *, criterion: float | None = None
+) -> BiasSpread:
+    """Stability from estimates taken periodically over the specified period (5.4.2.3.2f)."""
+    return _spread_result("stability", estimates, criterion, "bias stability")
+
+
+@dataclass(frozen=True)
+class BiasChange:
+    """Repeatability before/after an environment: the change of bias (5.4.2.3.2e)."""
+
+    estimate: float
+    uncertainty: float
+    before: BiasEstimate
+    after: BiasEstimate
+    noise: NoiseCheck | None
+
+
+def environment_repeatability(
+    before: BiasEstimate, after: BiasEstimate, *, criterion: float | None = None
+) -> BiasChange:
+    """After minus before, both from stabilised runs around the environmental test."""
+    uncertainty = math.hypot(before.uncertainty, after.uncertainty)
+    return BiasChange(
+        estimate=after.estimate - before.estimate,
+        uncertainty=uncertainty,
+        before=before,
+        after=after,
+        noise=noise_check(uncertainty, criterion),
+    )
+
+
+@dataclass(frozen=True)
+class BiasMaximum:
+    """The largest bias magnitude over the life tests (5.4.2.2.4a)."""
+
+    estimate: float
+    uncertainty: float
+    index: int
+    estimates: FloatArray
+
+
+def maximum_over_life(estimates: Sequence[BiasEstimate]) -> BiasMaximum:
+    """Largest |bias| of every estimate over life, with that estimate's uncertainty."""
+    if len(estimates) == 0:
+        raise AnalysisError("the maximum over life needs at least one bias estimate")
+    values = np.array([e.estimate for e in estimates])
+    worst = int(np.argmax(np.abs(values)))
+    return BiasMaximum(
+        estimate=float(abs(values[worst])),
+        uncertainty=estimates[worst].uncertainty,
+        index=worst,
+        estimates=values,
+    )
+
+
+@dataclass(frozen=True)
+class BiasSensitivity:
+    """Slope of bias against an applied quantity, by weighted regression (5.4.2.3.2g, h).
+
+    `variation` is the bias change the slope predicts across the tested range.
+    """
+
+    quantity: str
+    estimate: float
+    uncertainty: float
+    intercept: float
+    applied: FloatArray
+    biases: FloatArray
+    bias_uncertainties: FloatArray
+    residuals: FloatArray
+    variation: float
+    noise: NoiseCheck | None
+
+
+def sensitivity(
+    applied: npt.ArrayLike,
+    estimates: Sequence[BiasEstimate],
+    *,
+    quantity: str,
+    criterion: float | None = None,
+    must_contain: str = "",
+) -> BiasSensitivity:
+    """Bias sensitivity to `quantity` from one bias estimate per applied level."""
+    x = as_array(applied, quantity)
+    biases = np.array([e.estimate for e in estimates], dtype=np.float64)
+    sigmas = np.array([e.uncertainty for e in estimates], dtype=np.float64)
+    same_length(applied=x, estimates=biases)
+    if len(x) < 2 or float(np.ptp(x)) == 0.0:
+        raise AnalysisError(
+            f"the {quantity} sensitivity needs bias estimates at two different {quantity} levels"
+            " at least",
+            hint=must_contain or f"the test must contain plateaus at several {quantity} levels",
+        )
+    fit = line_fit(x, biases, sigmas, what=f"the {quantity} sensitivity")
+    return BiasSensitivity(
+        quantity=quantity,
+        estimate=fit.slope,
+        uncertainty=fit.slope_uncertainty,
+        intercept=fit.intercept,
+        applied=x,
+        biases=biases,
+        bias_uncertainties=sigmas,
+        residuals=fit.residuals,
+        variation=abs(fit.slope) * float(np.ptp(x)),
+        noise=noise_check(fit.slope_uncertainty, criterion),
+    )
+
+
+def thermal_sensitivity(
+    temperatures: npt.ArrayLike,
+    estimates: Sequence[BiasEstimate],
+    *,
+    criterion: float | None = None,
+) -> BiasSensitivity:
+    """Bias against plateau temperature (5.4.2.2.5a, 5.4.2.3.2g), rad/s per K."""
+    return sensitivity(
+        temperatures,
+        estimates,
+        quantity="temperature",
+        criterion=criterion,
+        must_contain="the test must contain stabilised plateaus at two temperatures at least",
+    )
+
+
+def magnetic_sensitivity(
+    flux_densities: npt.ArrayLike,
+    estimates: Sequence[BiasEstimate],
+    *,
+    criterion: float | None = None,
+) -> BiasSensitivity:
+    """Bias against applied magnetic flux density (5.4.2.2.6a), rad/s per T."""
+    return sensitivity(
+        flux_densities, estimates, quantity="magnetic flux density", criterion=criterion
+    )
+
+
+def specific_force_sensitivity(
+    specific_forces: npt.ArrayLike,
+    estimates: Sequence[BiasEstimate],
+    *,
+    criterion: float | None = None,
+) -> BiasSensitivity:
+    """Bias against applied specific force (5.4.2.2.6b), rad/s per m/s^2."""
+    return sensitivity(specific_forces, estimates, quantity="specific force", criterion=criterion)
+
+
+def microvibration_sensitivity(
+    vibration_levels: npt.ArrayLike,
+    estimates: Sequence[BiasEstimate],
+    *,
+    criterion: float | None = None,
+) -> BiasSensitivity:
+    """Bias against micro-vibration level (5.4.2.2.6c), rad/s per unit of the level given."""
+    return sensitivity(
+        vibration_levels, estimates, quantity="micro-vibration level", criterion=criterion
+    )
+
+
+@dataclass(frozen=True)
+class TemperatureRamp:
+    """One temperature ramp run: gyro rate and temperature against time."""
+
+    time: FloatArray
+    rate: FloatArray
+    temperature: FloatArray
+    applied_rate: float = 0.0
+
+
+def gradient_sensitivity(
+    ramps: Sequence[TemperatureRamp],
+    *,
+    earth_rate: float = 0.0,
+    thermal_sensitivity: float = 0.0,
+    reference_temperature: float | None = None,
+    criterion: float | None = None,
+) -> BiasSensitivity:
+    """Bias against temperature slope from positive and negative ramps (5.4.2.3.2h).
+
+    Each ramp gives a mean bias and a fitted slope dT/dt; the part due to the mean
+    temperature is removed with `thermal_sensitivity` (from plateaus) before the regression
+    against the slope, so the result is in rad/s per K/s.
+    """
+    biases, slopes, temperatures = [], [], []
+    for ramp in ramps:
+        t = as_array(ramp.time, "time")
+        temperature = as_array(ramp.temperature, "temperature")
+        same_length(time=t, temperature=temperature)
+        estimate = estimate_bias(
+            t, ramp.rate, applied_rate=ramp.applied_rate, earth_rate=earth_rate
+        )
+        biases.append(estimate)
+        slopes.append(line_fit(t, temperature, what="a temperature ramp").slope)
+        temperatures.append(float(np.mean(temperature)))
+    slope_array = np.array(slopes)
+    if not (np.any(slope_array > 0) and np.any(slope_array < 0)):
+        raise AnalysisError(
+            "the thermal gradient sensitivity needs ramps of both signs",
+            hint="the test must contain at least one rising and one falling temperature ramp",
+        )
+    reference = (
+        float(np.mean(temperatures)) if reference_temperature is None else reference_temperature
+    )
+    corrected = [
+        BiasEstimate(
+            estimate=b.estimate - thermal_sensitivity * (temp - reference),
+            uncertainty=b.uncertainty,
+            observation_time=b.observation_time,
+            start_time=b.start_time,
+            samples=b.samples,
+            mean_output=b.mean_output,
+            mean_applied_rate=b.mean_applied_rate,
+            earth_rate=b.earth_rate,
+            compensated=b.compensated,
+            noise=None,
+        )
+        for b, temp in zip(biases, temperatures, strict=True)
+    ]
+    return sensitivity(slope_array, corrected, quantity="temperature rate", criterion=criterion)

@@ -1,0 +1,229 @@
+"""Pieces shared by the clause 5.4 estimators: input checks, weighted line fits, the spread of
+a set of estimates (repeatability, stability) and the noise-contribution check of 5.4.2.3.2b.
+
+Everything here is plain numpy on SI floats.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from ecssgyro.errors import AnalysisError
+
+FloatArray = npt.NDArray[np.float64]
+
+
+def as_array(values: npt.ArrayLike, name: str) -> FloatArray:
+    """A 1-D float array of finite values, or an AnalysisError naming the input."""
+    array = np.asarray(values, dtype=np.float64)
+    if array.ndim == 0:
+        array = array.reshape(1)
+    if array.ndim != 1:
+        raise AnalysisError(f"{name} must be one-dimensional, got shape {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise AnalysisError(
+            f"{name} contains NaN or infinite values", hint="remove or interpolate the bad samples"
+        )
+    return array
+
+
+def same_length(**arrays: FloatArray) -> int:
+    """The common length of the arrays, or an AnalysisError listing the lengths."""
+    lengths = {name: len(a) for name, a in arrays.items()}
+    if len(set(lengths.values())) > 1:
+        listed = ", ".join(f"{k}={v}" for k, v in lengths.items())
+        raise AnalysisError(f"inputs differ in length ({listed})", hint="pass one value per sample")
+    return next(iter(lengths.values()))
+
+
+def broadcast(value: float | npt.ArrayLike, length: int, name: str) -> FloatArray:
+    """A scalar repeated to `length`, or an array of that length."""
+    array = as_array(value, name)
+    if len(array) == 1:
+        return np.full(length, float(array[0]))
+    if len(array) != length:
+        raise AnalysisError(f"{name} has {len(array)} values for {length} samples")
+    return array
+
+
+@dataclass(frozen=True)
+class LineFit:
+    """y = slope * x + intercept by weighted least squares, with 1-sigma uncertainties.
+
+    The uncertainties come from the stated measurement uncertainties, inflated by the Birge
+    ratio sqrt(chi2 / dof) when the scatter of the points is larger than stated.
+    """
+
+    slope: float
+    intercept: float
+    slope_uncertainty: float
+    intercept_uncertainty: float
+    covariance: float
+    residuals: FloatArray
+    points: int
+
+
+def line_fit(
+    x: FloatArray, y: FloatArray, sigma: FloatArray | None = None, *, what: str = "the fit"
+) -> LineFit:
+    """Weighted straight-line fit; needs two distinct x values."""
+    n = same_length(x=x, y=y)
+    if n < 2 or float(np.ptp(x)) == 0.0:
+        raise AnalysisError(f"{what} needs at least two distinct values of the applied quantity")
+    if sigma is None or not np.any(sigma > 0):
+        weights = np.ones(n)
+        stated = False
+    else:
+        floor = float(np.min(sigma[sigma > 0]))
+        weights = 1.0 / np.maximum(sigma, floor) ** 2
+        stated = True
+    design = np.column_stack([x, np.ones(n)])
+    normal = design.T @ (design * weights[:, None])
+    covariance = np.linalg.inv(normal)
+    slope, intercept = covariance @ (design.T @ (weights * y))
+    residuals = y - (slope * x + intercept)
+    dof = n - 2
+    chi2 = float(np.sum(weights * residuals**2))
+    birge = chi2 / dof if dof > 0 else 0.0
+    # Stated uncertainties are only inflated, never shrunk; without them the scatter decides.
+    scale = max(1.0, birge) if stated else birge
+    covariance = covariance * scale
+    return LineFit(
+        slope=float(slope),
+        intercept=float(intercept),
+        slope_uncertainty=math.sqrt(max(covariance[0, 0], 0.0)),
+        intercept_uncertainty=math.sqrt(max(covariance[1, 1], 0.0)),
+        covariance=float(covariance[0, 1]),
+        residuals=residuals,
+        points=n,
+    )
+
+
+@dataclass(frozen=True)
+class Spread:
+    """How a set of estimates of one quantity varies: repeatability and stability.
+
+    The standard leaves the performance type to the customer (maximum, 1 sigma, 68 %,
+    peak to peak), so every form is given: `max_deviation` is the largest departure from the
+    mean, `sigma` the sample standard deviation, `peak_to_peak` the full excursion. The
+    uncertainty of the peak to peak is that of the difference of its two extreme estimates.
+    """
+
+    estimates: FloatArray
+    uncertainties: FloatArray
+    mean: float
+    max_deviation: float
+    sigma: float
+    peak_to_peak: float
+    peak_to_peak_uncertainty: float
+    max_abs: float
+
+    @property
+    def count(self) -> int:
+        return len(self.estimates)
+
+
+def spread_of(
+    estimates: Sequence[float] | FloatArray,
+    uncertainties: Sequence[float] | FloatArray | None = None,
+    *,
+    what: str,
+    at_least: int = 2,
+) -> Spread:
+    """The spread of `estimates`; `what` names the test for the error message."""
+    values = as_array(estimates, "estimates")
+    if len(values) < at_least:
+        raise AnalysisError(
+            f"{what} needs at least {at_least} estimates, got {len(values)}",
+            hint="the test must contain one estimate per run (switch-on, period, environment)",
+        )
+    sigmas = np.zeros_like(values) if uncertainties is None else as_array(uncertainties, "u")
+    same_length(estimates=values, uncertainties=sigmas)
+    mean = float(np.mean(values))
+    high, low = int(np.argmax(values)), int(np.argmin(values))
+    return Spread(
+        estimates=values,
+        uncertainties=sigmas,
+        mean=mean,
+        max_deviation=float(np.max(np.abs(values - mean))),
+        sigma=float(np.std(values, ddof=1)) if len(values) > 1 else 0.0,
+        peak_to_peak=float(values[high] - values[low]),
+        peak_to_peak_uncertainty=math.hypot(float(sigmas[high]), float(sigmas[low])),
+        max_abs=float(np.max(np.abs(values))),
+    )
+
+
+@dataclass(frozen=True)
+class NoiseCheck:
+    """5.4.2.3.2b note 1: the noise part of an estimate against the test criterion.
+
+    It must at least be under a third of the criterion and ideally under a tenth.
+    """
+
+    noise: float
+    criterion: float
+    below_third: bool
+    below_tenth: bool
+
+    @property
+    def ratio(self) -> float:
+        return self.noise / self.criterion
+
+
+def noise_check(noise: float, criterion: float | None) -> NoiseCheck | None:
+    """Compare an estimate's noise uncertainty with the criterion, if one was given."""
+    if criterion is None:
+        return None
+    if not criterion > 0:
+        raise AnalysisError(f"the test criterion must be positive, got {criterion}")
+    return NoiseCheck(
+        noise=noise,
+        criterion=criterion,
+        below_third=noise < criterion / 3.0,
+        below_tenth=noise < criterion / 10.0,
+    )
+
+
+def approximate_quantum(values: FloatArray, *, relative_tolerance: float = 1e-6) -> float:
+    """The largest step q of which every distinct value is an integer multiple (plus offset).
+
+    A float greatest common divisor of the gaps between distinct sorted values: used for the
+    data LSB (5.4.11) and the time-tag quantisation (5.4.6.2.1b). Returns 0.0 when the values
+    show no quantisation above the tolerance.
+    """
+    distinct = np.unique(values)
+    if len(distinct) < 2:
+        raise AnalysisError(
+            "the quantum cannot be seen in a constant output",
+            hint="the test must contain an output that changes by at least one step",
+        )
+    gaps = np.diff(distinct)
+    scale = float(np.max(np.abs(distinct)))
+    tolerance = max(relative_tolerance * scale, float(np.finfo(np.float64).eps) * 16 * scale)
+    quantum = float(np.min(gaps))
+    if quantum <= tolerance:
+        return 0.0
+    for gap in np.unique(np.round(gaps / tolerance)) * tolerance:
+        quantum = _float_gcd(quantum, float(gap), tolerance * 4)
+        if quantum <= tolerance * 4:
+            return 0.0
+    # Check: every gap is a near-integer multiple of the quantum.
+    multiples = gaps / quantum
+    if np.max(np.abs(multiples - np.round(multiples))) > 0.01:
+        return 0.0
+    return quantum
+
+
+def _float_gcd(a: float, b: float, tolerance: float) -> float:
+    a, b = max(a, b), min(a, b)
+    while b > tolerance:
+        remainder = math.fmod(a, b)
+        if b - remainder <= tolerance:
+            remainder = 0.0
+        a, b = b, remainder
+    return a
