@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import numpy.typing as npt
@@ -22,13 +22,17 @@ import numpy.typing as npt
 from ecssgyro.analysis.common import (
     FloatArray,
     NoiseCheck,
+    Sensitivity,
     Spread,
+    SpreadResult,
     as_array,
     broadcast,
     line_fit,
     noise_check,
+    regress_sensitivity,
     same_length,
     spread_of,
+    spread_result,
 )
 from ecssgyro.errors import AnalysisError
 
@@ -241,50 +245,29 @@ def advised_observation_time(time: npt.ArrayLike, rate: npt.ArrayLike) -> Advise
     )
 
 
-@dataclass(frozen=True)
-class BiasSpread:
-    """Repeatability or stability from a set of bias estimates (5.4.2.3.2d, f).
-
-    `estimate` is the peak to peak with its uncertainty; `spread` also gives the maximum
-    deviation from the mean and the 1-sigma, for the performance type the spec names.
-    """
-
-    kind: str
-    estimate: float
-    uncertainty: float
-    spread: Spread
-    noise: NoiseCheck | None
-
-
 def _spread_result(
-    kind: str, estimates: Sequence[BiasEstimate], criterion: float | None, what: str
-) -> BiasSpread:
-    spread = spread_of(
-        [e.estimate for e in estimates], [e.uncertainty for e in estimates], what=what
-    )
-    return BiasSpread(
-        kind=kind,
-        estimate=spread.peak_to_peak,
-        uncertainty=spread.peak_to_peak_uncertainty,
-        spread=spread,
-        noise=noise_check(spread.peak_to_peak_uncertainty, criterion),
+    kind: str, estimates: Sequence[BiasEstimate], criterion: float | None
+) -> SpreadResult:
+    return spread_result(
+        kind,
+        [e.estimate for e in estimates],
+        [e.uncertainty for e in estimates],
+        criterion=criterion,
     )
 
 
 def switch_on_repeatability(
     estimates: Sequence[BiasEstimate], *, criterion: float | None = None
-) -> BiasSpread:
+) -> SpreadResult:
     """Switch-on to switch-on repeatability: one stabilised estimate per switch-on (5.4.2.3.2d)."""
-    return _spread_result(
-        "switch-on repeatability", estimates, criterion, "switch-on repeatability"
-    )
+    return _spread_result("bias switch-on repeatability", estimates, criterion)
 
 
 def bias_stability(
     estimates: Sequence[BiasEstimate], *, criterion: float | None = None
-) -> BiasSpread:
+) -> SpreadResult:
     """Stability from estimates taken periodically over the specified period (5.4.2.3.2f)."""
-    return _spread_result("stability", estimates, criterion, "bias stability")
+    return _spread_result("bias stability", estimates, criterion)
 
 
 @dataclass(frozen=True)
@@ -336,25 +319,6 @@ def maximum_over_life(estimates: Sequence[BiasEstimate]) -> BiasMaximum:
     )
 
 
-@dataclass(frozen=True)
-class BiasSensitivity:
-    """Slope of bias against an applied quantity, by weighted regression (5.4.2.3.2g, h).
-
-    `variation` is the bias change the slope predicts across the tested range.
-    """
-
-    quantity: str
-    estimate: float
-    uncertainty: float
-    intercept: float
-    applied: FloatArray
-    biases: FloatArray
-    bias_uncertainties: FloatArray
-    residuals: FloatArray
-    variation: float
-    noise: NoiseCheck | None
-
-
 def sensitivity(
     applied: npt.ArrayLike,
     estimates: Sequence[BiasEstimate],
@@ -362,30 +326,15 @@ def sensitivity(
     quantity: str,
     criterion: float | None = None,
     must_contain: str = "",
-) -> BiasSensitivity:
-    """Bias sensitivity to `quantity` from one bias estimate per applied level."""
-    x = as_array(applied, quantity)
-    biases = np.array([e.estimate for e in estimates], dtype=np.float64)
-    sigmas = np.array([e.uncertainty for e in estimates], dtype=np.float64)
-    same_length(applied=x, estimates=biases)
-    if len(x) < 2 or float(np.ptp(x)) == 0.0:
-        raise AnalysisError(
-            f"the {quantity} sensitivity needs bias estimates at two different {quantity} levels"
-            " at least",
-            hint=must_contain or f"the test must contain plateaus at several {quantity} levels",
-        )
-    fit = line_fit(x, biases, sigmas, what=f"the {quantity} sensitivity")
-    return BiasSensitivity(
+) -> Sensitivity:
+    """Bias sensitivity to `quantity` from one bias estimate per applied level (5.4.2.3.2g)."""
+    return regress_sensitivity(
+        applied,
+        [e.estimate for e in estimates],
+        [e.uncertainty for e in estimates],
         quantity=quantity,
-        estimate=fit.slope,
-        uncertainty=fit.slope_uncertainty,
-        intercept=fit.intercept,
-        applied=x,
-        biases=biases,
-        bias_uncertainties=sigmas,
-        residuals=fit.residuals,
-        variation=abs(fit.slope) * float(np.ptp(x)),
-        noise=noise_check(fit.slope_uncertainty, criterion),
+        criterion=criterion,
+        must_contain=must_contain or f"the test must contain plateaus at several {quantity} levels",
     )
 
 
@@ -394,7 +343,7 @@ def thermal_sensitivity(
     estimates: Sequence[BiasEstimate],
     *,
     criterion: float | None = None,
-) -> BiasSensitivity:
+) -> Sensitivity:
     """Bias against plateau temperature (5.4.2.2.5a, 5.4.2.3.2g), rad/s per K."""
     return sensitivity(
         temperatures,
@@ -410,7 +359,7 @@ def magnetic_sensitivity(
     estimates: Sequence[BiasEstimate],
     *,
     criterion: float | None = None,
-) -> BiasSensitivity:
+) -> Sensitivity:
     """Bias against applied magnetic flux density (5.4.2.2.6a), rad/s per T."""
     return sensitivity(
         flux_densities, estimates, quantity="magnetic flux density", criterion=criterion
@@ -422,7 +371,7 @@ def specific_force_sensitivity(
     estimates: Sequence[BiasEstimate],
     *,
     criterion: float | None = None,
-) -> BiasSensitivity:
+) -> Sensitivity:
     """Bias against applied specific force (5.4.2.2.6b), rad/s per m/s^2."""
     return sensitivity(specific_forces, estimates, quantity="specific force", criterion=criterion)
 
@@ -432,7 +381,7 @@ def microvibration_sensitivity(
     estimates: Sequence[BiasEstimate],
     *,
     criterion: float | None = None,
-) -> BiasSensitivity:
+) -> Sensitivity:
     """Bias against micro-vibration level (5.4.2.2.6c), rad/s per unit of the level given."""
     return sensitivity(
         vibration_levels, estimates, quantity="micro-vibration level", criterion=criterion
@@ -456,7 +405,7 @@ def gradient_sensitivity(
     thermal_sensitivity: float = 0.0,
     reference_temperature: float | None = None,
     criterion: float | None = None,
-) -> BiasSensitivity:
+) -> Sensitivity:
     """Bias against temperature slope from positive and negative ramps (5.4.2.3.2h).
 
     Each ramp gives a mean bias and a fitted slope dT/dt; the part due to the mean
@@ -484,18 +433,7 @@ def gradient_sensitivity(
         float(np.mean(temperatures)) if reference_temperature is None else reference_temperature
     )
     corrected = [
-        BiasEstimate(
-            estimate=b.estimate - thermal_sensitivity * (temp - reference),
-            uncertainty=b.uncertainty,
-            observation_time=b.observation_time,
-            start_time=b.start_time,
-            samples=b.samples,
-            mean_output=b.mean_output,
-            mean_applied_rate=b.mean_applied_rate,
-            earth_rate=b.earth_rate,
-            compensated=b.compensated,
-            noise=None,
-        )
+        replace(b, estimate=b.estimate - thermal_sensitivity * (temp - reference), noise=None)
         for b, temp in zip(biases, temperatures, strict=True)
     ]
     return sensitivity(slope_array, corrected, quantity="temperature rate", criterion=criterion)

@@ -52,12 +52,43 @@ def broadcast(value: float | npt.ArrayLike, length: int, name: str) -> FloatArra
 
 
 @dataclass(frozen=True)
-class LineFit:
-    """y = slope * x + intercept by weighted least squares, with 1-sigma uncertainties.
+class LeastSquares:
+    """Weighted linear least squares y = design @ parameters, with the parameter covariance.
 
-    The uncertainties come from the stated measurement uncertainties, inflated by the Birge
-    ratio sqrt(chi2 / dof) when the scatter of the points is larger than stated.
+    With stated uncertainties the covariance is inflated by the Birge ratio chi2/dof when the
+    scatter is larger than stated (never shrunk); without them the scatter sets it.
     """
+
+    parameters: FloatArray
+    covariance: npt.NDArray[np.float64]
+    residuals: FloatArray
+
+
+def least_squares(
+    design: npt.NDArray[np.float64], y: FloatArray, sigma: FloatArray | None = None
+) -> LeastSquares:
+    """Solve the weighted normal equations; `sigma` are the 1-sigma errors of y."""
+    n, unknowns = design.shape
+    if sigma is None or float(np.max(sigma)) <= 1e-12 * float(np.max(np.abs(y))):
+        # No stated noise (or only round-off): every point weighs the same.
+        weights, stated = np.ones(n), False
+    else:
+        weights, stated = 1.0 / np.maximum(sigma, float(np.max(sigma)) * 1e-6) ** 2, True
+    normal = design.T @ (design * weights[:, None])
+    if np.linalg.matrix_rank(normal) < unknowns:
+        raise AnalysisError("the test positions do not determine every unknown of the fit")
+    covariance = np.linalg.inv(normal)
+    parameters = covariance @ (design.T @ (weights * y))
+    residuals = y - design @ parameters
+    dof = n - unknowns
+    birge = float(np.sum(weights * residuals**2)) / dof if dof > 0 else 0.0
+    scale = max(1.0, birge) if stated else birge
+    return LeastSquares(parameters, covariance * scale, residuals)
+
+
+@dataclass(frozen=True)
+class LineFit:
+    """y = slope * x + intercept by weighted least squares, with 1-sigma uncertainties."""
 
     slope: float
     intercept: float
@@ -75,31 +106,15 @@ def line_fit(
     n = same_length(x=x, y=y)
     if n < 2 or float(np.ptp(x)) == 0.0:
         raise AnalysisError(f"{what} needs at least two distinct values of the applied quantity")
-    if sigma is None or not np.any(sigma > 0):
-        weights = np.ones(n)
-        stated = False
-    else:
-        floor = float(np.min(sigma[sigma > 0]))
-        weights = 1.0 / np.maximum(sigma, floor) ** 2
-        stated = True
-    design = np.column_stack([x, np.ones(n)])
-    normal = design.T @ (design * weights[:, None])
-    covariance = np.linalg.inv(normal)
-    slope, intercept = covariance @ (design.T @ (weights * y))
-    residuals = y - (slope * x + intercept)
-    dof = n - 2
-    chi2 = float(np.sum(weights * residuals**2))
-    birge = chi2 / dof if dof > 0 else 0.0
-    # Stated uncertainties are only inflated, never shrunk; without them the scatter decides.
-    scale = max(1.0, birge) if stated else birge
-    covariance = covariance * scale
+    fit = least_squares(np.column_stack([x, np.ones(n)]), y, sigma)
+    covariance = fit.covariance
     return LineFit(
-        slope=float(slope),
-        intercept=float(intercept),
+        slope=float(fit.parameters[0]),
+        intercept=float(fit.parameters[1]),
         slope_uncertainty=math.sqrt(max(covariance[0, 0], 0.0)),
         intercept_uncertainty=math.sqrt(max(covariance[1, 1], 0.0)),
         covariance=float(covariance[0, 1]),
-        residuals=residuals,
+        residuals=fit.residuals,
         points=n,
     )
 
@@ -227,3 +242,90 @@ def _float_gcd(a: float, b: float, tolerance: float) -> float:
             remainder = 0.0
         a, b = b, remainder
     return a
+
+
+@dataclass(frozen=True)
+class SpreadResult:
+    """Repeatability or stability from a set of estimates (5.4.2.3.2d-f, 5.4.4.3j-l, 5.4.5.3c-d).
+
+    `estimate` is the peak to peak with its uncertainty; `spread` also gives the maximum
+    deviation from the mean and the 1-sigma, for the performance type the spec names.
+    """
+
+    kind: str
+    estimate: float
+    uncertainty: float
+    spread: Spread
+    noise: NoiseCheck | None
+
+
+def spread_result(
+    kind: str,
+    estimates: Sequence[float] | FloatArray,
+    uncertainties: Sequence[float] | FloatArray,
+    *,
+    criterion: float | None = None,
+) -> SpreadResult:
+    """Peak to peak of `estimates` as the headline, with the full spread alongside."""
+    spread = spread_of(estimates, uncertainties, what=kind)
+    return SpreadResult(
+        kind=kind,
+        estimate=spread.peak_to_peak,
+        uncertainty=spread.peak_to_peak_uncertainty,
+        spread=spread,
+        noise=noise_check(spread.peak_to_peak_uncertainty, criterion),
+    )
+
+
+@dataclass(frozen=True)
+class Sensitivity:
+    """Slope of an error against an applied quantity, by weighted regression.
+
+    `variation` is the change of the error the slope predicts across the tested range.
+    """
+
+    quantity: str
+    estimate: float
+    uncertainty: float
+    intercept: float
+    applied: FloatArray
+    values: FloatArray
+    value_uncertainties: FloatArray
+    residuals: FloatArray
+    variation: float
+    noise: NoiseCheck | None
+
+
+def regress_sensitivity(
+    applied: npt.ArrayLike,
+    values: Sequence[float] | FloatArray,
+    uncertainties: Sequence[float] | FloatArray,
+    *,
+    quantity: str,
+    must_contain: str,
+    criterion: float | None = None,
+) -> Sensitivity:
+    """Sensitivity to `quantity` from one estimate per applied level; two levels at least."""
+    x = as_array(applied, quantity)
+    y = as_array(values, "estimates")
+    sigmas = as_array(uncertainties, "uncertainties")
+    same_length(applied=x, estimates=y, uncertainties=sigmas)
+    if len(x) < 2 or float(np.ptp(x)) == 0.0:
+        raise AnalysisError(
+            f"the {quantity} sensitivity needs estimates at two different {quantity} levels"
+            " at least",
+            hint=must_contain,
+        )
+    fit = line_fit(x, y, sigmas, what=f"the {quantity} sensitivity")
+    return Sensitivity(
+        quantity=quantity,
+        estimate=fit.slope,
+        uncertainty=fit.slope_uncertainty,
+        intercept=fit.intercept,
+        applied=x,
+        values=y,
+        value_uncertainties=sigmas,
+        residuals=fit.residuals,
+        variation=abs(fit.slope) * float(np.ptp(x)),
+        noise=noise_check(fit.slope_uncertainty, criterion),
+    )
