@@ -204,7 +204,7 @@ def noise_check(noise: float, criterion: float | None) -> NoiseCheck | None:
     )
 
 
-def approximate_quantum(values: FloatArray, *, relative_tolerance: float = 1e-6) -> float:
+def approximate_quantum(values: FloatArray, *, relative_tolerance: float = 1e-12) -> float:
     """The largest step q of which every distinct value is an integer multiple (plus offset).
 
     A float greatest common divisor of the gaps between distinct sorted values: used for the
@@ -223,7 +223,7 @@ def approximate_quantum(values: FloatArray, *, relative_tolerance: float = 1e-6)
     quantum = float(np.min(gaps))
     if quantum <= tolerance:
         return 0.0
-    for gap in np.unique(np.round(gaps / tolerance)) * tolerance:
+    for gap in np.unique(gaps)[:256]:
         quantum = _float_gcd(quantum, float(gap), tolerance * 4)
         if quantum <= tolerance * 4:
             return 0.0
