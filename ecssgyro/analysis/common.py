@@ -234,6 +234,14 @@ def approximate_quantum(values: FloatArray, *, relative_tolerance: float = 1e-12
     return quantum
 
 
+def quantum_of(values: FloatArray, *, what: str, hint: str) -> tuple[float, float]:
+    """`approximate_quantum` with its uncertainty, or an AnalysisError when none is seen."""
+    quantum = approximate_quantum(values)
+    if quantum == 0.0:
+        raise AnalysisError(f"{what} show no quantisation step", hint=hint)
+    return quantum, 1e-12 * float(np.max(np.abs(values)))
+
+
 def _float_gcd(a: float, b: float, tolerance: float) -> float:
     a, b = max(a, b), min(a, b)
     while b > tolerance:

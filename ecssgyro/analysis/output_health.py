@@ -14,7 +14,7 @@ import numpy as np
 import numpy.typing as npt
 from scipy.stats import beta
 
-from ecssgyro.analysis.common import FloatArray, approximate_quantum, as_array, same_length
+from ecssgyro.analysis.common import FloatArray, as_array, quantum_of, same_length
 from ecssgyro.errors import AnalysisError
 
 IntArray = npt.NDArray[np.int64]
@@ -33,18 +33,12 @@ class DataQuantisation:
 def data_quantisation(output: npt.ArrayLike) -> DataQuantisation:
     """Estimate the LSB from the distinct output values; needs changes of a few LSB."""
     values = as_array(output, "output")
-    quantum = approximate_quantum(values)
-    if quantum == 0.0:
-        raise AnalysisError(
-            "the output shows no quantisation step",
-            hint="pass the raw output as the unit sends it, not a filtered or rescaled one",
-        )
-    return DataQuantisation(
-        estimate=quantum,
-        uncertainty=1e-12 * float(np.max(np.abs(values))),
-        distinct_values=len(np.unique(values)),
-        samples=len(values),
+    quantum, uncertainty = quantum_of(
+        values,
+        what="the output values",
+        hint="pass the raw output as the unit sends it, not a filtered or rescaled one",
     )
+    return DataQuantisation(quantum, uncertainty, len(np.unique(values)), len(values))
 
 
 @dataclass(frozen=True)

@@ -15,10 +15,10 @@ import numpy.typing as npt
 from ecssgyro.analysis.bias import mean_uncertainty, sample_period
 from ecssgyro.analysis.common import (
     FloatArray,
-    approximate_quantum,
     as_array,
     broadcast,
     line_fit,
+    quantum_of,
     same_length,
 )
 from ecssgyro.errors import AnalysisError
@@ -39,17 +39,10 @@ def time_tag_quantisation(time_tags: npt.ArrayLike) -> TimeTagQuantisation:
     """Largest step of which all tags are multiples; the tags must show some jitter or
     irregular spacing, otherwise only the sampling period is seen."""
     tags = as_array(time_tags, "time_tags")
-    quantum = approximate_quantum(tags)
-    if quantum == 0.0:
-        raise AnalysisError(
-            "the time tags show no quantisation",
-            hint="pass the raw time tag in seconds, as the unit counts it",
-        )
-    return TimeTagQuantisation(
-        estimate=quantum,
-        uncertainty=1e-12 * float(np.max(np.abs(tags))),
-        distinct_tags=len(np.unique(tags)),
+    quantum, uncertainty = quantum_of(
+        tags, what="the time tags", hint="pass the raw time tag in seconds, as the unit counts it"
     )
+    return TimeTagQuantisation(quantum, uncertainty, len(np.unique(tags)))
 
 
 @dataclass(frozen=True)

@@ -32,7 +32,7 @@ def test_lsb_survives_unit_conversion_from_csv() -> None:
 
 
 def test_unquantised_output_is_refused() -> None:
-    with pytest.raises(AnalysisError, match="no quantisation"):
+    with pytest.raises(AnalysisError, match="no quantisation step"):
         data_quantisation(np.random.default_rng(2).standard_normal(1000))
     with pytest.raises(AnalysisError, match="constant output"):
         data_quantisation(np.ones(10))
