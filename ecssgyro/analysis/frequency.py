@@ -199,6 +199,7 @@ class AntiAliasingCheck:
     template: AntiAliasingTemplate
     points: tuple[TemplatePoint, ...]
     source: str
+    notes: tuple[str, ...] = ()
 
     @property
     def passed(self) -> bool:
@@ -344,9 +345,19 @@ def check_declared_filter(
                 "the digital filter is declared at another sampling frequency than the template"
             )
         grid = np.linspace(template.filter_frequency * 1e-4, template.sampling_frequency / 2, 4000)
-        return check_response(
+        check = check_response(
             declared.response, template, source="digital b/a", overshoot_grid=grid
         )
+        stop = template.filter_frequency * template.stop_frequency_ratio
+        fs = template.sampling_frequency
+        if stop > fs / 2:
+            alias = abs(stop - fs * round(stop / fs))
+            note = (
+                f"{stop:g} Hz is above Fs/2: a filter running at Fs shows there its response at"
+                f" the alias {alias:g} Hz"
+            )
+            check = AntiAliasingCheck(check.template, check.points, check.source, (note,))
+        return check
     return check_response(declared.response, template, source=declared.label)
 
 
