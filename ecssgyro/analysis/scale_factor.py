@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 
 import numpy as np
 import numpy.typing as npt
@@ -73,6 +74,28 @@ def rate_from_increments(reference_time: npt.ArrayLike, increments: npt.ArrayLik
     return increment[1:] / intervals
 
 
+def constant_rate_segments(
+    applied_rate: npt.ArrayLike, *, min_samples: int = 16, settle: int = 0
+) -> list[slice]:
+    """Slices of a staircase record where the applied rate holds one value.
+
+    Consecutive samples belong together when their applied rates agree to 1e-9 of the
+    largest rate; `settle` samples are dropped at the start of each step (table
+    acceleration), and steps left with fewer than `min_samples` are skipped.
+    """
+    rates = as_array(applied_rate, "applied_rate")
+    if len(rates) == 0:
+        return []
+    tolerance = 1e-9 * float(np.max(np.abs(rates))) + 1e-15
+    breaks = np.flatnonzero(np.abs(np.diff(rates)) > tolerance) + 1
+    edges = np.concatenate([[0], breaks, [len(rates)]])
+    return [
+        slice(int(a) + settle, int(b))
+        for a, b in pairwise(edges)
+        if int(b) - int(a) - settle >= min_samples
+    ]
+
+
 @dataclass(frozen=True)
 class RunMean:
     """Mean output of one run over its whole revolutions."""
@@ -116,10 +139,25 @@ def run_mean(run: RateRun, *, whole_revolutions: bool = True) -> RunMean:
         revolutions = float(whole)
     weighted = output[1:]
     mean = float(np.sum(weighted * intervals) / np.sum(intervals))
+    noise = weighted
+    if whole_revolutions:
+        # The once- and twice-per-revolution terms (Earth rate and misalignment seen through
+        # the turning axes) cancel over whole revolutions: they are not noise of the mean.
+        angle = rate * elapsed[1:]
+        design = np.column_stack(
+            [
+                np.ones(len(angle)),
+                np.cos(angle),
+                np.sin(angle),
+                np.cos(2 * angle),
+                np.sin(2 * angle),
+            ]
+        )
+        noise = least_squares(design, weighted).residuals
     return RunMean(
         applied_rate=run.table_rate + run.earth_rate,
         measured_rate=mean,
-        uncertainty=mean_uncertainty(weighted, float(np.median(intervals))),
+        uncertainty=mean_uncertainty(noise, float(np.median(intervals))),
         duration=float(elapsed[-1]),
         revolutions=revolutions,
         samples=len(weighted),

@@ -4,6 +4,6 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import aa_filter
+from ecssgyro.cli import aa_filter, bias, misalignment, scale_factor
 
-MODULES: list[ModuleType] = [aa_filter]
+MODULES: list[ModuleType] = [aa_filter, bias, scale_factor, misalignment]

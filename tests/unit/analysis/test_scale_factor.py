@@ -177,3 +177,11 @@ def test_repeatability_stability_thermal() -> None:
     assert sens.estimate / 1e-6 == pytest.approx(1.0, rel=1e-3)  # ppm per K (1/(1+e) ~ e)
     with pytest.raises(AnalysisError, match="two temperatures"):
         thermal_sensitivity([293.15] * 3, fits)
+
+
+def test_constant_rate_segments() -> None:
+    from ecssgyro.analysis.scale_factor import constant_rate_segments
+
+    applied = np.concatenate([np.zeros(30), np.full(50, 0.1), np.full(5, 0.2), np.full(40, -0.1)])
+    segments = constant_rate_segments(applied, settle=2)
+    assert [(s.start, s.stop) for s in segments] == [(2, 30), (32, 80), (87, 125)]
