@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
 import typer
@@ -21,6 +21,15 @@ from ecssgyro.errors import AnalysisError, RecordError, UsageError
 from ecssgyro.units import from_si, si_value
 
 FORMATS = ("text", "json")
+
+#: Options every estimate command shares, declared once.
+Latitude = Annotated[str, typer.Option("--latitude", help="Site latitude, e.g. 43.6deg.")]
+Settle = Annotated[str, typer.Option("--settle", help="Time dropped at each rate step, e.g. 5s.")]
+TimeIsReference = Annotated[
+    bool, typer.Option("--time-is-reference", help="The time column is the facility clock.")
+]
+Column = Annotated[str | None, typer.Option("--column", help="Output column.")]
+Format = Annotated[str, typer.Option("--format", help="text or json.")]
 
 
 def check_format(output_format: str) -> None:

@@ -37,7 +37,7 @@ def register(app: typer.Typer) -> None:
     @app.command("bias")
     def bias(
         record_path: Annotated[Path, typer.Argument(metavar="RECORD", help="Static test record.")],
-        latitude: Annotated[str, typer.Option("--latitude", help="Site latitude, e.g. 43.6deg.")],
+        latitude: opts.Latitude,
         axis: Annotated[
             str, typer.Option("--axis", help="Input axis: up, north, ..., 'E,N,U' or az=..,el=..")
         ] = "up",
@@ -52,14 +52,14 @@ def register(app: typer.Typer) -> None:
             bool, typer.Option("--compensated", help="The output is the compensated one.")
         ] = False,
         unit: Annotated[str, typer.Option("--unit", help="Unit of the printed rates.")] = "deg/h",
-        column: Annotated[str | None, typer.Option("--column", help="Output column.")] = None,
+        column: opts.Column = None,
         input_unit: Annotated[
             str | None, typer.Option("--input-unit", help="Output unit of a bare .npy.")
         ] = None,
         sample_rate: Annotated[
             str | None, typer.Option("--sample-rate", help="Sample rate of a bare .npy.")
         ] = None,
-        output_format: Annotated[str, typer.Option("--format", help="text or json.")] = "text",
+        output_format: opts.Format = "text",
     ) -> int:
         """Bias of a static record over T, Earth rate removed (5.4.2.3.1)."""
         opts.check_format(output_format)

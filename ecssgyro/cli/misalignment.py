@@ -50,7 +50,7 @@ def register(app: typer.Typer) -> None:
             list[str],
             typer.Argument(metavar="x:RECORD|y:RECORD...", help="Runs for each orientation."),
         ],
-        latitude: Annotated[str, typer.Option("--latitude", help="Site latitude, e.g. 43.6deg.")],
+        latitude: opts.Latitude,
         table_axis: Annotated[
             str, typer.Option("--table-axis", help="Table axis in ENU: up, north, ...")
         ] = "up",
@@ -60,16 +60,11 @@ def register(app: typer.Typer) -> None:
         bias: Annotated[
             str | None, typer.Option("--bias", help="Known bias, needed with one rate only.")
         ] = None,
-        settle: Annotated[
-            str, typer.Option("--settle", help="Time dropped at each rate step, e.g. 5s.")
-        ] = "0s",
-        time_is_reference: Annotated[
-            bool,
-            typer.Option("--time-is-reference", help="The time column is the facility clock."),
-        ] = False,
+        settle: opts.Settle = "0s",
+        time_is_reference: opts.TimeIsReference = False,
         unit: Annotated[str, typer.Option("--unit", help="Unit of the printed angles.")] = "arcsec",
-        column: Annotated[str | None, typer.Option("--column", help="Output column.")] = None,
-        output_format: Annotated[str, typer.Option("--format", help="text or json.")] = "text",
+        column: opts.Column = None,
+        output_format: opts.Format = "text",
     ) -> int:
         """Misalignment projections and half-cone value (5.4.5.3, 3.2.27 note 3)."""
         opts.check_format(output_format)

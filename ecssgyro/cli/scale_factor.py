@@ -34,7 +34,7 @@ def register(app: typer.Typer) -> None:
         records: Annotated[
             list[Path], typer.Argument(metavar="RECORD...", help="Motion-table run records.")
         ],
-        latitude: Annotated[str, typer.Option("--latitude", help="Site latitude, e.g. 43.6deg.")],
+        latitude: opts.Latitude,
         axis: Annotated[
             str, typer.Option("--axis", help="Table axis = sensing axis, ENU: up, north, ...")
         ] = "up",
@@ -45,19 +45,14 @@ def register(app: typer.Typer) -> None:
             str | None,
             typer.Option("--criterion", help="Scale factor error criterion, e.g. 100ppm."),
         ] = None,
-        settle: Annotated[
-            str, typer.Option("--settle", help="Time dropped at each rate step, e.g. 5s.")
-        ] = "0s",
+        settle: opts.Settle = "0s",
         partial_revolutions: Annotated[
             bool,
             typer.Option("--partial-revolutions", help="Accept runs shorter than one revolution."),
         ] = False,
-        time_is_reference: Annotated[
-            bool,
-            typer.Option("--time-is-reference", help="The time column is the facility clock."),
-        ] = False,
-        column: Annotated[str | None, typer.Option("--column", help="Output column.")] = None,
-        output_format: Annotated[str, typer.Option("--format", help="text or json.")] = "text",
+        time_is_reference: opts.TimeIsReference = False,
+        column: opts.Column = None,
+        output_format: opts.Format = "text",
     ) -> int:
         """Scale factor, its error in ppm and the non-linearity (5.4.4.3)."""
         opts.check_format(output_format)
