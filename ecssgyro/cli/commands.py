@@ -4,6 +4,16 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import check, clauses, init, noise, schema
+from ecssgyro.cli import aa_filter, bias, check, clauses, init, misalignment, noise, schema, scale_factor
 
-MODULES: list[ModuleType] = [check, clauses, init, schema, noise]
+MODULES: list[ModuleType] = [
+    check,
+    clauses,
+    init,
+    schema,
+    noise,
+    bias,
+    scale_factor,
+    misalignment,
+    aa_filter,
+]
