@@ -1,0 +1,443 @@
+"""The FMM from inertial rate to outputs (5.5, Annex A.2.1<4>a): the stages strung together.
+
+For one unit and one profile, on an internal grid M times finer than the output grid:
+
+1. render the profile: inertial rate in the reference frame, table rate, temperature;
+2. run the mode state machine on the profile's commands;
+3. per sensing axis: project on the real (misaligned) axis, apply the deadband, the scale
+   factor error, the bias, the noise, the stimulation (test mode), the input-range
+   saturation and the delay;
+4. raw path: integrate over each output interval; filtered path: the anti-aliasing filter,
+   read at the end of each interval;
+5. cumulate the angle (restarting at each start-up), add angular white noise, quantise the
+   cumulated angle, difference it back into increments;
+6. failures (frozen, degraded, invalid, health bits), validity, datation, temperature output.
+
+Everything is vectorised numpy; random draws come from generators keyed by
+(seed, unit, purpose), so the same seed gives the same records.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import zlib
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from ecssgyro.sim import chain, noise
+from ecssgyro.sim.ensemble import AxisParameters, UnitParameters, unit_rng
+from ecssgyro.sim.modes import (
+    INVALIDATING,
+    VALID_MODES,
+    Health,
+    Mode,
+    ModeSamples,
+    sample,
+    timeline,
+)
+from ecssgyro.sim.parameters import GyroModel
+from ecssgyro.sim.profiles import Failure, Profile, Rendered, render
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+BoolArray = npt.NDArray[np.bool_]
+
+#: Streams of random draws, so that adding one term never changes another's draws.
+_STREAM_NOISE, _STREAM_SWITCH_ON, _STREAM_ENVIRONMENT, _STREAM_TIMING, _STREAM_TEMP = 1, 2, 3, 4, 5
+_STREAM_FAILURE = 6
+
+
+def _key(text: str) -> int:
+    """A stable integer for a name (profile, environment label) to key random streams."""
+    return zlib.crc32(text.encode("utf-8"))
+
+
+@dataclass(frozen=True)
+class AxisOutput:
+    """The outputs of one sensing axis along one path (raw or filtered), SI units."""
+
+    axis: str
+    path: str  # "raw" or "filtered"
+    time_tag: FloatArray  # s
+    reference_time: FloatArray  # s, the true date of each sample
+    increment: FloatArray  # rad over each output interval
+    cumulated: FloatArray  # rad since the last start-up
+    rate: FloatArray  # rad/s
+    valid: npt.NDArray[np.int8]
+    health: IntArray
+    mode: IntArray
+    temperature: FloatArray  # K, as measured by the gyro
+    applied_rate: FloatArray  # rad/s, table rate averaged over the interval
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Output and internal time grids of a run."""
+
+    sample_rate: float
+    oversampling: int
+    n_out: int
+
+    @property
+    def dt_out(self) -> float:
+        return 1.0 / self.sample_rate
+
+    @property
+    def dt(self) -> float:
+        return self.dt_out / self.oversampling
+
+    @property
+    def n(self) -> int:
+        return self.n_out * self.oversampling
+
+
+def make_grid(model: GyroModel, profile: Profile) -> Grid:
+    """The grids for a profile: as many whole output samples as its duration holds."""
+    fs = model.output.sample_rate.si
+    n_out = math.floor(profile.duration() * fs + 1e-9)
+    return Grid(fs, model.output.oversampling, n_out)
+
+
+@dataclass(frozen=True)
+class _Run:
+    """What every axis of one run shares: inputs, grids, modes, temperature, tags."""
+
+    model: GyroModel
+    profile: Profile
+    unit: UnitParameters
+    seed: int
+    grid: Grid
+    bench: Rendered
+    modes_int: ModeSamples
+    modes_out: ModeSamples
+    cycle: IntArray
+    temp_offset: FloatArray
+    temp_rate: FloatArray
+    warm_up_shape: FloatArray
+    on: BoolArray
+    t_out: FloatArray
+    tags: FloatArray
+    temp_meas: FloatArray
+    temp_flag: BoolArray
+    applied: FloatArray
+    segment_start: IntArray
+
+
+def _windows(
+    t: FloatArray, failures: list[Failure], axis: str, kind: str | None = None
+) -> list[tuple[Failure, BoolArray]]:
+    """Each failure (of a kind, if given) that hits an axis, with its mask on times `t`."""
+    masks = []
+    for failure in failures:
+        if (kind is not None and failure.failure != kind) or failure.axis not in (None, axis):
+            continue
+        end = np.inf if failure.duration is None else failure.at.si + failure.duration.si
+        masks.append((failure, (t >= failure.at.si) & (t < end)))
+    return masks
+
+
+def _segment_start(ids: IntArray) -> IntArray:
+    """For each sample, the index of the first sample carrying the same (sorted) id."""
+    return np.searchsorted(ids, ids, side="left").astype(np.int64)
+
+
+def _axis_offsets(
+    model: GyroModel, unit: UnitParameters, profile: Profile, axis_index: int, seed: int
+) -> tuple[list[tuple[float, float, float, float, float]], FloatArray, FloatArray]:
+    """Environment shifts (time, bias, sf, mis_x, mis_y) and switch-on draws (bias, sf)."""
+    shifts = []
+    labels = []
+    if profile.environment is not None and profile.environment.phase == "after":
+        labels.append((0.0, profile.environment.label))
+    labels += [(step.at.si, step.environment) for step in profile.environment_steps]
+    for at, label in labels:
+        rng = unit_rng(seed, unit.number, _STREAM_ENVIRONMENT * 10**10 + _key(label))
+        draws = rng.standard_normal((len(model.axes), 4))[axis_index]
+        shifts.append(
+            (
+                at,
+                draws[0] * model.bias.environment_repeatability.si,
+                draws[1] * model.scale_factor.environment_repeatability.si,
+                draws[2] * model.alignment.environment_repeatability.si,
+                draws[3] * model.alignment.environment_repeatability.si,
+            )
+        )
+    rng = unit_rng(seed, unit.number, _STREAM_SWITCH_ON * 10**10 + _key(profile.name))
+    cycles = rng.standard_normal((64, len(model.axes), 2))[:, axis_index, :]
+    switch_bias = cycles[:, 0] * model.bias.switch_on_repeatability.si
+    switch_sf = cycles[:, 1] * model.scale_factor.switch_on_repeatability.si
+    return shifts, switch_bias, switch_sf
+
+
+def simulate(
+    model: GyroModel, profile: Profile, unit: UnitParameters, seed: int
+) -> list[AxisOutput]:
+    """Run one unit through one profile: the raw (and filtered) outputs of every axis."""
+    grid = make_grid(model, profile)
+    dt, m = grid.dt, grid.oversampling
+    bench = render(profile, dt, grid.n)
+    t_out = (np.arange(grid.n_out, dtype=np.float64) + 1.0) * grid.dt_out
+
+    initial = {"measurement": Mode.MEASUREMENT, "switch-on": Mode.START_UP, "off": Mode.OFF}
+    transitions = timeline(
+        [(c.at.si, c.command) for c in profile.commands],
+        initial=initial[profile.start],
+        start_up=model.start_up.start_up_duration.si,
+        warm_up=model.start_up.warm_up_duration.si,
+        duration=grid.n_out * grid.dt_out,
+    )
+    modes_int = sample(transitions, bench.t)
+    modes_out = sample(transitions, t_out - 1e-9 * grid.dt_out)
+    on = modes_int.mode != Mode.OFF
+    power_ons = np.array(
+        [tr.t for tr in transitions if tr.mode == Mode.START_UP and tr.t == tr.power_on]
+    )
+    cycle = np.searchsorted(power_ons, bench.t, side="right")
+    cycle = np.minimum(cycle, 63)
+
+    # Temperature: environment plus self-heating with the warm-up time constant.
+    warm_up = model.start_up.warm_up_duration.si
+    tau = warm_up / 5.0
+    heating_target = model.temperature.self_heating.si * on.astype(np.float64)
+    heated_before = model.temperature.self_heating.si if profile.start == "measurement" else 0.0
+    heating = chain.first_order_lag(heating_target, dt, tau, heated_before)
+    temp_true = bench.temperature + heating
+    temp_rate = (
+        bench.temperature_rate + np.gradient(heating, dt) if grid.n > 1 else bench.temperature_rate
+    )
+    temp_offset = temp_true - model.temperature.reference.si
+    measurement_error = unit.temperature_measurement_bias
+    warm_up_shape = np.exp(-modes_int.since_power_on / tau) if tau > 0 else np.zeros(grid.n)
+
+    rng_t = unit_rng(seed, unit.number, _STREAM_TEMP * 10**10 + _key(profile.name))
+    temp_meas = (
+        temp_true[m - 1 :: m]
+        + measurement_error
+        + rng_t.standard_normal(grid.n_out) * model.temperature.measurement_noise.si
+    )
+    quantum = model.temperature.quantisation.si
+    if quantum > 0.0:
+        temp_meas = np.floor(temp_meas / quantum + 0.5) * quantum
+    temp_flag = (temp_true[m - 1 :: m] < model.temperature.operating_min.si) | (
+        temp_true[m - 1 :: m] > model.temperature.operating_max.si
+    )
+
+    rng_time = unit_rng(seed, unit.number, _STREAM_TIMING * 10**10 + _key(profile.name))
+    tags = chain.time_tags(
+        t_out,
+        scale_factor_error=unit.time_tag_scale_factor_error,
+        jitter=model.timing.time_tag_jitter.si,
+        quantum=model.timing.time_tag_quantisation.si,
+        rng=rng_time,
+    )
+    applied = chain.integrate_and_sample(bench.table_rate, dt, m) / grid.dt_out
+    segment_start = _segment_start(modes_out.segment)
+
+    if model.anti_aliasing.enabled:
+        cutoff = model.anti_aliasing.cutoff_ratio * model.filter_frequency
+        filt = chain.butterworth(model.anti_aliasing.order, cutoff, grid.sample_rate * m)
+    run = _Run(
+        model,
+        profile,
+        unit,
+        seed,
+        grid,
+        bench,
+        modes_int,
+        modes_out,
+        cycle,
+        temp_offset,
+        temp_rate,
+        warm_up_shape,
+        on,
+        t_out,
+        tags,
+        temp_meas,
+        temp_flag,
+        applied,
+        segment_start,
+    )
+    outputs = []
+    for index, (axis_model, params) in enumerate(zip(model.axes, unit.axes, strict=True)):
+        stream = _key(profile.name) + index
+        rng = unit_rng(seed, unit.number, _STREAM_NOISE * 10**10 + stream)
+        omega = _sensed_rate(run, index, params)
+        omega = omega + _noise(run, params, rng, axis_model.name)
+        omega = omega + _stimulation(profile, axis_model.name, bench.t, modes_int.mode)
+        omega, over = chain.saturate(omega, model.input_range.si)
+        shift = round(model.timing.delay.si / dt)
+        omega = chain.delay(omega, shift)
+        over = chain.delay(over.astype(np.float64), shift) > 0.5
+        saturated = np.asarray(over.reshape(grid.n_out, m).any(axis=1), dtype=np.bool_)
+
+        paths = [("raw", chain.integrate_and_sample(omega, dt, m))]
+        if model.anti_aliasing.enabled:
+            filtered = chain.anti_alias(omega, *filt)
+            paths.append(("filtered", chain.point_sample(filtered, m) * grid.dt_out))
+        for path, increments in paths:
+            rng_out = unit_rng(seed, unit.number, _STREAM_FAILURE * 10**10 + stream)
+            outputs.append(
+                _output(run, axis_model.name, path, increments, params, saturated, rng_out)
+            )
+    return outputs
+
+
+def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
+    """Stages 2-5 for one axis: projection, deadband, scale factor, bias (rad/s)."""
+    model, profile, bench = run.model, run.profile, run.bench
+    measurement_error = run.unit.temperature_measurement_bias
+    shifts, switch_bias, switch_sf = _axis_offsets(model, run.unit, profile, index, run.seed)
+    t = bench.t
+    nominal = np.array(model.axes[index].direction)
+    # Piecewise-constant environment shifts: bias, SF and misalignment change at each step.
+    env_bias = np.zeros_like(t)
+    env_sf = np.zeros_like(t)
+    omega_true = np.empty_like(t)
+    starts = [0.0] + [s[0] for s in shifts if s[0] > 0.0] + [np.inf]
+    mis = [params.misalignment_x, params.misalignment_y]
+    for at, d_bias, d_sf, d_x, d_y in shifts:
+        after = t >= at
+        env_bias[after] += d_bias
+        env_sf[after] += d_sf
+        if at <= 0.0:
+            mis = [mis[0] + d_x, mis[1] + d_y]
+    for piece, (begin, end) in enumerate(itertools.pairwise(starts)):
+        if piece > 0:
+            _, _, _, d_x, d_y = [s for s in shifts if s[0] > 0.0][piece - 1]
+            mis = [mis[0] + d_x, mis[1] + d_y]
+        inside = (t >= begin) & (t < end)
+        axis = chain.sensing_axis(nominal, mis[0], mis[1])
+        omega_true[inside] = chain.project(bench.omega_ref[:, inside], axis)
+
+    omega = chain.deadband(omega_true, model.deadband.width.si, model.deadband.kind)
+    eps = chain.scale_factor_error(
+        omega,
+        error=params.sf_error,
+        non_linearity=params.sf_non_linearity,
+        asymmetry=params.sf_asymmetry,
+        input_range=model.input_range.si,
+        thermal=params.sf_temperature_sensitivity * run.temp_offset
+        - params.sf_residual_temperature_sensitivity * measurement_error
+        + env_sf
+        + switch_sf[run.cycle],
+    )
+    omega = chain.apply_scale_factor(omega, eps)
+    bias = chain.bias_model(
+        constant=params.bias - params.bias_residual_temperature_sensitivity * measurement_error,
+        temperature_sensitivity=params.bias_temperature_sensitivity,
+        temperature_offset=run.temp_offset,
+        gradient_sensitivity=params.bias_gradient_sensitivity,
+        temperature_rate=run.temp_rate,
+        extra=env_bias + switch_bias[run.cycle] + params.warm_up_bias * run.warm_up_shape,
+    )
+    for failure, inside in _windows(t, profile.failures, model.axes[index].name, "degraded"):
+        bias = bias + inside * failure.bias_shift.si
+    return np.asarray(np.where(run.on, omega + bias, 0.0), dtype=np.float64)
+
+
+def _noise(run: _Run, params: AxisParameters, rng: np.random.Generator, axis: str) -> FloatArray:
+    """ARW, flicker, RRW and rate ramp on the internal grid; degraded windows scale it."""
+    grid, t = run.grid, run.bench.t
+    n, dt, m = grid.n, grid.dt, grid.oversampling
+    rate = noise.white_rate(n, dt, abs(params.arw), rng)
+    if params.bias_instability:
+        rate += np.repeat(noise.flicker_rate(grid.n_out, abs(params.bias_instability), rng), m)
+    rate += noise.random_walk_rate(n, dt, abs(params.rrw), rng)
+    rate += noise.rate_ramp(t, params.rate_ramp)
+    for failure, inside in _windows(t, run.profile.failures, axis, "degraded"):
+        rate = np.where(inside, rate * failure.noise_factor, rate)
+    return rate
+
+
+def _stimulation(profile: Profile, axis: str, t: FloatArray, mode: IntArray) -> FloatArray:
+    """Stimulation rate (4.12), injected only while the gyro is in test mode."""
+    total = np.zeros_like(t)
+    for window in profile.stimulation:
+        if window.axis not in (None, axis):
+            continue
+        inside = (t >= window.start.si) & (t < window.start.si + window.duration.si)
+        inside &= mode == Mode.TEST
+        if window.kind == "sine":
+            wave = np.sin(2.0 * math.pi * window.frequency.si * (t - window.start.si))
+            total += np.where(inside, window.amplitude.si * wave, 0.0)
+        else:
+            total += np.where(inside, window.amplitude.si, 0.0)
+    return total
+
+
+def _output(
+    run: _Run,
+    axis: str,
+    path: str,
+    increments: FloatArray,
+    params: AxisParameters,
+    saturated: BoolArray,
+    rng: np.random.Generator,
+) -> AxisOutput:
+    """Stages 5-6 for one axis and path: cumulate, quantise, failures, validity."""
+    model, grid, modes = run.model, run.grid, run.modes_out
+    t_out, segment_start = run.t_out, run.segment_start
+    mode = modes.mode
+    delivering = np.isin(mode, [int(v) for v in VALID_MODES])
+    starting = mode == Mode.START_UP
+    if model.start_up.start_up_output == "transient":
+        s = modes.since_init / max(model.start_up.start_up_duration.si, 1e-12)
+        wobble = model.start_up.start_up_transient.si * np.exp(-3.0 * s) * np.cos(4 * math.pi * s)
+        increments = np.where(starting, increments + wobble * grid.dt_out, increments)
+        delivering = delivering | starting
+    increments = np.where(delivering, increments, 0.0)
+
+    health = np.zeros(grid.n_out, dtype=np.int64)
+    health[saturated & delivering] |= int(Health.SATURATION)
+    health[run.temp_flag & (mode != Mode.OFF)] |= int(Health.TEMPERATURE)
+    frozen = np.zeros(grid.n_out, dtype=bool)
+    for failure, window in _windows(t_out - 0.5 * grid.dt_out, run.profile.failures, axis):
+        inside = window & (mode != Mode.OFF)
+        bits = 0
+        if failure.failure == "frozen":
+            frozen |= inside
+            bits = int(Health.FROZEN)
+        elif failure.failure == "degraded":
+            bits = int(Health.DEGRADED)
+        elif failure.failure == "invalid":
+            garbage = rng.uniform(-1.0, 1.0, grid.n_out) * model.input_range.si * grid.dt_out
+            increments = np.where(inside, garbage, increments)
+            bits = int(Health.INVALID_DATA)
+        else:
+            bits = sum(int(Health[name]) for name in failure.bits)
+        if failure.detected:
+            health[inside] |= bits
+
+    cumulated = chain.cumulate(increments, segment_start)
+    cumulated = cumulated + noise.white_angle(grid.n_out, abs(params.awn), rng) * delivering
+    lsb = model.output.angle_lsb.si if model.output.angle_lsb is not None else None
+    cumulated = noise.quantise_cumulated(cumulated, lsb)
+    previous = np.concatenate(([0.0], cumulated[:-1]))
+    first = segment_start == np.arange(grid.n_out)
+    increments = np.where(first, cumulated, cumulated - previous)
+    if frozen.any():
+        if model.output.type == "cumulated_increment":
+            cumulated = chain.freeze(cumulated, frozen)
+            previous = np.concatenate(([0.0], cumulated[:-1]))
+            increments = np.where(first, cumulated, cumulated - previous)
+        else:
+            increments = chain.freeze(increments, frozen)
+            cumulated = chain.cumulate(increments, segment_start)
+    valid = np.isin(mode, [int(v) for v in VALID_MODES]) & ((health & int(INVALIDATING)) == 0)
+    return AxisOutput(
+        axis=axis,
+        path=path,
+        time_tag=run.tags,
+        reference_time=t_out,
+        increment=increments,
+        cumulated=cumulated,
+        rate=increments / grid.dt_out,
+        valid=valid.astype(np.int8),
+        health=health,
+        mode=mode.astype(np.int64),
+        temperature=run.temp_meas,
+        applied_rate=run.applied,
+    )

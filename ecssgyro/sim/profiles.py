@@ -1,0 +1,421 @@
+"""Input profiles (YAML): what the test bench does to the gyro during one record.
+
+A profile is a sequence of motion segments (static positions, motion-table rates over whole
+revolutions, rate steps, sinusoids, sweeps), an environmental temperature history (plateaus
+and ramps), timed commands (switch-on/off, reset, test and programmable modes), failure
+injections, environment steps (before/after vibration, thermal vacuum ...) and stimulation
+windows (4.12). `render` turns it into SI arrays on the simulator's internal time grid.
+
+Orientation: the gyro reference frame (MRF or ARF) is mounted on the motion table; at table
+angle zero the table frame is the local East-North-Up frame, and ``orientation`` says where
+the reference frame's X and Z axes point then (``east``, ``north``, ``up``, their opposites,
+or a vector in ENU). The table turns about ``table_axis`` (default ``up``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Annotated, Literal
+
+import numpy as np
+import numpy.typing as npt
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from ecssgyro.sim.chain import earth_rate_enu, rotate_about
+from ecssgyro.sim.modes import COMMANDS, Health
+from ecssgyro.sim.quantities import (
+    AccelQ,
+    AngleQ,
+    FrequencyQ,
+    Q,
+    RateQ,
+    TemperatureQ,
+    TempRateQ,
+    TimeQ,
+    qdef,
+)
+from ecssgyro.units import EARTH_RATE
+
+FloatArray = npt.NDArray[np.float64]
+
+_NAMED = {
+    "east": (1.0, 0.0, 0.0),
+    "west": (-1.0, 0.0, 0.0),
+    "north": (0.0, 1.0, 0.0),
+    "south": (0.0, -1.0, 0.0),
+    "up": (0.0, 0.0, 1.0),
+    "down": (0.0, 0.0, -1.0),
+}
+
+Direction = Literal["east", "west", "north", "south", "up", "down"] | tuple[float, float, float]
+
+Role = Literal[
+    "static",
+    "motion-table",
+    "multi-position",
+    "switch-on",
+    "start-up",
+    "thermal-plateau",
+    "thermal-ramp",
+    "environment",
+    "sine",
+    "timing",
+    "stimulation",
+    "failure",
+]
+
+
+def direction_vector(direction: Direction) -> FloatArray:
+    """A named direction or a vector in ENU, as a unit vector."""
+    vector = np.array(_NAMED[direction] if isinstance(direction, str) else direction, float)
+    norm = float(np.linalg.norm(vector))
+    if norm == 0.0:
+        raise ValueError("a direction is the zero vector")
+    return vector / norm
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+
+class Orientation(_Strict):
+    """Where the reference frame's X and Z axes point in ENU at table angle zero."""
+
+    x: Direction = Field("east", description="Direction of the reference frame's X axis.")
+    z: Direction = Field("up", description="Direction of the reference frame's Z axis.")
+
+    @model_validator(mode="after")
+    def _orthogonal(self) -> Orientation:
+        if abs(float(direction_vector(self.x) @ direction_vector(self.z))) > 1e-6:
+            raise ValueError("orientation: x and z are not perpendicular")
+        return self
+
+    def matrix(self) -> FloatArray:
+        """Columns: the reference frame's X, Y, Z axes in ENU (reference -> ENU)."""
+        x, z = direction_vector(self.x), direction_vector(self.z)
+        return np.column_stack((x, np.cross(z, x), z))
+
+
+class _Segment(_Strict):
+    orientation: Orientation | None = Field(
+        None, description="Mounting for this segment; default: the previous segment's."
+    )
+    table_axis: Direction = Field("up", description="Motion table rotation axis in ENU.")
+
+
+class Static(_Segment):
+    """The table at rest for a duration (static test at the site, with Earth rate only)."""
+
+    kind: Literal["static"] = Field(description="Segment kind.")
+    duration: TimeQ = Field(description="How long.")
+
+
+class ConstantRate(_Segment):
+    """A constant table rate over whole revolutions, or for a duration."""
+
+    kind: Literal["rate"] = Field(description="Segment kind.")
+    rate: RateQ = Field(description="Table rate, positive about table_axis.")
+    revolutions: float | None = Field(None, gt=0, description="Whole revolutions to turn.")
+    duration: TimeQ | None = Field(None, description="Duration, when not in revolutions.")
+
+    @model_validator(mode="after")
+    def _one_length(self) -> ConstantRate:
+        if (self.revolutions is None) == (self.duration is None):
+            raise ValueError("give either revolutions or duration")
+        if self.revolutions is not None and self.rate.si == 0.0:
+            raise ValueError("revolutions need a non-zero rate")
+        return self
+
+    def length(self) -> float:
+        if self.duration is not None:
+            return self.duration.si
+        assert self.revolutions is not None
+        return self.revolutions * 2.0 * math.pi / abs(self.rate.si)
+
+
+class Steps(_Segment):
+    """Rate steps, each over whole revolutions, optionally with rests between them."""
+
+    kind: Literal["steps"] = Field(description="Segment kind.")
+    rates: list[RateQ] = Field(min_length=1, description="Table rates, in order.")
+    revolutions: float = Field(1.0, gt=0, description="Whole revolutions at each rate.")
+    rest: TimeQ = Field(
+        default_factory=qdef("time", "0 s"), description="Rest at zero rate after each step."
+    )
+
+    @field_validator("rates")
+    @classmethod
+    def _nonzero(cls, rates: list[Q]) -> list[Q]:
+        if any(rate.si == 0.0 for rate in rates):
+            raise ValueError("a step rate is zero; use a static segment for rest")
+        return rates
+
+
+class Sine(_Segment):
+    """A sinusoidal table rate: amplitude sin(2 pi f t), t from the segment start."""
+
+    kind: Literal["sine"] = Field(description="Segment kind.")
+    amplitude: RateQ = Field(description="Rate amplitude.")
+    frequency: FrequencyQ = Field(description="Frequency.")
+    duration: TimeQ = Field(description="How long.")
+
+
+class Sweep(_Segment):
+    """A linear frequency sweep of the table rate from f_start to f_stop."""
+
+    kind: Literal["sweep"] = Field(description="Segment kind.")
+    amplitude: RateQ = Field(description="Rate amplitude.")
+    f_start: FrequencyQ = Field(description="Start frequency.")
+    f_stop: FrequencyQ = Field(description="Stop frequency.")
+    duration: TimeQ = Field(description="How long.")
+
+
+class Ramp(_Segment):
+    """A rate ramp: constant angular acceleration from rate_start for a duration."""
+
+    kind: Literal["ramp"] = Field(description="Segment kind.")
+    rate_start: RateQ = Field(description="Rate at the start.")
+    acceleration: AccelQ = Field(description="Angular acceleration.")
+    duration: TimeQ = Field(description="How long.")
+
+
+Segment = Annotated[
+    Static | ConstantRate | Steps | Sine | Sweep | Ramp, Field(discriminator="kind")
+]
+
+
+class Plateau(_Strict):
+    """Hold a temperature for a duration."""
+
+    plateau: TemperatureQ = Field(description="Temperature to hold (reached at once).")
+    duration: TimeQ = Field(description="How long.")
+
+
+class ThermalRamp(_Strict):
+    """Ramp the temperature at a constant rate up or down to a target."""
+
+    ramp_to: TemperatureQ = Field(description="Target temperature.")
+    rate: TempRateQ = Field(description="Rate of change, its sign ignored.")
+
+
+class Command(_Strict):
+    """A timed command to the gyro (4.2)."""
+
+    at: TimeQ = Field(description="Time from the record start.")
+    command: Literal["power_on", "power_off", "reset", "test", "programmable", "measurement"] = (
+        Field(description="The command.")
+    )
+
+
+class Failure(_Strict):
+    """A functional failure injected at a time (5.5f14, 4.8)."""
+
+    at: TimeQ = Field(description="Start time.")
+    failure: Literal["frozen", "degraded", "invalid", "health"] = Field(
+        description="frozen outputs, degraded performance, invalid data or a health bit."
+    )
+    duration: TimeQ | None = Field(None, description="How long; default: to the end.")
+    axis: str | None = Field(None, description="Axis affected; default: all.")
+    detected: bool = Field(True, description="Whether the health status reports it.")
+    noise_factor: float = Field(10.0, ge=0, description="degraded: multiplier of the noise.")
+    bias_shift: RateQ = Field(
+        default_factory=qdef("angular rate", "0 deg/h"), description="degraded: bias jump."
+    )
+    bits: list[str] = Field(
+        default_factory=lambda: ["DETECTOR"],
+        description="health: names of the health bits set (see ecssgyro.sim.modes.Health).",
+    )
+
+    @field_validator("bits")
+    @classmethod
+    def _known_bits(cls, bits: list[str]) -> list[str]:
+        known = [flag.name for flag in Health]
+        for bit in bits:
+            if bit not in known:
+                raise ValueError(f"unknown health bit '{bit}'; known: {', '.join(map(str, known))}")
+        return bits
+
+
+class EnvironmentStep(_Strict):
+    """An environmental exposure (vibration, shock, thermal vacuum, irradiation) at a time."""
+
+    at: TimeQ = Field(description="Time of the step.")
+    environment: str = Field(description="Label, e.g. 'vibration'.")
+
+
+class Stimulation(_Strict):
+    """Electrical stimulation (4.12): a rate profile injected while in test mode."""
+
+    start: TimeQ = Field(description="Start time.")
+    duration: TimeQ = Field(description="How long.")
+    kind: Literal["constant", "sine"] = Field("constant", description="Waveform.")
+    amplitude: RateQ = Field(description="Injected rate (amplitude for a sine).")
+    frequency: FrequencyQ = Field(
+        default_factory=qdef("frequency", "1 Hz"), description="Sine frequency."
+    )
+    axis: str | None = Field(None, description="Axis stimulated; default: all.")
+
+
+class Site(_Strict):
+    """The test site (5.2g)."""
+
+    name: str = Field("test site", description="Site name.")
+    latitude: AngleQ = Field(description="Geodetic latitude.")
+    earth_rate: RateQ = Field(
+        default_factory=qdef("angular rate", f"{EARTH_RATE} rad/s"), description="Earth rate."
+    )
+
+
+class EnvironmentPhase(_Strict):
+    """Whether this record is before or after an environmental test (5.4.2.2.3)."""
+
+    label: str = Field(description="Environment label, e.g. 'vibration'.")
+    phase: Literal["before", "after"] = Field(description="Before or after the exposure.")
+
+
+class Profile(_Strict):
+    """One record's test conditions."""
+
+    name: str = Field(description="Profile name; used in record file names.")
+    role: Role = Field(description="What the record serves to verify (its campaign role).")
+    description: str = Field("", description="Free text.")
+    site: Site = Field(description="Test site.")
+    start: Literal["measurement", "switch-on", "off"] = Field(
+        "measurement",
+        description="measurement: on and warmed up before the record; switch-on: powered "
+        "at t = 0; off: off until a power_on command.",
+    )
+    orientation: Orientation = Field(
+        default_factory=Orientation, description="Initial mounting on the table."
+    )
+    segments: list[Segment] = Field(min_length=1, description="Motion, in order.")
+    temperature: TemperatureQ = Field(
+        default_factory=qdef("temperature", "20 degC"), description="Initial temperature."
+    )
+    thermal: list[Plateau | ThermalRamp] = Field(
+        default_factory=list, description="Temperature history after the start; then held."
+    )
+    commands: list[Command] = Field(default_factory=list, description="Timed commands.")
+    failures: list[Failure] = Field(default_factory=list, description="Failure injections.")
+    environment_steps: list[EnvironmentStep] = Field(
+        default_factory=list, description="Environment exposures during the record."
+    )
+    environment: EnvironmentPhase | None = Field(
+        None, description="Before/after an environmental test; 'after' applies its shifts."
+    )
+    stimulation: list[Stimulation] = Field(
+        default_factory=list, description="Stimulation windows (active in test mode only)."
+    )
+
+    @model_validator(mode="after")
+    def _known_commands(self) -> Profile:
+        for command in self.commands:
+            assert command.command in COMMANDS
+        return self
+
+    def duration(self) -> float:
+        """Total length of the motion segments, s."""
+        return sum(segment_length(segment) for segment in self.segments)
+
+
+def segment_length(segment: Static | ConstantRate | Steps | Sine | Sweep | Ramp) -> float:
+    """Length of one motion segment in seconds."""
+    if isinstance(segment, ConstantRate):
+        return segment.length()
+    if isinstance(segment, Steps):
+        turn = 2.0 * math.pi * segment.revolutions
+        return sum(turn / abs(rate.si) + segment.rest.si for rate in segment.rates)
+    return segment.duration.si
+
+
+@dataclass(frozen=True)
+class Rendered:
+    """A profile on a time grid: what the bench applies, in SI units."""
+
+    t: FloatArray  # sample mid-times, s
+    omega_ref: FloatArray  # (3, n) inertial rate in the reference frame, rad/s
+    table_rate: FloatArray  # table rate about its axis, rad/s
+    temperature: FloatArray  # environment temperature, K
+    temperature_rate: FloatArray  # its time derivative, K/s
+    segment_index: npt.NDArray[np.int64]  # motion segment of each sample
+
+
+def _table_rate(
+    segment: Static | ConstantRate | Steps | Sine | Sweep | Ramp, tau: FloatArray
+) -> FloatArray:
+    """Table rate at times `tau` from the segment start."""
+    if isinstance(segment, Static):
+        return np.zeros_like(tau)
+    if isinstance(segment, ConstantRate):
+        return np.full_like(tau, segment.rate.si)
+    if isinstance(segment, Steps):
+        rate = np.zeros_like(tau)
+        start = 0.0
+        for step in segment.rates:
+            turning = 2.0 * math.pi * segment.revolutions / abs(step.si)
+            rate[(tau >= start) & (tau < start + turning)] = step.si
+            start += turning + segment.rest.si
+        return rate
+    if isinstance(segment, Sine):
+        return segment.amplitude.si * np.sin(2.0 * math.pi * segment.frequency.si * tau)
+    if isinstance(segment, Sweep):
+        f0, f1, length = segment.f_start.si, segment.f_stop.si, segment.duration.si
+        phase = 2.0 * math.pi * (f0 * tau + 0.5 * (f1 - f0) * tau * tau / length)
+        return segment.amplitude.si * np.sin(phase)
+    return segment.rate_start.si + segment.acceleration.si * tau
+
+
+def temperature_history(profile: Profile, t: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Environment temperature and its rate at times `t`: plateaus and ramps, then held."""
+    knots_t, knots_T = [0.0], [profile.temperature.si]
+    for step in profile.thermal:
+        if isinstance(step, Plateau):
+            knots_t += [knots_t[-1], knots_t[-1] + step.duration.si]
+            knots_T += [step.plateau.si, step.plateau.si]
+        else:
+            rate = abs(step.rate.si)
+            if rate == 0.0:
+                raise ValueError("a thermal ramp has a zero rate")
+            knots_t.append(knots_t[-1] + abs(step.ramp_to.si - knots_T[-1]) / rate)
+            knots_T.append(step.ramp_to.si)
+    kt, kT = np.array(knots_t), np.array(knots_T)
+    temperature = np.interp(t, kt, kT)
+    slopes = np.zeros(kt.size + 1)
+    span = np.diff(kt)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slopes[1:-1] = np.where(span > 0, np.diff(kT) / np.where(span > 0, span, 1.0), 0.0)
+    return temperature, slopes[np.searchsorted(kt, t, side="right")]
+
+
+def render(profile: Profile, dt: float, n: int) -> Rendered:
+    """The profile on the grid t_i = (i + 1/2) dt, i < n (samples at their mid-times)."""
+    t = (np.arange(n, dtype=np.float64) + 0.5) * dt
+    earth_enu = earth_rate_enu(profile.site.latitude.si, profile.site.earth_rate.si)
+    omega_ref = np.empty((3, n))
+    table_rate = np.zeros(n)
+    segment_index = np.zeros(n, dtype=np.int64)
+    orientation = profile.orientation
+    start, table_angle = 0.0, 0.0
+    for number, segment in enumerate(profile.segments):
+        length = segment_length(segment)
+        first = int(np.searchsorted(t, start, side="left"))
+        last = int(np.searchsorted(t, start + length, side="left"))
+        if number == len(profile.segments) - 1:
+            last = n
+        if segment.orientation is not None:
+            orientation = segment.orientation
+        tau = t[first:last] - start
+        rate = _table_rate(segment, tau)
+        # Angle at each mid-time by the midpoint rule, continuous across segments.
+        angle = table_angle + np.cumsum(rate) * dt - 0.5 * rate * dt
+        axis = direction_vector(segment.table_axis)
+        enu_to_ref = orientation.matrix().T
+        earth_in_table = rotate_about(axis, -angle, earth_enu)  # Earth rate seen by the table
+        omega_ref[:, first:last] = enu_to_ref @ (earth_in_table + axis[:, None] * rate[None, :])
+        table_rate[first:last] = rate
+        segment_index[first:last] = number
+        table_angle = float(angle[-1] + 0.5 * rate[-1] * dt) if rate.size else table_angle
+        start += length
+    temperature, temperature_rate = temperature_history(profile, t)
+    return Rendered(t, omega_ref, table_rate, temperature, temperature_rate, segment_index)
