@@ -118,7 +118,9 @@ def _normalise_unit(unit: str) -> str:
     text = text.replace("%", " percent ").replace("°", "deg") if "°C" not in text else text
     if not _TEMPERATURE_ALONE.match(text):
         # In a compound unit a temperature is a difference: 0.01 deg/h/degC is per kelvin.
-        text = _TEMPERATURE_IN_COMPOUND.sub(lambda m: "delta_" + m.group(1).replace("°", "deg"), text)
+        text = _TEMPERATURE_IN_COMPOUND.sub(
+            lambda m: "delta_" + m.group(1).replace("°", "deg"), text
+        )
     return text
 
 
@@ -127,7 +129,9 @@ def parse_unit(unit: str) -> pint.Unit:
     try:
         parsed = ureg.parse_units(_normalise_unit(unit))
     except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError) as exc:
-        raise UnitError(f"unknown unit '{unit}'", hint=f"{exc}; write e.g. deg/h, arcsec, ppm") from None
+        raise UnitError(
+            f"unknown unit '{unit}'", hint=f"{exc}; write e.g. deg/h, arcsec, ppm"
+        ) from None
     except (ValueError, TypeError, AttributeError, SyntaxError, TokenError) as exc:
         raise UnitError(f"cannot read unit '{unit}': {exc}", hint="write e.g. deg/h") from None
     return parsed
@@ -143,10 +147,15 @@ def parse_quantity(text: str | float | int, dimension: str) -> pint.Quantity:
     """
     expected = DIMENSIONS[dimension]
     if isinstance(text, bool):
-        raise UnitError(f"expected {_a(dimension)} with a unit, got a boolean", hint=f"write e.g. '{expected.example}'")
+        raise UnitError(
+            f"expected {_a(dimension)} with a unit, got a boolean",
+            hint=f"write e.g. '{expected.example}'",
+        )
     if isinstance(text, int | float):
         if not math.isfinite(float(text)):
-            raise UnitError(f"{text} is not a finite number", hint=f"write e.g. '{expected.example}'")
+            raise UnitError(
+                f"{text} is not a finite number", hint=f"write e.g. '{expected.example}'"
+            )
         if dimension == "ratio":
             return Quantity(float(text), "")
         raise UnitError(
@@ -217,4 +226,3 @@ def format_quantity(value_si: float, unit: str, digits: int = 4) -> str:
 DEG_PER_HOUR = math.pi / 180.0 / 3600.0
 #: The Earth's sidereal rotation rate (DESIGN.md), rad/s.
 EARTH_RATE = 7.292115e-5
-

@@ -4,4 +4,6 @@ from __future__ import annotations
 
 from types import ModuleType
 
-MODULES: list[ModuleType] = []
+from ecssgyro.cli import simulate
+
+MODULES: list[ModuleType] = [simulate]

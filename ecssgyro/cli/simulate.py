@@ -1,0 +1,52 @@
+"""``ecssgyro simulate``: a simulated test campaign from an FMM model and input profiles."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal, cast
+
+import typer
+
+from ecssgyro.errors import UsageError
+
+
+def register(app: typer.Typer) -> None:
+    """Attach the command."""
+
+    @app.command("simulate")
+    def simulate_command(
+        model: Path = typer.Argument(..., help="FMM model YAML (see specs/fmm/)."),
+        profile: list[Path] = typer.Option(
+            ..., "--profile", "-p", help="Input profile YAML; repeat for several records."
+        ),
+        out: Path = typer.Option(..., "-o", "--output", help="Output folder."),
+        units: int = typer.Option(1, "--units", "-n", help="Units drawn from the ensemble."),
+        seed: int = typer.Option(0, "--seed", help="Seed of every random draw."),
+        case: str = typer.Option(
+            "ensemble", "--case", help="Parameter values: ensemble, nominal or worst-case."
+        ),
+        formats: str = typer.Option("csv,npz", "--format", help="Record formats: csv, npz."),
+        force: bool = typer.Option(False, "--force", help="Write into a non-empty folder."),
+    ) -> None:
+        """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
+        from ecssgyro.sim.run import FORMATS, simulate_campaign
+
+        if case not in ("ensemble", "nominal", "worst-case"):
+            raise UsageError(f"--case {case}", hint="use ensemble, nominal or worst-case")
+        chosen = tuple(part.strip() for part in formats.split(",") if part.strip())
+        if not chosen or any(fmt not in FORMATS for fmt in chosen):
+            raise UsageError(f"--format {formats}", hint="use csv, npz or csv,npz")
+        summary = simulate_campaign(
+            model,
+            profile,
+            out,
+            units=units,
+            seed=seed,
+            case=cast(Literal["nominal", "worst-case", "ensemble"], case),
+            formats=chosen,
+            force=force,
+        )
+        typer.echo(
+            f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "
+            f"{summary.samples} samples; campaign: {summary.campaign_file}"
+        )

@@ -1,0 +1,169 @@
+"""The campaign file: which records exist, of which unit, taken how (issue 6's description).
+
+A campaign, measured or simulated, lists the test site (latitude, Earth rate), the units of
+the statistical ensemble (serial, model, BOL or EOL) and their records: file, unit, axis,
+role, input-axis orientation, applied rates or stimulus, output type, raw or filtered,
+compensated or not, and the conditions during the record. It also carries the evidence of
+requirements verified by analysis, review of design or inspection, and declared EOL
+allowances. Relative file paths resolve against the campaign file's folder.
+
+The simulator writes it; the verification engine reads it. This model lives in the
+simulator until the data package adopts it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field
+
+from ecssgyro.errors import RecordError
+from ecssgyro.sim._yaml import load_model
+from ecssgyro.sim.profiles import Role
+from ecssgyro.sim.quantities import AngleQ, RateQ, TemperatureQ, TimeQ
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class CampaignSite(_Strict):
+    """Where the records were taken (5.2g)."""
+
+    name: str = Field(description="Site name.")
+    latitude: AngleQ = Field(description="Geodetic latitude.")
+    earth_rate: RateQ = Field(description="Earth rotation rate used for the corrections.")
+
+
+class CampaignUnit(_Strict):
+    """One unit of the statistical ensemble (5.1)."""
+
+    serial: str = Field(description="Serial number.")
+    model: str = Field(description="Gyro model name.")
+    life: Literal["BOL", "EOL"] = Field("BOL", description="Beginning or end of life.")
+    simulated: bool = Field(False, description="True for units drawn by the FMM.")
+    truth: dict[str, object] | None = Field(
+        None, description="Simulated units: the parameter values drawn (SI floats)."
+    )
+
+
+class Orientation(_Strict):
+    """Input-axis orientation at the record start, as unit vectors in East-North-Up."""
+
+    input_axis: tuple[float, float, float] = Field(
+        description="Nominal sensing axis in ENU at table angle zero (first segment)."
+    )
+    table_axis: tuple[float, float, float] = Field(
+        description="Motion table rotation axis in ENU (first segment)."
+    )
+
+
+class SegmentSummary(_Strict):
+    """One motion segment of the record, for procedures that pick rates or positions."""
+
+    kind: str = Field(description="static, rate, steps, sine, sweep or ramp.")
+    start: TimeQ = Field(description="Start, in reference time.")
+    duration: TimeQ = Field(description="Duration.")
+    rates: list[RateQ] = Field(default_factory=list, description="Table rates applied.")
+    input_axis: tuple[float, float, float] = Field(
+        description="Nominal sensing axis in ENU at table angle zero during the segment."
+    )
+    frequency: str | None = Field(None, description="Sine frequency or sweep range.")
+
+
+class Conditions(_Strict):
+    """Conditions during the record."""
+
+    temperature: TemperatureQ = Field(description="Environment temperature at the start.")
+    thermal: str = Field("constant", description="constant, plateaus or ramps.")
+    environment: str | None = Field(None, description="Environment label, e.g. vibration.")
+    phase: Literal["before", "after"] | None = Field(
+        None, description="Before or after that environment."
+    )
+    start: str = Field("measurement", description="Gyro state at the record start.")
+    events: list[str] = Field(
+        default_factory=list, description="Timed commands, failures and steps, as text."
+    )
+
+
+class CampaignRecord(_Strict):
+    """One record file and how it was taken."""
+
+    file: str = Field(description="Record file, relative to the campaign file.")
+    format: Literal["csv", "npz", "npy", "hdf5"] = Field(description="File format.")
+    alternates: list[str] = Field(
+        default_factory=list, description="Other files holding the same data (other formats)."
+    )
+    unit: str = Field(description="Serial of the unit.")
+    axis: str = Field(description="Sensing axis name.")
+    role: Role = Field(description="What the record serves to verify.")
+    profile: str = Field(description="Name of the input profile.")
+    output: Literal["rate", "increment", "cumulated_increment"] = Field(
+        description="Measurement output type."
+    )
+    processing: Literal["raw", "filtered"] = Field(description="Raw or anti-aliasing filtered.")
+    compensated: bool = Field(description="Compensated output (5.2k).")
+    sample_rate: str = Field(description="Output sampling frequency, with unit.")
+    orientation: Orientation = Field(description="Orientation at the start.")
+    applied_rates: list[RateQ] = Field(
+        default_factory=list, description="Distinct table rates applied during the record."
+    )
+    stimulus: str | None = Field(None, description="Stimulation applied, as text.")
+    segments: list[SegmentSummary] = Field(default_factory=list, description="Motion segments.")
+    conditions: Conditions = Field(description="Conditions during the record.")
+
+
+class Evidence(_Strict):
+    """Evidence for a requirement verified by analysis, review of design or inspection."""
+
+    requirement: str = Field(description="Requirement id.")
+    method: Literal["analysis", "review-of-design", "inspection", "test"] = Field(
+        description="Verification method."
+    )
+    document: str = Field(description="Document reference.")
+    issue: str = Field(description="Document issue.")
+    value: str | None = Field(None, description="Declared value with its unit.")
+    verdict: str | None = Field(None, description="Declared verdict.")
+    responsible: str = Field(description="Responsible entity.")
+
+
+class EolAllowance(_Strict):
+    """A declared end-of-life allowance (ageing, radiation) with its analysis (5.1.2c)."""
+
+    metric: str = Field(description="Metric the allowance adds to, e.g. bias.")
+    kind: Literal["ageing", "radiation", "other"] = Field(description="Cause.")
+    value: str = Field(description="Allowance with its unit.")
+    analysis: str = Field(description="Reference of the supporting analysis.")
+
+
+class Campaign(_Strict):
+    """A test campaign: site, units, records, evidence, EOL allowances."""
+
+    campaign: str = Field(description="Campaign name.")
+    description: str = Field("", description="Free text.")
+    generator: str | None = Field(None, description="Tool and options that produced it.")
+    site: CampaignSite = Field(description="Test site.")
+    units: list[CampaignUnit] = Field(min_length=1, description="Units of the ensemble.")
+    records: list[CampaignRecord] = Field(default_factory=list, description="Record files.")
+    evidence: list[Evidence] = Field(default_factory=list, description="Non-test evidence.")
+    eol_allowances: list[EolAllowance] = Field(
+        default_factory=list, description="Declared EOL allowances."
+    )
+
+    def record_path(self, record: CampaignRecord, campaign_file: Path) -> Path:
+        """A record's file, resolved against the campaign file's folder."""
+        path = Path(record.file)
+        return path if path.is_absolute() else campaign_file.parent / path
+
+
+def load_campaign(path: str | Path) -> Campaign:
+    """Read a campaign YAML; errors name file:line:column."""
+    return load_model(path, Campaign, RecordError)
+
+
+def dump_campaign(campaign: Campaign) -> str:
+    """The campaign as YAML text, keys in model order, deterministic."""
+    data = campaign.model_dump(mode="json", exclude_none=True)
+    return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100)

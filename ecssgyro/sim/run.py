@@ -1,0 +1,267 @@
+"""Simulate a campaign: N units of a model through profiles, records and campaign file out.
+
+This is the library behind ``ecssgyro simulate``. Units are drawn from the model's ensemble
+(seed, unit number), each runs every profile, and each axis and path (raw, filtered) gives
+one record, written as CSV and/or NPZ under ``records/<serial>/``; ``campaign.yaml``
+describes them all. The same inputs and seed give byte-identical files.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ecssgyro import __version__
+from ecssgyro.errors import SpecError, UsageError
+from ecssgyro.sim._yaml import load_model
+from ecssgyro.sim.campaign import (
+    Campaign,
+    CampaignRecord,
+    CampaignSite,
+    CampaignUnit,
+    Conditions,
+    Orientation,
+    SegmentSummary,
+    dump_campaign,
+)
+from ecssgyro.sim.engine import simulate
+from ecssgyro.sim.ensemble import draw_unit
+from ecssgyro.sim.parameters import GyroModel
+from ecssgyro.sim.profiles import (
+    ConstantRate,
+    Profile,
+    Sine,
+    Steps,
+    Sweep,
+    direction_vector,
+    segment_length,
+)
+from ecssgyro.sim.quantities import Case
+from ecssgyro.sim.records import columns, write_csv, write_npz
+
+FORMATS = ("csv", "npz")
+
+
+@dataclass(frozen=True)
+class SimulationSummary:
+    """What a campaign simulation wrote."""
+
+    campaign_file: Path
+    record_files: tuple[Path, ...]
+    units: tuple[str, ...]
+    samples: int
+
+
+def load_gyro_model(path: str | Path) -> GyroModel:
+    """Read an FMM model YAML; errors carry file:line:column."""
+    return load_model(path, GyroModel, SpecError)
+
+
+def load_profile(path: str | Path) -> Profile:
+    """Read an input profile YAML; errors carry file:line:column."""
+    return load_model(path, Profile, SpecError)
+
+
+def _vector(values: np.ndarray) -> tuple[float, float, float]:  # type: ignore[type-arg]
+    rounded = [round(float(v), 12) + 0.0 for v in values]
+    return (rounded[0], rounded[1], rounded[2])
+
+
+def _segments(profile: Profile, direction: np.ndarray) -> list[SegmentSummary]:  # type: ignore[type-arg]
+    out = []
+    start = 0.0
+    orientation = profile.orientation
+    for segment in profile.segments:
+        if segment.orientation is not None:
+            orientation = segment.orientation
+        length = segment_length(segment)
+        rates: list[str] = []
+        frequency = None
+        if isinstance(segment, ConstantRate):
+            rates = [segment.rate.text]
+        elif isinstance(segment, Steps):
+            rates = [rate.text for rate in segment.rates]
+        elif isinstance(segment, Sine):
+            rates, frequency = [segment.amplitude.text], segment.frequency.text
+        elif isinstance(segment, Sweep):
+            rates = [segment.amplitude.text]
+            frequency = f"{segment.f_start.text} to {segment.f_stop.text}"
+        out.append(
+            SegmentSummary.model_validate(
+                {
+                    "kind": segment.kind,
+                    "start": f"{start!r} s",
+                    "duration": f"{length!r} s",
+                    "rates": rates,
+                    "input_axis": _vector(orientation.matrix() @ direction),
+                    "frequency": frequency,
+                }
+            )
+        )
+        start += length
+    return out
+
+
+def _events(profile: Profile) -> list[str]:
+    events = [f"{c.at.text}: {c.command}" for c in profile.commands]
+    events += [
+        f"{f.at.text}: {f.failure} failure"
+        + (f" for {f.duration.text}" if f.duration else "")
+        + (f" on {f.axis}" if f.axis else "")
+        + ("" if f.detected else " (undetected)")
+        for f in profile.failures
+    ]
+    events += [f"{e.at.text}: {e.environment}" for e in profile.environment_steps]
+    return events
+
+
+def _record_entry(
+    model: GyroModel, profile: Profile, serial: str, axis_index: int, path: str, files: list[str]
+) -> CampaignRecord:
+    axis = model.axes[axis_index]
+    direction = np.array(axis.direction)
+    segments = _segments(profile, direction)
+    rates: list[str] = []
+    for segment in segments:
+        rates += [rate.text for rate in segment.rates if rate.text not in rates]
+    first = profile.segments[0]
+    orientation = first.orientation or profile.orientation
+    stimulus = "; ".join(
+        f"{s.kind} {s.amplitude.text} from {s.start.text} for {s.duration.text}"
+        for s in profile.stimulation
+        if s.axis in (None, axis.name)
+    )
+    thermal = "constant" if not profile.thermal else "plateaus and ramps"
+    return CampaignRecord.model_validate(
+        {
+            "file": files[0],
+            "format": Path(files[0]).suffix.lstrip("."),
+            "alternates": files[1:],
+            "unit": serial,
+            "axis": axis.name,
+            "role": profile.role,
+            "profile": profile.name,
+            "output": model.output.type,
+            "processing": path,
+            "compensated": model.compensation.enabled,
+            "sample_rate": model.output.sample_rate.text,
+            "orientation": Orientation(
+                input_axis=_vector(orientation.matrix() @ direction),
+                table_axis=_vector(direction_vector(first.table_axis)),
+            ),
+            "applied_rates": rates,
+            "stimulus": stimulus or None,
+            "segments": segments,
+            "conditions": Conditions.model_validate(
+                {
+                    "temperature": profile.temperature.text,
+                    "thermal": thermal,
+                    "environment": profile.environment.label if profile.environment else None,
+                    "phase": profile.environment.phase if profile.environment else None,
+                    "start": profile.start,
+                    "events": _events(profile),
+                }
+            ),
+        }
+    )
+
+
+def check_output_dir(out_dir: Path, force: bool) -> None:
+    """Refuse a non-empty output folder unless forced."""
+    if out_dir.exists() and not out_dir.is_dir():
+        raise UsageError(f"{out_dir} exists and is not a folder", hint="choose another -o")
+    if out_dir.is_dir() and any(out_dir.iterdir()) and not force:
+        raise UsageError(
+            f"output folder {out_dir} is not empty",
+            hint="choose an empty folder, or pass --force to write over its files",
+        )
+
+
+def simulate_campaign(
+    model_path: Path,
+    profile_paths: list[Path],
+    out_dir: Path,
+    *,
+    units: int = 1,
+    seed: int = 0,
+    case: Case = "ensemble",
+    formats: tuple[str, ...] = FORMATS,
+    force: bool = False,
+) -> SimulationSummary:
+    """Simulate `units` units through every profile; write records and campaign.yaml."""
+    if units < 1:
+        raise UsageError(f"--units {units}: at least one unit is needed")
+    if seed < 0:
+        raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
+    if not profile_paths:
+        raise UsageError("no profile given", hint="pass --profile PROFILE.yaml")
+    model = load_gyro_model(model_path)
+    profiles = [load_profile(path) for path in profile_paths]
+    names = [profile.name for profile in profiles]
+    if len(set(names)) != len(names):
+        raise UsageError(f"two profiles share a name: {names}", hint="names key the file names")
+    site = profiles[0].site
+    for path, profile in zip(profile_paths, profiles, strict=True):
+        if profile.site.latitude.si != site.latitude.si:
+            raise UsageError(
+                f"{path}: site latitude {profile.site.latitude.text} differs from "
+                f"{site.latitude.text}",
+                hint="one campaign has one test site; simulate each site apart",
+            )
+    check_output_dir(out_dir, force)
+    out_dir.mkdir(parents=True, exist_ok=True)
+
+    records: list[CampaignRecord] = []
+    written: list[Path] = []
+    campaign_units: list[CampaignUnit] = []
+    samples = 0
+    for number in range(1, units + 1):
+        unit = draw_unit(model, number, seed, case)
+        campaign_units.append(
+            CampaignUnit(serial=unit.serial, model=model.name, simulated=True, truth=unit.truth())
+        )
+        folder = out_dir / "records" / unit.serial
+        folder.mkdir(parents=True, exist_ok=True)
+        for profile in profiles:
+            outputs = simulate(model, profile, unit, seed)
+            for output in outputs:
+                axis_index = [a.name for a in model.axes].index(output.axis)
+                data = columns(
+                    output, model.output.type, model.output.rate_unit, model.output.angle_unit
+                )
+                stem = f"{profile.name}_{output.axis}_{output.path}"
+                comments = [
+                    f"ecssgyro {__version__} simulate: model '{model.name}', unit {unit.serial}, "
+                    f"axis {output.axis}, {output.path} output, profile '{profile.name}', "
+                    f"seed {seed}, case {case}",
+                ]
+                files = []
+                for fmt in formats:
+                    path = folder / f"{stem}.{fmt}"
+                    if fmt == "csv":
+                        write_csv(path, data, comments)
+                    else:
+                        write_npz(path, data)
+                    written.append(path)
+                    files.append(path.relative_to(out_dir).as_posix())
+                samples += output.rate.size
+                records.append(
+                    _record_entry(model, profile, unit.serial, axis_index, output.path, files)
+                )
+    campaign = Campaign(
+        campaign=f"{model.name}: simulated campaign",
+        description=f"{units} unit(s) of '{model.name}' through {len(profiles)} profile(s).",
+        generator=f"ecssgyro {__version__} simulate --units {units} --seed {seed} --case {case}",
+        site=CampaignSite.model_validate(
+            {"name": site.name, "latitude": site.latitude.text, "earth_rate": site.earth_rate.text}
+        ),
+        units=campaign_units,
+        records=records,
+    )
+    campaign_file = out_dir / "campaign.yaml"
+    campaign_file.write_text(dump_campaign(campaign), encoding="utf-8")
+    return SimulationSummary(
+        campaign_file, tuple(written), tuple(u.serial for u in campaign_units), samples
+    )
