@@ -35,7 +35,7 @@ def _definitions() -> list[str]:
     return lines
 
 
-ureg: pint.UnitRegistry = pint.UnitRegistry(None, autoconvert_offset_to_baseunit=False)
+ureg: pint.UnitRegistry[Any] = pint.UnitRegistry(None, autoconvert_offset_to_baseunit=False)
 ureg.load_definitions(_definitions())
 ureg.define("LSB = [data_count] = lsb")
 
@@ -80,16 +80,18 @@ DIMENSIONS: dict[str, Dimension] = {
         Dimension("rate per acceleration", "rad/s/(m/s**2)", "0.01 deg/h/g0"),
         Dimension("ratio per temperature", "1/K", "1 ppm/delta_degC"),
         Dimension("angle per temperature", "rad/K", "1 arcsec/delta_degC"),
-        Dimension("radiation dose", "Gy", "10 krad"),
+        Dimension("radiation dose", "Gy", "100 Gy"),
         Dimension("power", "W", "10 W"),
         Dimension("voltage", "V", "28 V"),
         Dimension("mass", "kg", "1.5 kg"),
         Dimension("length", "m", "120 mm"),
         Dimension("data", "bit", "24 bit"),
+        Dimension("scale factor", "rad/LSB", "0.1 arcsec/LSB"),
     )
 }
 
 _SQRT = re.compile(r"sqrt\(")
+_ROOT_SIGN = re.compile(r"√\s*\(?([A-Za-z_]+)\)?")
 _TEMPERATURE_ALONE = re.compile(r"^\s*(degC|°C|celsius|degree_Celsius|degF|°F|fahrenheit)\s*$")
 _TEMPERATURE_IN_COMPOUND = re.compile(r"(?<![A-Za-z_])(degC|°C|degF|°F)(?![A-Za-z_])")
 
@@ -97,7 +99,7 @@ _TEMPERATURE_IN_COMPOUND = re.compile(r"(?<![A-Za-z_])(degC|°C|degF|°F)(?![A-Z
 def _normalise_unit(unit: str) -> str:
     """Accept the spellings engineers write: sqrt(h), %, °, degC inside compound units."""
     text = unit.strip()
-    text = text.replace("√", "sqrt")
+    text = _ROOT_SIGN.sub(lambda m: f"({m.group(1)})**0.5", text)
     # sqrt(x) -> (x)**0.5, innermost first, without regular-expression recursion.
     while True:
         match = _SQRT.search(text)
@@ -140,7 +142,7 @@ def parse_unit(unit: str) -> pint.Unit:
 _NUMBER_THEN_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*)$")
 
 
-def parse_quantity(text: str | float | int, dimension: str) -> pint.Quantity:
+def parse_quantity(text: str | float | int, dimension: str) -> pint.Quantity[Any]:
     """Read ``'0.005 deg/sqrt(h)'`` and check that it has the named dimension.
 
     A bare number is accepted only for a ratio (then it is a plain fraction).
@@ -192,7 +194,7 @@ def _a(noun: str) -> str:
     return f"an {noun}" if noun[:1] in "aeiou" else f"a {noun}"
 
 
-def describe_dimensionality(quantity: pint.Quantity) -> str:
+def describe_dimensionality(quantity: pint.Quantity[Any]) -> str:
     """Name a quantity's dimension in the words of DIMENSIONS where one matches."""
     for dimension in DIMENSIONS.values():
         if quantity.dimensionality == dimension.dimensionality:
@@ -200,7 +202,7 @@ def describe_dimensionality(quantity: pint.Quantity) -> str:
     return f"quantity of dimension {quantity.dimensionality}"
 
 
-def to_si(quantity: pint.Quantity) -> float:
+def to_si(quantity: pint.Quantity[Any]) -> float:
     """The magnitude in SI base units (rad, s, K, ...) as a float."""
     return float(quantity.to_base_units().magnitude)
 

@@ -4,6 +4,6 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import simulate
+from ecssgyro.cli import check, schema, simulate
 
-MODULES: list[ModuleType] = [simulate]
+MODULES: list[ModuleType] = [check, schema, simulate]
