@@ -1,89 +1,70 @@
 """YAML in, pydantic model out, with every error pointing at file:line:column.
 
-PyYAML's composed node tree keeps the position of every mapping key and value; a pydantic
-error's ``loc`` path is walked down that tree to find where the offending value was written.
-This is private to the simulator until the spec package offers a shared loader.
+Reading goes through the spec package's guarded reader (`ecssgyro.spec.loader.read_yaml`:
+size, depth and alias-expansion limits, and a source map of every value's position); this
+module only maps the first validation error of an FMM model, profile or campaign back to
+the position where the offending value was written.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TypeVar
 
 import pydantic
-import yaml
 
-from ecssgyro.errors import EcssGyroError, Location, UnitError
+from ecssgyro.errors import EcssGyroError, SpecError
+from ecssgyro.spec.loader import format_path, read_yaml
 
 ModelT = TypeVar("ModelT", bound=pydantic.BaseModel)
 
 
-def _position(node: yaml.Node, loc: Sequence[int | str]) -> tuple[int, int]:
-    """1-based line and column of the deepest node the loc path reaches."""
-    for key in loc:
-        child: yaml.Node | None = None
-        if isinstance(node, yaml.MappingNode):
-            for key_node, value_node in node.value:
-                if isinstance(key_node, yaml.ScalarNode) and key_node.value == str(key):
-                    child = value_node
-                    break
-        elif (
-            isinstance(node, yaml.SequenceNode)
-            and isinstance(key, int)
-            and 0 <= key < len(node.value)
+def _data_path(loc: tuple[Any, ...], data: Any) -> tuple[str | int, ...]:
+    """Pydantic's error location as a path in the data, without union tags."""
+    path: list[str | int] = []
+    node = data
+    for position, part in enumerate(loc):
+        last = position == len(loc) - 1
+        if (isinstance(node, dict) and part in node) or (
+            isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node)
         ):
-            child = node.value[key]
-        if child is None:
-            break
-        node = child
-    return node.start_mark.line + 1, node.start_mark.column + 1
+            path.append(part)
+            node = node[part]
+        elif isinstance(node, dict) and not last:
+            continue  # a discriminator tag or a union member's name
+        else:
+            path.append(part)
+            node = None
+    return tuple(path)
 
 
-def _first_message(
-    error: pydantic.ValidationError,
-) -> tuple[tuple[int | str, ...], str, str | None]:
-    """The first error of a validation failure: its path, message and hint."""
-    detail = error.errors(include_url=False)[0]
-    loc = tuple(detail["loc"])
-    context = detail.get("ctx") or {}
-    inner = getattr(context.get("error"), "cause", None)
-    path = ".".join(str(part) for part in loc)
-    if isinstance(inner, EcssGyroError):
-        return loc, f"{path}: {inner.message}" if path else inner.message, inner.hint
-    message = str(detail["msg"]).removeprefix("Value error, ")
-    hint = None
-    if detail["type"] == "extra_forbidden":
-        message = f"unknown field '{loc[-1]}'"
-        hint = "check the spelling against the schema; every field is listed there"
-    elif detail["type"] == "missing":
-        message = f"missing field '{loc[-1]}'"
-    return loc, f"{path}: {message}" if path else message, hint
-
-
-def load_model(path: str | Path, model: type[ModelT], error: type[EcssGyroError]) -> ModelT:
-    """Read a YAML file into `model`; every failure is an `error` with file:line:column."""
-    file = Path(path)
-    try:
-        text = file.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise error(f"cannot read {file}: {exc.strerror}", where=Location(str(file))) from None
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark
-        where = Location(str(file), mark.line + 1, mark.column + 1) if mark else Location(str(file))
-        raise error(f"not valid YAML: {exc.problem}", where=where) from None
-    if node is None:
-        raise error(
-            "the file is empty", where=Location(str(file)), hint="see the examples in specs/fmm/"
+def load_model(path: str | Path, model: type[ModelT]) -> ModelT:
+    """Read a YAML file into `model`; every failure is a SpecError with file:line:column."""
+    document = read_yaml(path)
+    if not isinstance(document.data, dict):
+        raise SpecError(
+            f"expected a YAML mapping for {model.__name__}",
+            where=document.source.where(()),
+            hint="see the examples in specs/fmm/",
         )
-    data: Any = yaml.SafeLoader(text).get_single_data()
     try:
-        return model.model_validate(data)
+        return model.model_validate(document.data)
     except pydantic.ValidationError as exc:
-        loc, message, hint = _first_message(exc)
-        line, column = _position(node, loc)
-        raise error(message, where=Location(str(file), line, column), hint=hint) from None
-    except UnitError as exc:  # raised outside pydantic's wrapping (should not happen)
-        raise error(exc.message, where=Location(str(file)), hint=exc.hint) from None
+        detail = exc.errors(include_url=False)[0]
+        data_path = _data_path(tuple(detail["loc"]), document.data)
+        inner = getattr((detail.get("ctx") or {}).get("error"), "cause", None)
+        hint = None
+        if isinstance(inner, EcssGyroError):
+            message, hint = inner.message, inner.hint
+        else:
+            message = str(detail["msg"]).removeprefix("Value error, ")
+        if detail["type"] == "extra_forbidden":
+            message = f"unknown key '{data_path[-1]}'"
+            hint = "check its spelling against the JSON Schema (ecssgyro.sim.schema)"
+            where = document.source.where(data_path, key=True)
+        elif detail["type"] == "missing":
+            message = f"missing '{data_path[-1]}'"
+            where = document.source.where(data_path[:-1], key=True)
+        else:
+            where = document.source.where(data_path)
+        raise SpecError(f"{format_path(data_path)}: {message}", where=where, hint=hint) from None

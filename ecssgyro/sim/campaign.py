@@ -19,7 +19,6 @@ from typing import Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
-from ecssgyro.errors import RecordError
 from ecssgyro.sim._yaml import load_model
 from ecssgyro.sim.profiles import Role
 from ecssgyro.sim.quantities import AngleQ, RateQ, TemperatureQ, TimeQ
@@ -160,7 +159,7 @@ class Campaign(_Strict):
 
 def load_campaign(path: str | Path) -> Campaign:
     """Read a campaign YAML; errors name file:line:column."""
-    return load_model(path, Campaign, RecordError)
+    return load_model(path, Campaign)
 
 
 def dump_campaign(campaign: Campaign) -> str:

@@ -6,7 +6,7 @@ the measurement (``rate[<unit>]``, ``increment[<unit>]`` or ``cumulated_incremen
 ``reference_time[s]`` (the true date, the external time reference of 5.4.4.3d). Rows while
 the gyro is off are kept with mode 0 and valid 0, so every record is on one uniform grid.
 
-Floats are written with Python's shortest round-trip repr (lossless); the NPZ archive is
+Floats are written with 15 significant digits (the NPZ keeps every bit); the NPZ archive is
 written with fixed zip timestamps so that the same arrays give the same bytes.
 """
 
@@ -58,7 +58,7 @@ def columns(output: AxisOutput, output_type: str, rate_unit: str, angle_unit: st
 def _text(values: npt.NDArray[np.generic]) -> list[str]:
     if np.issubdtype(values.dtype, np.integer):
         return [str(v) for v in values.tolist()]
-    return [repr(v) for v in np.asarray(values, dtype=np.float64).tolist()]
+    return [f"{v:.15g}" for v in np.asarray(values, dtype=np.float64).tolist()]
 
 
 def write_csv(path: Path, data: Columns, comments: Iterable[str] = ()) -> None:

@@ -12,9 +12,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 
 from ecssgyro import __version__
-from ecssgyro.errors import SpecError, UsageError
+from ecssgyro.errors import UsageError
 from ecssgyro.sim._yaml import load_model
 from ecssgyro.sim.campaign import (
     Campaign,
@@ -56,20 +57,20 @@ class SimulationSummary:
 
 def load_gyro_model(path: str | Path) -> GyroModel:
     """Read an FMM model YAML; errors carry file:line:column."""
-    return load_model(path, GyroModel, SpecError)
+    return load_model(path, GyroModel)
 
 
 def load_profile(path: str | Path) -> Profile:
     """Read an input profile YAML; errors carry file:line:column."""
-    return load_model(path, Profile, SpecError)
+    return load_model(path, Profile)
 
 
-def _vector(values: np.ndarray) -> tuple[float, float, float]:  # type: ignore[type-arg]
+def _vector(values: npt.NDArray[np.float64]) -> tuple[float, float, float]:
     rounded = [round(float(v), 12) + 0.0 for v in values]
     return (rounded[0], rounded[1], rounded[2])
 
 
-def _segments(profile: Profile, direction: np.ndarray) -> list[SegmentSummary]:  # type: ignore[type-arg]
+def _segments(profile: Profile, direction: npt.NDArray[np.float64]) -> list[SegmentSummary]:
     out = []
     start = 0.0
     orientation = profile.orientation
