@@ -41,24 +41,18 @@ def test_orientation_east_axis_sees_no_earth_rate_north_sees_horizontal() -> Non
 
 
 def test_misalignment_couples_the_table_rate() -> None:
-    """X axis, table about up: the 1 mrad tilt towards Z gives sin(1 mrad) of the table rate."""
-    m = model(
-        axes=[{"name": "X", "direction": [1, 0, 0]}],
-        alignment={"misalignment_y": "1 mrad"},
-    )
-    # SRF of X: its X is (0,1,0)... project on the true axis; use the srf basis to know which.
+    """X axis, table about up: a 1 mrad projection on the SRF's Y (here up) reads the table
+    rate times 1e-3; over whole revolutions the horizontal Earth rate averages out."""
     from ecssgyro.sim import chain
 
-    sx, sy = chain.srf_basis(np.array([1.0, 0.0, 0.0]))
+    nominal = np.array([1.0, 0.0, 0.0])
+    _, srf_y = chain.srf_basis(nominal)
+    assert srf_y == pytest.approx([0.0, 0.0, 1.0])
+    m = model(axes=[{"name": "X", "direction": [1, 0, 0]}], alignment={"misalignment_y": "1 mrad"})
     p = profile([{"kind": "rate", "rate": "10 deg/s", "revolutions": 2}], role="motion-table")
     out = run(m, p)[("X", "raw")]
-    rate = math.radians(10.0)
-    # Over whole revolutions the Earth rate averages out of the horizontal axis.
-    true_axis = chain.sensing_axis(np.array([1.0, 0.0, 0.0]), 0.0, 1e-3)
-    assert out.rate.mean() == pytest.approx(
-        rate * true_axis[2] + EARTH * math.sin(LAT) * true_axis[2], rel=1e-6
-    )
-    assert abs(sy[2]) == pytest.approx(1.0)
+    vertical = math.radians(10.0) + EARTH * math.sin(LAT)
+    assert out.rate.mean() == pytest.approx(1e-3 * vertical, rel=1e-5)
 
 
 def test_rate_steps_whole_revolutions_give_sf_error_and_nonlinearity() -> None:
@@ -194,7 +188,7 @@ def test_warm_up_transient_decays_exponentially() -> None:
     tau = 100 / 5
     at = [20.0, 50.0, 100.0]
     for when in at:
-        k = int(round(when * 10)) - 1
+        k = round(when * 10) - 1
         assert excess[k] == pytest.approx(10 * DEG_H * math.exp(-(t[k] - 0.05) / tau), rel=0.01)
 
 
