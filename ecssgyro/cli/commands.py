@@ -4,6 +4,6 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import check, schema, simulate
+from ecssgyro.cli import check, clauses, init, schema, simulate
 
-MODULES: list[ModuleType] = [check, schema, simulate]
+MODULES: list[ModuleType] = [check, clauses, init, schema, simulate]

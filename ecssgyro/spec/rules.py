@@ -12,6 +12,7 @@ Each rule is a function from a `Review` to findings; `RULES` lists them in readi
 
 from __future__ import annotations
 
+import difflib
 import math
 import re
 from collections.abc import Callable, Iterator
@@ -75,6 +76,11 @@ class Review:
 Rule = Callable[[Review], Iterator[Finding]]
 
 
+def _listed(value: Any) -> list[Any]:
+    """A list field's items; nothing while it is TBS or absent."""
+    return value if isinstance(value, list) else []
+
+
 def _si(value: Any) -> float | None:
     return value.si if isinstance(value, Quantity) else None
 
@@ -91,30 +97,50 @@ def completeness(review: Review) -> Iterator[Finding]:
             continue
         if any(_satisfied(reference, spec) for reference in clause.fulfilled_by):
             continue
-        wanted = ", ".join(str(reference) for reference in clause.fulfilled_by)
+        wanted = " or ".join(describe(reference) for reference in clause.fulfilled_by)
         severity: Severity = "error" if clause.form == "shall" else "info"
         yield review.finding(
             severity,
             "COMPLETENESS",
             f"to be specified: {clause.title}",
-            path=_anchor(clause.fulfilled_by),
+            path=_anchor(clause.fulfilled_by, review),
             clause=clause.id,
             key=True,
             hint=f"give {wanted}, or tailor {clause.id} out with a rationale",
         )
 
 
-def _anchor(references: tuple[Reference, ...]) -> PathKey:
-    """Where a missing item would go: its section if the spec has one."""
+def describe(reference: Reference) -> str:
+    """A reference in the words of a spec author."""
+    if reference.kind == "field":
+        return f"'{reference.target}'"
+    if reference.kind == "metric":
+        return f"a requirement with metric '{reference.target}'"
+    return (
+        f"'{reference.attribute}' on every '{reference.target}' requirement "
+        f"(or defaults.{reference.attribute})"
+    )
+
+
+def _anchor(references: tuple[Reference, ...], review: Review) -> PathKey:
+    """Where a missing item is, or would go: the deepest part of its path the spec has."""
+    keys = review.loaded.source.keys
     for reference in references:
-        if reference.kind == "field":
-            return (reference.path.split(".")[0].split("[")[0],)
+        if reference.kind != "field":
+            continue
+        parts = reference.path
+        candidate: PathKey = tuple(parts[: parts.index("*")] if "*" in parts else parts)
+        while candidate and candidate not in keys:
+            candidate = candidate[:-1]
+        if candidate:
+            return candidate
+        return (parts[0],)
     return ("requirements",)
 
 
 def _satisfied(reference: Reference, spec: Spec) -> bool:
     if reference.kind == "field":
-        return any(is_given(value) for value in _values_at(spec, reference.path))
+        return any(is_given(value) for value in _values_at(spec, reference.target))
     matching = [r for r in spec.requirements if fnmatchcase(r.metric, reference.target)]
     if reference.kind == "metric":
         return any(_has_limit(r) for r in matching)
@@ -205,8 +231,8 @@ def tailoring_entries(review: Review) -> Iterator[Finding]:
 
 
 def _clause_hint(clause_id: str) -> str:
-    close = catalogue().closest(clause_id)
-    return f"did you mean '{close}'?" if close else "list the clauses with `ecssgyro clauses`"
+    close = difflib.get_close_matches(clause_id, catalogue().ids, n=1, cutoff=0.6)
+    return f"did you mean '{close[0]}'?" if close else "list the clauses with `ecssgyro clauses`"
 
 
 def requirement_identity(review: Review) -> Iterator[Finding]:
@@ -214,7 +240,7 @@ def requirement_identity(review: Review) -> Iterator[Finding]:
     seen: dict[str, int] = {}
     spec = review.spec
     condition_names = set(spec.conditions or {})
-    output_names = {output.name for output in spec.outputs or []}
+    output_names = {output.name for output in _listed(spec.outputs)}
     for index, requirement in review.requirements():
         base = ("requirements", index)
         if requirement.id in seen:
@@ -269,7 +295,7 @@ def requirement_identity(review: Review) -> Iterator[Finding]:
                 f"{', '.join(sorted(condition_names)) or '(none defined)'}",
             )
         output = getattr(requirement, "output", None)
-        if output is not None and output not in output_names:
+        if output is not None and output not in output_names and output != TBS:
             yield review.finding(
                 "error",
                 "REQ-UNKNOWN-OUTPUT",
@@ -432,7 +458,7 @@ def confidence_against_type(review: Review) -> Iterator[Finding]:
     for index, requirement in review.requirements():
         kind = spec.resolved(requirement, "performance_type")
         level = spec.resolved(requirement, "confidence_level")
-        if kind in _TYPE_CONFIDENCE and level is not None:
+        if kind in _TYPE_CONFIDENCE and isinstance(level, float):
             implied = _TYPE_CONFIDENCE[kind]
             if abs(level - implied) > 0.006:
                 yield review.finding(
@@ -505,7 +531,7 @@ def anti_aliasing(review: Review) -> Iterator[Finding]:
 def allan_test_duration(review: Review) -> Iterator[Finding]:
     """An Allan template's test long enough for the accuracy asked (5.4.3.3c, IEEE 952 C-22)."""
     for index, requirement in review.requirements("noise.adev-template"):
-        points = getattr(requirement, "points", [])
+        points = _listed(getattr(requirement, "points", None))
         if not points:
             continue
         longest_tau = max(point.tau.si for point in points)
@@ -541,7 +567,7 @@ def bias_time_within_allan(review: Review) -> Iterator[Finding]:
     taus = [
         point.tau.si
         for _, requirement in review.requirements("noise.adev-template")
-        for point in getattr(requirement, "points", [])
+        for point in _listed(getattr(requirement, "points", None))
     ]
     if not taus:
         return
@@ -564,7 +590,7 @@ def quantisation(review: Review) -> Iterator[Finding]:
     """The output LSB against the quantisation-noise limit and the register (5.4.11 notes)."""
     spec = review.spec
     fs = review.sampling_frequency()
-    outputs = {output.name: output for output in spec.outputs or []}
+    outputs = {output.name: output for output in _listed(spec.outputs)}
     q_limits = [
         (index, r) for index, r in review.requirements("noise.quantisation") if _si(r.limit)
     ]
