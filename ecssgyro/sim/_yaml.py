@@ -8,6 +8,8 @@ the position where the offending value was written.
 
 from __future__ import annotations
 
+import difflib
+import re
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -58,7 +60,18 @@ def load_model(path: str | Path, model: type[ModelT]) -> ModelT:
             message, hint = inner.message, inner.hint
         else:
             message = str(detail["msg"]).removeprefix("Value error, ")
-        if detail["type"] == "extra_forbidden":
+        context = detail.get("ctx") or {}
+        if detail["type"] == "union_tag_invalid":
+            message = f"unknown {context.get('discriminator', 'kind')} '{context.get('tag')}'"
+            hint = f"write one of: {context.get('expected_tags')}"
+            where = document.source.where(data_path)
+        elif detail["type"] == "literal_error":
+            expected = re.findall(r"'([^']*)'", str(context.get("expected", "")))
+            close = difflib.get_close_matches(str(detail.get("input")), expected, n=1)
+            message = f"'{detail.get('input')}' is not one of {', '.join(expected)}"
+            hint = f"did you mean '{close[0]}'?" if close else None
+            where = document.source.where(data_path)
+        elif detail["type"] == "extra_forbidden":
             message = f"unknown key '{data_path[-1]}'"
             hint = "check its spelling against the JSON Schema (ecssgyro.sim.schema)"
             where = document.source.where(data_path, key=True)
