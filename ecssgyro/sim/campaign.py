@@ -111,7 +111,7 @@ class CampaignRecord(_Strict):
     )
     stimulus: str | None = Field(None, description="Stimulation applied, as text.")
     segments: list[SegmentSummary] = Field(default_factory=list, description="Motion segments.")
-    conditions: Conditions = Field(description="Conditions during the record.")
+    conditions: Conditions = Field(description="Temperature, environment and events.")
 
 
 class Evidence(_Strict):
