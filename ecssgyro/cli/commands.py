@@ -4,13 +4,25 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import aa_filter, bias, check, clauses, init, misalignment, noise, schema, scale_factor
+from ecssgyro.cli import (
+    aa_filter,
+    bias,
+    check,
+    clauses,
+    init,
+    misalignment,
+    noise,
+    scale_factor,
+    schema,
+    simulate,
+)
 
 MODULES: list[ModuleType] = [
     check,
     clauses,
     init,
     schema,
+    simulate,
     noise,
     bias,
     scale_factor,
