@@ -6,7 +6,10 @@ and the error's exit code (2 for unusable input). ``--debug`` shows the tracebac
 
 from __future__ import annotations
 
+import functools
 import sys
+from collections.abc import Callable
+from typing import Any
 
 import typer
 
@@ -44,8 +47,32 @@ def _register() -> None:
     """Attach each command module; a module exposes `register(app)`."""
     from ecssgyro.cli import commands
 
+    if app.registered_commands:
+        return
     for module in commands.MODULES:
         module.register(app)
+    for command in app.registered_commands:
+        if command.callback is not None:
+            command.callback = _exit_code_from_return(command.callback)
+    for group in app.registered_groups:
+        sub_app = group.typer_instance
+        if sub_app is not None:
+            for command in sub_app.registered_commands:
+                if command.callback is not None:
+                    command.callback = _exit_code_from_return(command.callback)
+
+
+def _exit_code_from_return(callback: Callable[..., Any]) -> Callable[..., Any]:
+    """Let a command return its exit code (1 for findings) instead of raising typer.Exit."""
+
+    @functools.wraps(callback)
+    def run(*args: Any, **kwargs: Any) -> Any:
+        code = callback(*args, **kwargs)
+        if isinstance(code, int) and code != 0:
+            raise typer.Exit(code)
+        return code
+
+    return run
 
 
 def main(argv: list[str] | None = None) -> int:
