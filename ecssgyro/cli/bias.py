@@ -18,6 +18,7 @@ from ecssgyro.analysis.bias import (
 from ecssgyro.analysis.common import NoiseCheck
 from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.cli import _record_options as opts
+from ecssgyro.data.runs import rate_and_time, valid_mask
 from ecssgyro.errors import AnalysisError
 from ecssgyro.units import si_value
 
@@ -67,8 +68,8 @@ def register(app: typer.Typer) -> None:
         direction = opts.axis(axis)
         limit = si_value(criterion, "angular rate") if criterion else None
         record = opts.load(record_path, column, input_unit, sample_rate)
-        rate, time = opts.rate_and_time(record)
-        keep = opts.valid_mask(record, len(rate))
+        rate, time = rate_and_time(record)
+        keep = valid_mask(record, len(rate))
         applied = 0.0 if record.applied_rate is None else record.applied_rate[-len(rate) :][keep]
         rate, time = rate[keep], time[keep]
         earth = earth_rate_on_axis(direction, phi)

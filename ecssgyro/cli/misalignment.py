@@ -19,6 +19,7 @@ from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.misalignment import AxisProjection, misalignment
 from ecssgyro.analysis.scale_factor import RateRun
 from ecssgyro.cli import _record_options as opts
+from ecssgyro.data.runs import rate_runs
 from ecssgyro.errors import UsageError
 from ecssgyro.units import from_si, si_value
 
@@ -79,7 +80,7 @@ def register(app: typer.Typer) -> None:
             for path in paths:
                 record = opts.load(path, column, None, None)
                 runs.extend(
-                    opts.rate_runs(
+                    rate_runs(
                         record, along_table, time_is_reference=time_is_reference, settle=settle_s
                     )
                 )

@@ -24,6 +24,7 @@ from ecssgyro.analysis.scale_factor import (
     nonlinearity_over,
 )
 from ecssgyro.cli import _record_options as opts
+from ecssgyro.data.runs import rate_runs
 from ecssgyro.errors import AnalysisError
 from ecssgyro.units import si_value
 
@@ -65,7 +66,7 @@ def register(app: typer.Typer) -> None:
         for path in records:
             record = opts.load(path, column, None, None)
             runs.extend(
-                opts.rate_runs(record, earth, time_is_reference=time_is_reference, settle=settle_s)
+                rate_runs(record, earth, time_is_reference=time_is_reference, settle=settle_s)
             )
         fit = fit_scale_factor(
             runs,
