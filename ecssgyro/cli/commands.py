@@ -15,6 +15,7 @@ from ecssgyro.cli import (
     scale_factor,
     schema,
     simulate,
+    verify,
 )
 
 MODULES: list[ModuleType] = [
@@ -28,4 +29,5 @@ MODULES: list[ModuleType] = [
     scale_factor,
     misalignment,
     aa_filter,
+    verify,
 ]

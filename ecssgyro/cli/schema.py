@@ -13,8 +13,21 @@ from ecssgyro.spec.model import Spec
 
 
 def schemas() -> dict[str, Callable[[], dict[str, Any]]]:
-    """File name -> schema maker; one entry per YAML format the tool reads."""
-    return {"spec.schema.json": lambda: spec_schema()}
+    """File name -> schema maker; one entry per file format the tool reads or writes."""
+    from ecssgyro.sim import schema as sim_schema
+    from ecssgyro.verify.results import Results
+
+    return {
+        "spec.schema.json": lambda: spec_schema(),
+        "results.schema.json": lambda: _titled(Results.model_json_schema(), "results"),
+        **sim_schema.schemas(),
+    }
+
+
+def _titled(schema: dict[str, Any], name: str) -> dict[str, Any]:
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["$id"] = f"https://ecssgyro.example/schemas/{name}.schema.json"
+    return schema
 
 
 def spec_schema() -> dict[str, Any]:

@@ -1,0 +1,84 @@
+"""`ecssgyro verify SPEC CAMPAIGN -o results.json`: a verdict per requirement, with evidence."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ecssgyro.errors import UsageError
+from ecssgyro.spec.loader import load_spec
+from ecssgyro.verify.analyses import Outcome, RecordTask
+from ecssgyro.verify.engine import verify
+from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, Results
+
+
+def _progress(index: int, total: int, task: RecordTask, outcome: Outcome) -> None:
+    status = "ok" if outcome.problem is None else f"problem: {outcome.problem}"
+    name = Path(task.path).name
+    sys.stderr.write(f"[{index:>4}/{total}] {task.analysis:<12} {name}: {status}\n")
+    sys.stderr.flush()
+
+
+def summary_table(results: Results) -> str:
+    """One line per requirement: id, verdict, measured, limit, margin."""
+    rows = [("requirement", "verdict", "measured", "limit", "margin")]
+    for result in results.requirements:
+        rows.append(
+            (
+                result.id,
+                VERDICT_ABBREVIATIONS[result.verdict],
+                result.measured.text if result.measured else "-",
+                result.limit or "-",
+                f"{result.margin_percent:+.0f} %" if result.margin_percent is not None else "-",
+            )
+        )
+    widths = [max(len(row[i]) for row in rows) for i in range(5)]
+    lines = [
+        "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True))
+        for row in rows
+    ]
+    counts = ", ".join(
+        f"{count} {VERDICT_ABBREVIATIONS[verdict]}"
+        for verdict, count in results.summary.items()
+        if count
+    )
+    lines.append(f"{len(results.requirements)} requirements: {counts}")
+    return "\n".join(lines)
+
+
+def verify_command(
+    spec: Annotated[Path, typer.Argument(help="The procurement spec YAML.")],
+    campaign: Annotated[Path, typer.Argument(help="The test campaign YAML.")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Results JSON to write.")],
+    only: Annotated[
+        list[str] | None, typer.Option("--only", help="Verify only this requirement id (repeat).")
+    ] = None,
+    jobs: Annotated[int, typer.Option("--jobs", help="Records analysed in parallel.")] = 1,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite the results file.")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", help="No progress on stderr.")] = False,
+) -> int:
+    """Verify a spec against a campaign; exit 1 unless every requirement is compliant or NA."""
+    if jobs < 1:
+        raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
+    if output.exists() and not force:
+        raise UsageError(f"{output} exists; not overwriting it", hint="add --force to replace it")
+    loaded = load_spec(spec)
+    results = verify(
+        loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
+    )
+    output.write_text(
+        json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
+        encoding="utf-8",
+    )
+    typer.echo(summary_table(results))
+    typer.echo(f"results: {output}")
+    passed = all(r.verdict in ("compliant", "not-applicable") for r in results.requirements)
+    return 0 if passed else 1
+
+
+def register(app: typer.Typer) -> None:
+    app.command("verify")(verify_command)

@@ -1,0 +1,186 @@
+"""The analysis of one record: a pure function of (record file, parameters).
+
+The engine plans `RecordTask`s, runs them in local processes (`--jobs`) or any
+`concurrent.futures` executor (Dask's Client is one), and caches each result, so a static
+record analysed once for noise serves every noise requirement. Results are plain data:
+SI floats, lists and the estimators' frozen dataclasses, all picklable.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ecssgyro.analysis.bias import bias_per_window
+from ecssgyro.analysis.frequency import output_bandwidth, sine_response
+from ecssgyro.analysis.noise_analysis import analyse_noise
+from ecssgyro.analysis.output_health import data_quantisation, health_statistics
+from ecssgyro.analysis.scale_factor import RunMean, run_mean
+from ecssgyro.data.readers import read_record
+from ecssgyro.data.record import Record
+from ecssgyro.data.runs import rate_and_time, rate_runs, valid_mask
+from ecssgyro.errors import EcssGyroError
+
+
+@dataclass(frozen=True)
+class RecordTask:
+    """One analysis of one record file, with its parameters (SI floats)."""
+
+    analysis: str
+    path: str
+    parameters: tuple[tuple[str, float], ...] = ()
+
+    def parameter(self, name: str) -> float:
+        return dict(self.parameters)[name]
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a task gave: its values, or why the record could not give them."""
+
+    task: RecordTask
+    values: dict[str, Any] | None
+    problem: str | None = None
+
+
+def run_task(task: RecordTask) -> Outcome:
+    """Run one task; bad data becomes a `problem` string, never an exception in a worker."""
+    try:
+        record = read_record(task.path)
+        return Outcome(task, ANALYSES[task.analysis](record, task))
+    except EcssGyroError as error:
+        return Outcome(task, None, str(error))
+
+
+def sha256_of(path: Path) -> str:
+    digest = hashlib.sha256()
+    with path.open("rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def _noise(record: Record, task: RecordTask) -> dict[str, Any]:
+    """IEEE 952 coefficients and the ADEV with its 68.3 % band (5.4.3.3b)."""
+    level = task.parameter("level") if task.parameters else 0.683
+    result = analyse_noise(record, level=level)
+    return {
+        "coefficients": {
+            name: {
+                "value": c.value,
+                "low": c.low,
+                "high": c.high,
+                "observable": c.observable,
+            }
+            for name, c in result.model.coefficients.items()
+        },
+        "sample_interval": record.sample_interval,
+        "duration": record.duration,
+        "tau": result.adev.tau.tolist(),
+        "adev": result.adev.deviation.tolist(),
+        "low": result.band.low.tolist(),
+        "high": result.band.high.tolist(),
+        "model": result.model.allan_deviation(result.adev.tau).tolist(),
+        "level": level,
+        "tau_range": [result.model.tau_min, result.model.tau_max],
+    }
+
+
+def _bias(record: Record, task: RecordTask) -> dict[str, Any]:
+    """Bias per window of T, Earth rate on the axis removed (5.4.2.3.1)."""
+    rate, time = rate_and_time(record)
+    keep = valid_mask(record, len(rate))
+    windows = bias_per_window(
+        time[keep],
+        rate[keep],
+        task.parameter("window"),
+        earth_rate=task.parameter("earth_rate"),
+    )
+    return {
+        "estimates": [e.estimate for e in windows.estimates],
+        "uncertainties": [e.uncertainty for e in windows.estimates],
+        "start_times": [e.start_time for e in windows.estimates],
+        "window": windows.window,
+        "mean_temperature": None
+        if record.temperature is None
+        else float(np.mean(record.temperature)),
+    }
+
+
+def _runs(record: Record, task: RecordTask) -> dict[str, Any]:
+    """Constant-rate runs over whole revolutions, timed by the external reference (5.4.4.3)."""
+    runs = rate_runs(record, task.parameter("earth_rate"), time_is_reference=False, settle=0.0)
+    means: list[RunMean] = []
+    for run in runs:
+        if run.table_rate == 0.0:
+            continue
+        means.append(run_mean(run))
+    return {"runs": means}
+
+
+def _sine(record: Record, task: RecordTask) -> dict[str, Any]:
+    """Gain and phase at the sine frequency of each segment (5.4.9.2)."""
+    if record.applied_rate is None:
+        raise_missing(record, "applied_rate", "a sine test records the applied rate")
+    rate, time = rate_and_time(record)
+    applied = record.applied_rate[-len(rate) :]  # type: ignore[index]
+    points = []
+    for start, duration, frequency in _segments(task):
+        inside = (time >= start) & (time < start + duration)
+        if np.count_nonzero(inside) >= 16:
+            points.append(sine_response(time[inside], applied[inside], rate[inside], frequency))
+    bandwidth = output_bandwidth(points)
+    return {
+        "points": [(p.frequency, p.gain, p.phase) for p in points],
+        "bandwidth": bandwidth.estimate,
+        "uncertainty": bandwidth.uncertainty,
+        "beyond_tested_range": bandwidth.beyond_tested_range,
+    }
+
+
+def _segments(task: RecordTask) -> list[tuple[float, float, float]]:
+    values = dict(task.parameters)
+    count = int(values.get("segments", 0))
+    return [
+        (values[f"start{i}"], values[f"duration{i}"], values[f"frequency{i}"]) for i in range(count)
+    ]
+
+
+def _health(record: Record, task: RecordTask) -> dict[str, Any]:
+    """Validity and health status over the record: false alarms (4.8.2b, 5.4.12)."""
+    if record.valid is None:
+        raise_missing(record, "valid", "a failure-detection test records the validity flag")
+    statistics = health_statistics(record.time, record.valid, record.health)  # type: ignore[arg-type]
+    return {
+        "samples": statistics.samples,
+        "false_alarm_samples": statistics.false_alarm_samples,
+        "false_alarm_rate": statistics.false_alarm_rate,
+        "false_alarm_upper_95": statistics.false_alarm_upper_95,
+        "flagged_samples": statistics.invalid_samples + statistics.unhealthy_samples,
+    }
+
+
+def _quantisation(record: Record, task: RecordTask) -> dict[str, Any]:
+    """The output LSB read from the data (5.4.11.2a)."""
+    found = data_quantisation(record.output)
+    return {"lsb": found.estimate, "uncertainty": found.uncertainty, "kind": str(record.kind)}
+
+
+def raise_missing(record: Record, column: str, why: str) -> None:
+    from ecssgyro.errors import RecordError
+
+    raise RecordError(f"{record.source}: no {column} column", hint=why)
+
+
+ANALYSES = {
+    "noise": _noise,
+    "bias": _bias,
+    "runs": _runs,
+    "sine": _sine,
+    "health": _health,
+    "quantisation": _quantisation,
+}

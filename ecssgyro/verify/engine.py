@@ -1,0 +1,554 @@
+"""The verification engine: spec x campaign -> one verdict per requirement, with evidence.
+
+For each requirement the engine chooses how it can be verified (tailored out, still TBS,
+by a test procedure on the campaign's records, or by the campaign's documents), runs every
+record analysis once however many requirements share it, evaluates the values by
+performance type, statistical interpretation and worst-case unit (5.1.2a), adds declared
+EOL allowances, and rolls the verdicts up to every clause of the standard.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor
+from dataclasses import dataclass
+from fnmatch import fnmatchcase
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ecssgyro import __version__
+from ecssgyro.errors import AnalysisError, EcssGyroError, UnitError
+from ecssgyro.sim.campaign import CampaignRecord, load_campaign
+from ecssgyro.spec.loader import LoadedSpec
+from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.quantities import TBS, Quantity
+from ecssgyro.standard import catalogue
+from ecssgyro.units import from_si, parse_quantity, to_si
+from ecssgyro.verify.analyses import Outcome, RecordTask, run_task, sha256_of
+from ecssgyro.verify.procedures import PROCEDURES, Context, Judgement, NotVerifiable, Procedure
+from ecssgyro.verify.results import (
+    VERDICT_ORDER,
+    ClauseStatus,
+    DocumentEvidence,
+    Measured,
+    RecordEvidence,
+    RequirementResult,
+    Results,
+    Source,
+    UnitValue,
+)
+from ecssgyro.verify.statistics import assess
+
+Progress = Callable[[int, int, RecordTask, Outcome], None]
+
+#: Metrics whose procedure reads the start-up or warm-up phase itself.
+_PHASE_AWARE: frozenset[str] = frozenset()
+
+
+@dataclass
+class _Pending:
+    """A requirement waiting for its record analyses."""
+
+    requirement: Requirement
+    procedure: Procedure
+    plan: list[tuple[CampaignRecord, RecordTask]]
+
+
+def verify(
+    loaded: LoadedSpec,
+    campaign_path: Path | str,
+    *,
+    only: Sequence[str] = (),
+    jobs: int = 1,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
+) -> Results:
+    """Verify every requirement of a spec (or those in `only`) against a campaign."""
+    campaign_path = Path(campaign_path)
+    campaign = load_campaign(campaign_path)
+    context = Context(loaded.spec, campaign, campaign_path)
+    spec = loaded.spec
+    unknown = [i for i in only if i not in {r.id for r in spec.requirements}]
+    if unknown:
+        raise EcssGyroError(
+            f"--only names requirements the spec does not have: {', '.join(unknown)}",
+            hint="give ids from the spec's requirements list",
+        )
+    chosen = [r for r in spec.requirements if not only or r.id in only]
+    results: dict[str, RequirementResult] = {}
+    pending: list[_Pending] = []
+    for requirement in chosen:
+        early = _without_records(requirement, context)
+        if early is not None:
+            results[requirement.id] = early
+            continue
+        make = PROCEDURES[requirement.metric]
+        procedure = make()
+        try:
+            plan = procedure.plan(requirement, context)
+        except NotVerifiable as reason:
+            results[requirement.id] = _by_documents(requirement, context, str(reason))
+            continue
+        pending.append(_Pending(requirement, procedure, plan))
+    outcomes = _run([task for item in pending for _, task in item.plan], jobs, executor, progress)
+    hashes: dict[str, str] = {}
+    for item in pending:
+        pairs = [(record, outcomes[task]) for record, task in item.plan]
+        try:
+            judgement = item.procedure.judge(item.requirement, context, pairs)
+        except NotVerifiable as reason:
+            results[item.requirement.id] = _by_documents(item.requirement, context, str(reason))
+            continue
+        results[item.requirement.id] = _evaluate(item, judgement, context, pairs, hashes)
+    ordered = [results[r.id] for r in chosen]
+    summary = {verdict: 0 for verdict in VERDICT_ORDER}
+    for result in ordered:
+        summary[result.verdict] += 1
+    return Results(
+        tool=f"ecssgyro {__version__}",
+        spec=Source(
+            path=str(loaded.path),
+            sha256=sha256_of(loaded.path),
+            id=spec.document.id,
+            issue=spec.document.issue,
+        ),
+        campaign=Source(
+            path=str(campaign_path), sha256=sha256_of(campaign_path), id=campaign.campaign
+        ),
+        summary=summary,
+        requirements=ordered,
+        clauses=_clause_statuses(loaded, ordered),
+    )
+
+
+def _run(
+    tasks: Iterable[RecordTask],
+    jobs: int,
+    executor: Executor | None,
+    progress: Progress | None,
+) -> dict[RecordTask, Outcome]:
+    """Each distinct task once, in parallel when asked; results keyed by task."""
+    unique = list(dict.fromkeys(tasks))
+    done: dict[RecordTask, Outcome] = {}
+    if executor is None and jobs > 1 and len(unique) > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            return _collect(pool.map(run_task, unique), unique, progress)
+    if executor is not None:
+        return _collect(executor.map(run_task, unique), unique, progress)
+    for index, task in enumerate(unique, start=1):
+        done[task] = run_task(task)
+        if progress is not None:
+            progress(index, len(unique), task, done[task])
+    return done
+
+
+def _collect(
+    outcomes: Iterable[Outcome], tasks: list[RecordTask], progress: Progress | None
+) -> dict[RecordTask, Outcome]:
+    done: dict[RecordTask, Outcome] = {}
+    for index, (task, outcome) in enumerate(zip(tasks, outcomes, strict=True), start=1):
+        done[task] = outcome
+        if progress is not None:
+            progress(index, len(tasks), task, outcome)
+    return done
+
+
+# --- requirements decided without records --------------------------------------------------
+
+
+def _base(requirement: Requirement, context: Context) -> dict[str, Any]:
+    spec = context.spec
+    methods = spec.resolved(requirement, "verification") or ["test"]
+    level = spec.resolved(requirement, "confidence_level")
+    return {
+        "id": requirement.id,
+        "clause": requirement.traced_clause,
+        "metric": requirement.metric,
+        "title": requirement.title or requirement.metric_info.title,
+        "methods": list(methods),
+        "limit": _limit_text(requirement),
+        "limit_si": requirement.limit.si if isinstance(requirement.limit, Quantity) else None,
+        "bound": requirement.metric_info.bound,
+        "performance_type": _text_or_none(spec.resolved(requirement, "performance_type")),
+        "statistical_interpretation": _text_or_none(
+            spec.resolved(requirement, "statistical_interpretation")
+        ),
+        "confidence_level": level if isinstance(level, float) else None,
+    }
+
+
+def _text_or_none(value: Any) -> str | None:
+    return value if isinstance(value, str) and value != TBS else None
+
+
+def _limit_text(requirement: Requirement) -> str | None:
+    if isinstance(requirement.limit, Quantity):
+        return requirement.limit.text
+    points = getattr(requirement, "points", None)
+    if isinstance(points, list):
+        return f"template of {len(points)} points"
+    return None
+
+
+def _without_records(requirement: Requirement, context: Context) -> RequirementResult | None:
+    spec = context.spec
+    tailoring = spec.tailoring_of(requirement.traced_clause)
+    if tailoring is not None and tailoring.status == "not-applicable":
+        return RequirementResult(
+            **_base(requirement, context),
+            verdict="not-applicable",
+            justification=f"clause {tailoring.clause} is tailored out: {tailoring.rationale}",
+        )
+    open_items = [
+        name
+        for name in ("limit", *requirement.metric_info.required)
+        if getattr(requirement, name, None) == TBS
+    ]
+    if open_items:
+        return RequirementResult(
+            **_base(requirement, context),
+            verdict="to-be-specified",
+            justification=f"the spec still has {', '.join(open_items)} to be specified",
+        )
+    phase = spec.resolved(requirement, "phase")
+    if phase in ("warm-up", "start-up") and requirement.metric not in _PHASE_AWARE:
+        return _by_documents(
+            requirement,
+            context,
+            f"this version verifies {requirement.metric} in the measurement phase only, not "
+            f"over the {phase} phase",
+        )
+    if requirement.metric not in PROCEDURES or "test" not in _base(requirement, context)["methods"]:
+        reason = (
+            "verification by "
+            + " and ".join(_base(requirement, context)["methods"])
+            + " rests on documents"
+            if requirement.metric in PROCEDURES
+            else f"this version has no test procedure for {requirement.metric}"
+        )
+        return _by_documents(requirement, context, reason)
+    return None
+
+
+def _by_documents(requirement: Requirement, context: Context, reason: str) -> RequirementResult:
+    """The campaign's declared evidence decides; without any, the requirement is not verified."""
+    base = _base(requirement, context)
+    entries = [e for e in context.campaign.evidence if e.requirement == requirement.id]
+    if not entries:
+        return RequirementResult(
+            **base,
+            verdict="not-verified",
+            justification=f"{reason}; the campaign gives no evidence for {requirement.id}",
+        )
+    documents = [
+        DocumentEvidence(
+            document=e.document,
+            issue=e.issue,
+            method=e.method,
+            responsible=e.responsible,
+            declared=e.value or e.verdict,
+        )
+        for e in entries
+    ]
+    declared = [e for e in entries if e.value]
+    if declared and isinstance(requirement.limit, Quantity):
+        worst: float | None = None
+        for entry in declared:
+            try:
+                value = to_si(parse_quantity(entry.value or "", requirement.limit.dimension))
+            except UnitError as error:
+                return RequirementResult(
+                    **base,
+                    verdict="not-verified",
+                    justification=f"declared value of {entry.document} unreadable: {error}",
+                    documents=documents,
+                )
+            worst = value if worst is None else _worse(worst, value, requirement)
+        assert worst is not None
+        return _verdict_result(
+            requirement,
+            context,
+            base,
+            worst,
+            None,
+            False,
+            f"declared by {', '.join(d.document for d in documents)}",
+            documents=documents,
+        )
+    verdicts = {str(e.verdict).lower() for e in entries if e.verdict}
+    if verdicts and verdicts <= {"compliant", "c", "pass", "passed"}:
+        verdict, why = "compliant", "declared compliant"
+    elif verdicts & {"non-compliant", "nc", "fail", "failed"}:
+        verdict, why = "non-compliant", "declared non-compliant"
+    else:
+        verdict, why = "not-verified", "the evidence declares neither a value nor a verdict"
+    return RequirementResult(
+        **base,
+        verdict=verdict,
+        justification=f"{why} by " + ", ".join(f"{d.document} issue {d.issue}" for d in documents),
+        documents=documents,
+    )
+
+
+def _worse(a: float, b: float, requirement: Requirement) -> float:
+    return min(a, b) if requirement.metric_info.bound == "lower" else max(abs(a), abs(b))
+
+
+# --- evaluation ----------------------------------------------------------------------------
+
+
+def _evaluate(
+    item: _Pending,
+    judgement: Judgement,
+    context: Context,
+    pairs: Sequence[tuple[CampaignRecord, Outcome]],
+    hashes: dict[str, str],
+) -> RequirementResult:
+    requirement = item.requirement
+    base = _base(requirement, context)
+    kind = judgement.performance_type or base["performance_type"] or "max"
+    interpretation = base["statistical_interpretation"] or "temporal"
+    units = sorted(judgement.per_unit)
+    series: list[np.ndarray[Any, np.dtype[np.float64]]] = []
+    for unit in units:
+        values = np.asarray(judgement.per_unit[unit], dtype=np.float64)
+        series.append(values - values.mean() if judgement.centred else values)
+    notes = [judgement.note] if judgement.note else []
+    if requirement.metric_info.bound == "lower":
+        worst_index = int(np.argmin([s.min() for s in series]))
+        value = float(series[worst_index].min())
+    else:
+        try:
+            assessment = assess([s.tolist() for s in series], 1.0, kind, interpretation)
+        except AnalysisError as error:
+            notes.append(f"{error}; the largest value decides")
+            assessment = assess([s.tolist() for s in series], 1.0, "max", "temporal")
+            kind = "max"
+        worst_index = (
+            assessment.worst_group
+            if interpretation == "temporal"
+            else int(np.argmax([np.max(np.abs(s)) for s in series]))
+        )
+        value = assessment.value
+        notes.append(f"{kind}, {interpretation}: {assessment.method}")
+    worst_unit = units[worst_index]
+    uncertainty = judgement.uncertainty.get(worst_unit)
+    allowance = (
+        0.0
+        if judgement.dimensionless_limit is not None
+        else _eol_allowance(requirement, context, notes)
+    )
+    evidence = _record_evidence(item, pairs, judgement, context, hashes)
+    result = _verdict_result(
+        requirement,
+        context,
+        {**base, "performance_type": kind},
+        value + allowance,
+        uncertainty,
+        judgement.inconclusive,
+        "; ".join(notes),
+        worst_unit=worst_unit,
+        records=evidence,
+        plot=judgement.plot,
+        eol=allowance or None,
+        dimensionless=judgement.dimensionless_limit,
+        per_unit=[
+            UnitValue(
+                unit=unit,
+                value=_measured(
+                    float(np.max(np.abs(s))) if len(s) else math.nan,
+                    None,
+                    requirement,
+                    judgement.dimensionless_limit,
+                ),
+                records=sorted(set(judgement.records.get(unit, []))),
+            )
+            for unit, s in zip(units, series, strict=True)
+        ],
+    )
+    return result
+
+
+def _verdict_result(
+    requirement: Requirement,
+    context: Context,
+    base: dict[str, Any],
+    value: float,
+    uncertainty: float | None,
+    inconclusive: bool,
+    note: str,
+    *,
+    worst_unit: str | None = None,
+    records: list[RecordEvidence] | None = None,
+    documents: list[DocumentEvidence] | None = None,
+    plot: dict[str, Any] | None = None,
+    eol: float | None = None,
+    dimensionless: float | None = None,
+    per_unit: list[UnitValue] | None = None,
+) -> RequirementResult:
+    limit = dimensionless if dimensionless is not None else base["limit_si"]
+    assert limit is not None
+    lower = base["bound"] == "lower"
+    margin = value - limit if lower else limit - value
+    u = uncertainty or 0.0
+    if margin < 0:
+        verdict = "non-compliant"
+    elif inconclusive or margin < u:
+        verdict = "partially-compliant"
+    else:
+        verdict = "compliant"
+    measured = _measured(value, uncertainty, requirement, dimensionless)
+    limit_text = "the template" if dimensionless is not None else base["limit"]
+    relation = {
+        "compliant": "meets",
+        "partially-compliant": "meets, within its uncertainty,",
+        "non-compliant": "does not meet",
+    }[verdict]
+    who = f"worst unit {worst_unit}: " if worst_unit else ""
+    justification = f"{who}{measured.text} {relation} {'at least ' if lower else ''}{limit_text}"
+    if verdict == "partially-compliant":
+        justification += "; the confidence interval reaches past the limit: a longer test decides"
+    if note:
+        justification += f" ({note})"
+    return RequirementResult(
+        **base,
+        verdict=verdict,
+        justification=justification,
+        measured=measured,
+        margin=_measured(margin, None, requirement, dimensionless),
+        margin_percent=100.0 * margin / limit if limit else None,
+        eol_allowance=None if eol is None else _measured(eol, None, requirement, dimensionless),
+        worst_unit=worst_unit,
+        per_unit=per_unit or [],
+        records=records or [],
+        documents=documents or [],
+        plot=plot,
+    )
+
+
+_UNIT_OF_TEXT = re.compile(r"^\s*[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\s*(.*)$")
+
+
+def _display_unit(requirement: Requirement) -> str:
+    if isinstance(requirement.limit, Quantity):
+        match = _UNIT_OF_TEXT.match(requirement.limit.text)
+        if match and match.group(1):
+            return match.group(1)
+    return ""
+
+
+def _measured(
+    value: float, uncertainty: float | None, requirement: Requirement, dimensionless: float | None
+) -> Measured:
+    if dimensionless is not None:
+        return Measured(
+            si=value,
+            text=f"{value:.3g} x template",
+            uncertainty_si=uncertainty,
+            uncertainty_text=None if uncertainty is None else f"{uncertainty:.2g} x template",
+        )
+    unit = _display_unit(requirement)
+
+    def show(x: float) -> str:
+        return f"{from_si(x, unit):.4g} {unit}" if unit else f"{x:.4g}"
+
+    return Measured(
+        si=value,
+        text=show(value),
+        uncertainty_si=uncertainty,
+        uncertainty_text=None if uncertainty is None else show(uncertainty),
+    )
+
+
+def _eol_allowance(requirement: Requirement, context: Context, notes: list[str]) -> float:
+    """Declared ageing and radiation allowances, when the requirement holds at EOL (5.1.2c)."""
+    spec = context.spec
+    name = spec.resolved(requirement, "conditions")
+    conditions = (spec.conditions or {}).get(name) if isinstance(name, str) else None
+    if conditions is not None and conditions.life != "EOL":
+        return 0.0
+    total = 0.0
+    if not isinstance(requirement.limit, Quantity):
+        return 0.0
+    for allowance in context.campaign.eol_allowances:
+        if not (
+            fnmatchcase(requirement.metric, allowance.metric)
+            or requirement.metric.startswith(allowance.metric + ".")
+            or requirement.metric == allowance.metric
+        ):
+            continue
+        try:
+            total += to_si(parse_quantity(allowance.value, requirement.limit.dimension))
+        except UnitError:
+            continue
+        notes.append(f"EOL: + {allowance.value} {allowance.kind} ({allowance.analysis})")
+    return total
+
+
+def _record_evidence(
+    item: _Pending,
+    pairs: Sequence[tuple[CampaignRecord, Outcome]],
+    judgement: Judgement,
+    context: Context,
+    hashes: dict[str, str],
+) -> list[RecordEvidence]:
+    evidence = []
+    for record, outcome in pairs:
+        path = context.campaign.record_path(record, context.campaign_path)
+        key = str(path)
+        if key not in hashes:
+            hashes[key] = sha256_of(path)
+        parameters: dict[str, Any] = dict(outcome.task.parameters)
+        parameters.update(judgement.parameters)
+        if outcome.problem:
+            parameters["problem"] = outcome.problem
+        evidence.append(
+            RecordEvidence(
+                file=record.file,
+                sha256=hashes[key],
+                unit=record.unit,
+                role=record.role,
+                kernel=judgement.kernel or item.procedure.kernel,
+                parameters=parameters,
+            )
+        )
+    return evidence
+
+
+# --- clauses ------------------------------------------------------------------------------------
+
+
+def _clause_statuses(loaded: LoadedSpec, results: list[RequirementResult]) -> list[ClauseStatus]:
+    """Every clause of the standard with its tailoring and the worst verdict tracing to it."""
+    spec = loaded.spec
+    by_clause: dict[str, list[RequirementResult]] = {}
+    for result in results:
+        by_clause.setdefault(result.clause, []).append(result)
+    statuses = []
+    for clause in catalogue():
+        tailoring = spec.tailoring_of(clause.id)
+        tracing = by_clause.get(clause.id, [])
+        status: str
+        if tailoring is not None and tailoring.status == "not-applicable":
+            status, note = "not-applicable", tailoring.rationale
+        elif tracing:
+            status = min((r.verdict for r in tracing), key=VERDICT_ORDER.index)
+            note = tailoring.rationale if tailoring is not None else None
+        else:
+            status, note = "no-requirement", None
+        statuses.append(
+            ClauseStatus(
+                id=clause.id,
+                title=clause.title,
+                actor=clause.actor,
+                tailoring=tailoring.status if tailoring is not None else "applicable",
+                requirements=[r.id for r in tracing],
+                status=status,
+                note=note,
+            )
+        )
+    return statuses
