@@ -1,0 +1,167 @@
+"""The verification engine on a simulated campaign whose truth the FMM knows."""
+
+from __future__ import annotations
+
+import json
+import math
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from ecssgyro.cli.app import main
+from ecssgyro.sim.campaign import load_campaign
+from ecssgyro.sim.run import simulate_campaign
+from ecssgyro.spec.loader import load_spec
+from ecssgyro.verify.engine import verify
+from ecssgyro.verify.results import Results
+from tests.conftest import ROOT
+
+FMM = ROOT / "specs" / "fmm"
+
+STATIC = """\
+name: static-20min
+role: static
+site: {name: Toulouse, latitude: 43.56 deg}
+segments:
+  - {kind: static, duration: 1200 s}
+"""
+
+SPEC = """\
+ecssgyro: 1
+document: {id: TEST-VERIFY, issue: "1"}
+defaults: {performance_type: max, statistical_interpretation: temporal, verification: [test]}
+outputs:
+  - {name: increment, kind: increment}
+tailoring:
+  - {clause: 5.4.13.1a, status: not-applicable, rationale: no stimulation}
+requirements:
+  - {id: ARW-LOOSE, metric: noise.arw, limit: 0.003 deg/sqrt(h)}
+  - {id: ARW-TIGHT, metric: noise.arw, limit: 0.001 deg/sqrt(h)}
+  - {id: BIAS, metric: bias.compensated, limit: 0.1 deg/h, observation_time: 100 s}
+  - {id: SF, metric: scale-factor.compensated, limit: 300 ppm, nominal: 1}
+  - {id: NL, metric: scale-factor.non-linearity, limit: 100 ppm,
+     input_range: [-10 deg/s, 10 deg/s]}
+  - {id: MIS, metric: misalignment.absolute, limit: 1 mrad}
+  - {id: BW, metric: output.bandwidth, limit: 1 Hz, output: increment}
+  - {id: OPEN, metric: noise.rrw, limit: TBS}
+  - {id: STIM, metric: stimulation.resolution, limit: 0.1 deg/h}
+  - {id: DOC, metric: failure-detection.coverage, limit: 90 %, verification: [analysis]}
+"""
+
+
+@pytest.fixture(scope="module")
+def campaign(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("campaign")
+    static = folder / "static.yaml"
+    static.write_text(STATIC, encoding="utf-8")
+    simulate_campaign(
+        FMM / "astrix120-fog.yaml",
+        [static, FMM / "scale-factor-steps.yaml"],
+        folder / "out",
+        units=2,
+        seed=3,
+        formats=("npz",),
+    )
+    return folder / "out" / "campaign.yaml"
+
+
+@pytest.fixture(scope="module")
+def spec_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    path = tmp_path_factory.mktemp("spec") / "spec.yaml"
+    path.write_text(SPEC, encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def results(spec_file: Path, campaign: Path) -> Results:
+    return verify(load_spec(spec_file), campaign)
+
+
+def test_verdicts_follow_the_data_and_the_spec(results: Results) -> None:
+    verdicts = {r.id: r.verdict for r in results.requirements}
+    assert verdicts["ARW-LOOSE"] == "compliant"
+    assert verdicts["ARW-TIGHT"] == "non-compliant"
+    assert verdicts["BIAS"] == "compliant"
+    assert verdicts["OPEN"] == "to-be-specified"
+    assert verdicts["STIM"] == "not-applicable"
+    assert verdicts["DOC"] == "not-verified"
+
+
+def test_measured_arw_matches_the_simulated_truth(results: Results, campaign: Path) -> None:
+    truth = load_campaign(campaign).units
+    arw = [axis["arw"] for unit in truth for axis in unit.truth["axes"]]  # type: ignore[index]
+    found = results.requirement("ARW-LOOSE")
+    assert found.measured is not None
+    # the worst of 6 axis estimates of the same N: within 10 % of it
+    assert found.measured.si == pytest.approx(max(arw), rel=0.10)
+
+
+def test_requirements_without_usable_records_say_what_the_test_lacks(results: Results) -> None:
+    reasons = {r.id: r.justification for r in results.requirements if r.verdict == "not-verified"}
+    assert "no test procedure for misalignment.absolute" in reasons["MIS"]
+    assert "no sine record" in reasons["BW"]
+    assert "gives no evidence" in reasons["DOC"]
+
+
+def test_every_verdict_has_a_justification_and_evidence_has_hashes(results: Results) -> None:
+    for result in results.requirements:
+        assert result.justification
+        for record in result.records:
+            assert len(record.sha256) == 64
+    arw = results.requirement("ARW-LOOSE")
+    assert arw.records and arw.worst_unit in {u.unit for u in arw.per_unit}
+
+
+def test_clauses_roll_up_over_the_whole_standard(results: Results) -> None:
+    from ecssgyro.standard import catalogue
+
+    statuses = {c.id: c for c in results.clauses}
+    assert set(statuses) == set(catalogue().ids)
+    assert statuses["5.4.3.2b.3"].status == "non-compliant"  # ARW-TIGHT traces there
+    assert statuses["5.4.13.1a"].status == "not-applicable"
+
+
+def test_same_inputs_give_byte_identical_results_in_parallel(
+    spec_file: Path, campaign: Path, results: Results
+) -> None:
+    again = verify(load_spec(spec_file), campaign, jobs=2)
+    assert json.dumps(again.model_dump(mode="json"), sort_keys=True) == json.dumps(
+        results.model_dump(mode="json"), sort_keys=True
+    )
+
+
+def test_eol_allowance_is_added_when_declared(
+    spec_file: Path, campaign: Path, tmp_path: Path
+) -> None:
+    text = campaign.read_text(encoding="utf-8")
+    extra = textwrap.dedent(
+        """\
+        eol_allowances:
+          - {metric: bias, kind: ageing, value: 0.02 deg/h, analysis: AN-001}
+        """
+    )
+    with_eol = campaign.with_name("campaign-eol.yaml")
+    with_eol.write_text(text.replace("eol_allowances: []\n", "") + extra, encoding="utf-8")
+    plain = verify(load_spec(spec_file), campaign, only=["BIAS"]).requirement("BIAS")
+    aged = verify(load_spec(spec_file), with_eol, only=["BIAS"]).requirement("BIAS")
+    assert plain.measured is not None and aged.measured is not None
+    allowance = 0.02 * math.pi / 180 / 3600
+    assert aged.measured.si == pytest.approx(plain.measured.si + allowance, rel=1e-9)
+    assert "AN-001" in aged.justification
+
+
+def test_cli_writes_results_exits_1_and_refuses_to_overwrite(
+    spec_file: Path, campaign: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "results.json"
+    assert main(["verify", str(spec_file), str(campaign), "-o", str(out), "--quiet"]) == 1
+    table = capsys.readouterr().out
+    assert "ARW-TIGHT" in table and "NC" in table
+    Results.model_validate_json(out.read_text(encoding="utf-8"))
+    assert main(["verify", str(spec_file), str(campaign), "-o", str(out)]) == 2
+    assert "not overwriting" in capsys.readouterr().err
+    code = main(
+        ["verify", str(spec_file), str(campaign), "-o", str(tmp_path / "x.json"), "--only", "NOPE"]
+    )
+    assert code == 2
