@@ -437,3 +437,121 @@ def gradient_sensitivity(
         for b, temp in zip(biases, temperatures, strict=True)
     ]
     return sensitivity(slope_array, corrected, quantity="temperature rate", criterion=criterion)
+
+
+@dataclass(frozen=True)
+class TemperatureSegments:
+    """A thermal test cut into plateaus and ramps by the temperature slope per window.
+
+    Windows with |dT/dt| under `plateau_slope` are plateau, over `ramp_slope` ramp (by
+    sign); windows in between are transitions and belong to neither.
+    """
+
+    plateaus: tuple[slice, ...]
+    rising: tuple[slice, ...]
+    falling: tuple[slice, ...]
+
+
+def temperature_segments(
+    time: npt.ArrayLike,
+    temperature: npt.ArrayLike,
+    *,
+    window: float,
+    plateau_slope: float,
+    ramp_slope: float,
+    settle: float = 0.0,
+) -> TemperatureSegments:
+    """Find the plateaus and ramps of a thermal test record (5.4.2.3.2g, h).
+
+    `settle` seconds are dropped at the start of each plateau so that the gyro is
+    internally stabilised before its bias is taken.
+    """
+    t = as_array(time, "time")
+    temp = as_array(temperature, "temperature")
+    n = same_length(time=t, temperature=temp)
+    period = sample_period(t)
+    per_window = max(2, round(window / period))
+    windows = n // per_window
+    if windows < 1:
+        raise AnalysisError(
+            f"the record is shorter than one window of {window:g} s",
+            hint="the test must contain temperature plateaus or ramps longer than the window",
+        )
+    tw = t[: windows * per_window].reshape(windows, per_window)
+    kw = temp[: windows * per_window].reshape(windows, per_window)
+    dt = tw - tw.mean(axis=1, keepdims=True)
+    slopes = (dt * (kw - kw.mean(axis=1, keepdims=True))).sum(axis=1) / (dt**2).sum(axis=1)
+    kinds = np.where(
+        np.abs(slopes) < plateau_slope,
+        0,
+        np.where(slopes > ramp_slope, 1, np.where(slopes < -ramp_slope, -1, 2)),
+    )
+    settle_samples = round(settle / period)
+    groups: dict[int, list[slice]] = {0: [], 1: [], -1: []}
+    start = 0
+    for k in range(1, windows + 1):
+        if k == windows or kinds[k] != kinds[start]:
+            kind = int(kinds[start])
+            if kind in groups:
+                first = start * per_window + (settle_samples if kind == 0 else 0)
+                last = k * per_window
+                if last - first >= MIN_SAMPLES:
+                    groups[kind].append(slice(first, last))
+            start = k
+    return TemperatureSegments(tuple(groups[0]), tuple(groups[1]), tuple(groups[-1]))
+
+
+def thermal_sensitivity_from_record(
+    time: npt.ArrayLike,
+    rate: npt.ArrayLike,
+    temperature: npt.ArrayLike,
+    *,
+    window: float,
+    plateau_slope: float,
+    settle: float = 0.0,
+    applied_rate: float = 0.0,
+    earth_rate: float = 0.0,
+    criterion: float | None = None,
+) -> Sensitivity:
+    """Bias thermal sensitivity from the plateaus of one thermal test record (5.4.2.3.2g)."""
+    t, omega, temp = as_array(time, "time"), as_array(rate, "rate"), as_array(temperature, "T")
+    same_length(time=t, rate=omega, temperature=temp)
+    segments = temperature_segments(
+        t, temp, window=window, plateau_slope=plateau_slope, ramp_slope=math.inf, settle=settle
+    )
+    estimates = [
+        estimate_bias(t[s], omega[s], applied_rate=applied_rate, earth_rate=earth_rate)
+        for s in segments.plateaus
+    ]
+    levels = [float(np.mean(temp[s])) for s in segments.plateaus]
+    return thermal_sensitivity(levels, estimates, criterion=criterion)
+
+
+def gradient_sensitivity_from_record(
+    time: npt.ArrayLike,
+    rate: npt.ArrayLike,
+    temperature: npt.ArrayLike,
+    *,
+    window: float,
+    ramp_slope: float,
+    thermal_sensitivity: float = 0.0,
+    applied_rate: float = 0.0,
+    earth_rate: float = 0.0,
+    criterion: float | None = None,
+) -> Sensitivity:
+    """Thermal gradient sensitivity from the ramps of one thermal test record (5.4.2.3.2h)."""
+    t, omega, temp = as_array(time, "time"), as_array(rate, "rate"), as_array(temperature, "T")
+    same_length(time=t, rate=omega, temperature=temp)
+    segments = temperature_segments(
+        t, temp, window=window, plateau_slope=0.0, ramp_slope=ramp_slope
+    )
+    ramps = [
+        TemperatureRamp(t[s], omega[s], temp[s], applied_rate)
+        for s in (*segments.rising, *segments.falling)
+    ]
+    return gradient_sensitivity(
+        ramps,
+        earth_rate=earth_rate,
+        thermal_sensitivity=thermal_sensitivity,
+        criterion=criterion,
+    )

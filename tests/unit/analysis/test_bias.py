@@ -173,3 +173,67 @@ def test_too_short_record() -> None:
         estimate_bias(np.arange(5.0), np.zeros(5))
     with pytest.raises(AnalysisError, match="shorter than one window"):
         bias_per_window(np.arange(50.0), np.zeros(50), 100.0)
+
+
+def thermal_record(seed: int = 0, noise: float = 0.0):  # type: ignore[no-untyped-def]
+    """Plateaus at 10, 20, 30 degC joined by +-1 K/min ramps, then back down to 10 degC."""
+    rng = np.random.default_rng(seed)
+    pieces, level = [], 283.15
+    for target in (293.15, 303.15, 283.15):
+        pieces.append(np.full(3600, level))
+        step = (1 / 60) * np.sign(target - level)
+        pieces.append(
+            np.arange(level, target, step) if step > 0 else np.arange(level, target, step)
+        )
+        level = target
+    pieces.append(np.full(3600, level))
+    temperature = np.concatenate(pieces)
+    t = np.arange(len(temperature), dtype=float)
+    k_temp, k_grad = 0.02 * DEG_PER_H, 2.0 * DEG_PER_H * 60  # per K and per K/s
+    slope = np.gradient(temperature, t)
+    rate = (
+        0.3 * DEG_PER_H
+        + k_temp * (temperature - 293.15)
+        + k_grad * slope
+        + noise * rng.standard_normal(len(t))
+    )
+    return t, rate, temperature, k_temp, k_grad
+
+
+def test_thermal_sensitivity_from_plateaus_of_a_record() -> None:
+    from ecssgyro.analysis.bias import temperature_segments, thermal_sensitivity_from_record
+
+    t, rate, temperature, k_temp, _ = thermal_record()
+    segments = temperature_segments(t, temperature, window=60, plateau_slope=1e-4, ramp_slope=1e-3)
+    assert len(segments.plateaus) == 4
+    assert len(segments.rising) == 2 and len(segments.falling) == 1
+    result = thermal_sensitivity_from_record(
+        t, rate, temperature, window=60, plateau_slope=1e-4, settle=120
+    )
+    assert result.estimate == pytest.approx(k_temp, rel=1e-9)
+    noisy = thermal_record(seed=3, noise=3 * DEG_PER_H)
+    result = thermal_sensitivity_from_record(
+        noisy[0], noisy[1], noisy[2], window=60, plateau_slope=1e-4, settle=120
+    )
+    assert abs(result.estimate - k_temp) < 3 * result.uncertainty
+
+
+def test_gradient_sensitivity_from_ramps_of_a_record() -> None:
+    from ecssgyro.analysis.bias import gradient_sensitivity_from_record
+
+    t, rate, temperature, k_temp, k_grad = thermal_record()
+    result = gradient_sensitivity_from_record(
+        t, rate, temperature, window=60, ramp_slope=1e-3, thermal_sensitivity=k_temp
+    )
+    # Ramps are cut at window boundaries, so their ends carry a little plateau: 2 % here.
+    assert result.estimate == pytest.approx(k_grad, rel=0.02)
+
+
+def test_constant_temperature_record_is_refused() -> None:
+    from ecssgyro.analysis.bias import thermal_sensitivity_from_record
+
+    t = np.arange(10_000.0)
+    with pytest.raises(AnalysisError, match="the test must contain stabilised plateaus"):
+        thermal_sensitivity_from_record(
+            t, np.zeros(len(t)), np.full(len(t), 293.15), window=60, plateau_slope=1e-4
+        )
