@@ -501,6 +501,15 @@ def temperature_segments(
     return TemperatureSegments(tuple(groups[0]), tuple(groups[1]), tuple(groups[-1]))
 
 
+def _thermal_arrays(
+    time: npt.ArrayLike, rate: npt.ArrayLike, temperature: npt.ArrayLike
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    t, omega = as_array(time, "time"), as_array(rate, "rate")
+    temp = as_array(temperature, "temperature")
+    same_length(time=t, rate=omega, temperature=temp)
+    return t, omega, temp
+
+
 def thermal_sensitivity_from_record(
     time: npt.ArrayLike,
     rate: npt.ArrayLike,
@@ -514,8 +523,7 @@ def thermal_sensitivity_from_record(
     criterion: float | None = None,
 ) -> Sensitivity:
     """Bias thermal sensitivity from the plateaus of one thermal test record (5.4.2.3.2g)."""
-    t, omega, temp = as_array(time, "time"), as_array(rate, "rate"), as_array(temperature, "T")
-    same_length(time=t, rate=omega, temperature=temp)
+    t, omega, temp = _thermal_arrays(time, rate, temperature)
     segments = temperature_segments(
         t, temp, window=window, plateau_slope=plateau_slope, ramp_slope=math.inf, settle=settle
     )
@@ -540,8 +548,7 @@ def gradient_sensitivity_from_record(
     criterion: float | None = None,
 ) -> Sensitivity:
     """Thermal gradient sensitivity from the ramps of one thermal test record (5.4.2.3.2h)."""
-    t, omega, temp = as_array(time, "time"), as_array(rate, "rate"), as_array(temperature, "T")
-    same_length(time=t, rate=omega, temperature=temp)
+    t, omega, temp = _thermal_arrays(time, rate, temperature)
     segments = temperature_segments(
         t, temp, window=window, plateau_slope=0.0, ramp_slope=ramp_slope
     )

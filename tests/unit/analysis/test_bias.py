@@ -182,9 +182,7 @@ def thermal_record(seed: int = 0, noise: float = 0.0):  # type: ignore[no-untype
     for target in (293.15, 303.15, 283.15):
         pieces.append(np.full(3600, level))
         step = (1 / 60) * np.sign(target - level)
-        pieces.append(
-            np.arange(level, target, step) if step > 0 else np.arange(level, target, step)
-        )
+        pieces.append(np.arange(level, target, step))
         level = target
     pieces.append(np.full(3600, level))
     temperature = np.concatenate(pieces)
