@@ -51,10 +51,13 @@ def register(app: typer.Typer) -> None:
         compensated: Annotated[
             bool, typer.Option("--compensated", help="The output is the compensated one.")
         ] = False,
-        unit: Annotated[str, typer.Option("--unit", help="Unit of the printed rates.")] = "deg/h",
+        unit: Annotated[
+            str, typer.Option("--out-unit", help="Unit of the printed rates.")
+        ] = "deg/h",
         column: opts.Column = None,
         input_unit: Annotated[
-            str | None, typer.Option("--input-unit", help="Output unit of a bare .npy.")
+            str | None,
+            typer.Option("--unit", help="Unit of the gyro output when the file has none (.npy)."),
         ] = None,
         sample_rate: Annotated[
             str | None, typer.Option("--sample-rate", help="Sample rate of a bare .npy.")

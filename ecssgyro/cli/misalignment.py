@@ -62,7 +62,9 @@ def register(app: typer.Typer) -> None:
         ] = None,
         settle: opts.Settle = "0s",
         time_is_reference: opts.TimeIsReference = False,
-        unit: Annotated[str, typer.Option("--unit", help="Unit of the printed angles.")] = "arcsec",
+        unit: Annotated[
+            str, typer.Option("--out-unit", help="Unit of the printed angles.")
+        ] = "arcsec",
         column: opts.Column = None,
         output_format: opts.Format = "text",
     ) -> int:

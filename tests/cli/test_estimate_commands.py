@@ -150,3 +150,26 @@ def test_misalignment_needs_both_orientations(
     assert "both perpendicular orientations" in capsys.readouterr().err
     assert main(["misalignment", str(x), "--latitude", "43.6deg"]) == 2
     assert "orientation" in capsys.readouterr().err
+
+
+def test_bias_on_bare_npy(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    record = tmp_path / "rate.npy"
+    np.save(record, np.full(2000, 0.5 + 15.041067 * math.sin(LATITUDE)))
+    code, report = run_json(
+        [
+            "bias",
+            str(record),
+            "--latitude",
+            "43.6deg",
+            "--unit",
+            "deg/h",
+            "--sample-rate",
+            "10Hz",
+            "--out-unit",
+            "deg/h",
+        ],
+        capsys,
+    )
+    assert code == 0 and report["bias"] == pytest.approx(0.5, abs=1e-4)
+    assert main(["bias", str(record), "--latitude", "43.6deg"]) == 2
+    assert "--unit" in capsys.readouterr().err
