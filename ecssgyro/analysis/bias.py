@@ -167,7 +167,10 @@ def bias_per_window(
     compensated: bool = False,
     criterion: float | None = None,
 ) -> WindowedBias:
-    """One bias estimate per whole window of `window` seconds; a partial tail is dropped."""
+    """One bias estimate per whole window of `window` seconds (5.4.2.2.2, 5.4.2.3.2f).
+
+    A partial tail is dropped.
+    """
     t = as_array(time, "time")
     omega = as_array(rate, "rate")
     n = same_length(time=t, rate=omega)
@@ -220,7 +223,7 @@ class AdvisedObservationTime:
 
 
 def advised_observation_time(time: npt.ArrayLike, rate: npt.ArrayLike) -> AdvisedObservationTime:
-    """Scan the overlapping ADEV up to a ninth of the record and return its minimum."""
+    """The ADEV minimum over taus up to a ninth of the record (5.4.2.1 note)."""
     t = as_array(time, "time")
     omega = as_array(rate, "rate")
     n = same_length(time=t, rate=omega)
@@ -284,7 +287,7 @@ class BiasChange:
 def environment_repeatability(
     before: BiasEstimate, after: BiasEstimate, *, criterion: float | None = None
 ) -> BiasChange:
-    """After minus before, both from stabilised runs around the environmental test."""
+    """After minus before, both from stabilised runs around the environmental test (5.4.2.3.2e)."""
     uncertainty = math.hypot(before.uncertainty, after.uncertainty)
     return BiasChange(
         estimate=after.estimate - before.estimate,
@@ -306,7 +309,7 @@ class BiasMaximum:
 
 
 def maximum_over_life(estimates: Sequence[BiasEstimate]) -> BiasMaximum:
-    """Largest |bias| of every estimate over life, with that estimate's uncertainty."""
+    """Largest |bias| of every estimate over life, with that estimate's uncertainty (5.4.2.2.4a)."""
     if len(estimates) == 0:
         raise AnalysisError("the maximum over life needs at least one bias estimate")
     values = np.array([e.estimate for e in estimates])

@@ -31,7 +31,7 @@ NAMED_DIRECTIONS: dict[str, tuple[float, float, float]] = {
 
 
 def earth_rate_enu(latitude: float) -> FloatArray:
-    """The Earth rotation vector in the local ENU frame at `latitude` (rad), rad/s."""
+    """The Earth rotation vector in the local ENU frame at `latitude` (rad), rad/s (5.2g)."""
     _check_latitude(latitude)
     return EARTH_RATE * np.array([0.0, math.cos(latitude), math.sin(latitude)])
 
@@ -144,7 +144,7 @@ def earth_rate_on_table(
     latitude: float,
     table_angle: npt.ArrayLike = 0.0,
 ) -> TableEarthRate:
-    """Earth rate seen by a sensing axis that turns with the table (angle in rad)."""
+    """Earth rate seen by a sensing axis that turns with the table (angle in rad) (5.2g)."""
     k = unit_vector(table_axis)
     u0 = unit_vector(sensing_axis_at_zero)
     angles = as_array(table_angle, "table_angle")

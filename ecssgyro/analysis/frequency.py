@@ -48,7 +48,7 @@ class SineFit:
 
 
 def fit_sine(time: npt.ArrayLike, values: npt.ArrayLike, frequency: float) -> SineFit:
-    """Fit a sine of known frequency; the record should hold whole periods."""
+    """Fit a sine of known frequency; the record should hold whole periods (5.4.9.2)."""
     t = as_array(time, "time")
     y = as_array(values, "values")
     n = same_length(time=t, values=y)
@@ -126,7 +126,7 @@ class Bandwidth:
 
 
 def output_bandwidth(points: Sequence[ResponsePoint]) -> Bandwidth:
-    """Interpolate the -3 dB crossing in log frequency between the bracketing tests."""
+    """Interpolate the -3 dB crossing in log frequency between the bracketing tests (5.4.9.2)."""
     ordered = tuple(sorted(points, key=lambda p: p.frequency))
     if len(ordered) < 2:
         raise AnalysisError(
@@ -220,7 +220,7 @@ def check_response(
     source: str = "response",
     overshoot_grid: FloatArray | None = None,
 ) -> AntiAliasingCheck:
-    """Evaluate a complex frequency response H(f) against the template."""
+    """Evaluate a complex frequency response H(f) against the template (5.4.10.2)."""
     fr, fs = template.filter_frequency, template.sampling_frequency
     phase_at = fr * template.phase_frequency_ratio
     stop_at = fr * template.stop_frequency_ratio
@@ -423,7 +423,7 @@ class Stimulation:
 
 
 def stimulation(stimulus: npt.ArrayLike, output: npt.ArrayLike) -> Stimulation:
-    """Fit output = (1 + error) * stimulus + offset and probe the staircase steps."""
+    """Fit output = (1 + error) * stimulus + offset and probe the staircase steps (5.4.13.2)."""
     s = as_array(stimulus, "stimulus")
     y = as_array(output, "output")
     same_length(stimulus=s, output=y)

@@ -149,9 +149,13 @@ def misalignment(
 
 @dataclass(frozen=True)
 class Position:
-    """One multi-position test: the rate vector applied in the reference frame (table rate
-    times table axis plus Earth rate, averaged over whole revolutions) and the mean output
-    of every axis with its uncertainty."""
+    """One multi-position test: the mean rate vector applied in the reference frame and the
+    mean output of every axis with its uncertainty.
+
+    For a rotating position averaged over whole revolutions that vector is (table rate +
+    Earth rate along the table axis) times the table axis; for a static position it is the
+    Earth rate vector expressed in the reference frame.
+    """
 
     applied_rate: FloatArray
     outputs: FloatArray
@@ -186,7 +190,7 @@ def _angle(a: FloatArray, b: FloatArray) -> float:
 def multi_axis_alignment(
     positions: Sequence[Position], nominal_axes: npt.ArrayLike
 ) -> AxisAlignment:
-    """Fit every axis on the positions; needs rate vectors spanning three dimensions."""
+    """Fit every axis on the positions (4.6.1, 5.4.5.2.1); the rates must span 3-D."""
     nominal = np.asarray(nominal_axes, dtype=np.float64)
     if nominal.ndim != 2 or nominal.shape[1] != 3:
         raise AnalysisError("nominal axes must be an (axes x 3) array of directions")
@@ -255,7 +259,7 @@ class AlignmentChange:
 
 
 def alignment_change(before: Misalignment, after: Misalignment) -> AlignmentChange:
-    """Repeatability before/after an environment: the angular move of the axis."""
+    """Repeatability before/after an environment: the angular move of the axis (5.4.5.3c)."""
     dx = after.projection_x.estimate - before.projection_x.estimate
     dy = after.projection_y.estimate - before.projection_y.estimate
     ux = math.hypot(after.projection_x.uncertainty, before.projection_x.uncertainty)
@@ -282,7 +286,7 @@ class AlignmentSpread:
 def alignment_spread(
     estimates: Sequence[Misalignment], *, kind: str = "stability"
 ) -> AlignmentSpread:
-    """Spread of periodic (stability) or repeated (repeatability) misalignment estimates."""
+    """Spread of periodic or repeated misalignment estimates (5.4.5.3c-d)."""
     what = f"alignment {kind}"
     x = spread_of(
         [m.projection_x.estimate for m in estimates],
@@ -318,7 +322,7 @@ class AlignmentThermalSensitivity:
 def alignment_thermal_sensitivity(
     temperatures: npt.ArrayLike, estimates: Sequence[Misalignment]
 ) -> AlignmentThermalSensitivity:
-    """Regression of both projections on temperature; the combined slope is their RSS."""
+    """Both projections regressed on temperature, combined by RSS (5.4.5.2.5)."""
     needs = "the test must contain misalignment estimates at two temperatures at least"
     x = regress_sensitivity(
         temperatures,

@@ -31,7 +31,7 @@ class DataQuantisation:
 
 
 def data_quantisation(output: npt.ArrayLike) -> DataQuantisation:
-    """Estimate the LSB from the distinct output values; needs changes of a few LSB."""
+    """Estimate the LSB from the distinct output values; needs changes of a few LSB (5.4.11.2)."""
     values = as_array(output, "output")
     quantum, uncertainty = quantum_of(
         values,
@@ -85,7 +85,7 @@ def frozen_outputs(
     applied_rate: npt.ArrayLike | None = None,
     min_input_variation: float = 0.0,
 ) -> FrozenOutputs:
-    """Find runs of at least `min_repeats` identical outputs.
+    """Find runs of at least `min_repeats` identical outputs (3.2.15).
 
     With `applied_rate`, a run counts only if the applied rate moved by more than
     `min_input_variation` during it; without it, any such run counts (choose `min_repeats`
@@ -185,7 +185,7 @@ def health_statistics(
     injected: npt.ArrayLike | None = None,
     detection_window: int = 0,
 ) -> HealthStatistics:
-    """Count false alarms and detections of injected failures in a monitored record."""
+    """False alarms and detections of injected failures over a record (4.8.2b, 5.4.12)."""
     t = as_array(time, "time")
     valid_flags = as_array(valid, "valid") != 0
     n = same_length(time=t, valid=valid_flags.astype(np.float64))

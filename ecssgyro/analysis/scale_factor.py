@@ -60,7 +60,7 @@ class RateRun:
 
 
 def rate_from_increments(reference_time: npt.ArrayLike, increments: npt.ArrayLike) -> FloatArray:
-    """Rate samples from angular increments, each divided by its reference-time interval.
+    """Rate samples from angular increments, each divided by its reference-time interval (5.4.4.3d).
 
     The first increment has no interval and is dropped: the result has one sample less and
     belongs to `reference_time[1:]`.
@@ -77,7 +77,7 @@ def rate_from_increments(reference_time: npt.ArrayLike, increments: npt.ArrayLik
 def constant_rate_segments(
     applied_rate: npt.ArrayLike, *, min_samples: int = 16, settle: int = 0
 ) -> list[slice]:
-    """Slices of a staircase record where the applied rate holds one value.
+    """Slices of a staircase record where the applied rate holds one value (5.4.4.3h).
 
     Consecutive samples belong together when their applied rates agree to 1e-9 of the
     largest rate; `settle` samples are dropped at the start of each step (table
@@ -110,7 +110,7 @@ class RunMean:
 
 
 def run_mean(run: RateRun, *, whole_revolutions: bool = True) -> RunMean:
-    """Time-weighted mean output over the largest whole number of table revolutions."""
+    """Time-weighted mean output over whole table revolutions (5.4.4.3d, note 2)."""
     t = as_array(run.reference_time, "reference_time")
     output = as_array(run.output, "output")
     same_length(reference_time=t, output=output)
@@ -282,7 +282,7 @@ class NonLinearity:
 
 
 def nonlinearity_over(fit: ScaleFactorFit, low: float, high: float) -> NonLinearity:
-    """Non-linearity of the runs whose |applied rate| lies in [low, high] (rad/s)."""
+    """Non-linearity of the runs whose |applied rate| lies in [low, high] (rad/s) (5.4.4.2.2b)."""
     rates = fit.applied_rates
     inside = (np.abs(rates) >= low) & (np.abs(rates) <= high)
     if not np.any(inside):
@@ -318,7 +318,7 @@ class Asymmetry:
 
 
 def asymmetry(fit: ScaleFactorFit) -> Asymmetry:
-    """Asymmetry of the runs of a scale factor fit; three runs at least, both signs."""
+    """Asymmetry of the runs of a scale factor fit; three runs at least, both signs (5.4.4.3)."""
     applied, measured = fit.applied_rates, fit.measured_rates
     if len(applied) < 3:
         raise AnalysisError(

@@ -36,7 +36,7 @@ class TimeTagQuantisation:
 
 
 def time_tag_quantisation(time_tags: npt.ArrayLike) -> TimeTagQuantisation:
-    """Largest step of which all tags are multiples; the tags must show some jitter or
+    """Largest step of which all tags are multiples; the tags must show some jitter or (5.4.6.2.1b).
     irregular spacing, otherwise only the sampling period is seen."""
     tags = as_array(time_tags, "time_tags")
     quantum, uncertainty = quantum_of(
@@ -77,7 +77,7 @@ class TimeTagScaleFactor:
 def time_tag_scale_factor(
     time_tags: npt.ArrayLike, reference_time: npt.ArrayLike
 ) -> TimeTagScaleFactor:
-    """Scale factor error of the time tag and its jitter over a long record."""
+    """Time tag scale factor error and jitter over a long record (5.4.6.2.1c-d, 5.4.6.3b)."""
     tags = as_array(time_tags, "time_tags")
     reference = as_array(reference_time, "reference_time")
     n = same_length(time_tags=tags, reference_time=reference)
@@ -113,7 +113,7 @@ class Delay:
 
 
 def delay(start_times: npt.ArrayLike, end_times: npt.ArrayLike, *, name: str) -> Delay:
-    """Delays end - start of paired events; `estimate` is the maximum (worst case)."""
+    """Delays end - start of paired events (5.4.6.2.2, 5.4.6.2.3); the estimate is the worst."""
     start = as_array(start_times, "start_times")
     end = as_array(end_times, "end_times")
     same_length(start_times=start, end_times=end)
@@ -192,7 +192,7 @@ def start_up(
     earth_rate: float = 0.0,
     noise_samples: int = 100,
 ) -> StartUp:
-    """Start-up duration and rate error at its end from a switch-on record."""
+    """Start-up duration and rate error at its end from a switch-on record (5.4.7.2)."""
     t = as_array(time, "time")
     omega = as_array(rate, "rate")
     flags = as_array(valid, "valid")
@@ -259,7 +259,7 @@ def warm_up(
     valid: npt.ArrayLike | None = None,
     final_fraction: float = 0.2,
 ) -> WarmUp:
-    """Warm-up duration and integrated drift from a record that reaches stabilisation."""
+    """Warm-up duration and integrated drift from a record that reaches stabilisation (5.4.8.2a)."""
     t = as_array(time, "time")
     omega = as_array(rate, "rate")
     n = same_length(time=t, rate=omega)

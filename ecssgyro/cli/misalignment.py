@@ -1,6 +1,7 @@
 """`ecssgyro misalignment x:RECORD y:RECORD --latitude 43.6deg`: sensing axis misalignment
 from motion-table runs with the sensing axis perpendicular to the table axis, the table axis
-along X_SRF for the `x:` records and along Y_SRF for the `y:` records (5.4.5.3 note 1).
+along +X_SRF for the `x:` records and along +Y_SRF for the `y:` records (5.4.5.3 note 1); a
+positive table rate turns the unit positively about that axis.
 
 Each record holds runs at opposite table rates (a staircase in applied_rate), cut to whole
 revolutions; the result is the two angular projections and the half-cone value

@@ -106,7 +106,7 @@ def performance_value(
     method: str = "auto",
     confidence: float | None = None,
 ) -> Bound:
-    """The performance value of one set of values."""
+    """The performance value of one set of values (5.1, 5.4.2.2.2 performance types)."""
     _check_choice(performance_type, PerformanceType, "performance type")
     _check_choice(method, BoundMethod, "bound method")
     data = np.asarray(values, dtype=np.float64)
