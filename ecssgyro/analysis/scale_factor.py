@@ -190,6 +190,14 @@ class ScaleFactorFit:
         return self.error / PPM
 
     @property
+    def output_gain_error(self) -> float:
+        """The same error in the output-over-input sense, SF0 / SF - 1 (about -error).
+
+        For models written as measured = (1 + e) * rate instead of the 5.4.1 equation.
+        """
+        return self.reference_scale_factor / self.scale_factor - 1.0
+
+    @property
     def positive(self) -> bool:
         """4.6.1c: a positive rotation gives a positive scale factor."""
         return self.scale_factor > 0

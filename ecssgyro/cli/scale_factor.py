@@ -91,6 +91,7 @@ def register(app: typer.Typer) -> None:
             "positive": fit.positive,
             "error_ppm": fit.error_ppm,
             "error_uncertainty_ppm": fit.error_uncertainty / PPM,
+            "output_gain_error_ppm": fit.output_gain_error / PPM,
             "bias_deg_h": opts.in_unit(fit.bias, "deg/h"),
             "bias_uncertainty_deg_h": opts.in_unit(fit.bias_uncertainty, "deg/h"),
             "runs": [

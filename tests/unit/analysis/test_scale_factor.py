@@ -59,6 +59,8 @@ def test_exact_scale_factor_and_bias() -> None:
     runs = [make_run(r, bias=2 * DEG_PER_H, wobble=1e-4) for r in RATES]
     fit = fit_scale_factor(runs)
     assert fit.error_ppm == pytest.approx(100.0, abs=1e-6)
+    # The output reads 1/(1 + 100 ppm) of the input: -99.99 ppm in the output-gain sense.
+    assert fit.output_gain_error / 1e-6 == pytest.approx(1e6 / (1 + 1e-4) - 1e6, abs=1e-6)
     assert fit.bias == pytest.approx(2 * DEG_PER_H, rel=1e-6)
     assert fit.positive
     np.testing.assert_allclose(fit.nonlinearity, 0.0, atol=1e-12)
