@@ -306,12 +306,18 @@ class BiasMaximum:
     uncertainty: float
     index: int
     estimates: FloatArray
+    noise: NoiseCheck | None
 
 
-def maximum_over_life(estimates: Sequence[BiasEstimate]) -> BiasMaximum:
+def maximum_over_life(
+    estimates: Sequence[BiasEstimate], *, criterion: float | None = None
+) -> BiasMaximum:
     """Largest |bias| of every estimate over life, with that estimate's uncertainty (5.4.2.2.4a)."""
     if len(estimates) == 0:
-        raise AnalysisError("the maximum over life needs at least one bias estimate")
+        raise AnalysisError(
+            "the maximum over life needs at least one bias estimate",
+            hint="the test must contain bias estimates from the life tests",
+        )
     values = np.array([e.estimate for e in estimates])
     worst = int(np.argmax(np.abs(values)))
     return BiasMaximum(
@@ -319,6 +325,7 @@ def maximum_over_life(estimates: Sequence[BiasEstimate]) -> BiasMaximum:
         uncertainty=estimates[worst].uncertainty,
         index=worst,
         estimates=values,
+        noise=noise_check(estimates[worst].uncertainty, criterion),
     )
 
 
