@@ -4,6 +4,28 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import aa_filter, bias, misalignment, scale_factor
+from ecssgyro.cli import (
+    aa_filter,
+    bias,
+    check,
+    clauses,
+    init,
+    misalignment,
+    noise,
+    scale_factor,
+    schema,
+    simulate,
+)
 
-MODULES: list[ModuleType] = [aa_filter, bias, scale_factor, misalignment]
+MODULES: list[ModuleType] = [
+    check,
+    clauses,
+    init,
+    schema,
+    simulate,
+    noise,
+    bias,
+    scale_factor,
+    misalignment,
+    aa_filter,
+]
