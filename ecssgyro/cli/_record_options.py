@@ -14,6 +14,7 @@ import typer
 
 from ecssgyro.analysis.common import FloatArray
 from ecssgyro.analysis.earth import unit_vector
+from ecssgyro.analysis.scale_factor import RateRun
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 from ecssgyro.errors import AnalysisError, UsageError
@@ -69,6 +70,11 @@ def axis(text: str) -> FloatArray:
 
 def load(path: Path, column: str | None, unit: str | None, sample_rate: str | None) -> Record:
     return read_record(path, column=column, unit=unit, sample_rate=sample_rate)
+
+
+def turning(runs: list[RateRun]) -> list[RateRun]:
+    """The runs at a non-zero table rate: static rests cannot be cut to whole revolutions."""
+    return [run for run in runs if run.table_rate != 0.0]
 
 
 def in_unit(value: float, unit: str) -> float:

@@ -87,7 +87,7 @@ def register(app: typer.Typer) -> None:
                         record, along_table, time_is_reference=time_is_reference, settle=settle_s
                     )
                 )
-            return runs
+            return opts.turning(runs)
 
         known_bias = si_value(bias, "angular rate") if bias else None
         result = misalignment(

@@ -68,6 +68,10 @@ def register(app: typer.Typer) -> None:
             runs.extend(
                 rate_runs(record, earth, time_is_reference=time_is_reference, settle=settle_s)
             )
+        static_steps = 0
+        if not partial_revolutions:
+            kept = opts.turning(runs)
+            static_steps, runs = len(runs) - len(kept), kept
         fit = fit_scale_factor(
             runs,
             reference_scale_factor=sf0,
@@ -84,6 +88,7 @@ def register(app: typer.Typer) -> None:
         data: dict[str, Any] = {
             "clause": "5.4.4.3",
             "records": [str(p) for p in records],
+            "static_steps_skipped": static_steps,
             "latitude_deg": float(np.degrees(phi)),
             "earth_rate_deg_h": opts.in_unit(earth, "deg/h"),
             "scale_factor": fit.scale_factor,
@@ -114,7 +119,8 @@ def register(app: typer.Typer) -> None:
             "asymmetry_uncertainty_ppm": None if asym is None else asym.uncertainty / PPM,
         }
         lines = [
-            f"scale factor (5.4.4.3): {len(fit.runs)} runs from {len(records)} record(s)",
+            f"scale factor (5.4.4.3): {len(fit.runs)} runs from {len(records)} record(s)"
+            + (f", {static_steps} static step(s) skipped" if static_steps else ""),
             f"SF = {fit.scale_factor:.9g} ± {fit.scale_factor_uncertainty:.2g}"
             f"  (SF0 = {sf0:g}; {'positive' if fit.positive else 'NEGATIVE, see 4.6.1c'})",
             f"scale factor error: {fit.error_ppm:.3f} ± {data['error_uncertainty_ppm']:.3f} ppm",

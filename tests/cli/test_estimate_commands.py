@@ -39,7 +39,7 @@ def write_staircase(
     rows, t0 = [], 0.0
     for r in rates_deg_s:
         w = math.radians(r)
-        n = round((2 * math.pi / abs(w) + 2.0) * FS)
+        n = round((2 * math.pi / abs(w) + 2.0) * FS) if w else round(10 * FS)
         t = t0 + np.arange(n) / FS
         if projection is None:
             out = np.full(n, (w + ALONG + bias) / (1 + error))
@@ -173,3 +173,13 @@ def test_bias_on_bare_npy(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     assert code == 0 and report["bias"] == pytest.approx(0.5, abs=1e-4)
     assert main(["bias", str(record), "--latitude", "43.6deg"]) == 2
     assert "--unit" in capsys.readouterr().err
+
+
+def test_scale_factor_skips_static_rests(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    record = tmp_path / "sf.csv"
+    write_staircase(record, [0.0, -30.0, 0.0, 30.0, 0.0])
+    code, report = run_json(["scale-factor", str(record), "--latitude", "43.6deg"], capsys)
+    assert code == 0 and report["static_steps_skipped"] == 3
+    assert report["error_ppm"] == pytest.approx(100.0, abs=1e-3)
