@@ -1,6 +1,7 @@
 """`ecssgyro misalignment x:RECORD y:RECORD --latitude 43.6deg`: sensing axis misalignment
 from motion-table runs with the sensing axis perpendicular to the table axis, the table axis
-along X_SRF for the `x:` records and along Y_SRF for the `y:` records (5.4.5.3 note 1).
+along +X_SRF for the `x:` records and along +Y_SRF for the `y:` records (5.4.5.3 note 1); a
+positive table rate turns the unit positively about that axis.
 
 Each record holds runs at opposite table rates (a staircase in applied_rate), cut to whole
 revolutions; the result is the two angular projections and the half-cone value
@@ -63,7 +64,9 @@ def register(app: typer.Typer) -> None:
         ] = None,
         settle: opts.Settle = "0s",
         time_is_reference: opts.TimeIsReference = False,
-        unit: Annotated[str, typer.Option("--unit", help="Unit of the printed angles.")] = "arcsec",
+        unit: Annotated[
+            str, typer.Option("--out-unit", help="Unit of the printed angles.")
+        ] = "arcsec",
         column: opts.Column = None,
         output_format: opts.Format = "text",
     ) -> int:
@@ -84,7 +87,7 @@ def register(app: typer.Typer) -> None:
                         record, along_table, time_is_reference=time_is_reference, settle=settle_s
                     )
                 )
-            return runs
+            return opts.turning(runs)
 
         known_bias = si_value(bias, "angular rate") if bias else None
         result = misalignment(
