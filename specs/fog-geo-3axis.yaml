@@ -413,3 +413,28 @@ requirements:
     limit: 1 %
 
 tailoring: []
+
+# --- the unit as its data sheet presents it (Annex B) ---------------------------------------
+product:
+  name: Astrix 120-class three-axis FOG (example)
+  supplier: Example Gyro Supplier
+  configuration: Multiple-axis, three fibre-optic coils sharing one light source and one electronics
+  interface: RS-422 asynchronous link, 115.2 kbit/s, plus a synchronisation pulse input
+  power: 10 W
+  voltage: 28 V
+  voltage_range: [22 V, 37 V]
+  output_frequency: 50 Hz
+  operating_temperature: [-20 degC, 60 degC]
+  mass: 4.9 kg
+  dimensions: {width: 250 mm, depth: 180 mm, height: 130 mm}
+  lifetime: 18 year
+  flight_experience: Units of this class fly on GEO telecommunication and science platforms
+  environments_tested:
+    - Thermal vacuum cycling, -30 degC to +70 degC, 8 cycles
+    - Random vibration 20 gRMS per axis, 2 min
+    - Shock 1500 g0 SRS
+    - Total ionising dose 100 krad(Si)
+  failure_detection: Built-in test of light source power and loop closure; a health word per axis
+  synchronisation: Synchronous on the external pulse or on a bus command, else free-running
+  stimulation: Electrical stimulation of each channel through the test connector
+  axes_dependency: The three axes share the light source, so its failure takes out all three

@@ -397,3 +397,27 @@ tailoring:
       The anti-aliasing filter meets the template of MRS-F-02, whose phase point at Fr/16 is
       relaxed to 10 deg for the built-in filter of the unit.
     rationale: The commercial unit's filter cannot be changed; the AOCS loop tolerates 10 deg.
+
+# --- the unit as its data sheet presents it (Annex B) ---------------------------------------
+product:
+  name: STIM300-class MEMS rate sensor unit (example)
+  supplier: Example MEMS Supplier
+  configuration: Multiple-axis, three MEMS gyros with independent sense electronics
+  interface: RS-422, 921.6 kbit/s datagrams
+  power: 1.5 W
+  voltage: 5 V
+  voltage_range: [4.5 V, 5.5 V]
+  output_frequency: 125 Hz
+  operating_temperature: [-40 degC, 85 degC]
+  mass: 55 g
+  dimensions: {width: 45 mm, depth: 39 mm, height: 22 mm}
+  lifetime: 5 year
+  flight_experience: Commercial unit flown on several LEO small satellites
+  environments_tested:
+    - Thermal cycling, -40 degC to +85 degC
+    - Random vibration 14 gRMS per axis, 2 min
+    - Total ionising dose 20 krad(Si) on a lot sample
+  failure_detection: Status byte per datagram with per-axis range and self-test flags
+  synchronisation: External trigger input or free-running at the output frequency
+  stimulation: None; tested with applied rates only
+  axes_dependency: Axes are independent but share the power supply and the serial link

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias, Union
 from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
 from ecssgyro.spec.metrics import METRICS, Metric
+from ecssgyro.spec.product import Product
 from ecssgyro.spec.quantities import (
     Acceleration,
     AngleValue,
@@ -508,6 +509,7 @@ class Spec(SpecModel):
 
     ecssgyro: Literal[1] = Field(1, description="Version of the spec format.")
     document: Document = Field(description="Document identification.")
+    product: Product | None = _text("The unit as its data sheet presents it (Annex B).")
     defaults: Defaults = Field(default_factory=Defaults, description="Defaults of requirements.")
     ensemble: Ensemble | None = _text("Statistical ensemble and EOL conditions (5.1).")
     configuration: Configuration | None = _text("Axes and reference frame (4.6).")
