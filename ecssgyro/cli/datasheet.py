@@ -1,0 +1,47 @@
+"""`ecssgyro datasheet SPEC -o FILE`: the Annex B data sheet of the spec's product, HTML or PDF."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from ecssgyro.cli.outputs import check_output
+from ecssgyro.errors import UsageError
+from ecssgyro.report.datasheet import datasheet_view
+from ecssgyro.report.html import render_html
+from ecssgyro.report.measured import read_measured
+from ecssgyro.report.pdf import render_pdf
+from ecssgyro.spec.loader import load_spec
+
+FORMATS = ("html", "pdf")
+
+
+def datasheet(
+    spec: Path = typer.Argument(..., help="The spec YAML file."),
+    output: Path = typer.Option(..., "-o", "--output", help="The file to write."),
+    format: str | None = typer.Option(
+        None, "--format", help="html or pdf; by default the output file's suffix decides."
+    ),
+    results: Path | None = typer.Option(
+        None,
+        "--results",
+        help='Measured values as JSON {"measured": {"<requirement id>": "<value>"}}.',
+    ),
+) -> None:
+    """Write the data sheet of Figure B-1: product facts, EOL performance, special features."""
+    chosen = format or output.suffix.lstrip(".").lower()
+    if chosen not in FORMATS:
+        raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
+    check_output(output, overwrite=True)
+    measured = read_measured(results) if results is not None else None
+    view = datasheet_view(load_spec(spec), measured)
+    if chosen == "html":
+        output.write_text(render_html("datasheet.html.j2", view), encoding="utf-8")
+    else:
+        output.write_bytes(render_pdf("datasheet.typ", view))
+    typer.echo(f"wrote {output}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("datasheet")(datasheet)

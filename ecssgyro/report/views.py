@@ -1,0 +1,122 @@
+"""View objects: what a report shows, as frozen dataclasses of ready-to-print text.
+
+A view is built once from the spec (and, for the compliance matrix, the results); the HTML
+and PDF renderers only lay it out. Everything a template prints is already a string here, so
+the renderers never compute, convert units or choose between sources.
+"""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ecssgyro import __version__
+from ecssgyro.errors import Location, SpecError
+from ecssgyro.spec.model import Document
+
+#: Image files a report can carry, by suffix.
+IMAGE_TYPES = {
+    ".png": "image/png",
+    ".jpg": "image/jpeg",
+    ".jpeg": "image/jpeg",
+    ".svg": "image/svg+xml",
+}
+MAX_IMAGE_BYTES = 10_000_000
+
+
+@dataclass(frozen=True)
+class Header:
+    """What every page carries: the document id and issue, and who made the report."""
+
+    document_id: str
+    issue: str
+    title: str
+    customer: str
+    date: str
+    report_title: str
+    generator: str
+
+    @classmethod
+    def of(cls, document: Document, report_title: str) -> Header:
+        return cls(
+            document_id=document.id,
+            issue=document.issue,
+            title=document.title or "",
+            customer=document.customer or "",
+            date=document.date or "",
+            report_title=report_title,
+            generator=f"ecssgyro {__version__}",
+        )
+
+
+@dataclass(frozen=True)
+class Image:
+    """An image embedded in a report: inline in HTML, a file beside the Typst source in PDF."""
+
+    name: str
+    media_type: str
+    data: bytes = dataclasses.field(repr=False)
+
+    @property
+    def data_uri(self) -> str:
+        return f"data:{self.media_type};base64,{base64.b64encode(self.data).decode('ascii')}"
+
+    @classmethod
+    def read(cls, path: Path, name: str, where: Location) -> Image:
+        """Read an image a spec points to; a missing or unknown file is a SpecError there."""
+        media_type = IMAGE_TYPES.get(path.suffix.lower())
+        if media_type is None:
+            raise SpecError(
+                f"image '{path.name}' is not PNG, JPEG or SVG",
+                where=where,
+                hint="convert it to .png, .jpg or .svg",
+            )
+        if not path.is_file():
+            raise SpecError(
+                f"image file {path} does not exist",
+                where=where,
+                hint="give the path relative to the spec file",
+            )
+        data = path.read_bytes()
+        if len(data) > MAX_IMAGE_BYTES:
+            raise SpecError(
+                f"image {path.name} is larger than {MAX_IMAGE_BYTES // 1_000_000} MB",
+                where=where,
+                hint="scale it down: a data sheet photograph needs about 1000 pixels",
+            )
+        return cls(name=f"{name}{path.suffix.lower()}", media_type=media_type, data=data)
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One labelled item of a report: a label and one or more lines of text."""
+
+    label: str
+    lines: tuple[str, ...]
+
+
+def plain_data(view: Any) -> Any:
+    """A view as JSON-ready data (for the Typst renderer); images become their file names."""
+    if isinstance(view, Image):
+        return {"name": view.name, "media_type": view.media_type}
+    if dataclasses.is_dataclass(view) and not isinstance(view, type):
+        return {f.name: plain_data(getattr(view, f.name)) for f in dataclasses.fields(view)}
+    if isinstance(view, list | tuple):
+        return [plain_data(item) for item in view]
+    if isinstance(view, dict):
+        return {str(key): plain_data(value) for key, value in view.items()}
+    return view
+
+
+def images_of(view: Any) -> list[Image]:
+    """Every image a view holds, wherever in it."""
+    if isinstance(view, Image):
+        return [view]
+    if dataclasses.is_dataclass(view) and not isinstance(view, type):
+        return [img for f in dataclasses.fields(view) for img in images_of(getattr(view, f.name))]
+    if isinstance(view, list | tuple):
+        return [img for item in view for img in images_of(item)]
+    return []

@@ -1,0 +1,36 @@
+// Page set-up shared by every PDF report: A4, the document id and issue in the header,
+// "Page n of N" in the footer. `header` is the Header view (see ecssgyro/report/views.py).
+#let report(header, body) = {
+  set document(title: header.report_title + " - " + header.document_id, author: header.generator)
+  set text(font: "Libertinus Serif", size: 9.5pt, lang: "en")
+  set par(justify: false, leading: 0.55em)
+  set page(
+    paper: "a4",
+    margin: (x: 16mm, top: 22mm, bottom: 18mm),
+    header: {
+      set text(8pt, fill: luma(80))
+      grid(
+        columns: (1fr, auto),
+        [#header.document_id #h(0.4em) issue #header.issue],
+        header.report_title,
+      )
+      v(-0.5em)
+      line(length: 100%, stroke: 0.4pt + luma(150))
+    },
+    footer: context {
+      set text(8pt, fill: luma(80))
+      grid(
+        columns: (1fr, auto),
+        header.generator,
+        [Page #counter(page).display() of #counter(page).final().first()],
+      )
+    },
+  )
+  set table(stroke: 0.4pt + luma(170), inset: (x: 4pt, y: 3pt))
+  show heading.where(level: 1): set text(15pt)
+  show heading.where(level: 2): it => block(above: 1.1em, below: 0.6em, text(11pt, it.body))
+  body
+}
+
+// Lines of an Entry view stacked in one cell.
+#let lines(entry) = stack(dir: ttb, spacing: 0.35em, ..entry.lines.map(line => [#line]))

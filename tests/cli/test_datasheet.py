@@ -1,0 +1,78 @@
+"""`ecssgyro datasheet` as a user runs it: formats, measured values, errors and exit codes."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from ecssgyro.cli.app import main
+from tests.conftest import SPECS
+
+FOG = str(SPECS / "fog-geo-3axis.yaml")
+
+
+@pytest.mark.parametrize("suffix", ["html", "pdf"])
+def test_the_suffix_chooses_the_format(
+    tmp_path: Path, suffix: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    target = tmp_path / f"sheet.{suffix}"
+    assert main(["datasheet", FOG, "-o", str(target)]) == 0
+    assert f"wrote {target}" in capsys.readouterr().out
+    head = target.read_bytes()[:15]
+    assert head.startswith(b"%PDF-") if suffix == "pdf" else head.startswith(b"<!DOCTYPE html>")
+
+
+def test_format_option_overrides_the_suffix(tmp_path: Path) -> None:
+    target = tmp_path / "sheet.out"
+    assert main(["datasheet", FOG, "--format", "pdf", "-o", str(target)]) == 0
+    assert target.read_bytes().startswith(b"%PDF-")
+
+
+def test_results_put_measured_values_on_the_sheet(tmp_path: Path) -> None:
+    results = tmp_path / "results.json"
+    results.write_text(json.dumps({"measured": {"GYR-NOISE-050": "0.00213 deg/sqrt(h)"}}))
+    target = tmp_path / "sheet.html"
+    assert main(["datasheet", FOG, "--results", str(results), "-o", str(target)]) == 0
+    assert "0.00213 deg/sqrt(h)" in target.read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        ("{not json", "not JSON"),
+        (json.dumps({"requirements": []}), "expected an object 'measured'"),
+        (json.dumps({"measured": {"GYR-NOISE-050": 0.002}}), "expected an object 'measured'"),
+        (json.dumps({"measured": {"NO-SUCH-ID": "1 s"}}), "NO-SUCH-ID"),
+    ],
+)
+def test_bad_results_are_unusable_input(
+    tmp_path: Path, content: str, message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    results = tmp_path / "results.json"
+    results.write_text(content)
+    code = main(["datasheet", FOG, "--results", str(results), "-o", str(tmp_path / "s.html")])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and message in err and "hint:" in err
+    assert not (tmp_path / "s.html").exists()
+
+
+def test_unknown_format_and_missing_folder_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["datasheet", FOG, "-o", str(tmp_path / "sheet.docx")]) == 2
+    assert "unknown format 'docx'" in capsys.readouterr().err
+    assert main(["datasheet", FOG, "-o", str(tmp_path / "no" / "sheet.html")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+
+
+def test_a_broken_spec_is_reported_with_its_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    spec = tmp_path / "spec.yaml"
+    spec.write_text("document:\n  id: X\nproduct:\n  name: G\n  power: 10 V\n")
+    assert main(["datasheet", str(spec), "-o", str(tmp_path / "s.html")]) == 2
+    err = capsys.readouterr().err
+    assert f"{spec}:5:" in err and "power" in err
