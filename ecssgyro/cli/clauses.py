@@ -47,8 +47,10 @@ def summary(book: Catalogue, clauses: tuple[Clause, ...]) -> dict[str, Any]:
         "clauses": len(clauses),
         "customer_specifies": sum(c.customer_specifies for c in clauses),
         "chapter": counts([c.chapter for c in clauses], chapters),
-        "kind": counts([c.kind for c in clauses], ("functional", "performance", "verification",
-                                                   "general", "DRD")),
+        "kind": counts(
+            [c.kind for c in clauses],
+            ("functional", "performance", "verification", "general", "DRD"),
+        ),
         "actor": counts([c.actor for c in clauses], ("customer", "supplier", "unit", "both")),
         "form": counts([c.form for c in clauses], ("shall", "should", "may")),
     }
@@ -58,8 +60,10 @@ def _print_summary(book: Catalogue, counts: dict[str, Any]) -> None:
     typer.echo(f"{book.standard} ({book.title}, {book.date})")
     typer.echo(f"{counts['clauses']} clauses, {counts['customer_specifies']} for the spec to give")
     rows = {
-        group: [(f"{key}  {book.heading(key)}" if group == "chapter" else key, number)
-                for key, number in counts[group].items()]
+        group: [
+            (f"{key}  {book.heading(key)}" if group == "chapter" else key, number)
+            for key, number in counts[group].items()
+        ]
         for group in ("chapter", "kind", "actor", "form")
     }
     width = max(len(label) for group in rows.values() for label, _ in group)
@@ -77,8 +81,10 @@ def _print_list(clauses: tuple[Clause, ...]) -> None:
             section = clause.section
             typer.echo(f"{section} {clause.heading}")
         spec = "spec" if clause.customer_specifies else ""
-        typer.echo(f"  {clause.id:<{width}}  {clause.actor:<8}  {clause.form:<6}  {spec:<4}  "
-                   f"{clause.title}")
+        typer.echo(
+            f"  {clause.id:<{width}}  {clause.actor:<8}  {clause.form:<6}  {spec:<4}  "
+            f"{clause.title}"
+        )
     given = sum(c.customer_specifies for c in clauses)
     noun = "clause" if len(clauses) == 1 else "clauses"
     typer.echo(f"{len(clauses)} {noun}; 'spec' marks the {given} a procurement spec has to give")
@@ -108,25 +114,34 @@ def _print_metrics(grep: str | None, output: OutputFormat) -> None:
         limit = " or ".join(metric.dimensions) or "points/text"
         extra = ", ".join((*metric.required, *(f"[{o}]" for o in metric.optional)))
         typer.echo(f"  {metric.name:<{width}}  {metric.clause or '-':<11}  {metric.title}")
-        typer.echo(f"  {'':<{width}}  {'':<11}  limit: {limit} ({metric.bound} bound)"
-                   + (f"; with {extra}" if extra else ""))
+        typer.echo(
+            f"  {'':<{width}}  {'':<11}  limit: {limit} ({metric.bound} bound)"
+            + (f"; with {extra}" if extra else "")
+        )
     typer.echo(f"{len(chosen)} metrics")
 
 
 def clauses_command(
-    grep: Annotated[str | None, typer.Option(
-        "--grep", metavar="TEXT",
-        help="Only clauses whose id, heading, title, summary or references contain TEXT.",
-    )] = None,
+    grep: Annotated[
+        str | None,
+        typer.Option(
+            "--grep",
+            metavar="TEXT",
+            help="Only clauses whose id, heading, title, summary or references contain TEXT.",
+        ),
+    ] = None,
     output: Annotated[OutputFormat, typer.Option("--format", help="text or json.")] = (
         OutputFormat.text
     ),
-    show_summary: Annotated[bool, typer.Option(
-        "--summary", help="Count the clauses per chapter, kind, actor and form."
-    )] = False,
-    show_metrics: Annotated[bool, typer.Option(
-        "--metrics", help="List the requirement metrics a spec can use, with their clauses."
-    )] = False,
+    show_summary: Annotated[
+        bool, typer.Option("--summary", help="Count the clauses per chapter, kind, actor and form.")
+    ] = False,
+    show_metrics: Annotated[
+        bool,
+        typer.Option(
+            "--metrics", help="List the requirement metrics a spec can use, with their clauses."
+        ),
+    ] = False,
 ) -> None:
     """List the clauses of ECSS-E-ST-60-21C: id, who acts, verbal form and our own title."""
     if show_metrics:

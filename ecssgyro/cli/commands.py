@@ -4,6 +4,6 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import check, clauses, datasheet, init, schema
+from ecssgyro.cli import check, clauses, datasheet, init, reqif, schema
 
-MODULES: list[ModuleType] = [check, clauses, init, schema, datasheet]
+MODULES: list[ModuleType] = [check, clauses, init, schema, datasheet, reqif]

@@ -14,14 +14,12 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from ecssgyro.errors import UsageError
+from ecssgyro.report.texts import NOT_GIVEN, NOT_SPECIFIED, conditions_text, specified_text, text_of
 from ecssgyro.report.views import Entry, Header, Image
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Conditions, Requirement, Spec
 from ecssgyro.spec.product import Product
-from ecssgyro.spec.quantities import TBS, Quantity, Range, is_given
-
-NOT_GIVEN = "not given"
-NOT_SPECIFIED = "not specified"
+from ecssgyro.spec.quantities import is_given
 
 #: Figure B-1 EOL performance lines: (group, item, metric names in the order they print).
 PERFORMANCE_LINES: tuple[tuple[str, str, tuple[str, ...]], ...] = (
@@ -93,22 +91,6 @@ PERFORMANCE_LINES: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ),
 )
 
-#: Labels of the requirement parameters that say under which conditions a value holds.
-CONDITION_LABELS: dict[str, str] = {
-    "observation_time": "T",
-    "period": "over",
-    "temperature_range": "temperature",
-    "temperature_slope": "slope",
-    "magnetic_range": "field",
-    "acceleration_range": "specific force",
-    "input_range": "input",
-    "off_duration": "off",
-    "on_duration": "on",
-    "environment": "after",
-    "sampling_frequency": "at",
-    "output": "output",
-}
-
 
 @dataclass(frozen=True)
 class PerformanceRow:
@@ -147,44 +129,6 @@ class DatasheetView:
     features: tuple[Entry, ...]
     has_measured: bool
     notes: tuple[str, ...]
-
-
-def text_of(value: object) -> str:
-    """A spec value as the user wrote it: quantities keep their text, ranges read 'a to b'."""
-    if value is None:
-        return NOT_GIVEN
-    if isinstance(value, Range):
-        return f"{value.low.text} to {value.high.text}"
-    if isinstance(value, Quantity):
-        return value.text
-    if isinstance(value, list | tuple):
-        return ", ".join(text_of(item) for item in value)
-    return str(value)
-
-
-def specified_text(spec: Spec, requirement: Requirement) -> str:
-    """'≤ 0.003 deg/sqrt(h) (max)': the bound, the limit as written and the performance type."""
-    limit = requirement.limit
-    if limit == TBS:
-        return "TBS"
-    if limit is None:
-        return getattr(requirement, "text", None) or NOT_SPECIFIED
-    sign = "≥" if requirement.metric_info.bound == "lower" else "≤"
-    performance = spec.resolved(requirement, "performance_type")
-    suffix = f" ({performance})" if is_given(performance) else ""
-    return f"{sign} {text_of(limit)}{suffix}"
-
-
-def conditions_text(requirement: Requirement) -> str:
-    """The parameters a value holds under, e.g. 'over 24 h; T 1000 s'."""
-    metric = requirement.metric_info
-    parts = []
-    for name in (*metric.required, *metric.optional):
-        label = CONDITION_LABELS.get(name)
-        value = getattr(requirement, name, None)
-        if label is not None and is_given(value):
-            parts.append(f"{label} {text_of(value)}")
-    return "; ".join(parts)
 
 
 def default_conditions(spec: Spec) -> tuple[str, Conditions] | None:

@@ -85,8 +85,9 @@ class _Entry:
         self.line: int | None = data.get(_LINE, line)
 
     def error(self, message: str, hint: str | None = None) -> CatalogueError:
-        return CatalogueError(f"{self.what}: {message}", where=Location(self.source, self.line),
-                              hint=hint)
+        return CatalogueError(
+            f"{self.what}: {message}", where=Location(self.source, self.line), hint=hint
+        )
 
     def only(self, allowed: set[str]) -> None:
         for key in self.data:
@@ -130,8 +131,18 @@ class _Entry:
         return value
 
 
-_CLAUSE_KEYS = {"id", "title", "summary", "kind", "form", "actor", "verification",
-                "fulfilled_by", "alternative", "customer_specifies"}
+_CLAUSE_KEYS = {
+    "id",
+    "title",
+    "summary",
+    "kind",
+    "form",
+    "actor",
+    "verification",
+    "fulfilled_by",
+    "alternative",
+    "customer_specifies",
+}
 
 
 def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> Clause:
@@ -149,8 +160,9 @@ def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> C
     methods = []
     for method in entry.items("verification"):
         if method not in METHODS:
-            raise entry.error(f"verification method {method!r}",
-                              hint=f"one of {', '.join(METHODS)}")
+            raise entry.error(
+                f"verification method {method!r}", hint=f"one of {', '.join(METHODS)}"
+            )
         methods.append(method)
     references: list[Reference] = []
     for text in entry.items("fulfilled_by"):
@@ -160,8 +172,10 @@ def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> C
             raise entry.error(error.message, error.hint) from None
         reference = references[-1]
         if reference.kind != "field" and not any(map(reference.matches_metric, metric_names)):
-            raise entry.error(f"{reference} names no metric of ecssgyro.spec.metrics",
-                              hint="use a metric name of METRICS exactly")
+            raise entry.error(
+                f"{reference} names no metric of ecssgyro.spec.metrics",
+                hint="use a metric name of METRICS exactly",
+            )
     alternative = bool(entry.flag("alternative"))
     if alternative and parent_of(clause_id) is None:
         raise entry.error("only a numbered item can be an alternative of its parent")
@@ -170,11 +184,15 @@ def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> C
     if customer_specifies is None:
         customer_specifies = obliged
     if obliged and not customer_specifies:
-        raise entry.error("a customer clause in the shall form is always for the spec to give",
-                          hint="mark a numbered option of an 'or' list as alternative: true")
+        raise entry.error(
+            "a customer clause in the shall form is always for the spec to give",
+            hint="mark a numbered option of an 'or' list as alternative: true",
+        )
     if (actor == "customer" or customer_specifies) and not references:
-        raise entry.error("the customer has to specify something here, but fulfilled_by is empty",
-                          hint="add the field:, metric: or each: references that cover it")
+        raise entry.error(
+            "the customer has to specify something here, but fulfilled_by is empty",
+            hint="add the field:, metric: or each: references that cover it",
+        )
     return Clause(
         id=clause_id,
         section=section.number,
@@ -245,12 +263,14 @@ def load_glossary(text: str, source: str = GLOSSARY_FILE) -> Glossary:
     for raw in top.items("terms"):
         entry = _Entry(source, raw, "term", top.line)
         entry.only({"id", "term", "abbreviation", "definition"})
-        terms.append(Term(
-            id=entry.text("id"),
-            term=entry.text("term"),
-            definition=entry.text("definition"),
-            abbreviation=entry.text("abbreviation", required=False) or None,
-        ))
+        terms.append(
+            Term(
+                id=entry.text("id"),
+                term=entry.text("term"),
+                definition=entry.text("definition"),
+                abbreviation=entry.text("abbreviation", required=False) or None,
+            )
+        )
     abbreviations = []
     for raw in top.items("abbreviations"):
         entry = _Entry(source, raw, "abbreviation", top.line)
@@ -276,4 +296,3 @@ def catalogue() -> Catalogue:
 def glossary() -> Glossary:
     """The clause 3.2 terms and 3.3 abbreviations packaged with ecssgyro (read once)."""
     return load_glossary(_packaged(GLOSSARY_FILE))
-

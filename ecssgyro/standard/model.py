@@ -158,8 +158,18 @@ class Clause:
 
     def text(self) -> str:
         """Everything a search looks at, lower case."""
-        parts = [self.id, self.section, self.heading, self.title, self.summary, self.kind,
-                 self.form, self.actor, *self.verification, *map(str, self.fulfilled_by)]
+        parts = [
+            self.id,
+            self.section,
+            self.heading,
+            self.title,
+            self.summary,
+            self.kind,
+            self.form,
+            self.actor,
+            *self.verification,
+            *map(str, self.fulfilled_by),
+        ]
         return "\n".join(parts).lower()
 
 

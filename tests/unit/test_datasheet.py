@@ -8,9 +8,10 @@ from typing import Any
 import pytest
 
 from ecssgyro.errors import SpecError, UsageError
-from ecssgyro.report.datasheet import NOT_GIVEN, NOT_SPECIFIED, datasheet_view
+from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.html import render_html
 from ecssgyro.report.pdf import render_pdf, view_json
+from ecssgyro.report.texts import NOT_GIVEN, NOT_SPECIFIED
 from ecssgyro.spec.loader import load_spec
 from tests.conftest import SPECS
 from tests.unit.report_helpers import edited_spec, tiny_png

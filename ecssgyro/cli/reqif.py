@@ -1,0 +1,50 @@
+"""`ecssgyro export reqif SPEC -o FILE` and `ecssgyro import reqif FILE -o SPEC`.
+
+ReqIF is how requirements travel to and from DOORS and Polarion; `export` and `import` are
+sub-apps so that other formats can join them later (`export csv`, ...).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from ecssgyro.cli.outputs import check_output
+from ecssgyro.report.reqif_export import export_reqif
+from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
+from ecssgyro.spec.loader import load_spec
+
+export_app = typer.Typer(help="Export a spec to another tool's format.", no_args_is_help=True)
+import_app = typer.Typer(help="Import a spec from another tool's format.", no_args_is_help=True)
+
+
+@export_app.command("reqif")
+def export_reqif_command(
+    spec: Path = typer.Argument(..., help="The spec YAML file."),
+    output: Path = typer.Option(..., "-o", "--output", help="The .reqif file to write."),
+) -> None:
+    """Write the spec's requirements as ReqIF 1.0 (stable identifiers between exports)."""
+    check_output(output, overwrite=True)
+    loaded = load_spec(spec)
+    output.write_bytes(export_reqif(loaded.spec))
+    typer.echo(f"wrote {output} ({len(loaded.spec.requirements)} requirements)")
+
+
+@import_app.command("reqif")
+def import_reqif_command(
+    reqif_file: Path = typer.Argument(..., help="The .reqif file to read."),
+    output: Path = typer.Option(..., "-o", "--output", help="The spec YAML file to write."),
+    force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
+) -> None:
+    """Write a spec skeleton (document and requirements) from a ReqIF file."""
+    check_output(output, overwrite=force)
+    data = read_reqif(reqif_file)
+    output.write_text(skeleton_yaml(data, reqif_file), encoding="utf-8")
+    count = len(data["requirements"])
+    typer.echo(f"wrote {output} ({count} requirements); next: ecssgyro check {output}")
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(export_app, name="export")
+    app.add_typer(import_app, name="import")
