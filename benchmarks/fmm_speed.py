@@ -41,12 +41,12 @@ def main(samples: int = 1_000_000) -> None:
     )
     unit = draw_unit(model, 1, 0, "nominal")
     simulate(model, profile, unit, 0)  # warm caches
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     outputs = simulate(model, profile, unit, 0)
-    elapsed = time.perf_counter() - start
+    elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu
     n = outputs[0].rate.size
-    print(f"{n} samples x {len(outputs)} paths (raw, filtered), oversampling 4: {elapsed:.2f} s")
-    print(f"{elapsed / n * 1e6:.2f} s per million output samples of one axis")
+    print(f"{n} samples x {len(outputs)} paths (raw, filtered), oversampling 4")
+    print(f"wall {elapsed:.2f} s, CPU {cpu:.2f} s ({cpu / n * 1e6:.2f} s per million samples)")
 
 
 if __name__ == "__main__":

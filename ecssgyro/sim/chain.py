@@ -97,13 +97,12 @@ def scale_factor_error(
     thermal: FloatArray | float = 0.0,
 ) -> FloatArray:
     """Scale factor error eps(omega, T) = e0 + NL |w|/range + A sign(w)/2 + thermal part."""
-    return np.asarray(
-        error
-        + non_linearity * np.abs(omega) / input_range
-        + 0.5 * asymmetry * np.sign(omega)
-        + thermal,
-        dtype=np.float64,
-    )
+    eps = np.full_like(omega, error) + thermal
+    if non_linearity:
+        eps += (non_linearity / input_range) * np.abs(omega)
+    if asymmetry:
+        eps += (0.5 * asymmetry) * np.sign(omega)
+    return np.asarray(eps, dtype=np.float64)
 
 
 def apply_scale_factor(omega: FloatArray, eps: FloatArray) -> FloatArray:
@@ -121,13 +120,12 @@ def bias_model(
     extra: FloatArray | float = 0.0,
 ) -> FloatArray:
     """Bias b = b0 + bT (T - Tref) + bdT dT/dt + extra (switch-on, environment, warm-up)."""
-    return np.asarray(
-        constant
-        + temperature_sensitivity * temperature_offset
-        + gradient_sensitivity * temperature_rate
-        + extra,
-        dtype=np.float64,
-    )
+    bias = np.full_like(temperature_offset, constant) + extra
+    if temperature_sensitivity:
+        bias += temperature_sensitivity * temperature_offset
+    if gradient_sensitivity:
+        bias += gradient_sensitivity * temperature_rate
+    return np.asarray(bias, dtype=np.float64)
 
 
 def saturate(omega: FloatArray, input_range: float) -> tuple[FloatArray, BoolArray]:

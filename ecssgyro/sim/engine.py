@@ -19,7 +19,6 @@ Everything is vectorised numpy; random draws come from generators keyed by
 
 from __future__ import annotations
 
-import itertools
 import math
 import zlib
 from dataclasses import dataclass
@@ -205,9 +204,9 @@ def simulate(
     heated_before = model.temperature.self_heating.si if profile.start == "measurement" else 0.0
     heating = chain.first_order_lag(heating_target, dt, tau, heated_before)
     temp_true = bench.temperature + heating
-    temp_rate = (
-        bench.temperature_rate + np.gradient(heating, dt) if grid.n > 1 else bench.temperature_rate
-    )
+    temp_rate = bench.temperature_rate
+    if model.temperature.self_heating.si and grid.n > 1:
+        temp_rate = temp_rate + np.gradient(heating, dt)
     temp_offset = temp_true - model.temperature.reference.si
     measurement_error = unit.temperature_measurement_bias
     warm_up_shape = np.exp(-modes_int.since_power_on / tau) if tau > 0 else np.zeros(grid.n)
@@ -292,25 +291,27 @@ def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
     shifts, switch_bias, switch_sf = _axis_offsets(model, run.unit, profile, index, run.seed)
     t = bench.t
     nominal = np.array(model.axes[index].direction)
-    # Piecewise-constant environment shifts: bias, SF and misalignment change at each step.
-    env_bias = np.zeros_like(t)
-    env_sf = np.zeros_like(t)
+    # Environment shifts are piecewise constant: bias, SF and misalignment change at each step.
+    env_bias: FloatArray | float = 0.0
+    env_sf: FloatArray | float = 0.0
+    mis_x, mis_y = params.misalignment_x, params.misalignment_y
+    pieces = [(0, mis_x, mis_y)]  # (first sample, misalignment x, y) of each piece
+    for at, d_bias, d_sf, d_x, d_y in sorted(shifts):
+        first = int(np.searchsorted(t, at, side="left"))
+        step = np.zeros_like(t)
+        step[first:] = 1.0
+        env_bias = env_bias + d_bias * step
+        env_sf = env_sf + d_sf * step
+        mis_x, mis_y = mis_x + d_x, mis_y + d_y
+        if first <= pieces[-1][0]:
+            pieces[-1] = (pieces[-1][0], mis_x, mis_y)
+        else:
+            pieces.append((first, mis_x, mis_y))
     omega_true = np.empty_like(t)
-    starts = [0.0] + [s[0] for s in shifts if s[0] > 0.0] + [np.inf]
-    mis = [params.misalignment_x, params.misalignment_y]
-    for at, d_bias, d_sf, d_x, d_y in shifts:
-        after = t >= at
-        env_bias[after] += d_bias
-        env_sf[after] += d_sf
-        if at <= 0.0:
-            mis = [mis[0] + d_x, mis[1] + d_y]
-    for piece, (begin, end) in enumerate(itertools.pairwise(starts)):
-        if piece > 0:
-            _, _, _, d_x, d_y = [s for s in shifts if s[0] > 0.0][piece - 1]
-            mis = [mis[0] + d_x, mis[1] + d_y]
-        inside = (t >= begin) & (t < end)
-        axis = chain.sensing_axis(nominal, mis[0], mis[1])
-        omega_true[inside] = chain.project(bench.omega_ref[:, inside], axis)
+    ends = [p[0] for p in pieces[1:]] + [t.size]
+    for (first, mx, my), end in zip(pieces, ends, strict=True):
+        axis = chain.sensing_axis(nominal, mx, my)
+        omega_true[first:end] = chain.project(bench.omega_ref[:, first:end], axis)
 
     omega = chain.deadband(omega_true, model.deadband.width.si, model.deadband.kind)
     eps = chain.scale_factor_error(
@@ -322,7 +323,7 @@ def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
         thermal=params.sf_temperature_sensitivity * run.temp_offset
         - params.sf_residual_temperature_sensitivity * measurement_error
         + env_sf
-        + switch_sf[run.cycle],
+        + _per_cycle(switch_sf, run.cycle),
     )
     omega = chain.apply_scale_factor(omega, eps)
     bias = chain.bias_model(
@@ -331,11 +332,20 @@ def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
         temperature_offset=run.temp_offset,
         gradient_sensitivity=params.bias_gradient_sensitivity,
         temperature_rate=run.temp_rate,
-        extra=env_bias + switch_bias[run.cycle] + params.warm_up_bias * run.warm_up_shape,
+        extra=env_bias
+        + _per_cycle(switch_bias, run.cycle)
+        + params.warm_up_bias * run.warm_up_shape,
     )
     for failure, inside in _windows(t, profile.failures, model.axes[index].name, "degraded"):
         bias = bias + inside * failure.bias_shift.si
     return np.asarray(np.where(run.on, omega + bias, 0.0), dtype=np.float64)
+
+
+def _per_cycle(values: FloatArray, cycle: IntArray) -> FloatArray | float:
+    """The draw of each sample's switch-on cycle (a scalar when there is only one)."""
+    if cycle[0] == cycle[-1]:
+        return float(values[cycle[0]])
+    return np.asarray(values[cycle], dtype=np.float64)
 
 
 def _noise(run: _Run, params: AxisParameters, rng: np.random.Generator, axis: str) -> FloatArray:

@@ -152,8 +152,10 @@ class ModeSamples:
 def sample(transitions: list[Transition], t: npt.NDArray[np.float64]) -> ModeSamples:
     """Mode, time since switch-on and since initialisation at each time of `t`."""
     starts = np.array([tr.t for tr in transitions])
-    which = np.searchsorted(starts, t, side="right") - 1
-    which = np.clip(which, 0, len(transitions) - 1)
+    # t is sorted: find where each transition falls in it, then repeat (no per-sample search)
+    bounds = np.searchsorted(t, starts, side="left")
+    bounds[0] = 0
+    counts = np.diff(np.append(bounds, t.size))
     modes = np.array([int(tr.mode) for tr in transitions], dtype=np.int64)
     power_on = np.array([tr.power_on for tr in transitions])
     init = np.array([tr.init for tr in transitions])
@@ -161,8 +163,8 @@ def sample(transitions: list[Transition], t: npt.NDArray[np.float64]) -> ModeSam
         np.where([tr.mode == Mode.START_UP for tr in transitions], np.arange(len(starts)), 0)
     )
     return ModeSamples(
-        mode=modes[which],
-        since_power_on=t - power_on[which],
-        since_init=t - init[which],
-        segment=inits[which].astype(np.int64),
+        mode=np.repeat(modes, counts),
+        since_power_on=t - np.repeat(power_on, counts),
+        since_init=t - np.repeat(init, counts),
+        segment=np.repeat(inits.astype(np.int64), counts),
     )

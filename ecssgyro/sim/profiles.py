@@ -405,17 +405,21 @@ def render(profile: Profile, dt: float, n: int) -> Rendered:
             last = n
         if segment.orientation is not None:
             orientation = segment.orientation
-        tau = t[first:last] - start
-        rate = _table_rate(segment, tau)
-        # Angle at each mid-time by the midpoint rule, continuous across segments.
-        angle = table_angle + np.cumsum(rate) * dt - 0.5 * rate * dt
         axis = direction_vector(segment.table_axis)
         enu_to_ref = orientation.matrix().T
-        earth_in_table = rotate_about(axis, -angle, earth_enu)  # Earth rate seen by the table
-        omega_ref[:, first:last] = enu_to_ref @ (earth_in_table + axis[:, None] * rate[None, :])
-        table_rate[first:last] = rate
+        if isinstance(segment, Static):  # the table holds its angle: one vector for all
+            earth = rotate_about(axis, np.array([-table_angle]), earth_enu)[:, 0]
+            omega_ref[:, first:last] = (enu_to_ref @ earth)[:, None]
+        else:
+            rate = _table_rate(segment, t[first:last] - start)
+            # Angle at each mid-time by the midpoint rule, continuous across segments.
+            angle = table_angle + np.cumsum(rate) * dt - 0.5 * rate * dt
+            earth_in_table = rotate_about(axis, -angle, earth_enu)  # Earth rate on the table
+            omega_ref[:, first:last] = enu_to_ref @ (earth_in_table + axis[:, None] * rate)
+            table_rate[first:last] = rate
+            if rate.size:
+                table_angle = float(angle[-1] + 0.5 * rate[-1] * dt)
         segment_index[first:last] = number
-        table_angle = float(angle[-1] + 0.5 * rate[-1] * dt) if rate.size else table_angle
         start += length
     temperature, temperature_rate = temperature_history(profile, t)
     return Rendered(t, omega_ref, table_rate, temperature, temperature_rate, segment_index)
