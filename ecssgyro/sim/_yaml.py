@@ -15,10 +15,12 @@ from typing import Any, TypeVar
 
 import pydantic
 
-from ecssgyro.errors import EcssGyroError, SpecError
+from ecssgyro.errors import SpecError
 from ecssgyro.spec.loader import format_path, read_yaml
 
 ModelT = TypeVar("ModelT", bound=pydantic.BaseModel)
+
+_HINT = re.compile(r"^(.*) \(hint: (.*)\)$", re.S)
 
 
 def _data_path(loc: tuple[Any, ...], data: Any) -> tuple[str | int, ...]:
@@ -54,12 +56,11 @@ def load_model(path: str | Path, model: type[ModelT]) -> ModelT:
     except pydantic.ValidationError as exc:
         detail = exc.errors(include_url=False)[0]
         data_path = _data_path(tuple(detail["loc"]), document.data)
-        inner = getattr((detail.get("ctx") or {}).get("error"), "cause", None)
+        message = str(detail["msg"]).removeprefix("Value error, ")
         hint = None
-        if isinstance(inner, EcssGyroError):
-            message, hint = inner.message, inner.hint
-        else:
-            message = str(detail["msg"]).removeprefix("Value error, ")
+        split = _HINT.match(message)
+        if split:
+            message, hint = split.group(1), split.group(2)
         context = detail.get("ctx") or {}
         if detail["type"] == "union_tag_invalid":
             message = f"unknown {context.get('discriminator', 'kind')} '{context.get('tag')}'"

@@ -1,8 +1,9 @@
 """Quantity fields for the FMM's YAML models: text with a unit in, SI float inside.
 
-A field declared ``Annotated[Q, quantity("angular rate")]`` accepts ``"0.01 deg/h"``, checks
-its dimension through `ecssgyro.units.parse_quantity`, keeps the text for round trips and
-the JSON Schema, and offers ``.si`` (rad/s here) to the numerics.
+A field typed ``RateQ`` accepts ``"0.01 deg/h"``, checks its dimension through
+`ecssgyro.units.parse_quantity`, keeps the text for round trips and the JSON Schema, and
+offers ``.si`` (rad/s here) to the numerics: the spec package's `Quantity`, so that specs,
+models and campaigns share one quantity type.
 
 `Param` is a model parameter in the sense of 5.5g: a nominal value, optionally a worst-case
 value and a 1-sigma spread over the statistical ensemble of units (5.1), from which each
@@ -12,88 +13,30 @@ simulated unit draws its own value.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from functools import cache
-from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias
+from typing import TYPE_CHECKING, Any, Literal, TypeAlias
 
 import numpy as np
 from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
-    GetCoreSchemaHandler,
     GetJsonSchemaHandler,
+    TypeAdapter,
     create_model,
     model_validator,
 )
 from pydantic_core import core_schema
 
-from ecssgyro.errors import UnitError
-from ecssgyro.units import DIMENSIONS, parse_quantity, to_si
+from ecssgyro.spec.quantities import Quantity, quantity
 
-
-class QuantityValueError(ValueError):
-    """A ValueError pydantic can wrap, carrying the UnitError with its hint."""
-
-    def __init__(self, cause: UnitError):
-        super().__init__(cause.message)
-        self.cause = cause
-
-
-@dataclass(frozen=True)
-class Q:
-    """A quantity as written by the user, with its SI value."""
-
-    text: str
-    si: float
-
-
-@dataclass(frozen=True)
-class Dim:
-    """Pydantic metadata: ``Annotated[Q, Dim("angular rate")]`` parses and checks a quantity."""
-
-    name: str
-
-    def parse(self, value: object) -> Q:
-        if isinstance(value, Q):
-            return value
-        if isinstance(value, bool) or not isinstance(value, str | int | float):
-            raise QuantityValueError(
-                UnitError(
-                    f"expected {DIMENSIONS[self.name].name} such as "
-                    f"'{DIMENSIONS[self.name].example}'",
-                    hint="write a number followed by its unit",
-                )
-            )
-        try:
-            parsed = parse_quantity(value, self.name)
-        except UnitError as exc:
-            raise QuantityValueError(exc) from None
-        if self.name == "temperature":  # an absolute temperature: offset units go to kelvin
-            return Q(str(value), float(parsed.to("kelvin").magnitude))
-        return Q(str(value), to_si(parsed))
-
-    def __get_pydantic_core_schema__(self, source: Any, handler: GetCoreSchemaHandler) -> Any:
-        return core_schema.no_info_plain_validator_function(
-            self.parse,
-            serialization=core_schema.plain_serializer_function_ser_schema(
-                lambda q: q.text, return_schema=core_schema.str_schema()
-            ),
-        )
-
-    def __get_pydantic_json_schema__(
-        self, schema: Any, handler: GetJsonSchemaHandler
-    ) -> dict[str, Any]:
-        return {
-            "type": "string",
-            "description": f"{self.name} with its unit",
-            "examples": [DIMENSIONS[self.name].example],
-        }
+#: The quantity type shared with the spec: the text as written and its SI value.
+Q = Quantity
 
 
 def q_type(dimension: str) -> Any:
-    """``Annotated[Q, Dim(dimension)]``, built at run time (for `param_type`)."""
-    return Annotated[Q, Dim(dimension)]
+    """The pydantic type of a quantity field of one dimension (no 'TBS' in an FMM)."""
+    return quantity(dimension, tbs=False)
 
 
 Case = Literal["nominal", "worst-case", "ensemble"]
@@ -191,15 +134,26 @@ else:
     RatioPerTempParam = param_type("ratio per temperature")
     AnglePerTempParam = param_type("angle per temperature")
 
-RateQ = Annotated[Q, Dim("angular rate")]
-AngleQ = Annotated[Q, Dim("angle")]
-RatioQ = Annotated[Q, Dim("ratio")]
-TimeQ = Annotated[Q, Dim("time")]
-FrequencyQ = Annotated[Q, Dim("frequency")]
-TemperatureQ = Annotated[Q, Dim("temperature")]
-TempDiffQ = Annotated[Q, Dim("temperature difference")]
-TempRateQ = Annotated[Q, Dim("temperature rate")]
-AccelQ = Annotated[Q, Dim("angular acceleration")]
+if TYPE_CHECKING:
+    RateQ: TypeAlias = Quantity
+    AngleQ: TypeAlias = Quantity
+    RatioQ: TypeAlias = Quantity
+    TimeQ: TypeAlias = Quantity
+    FrequencyQ: TypeAlias = Quantity
+    TemperatureQ: TypeAlias = Quantity
+    TempDiffQ: TypeAlias = Quantity
+    TempRateQ: TypeAlias = Quantity
+    AccelQ: TypeAlias = Quantity
+else:
+    RateQ = q_type("angular rate")
+    AngleQ = q_type("angle")
+    RatioQ = q_type("ratio")
+    TimeQ = q_type("time")
+    FrequencyQ = q_type("frequency")
+    TemperatureQ = q_type("temperature")
+    TempDiffQ = q_type("temperature difference")
+    TempRateQ = q_type("temperature rate")
+    AccelQ = q_type("angular acceleration")
 
 
 def zero(param: type[_ParamBase], unit: str) -> Any:
@@ -207,7 +161,7 @@ def zero(param: type[_ParamBase], unit: str) -> Any:
     return lambda: param.model_validate(f"0 {unit}")
 
 
-def qdef(dimension: str, text: str) -> Callable[[], Q]:
+def qdef(dimension: str, text: str) -> Callable[[], Quantity]:
     """A default factory for a quantity field: ``qdef("time", "0 s")``."""
-    value = Dim(dimension).parse(text)
+    value: Quantity = TypeAdapter(q_type(dimension)).validate_python(text)
     return lambda: value
