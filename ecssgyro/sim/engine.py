@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from ecssgyro.errors import UsageError
 from ecssgyro.sim import chain, noise
 from ecssgyro.sim.ensemble import AxisParameters, UnitParameters, unit_rng
 from ecssgyro.sim.modes import (
@@ -97,6 +98,12 @@ def make_grid(model: GyroModel, profile: Profile) -> Grid:
     """The grids for a profile: as many whole output samples as its duration holds."""
     fs = model.output.sample_rate.si
     n_out = math.floor(profile.duration() * fs + 1e-9)
+    if n_out < 1:
+        raise UsageError(
+            f"profile '{profile.name}' lasts {profile.duration():g} s, less than one output "
+            f"sample at {model.output.sample_rate.text}",
+            hint="lengthen its segments",
+        )
     return Grid(fs, model.output.oversampling, n_out)
 
 
