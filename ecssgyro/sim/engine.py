@@ -178,6 +178,53 @@ def _axis_offsets(
     return shifts, switch_bias, switch_sf
 
 
+@dataclass(frozen=True)
+class _Temperatures:
+    """The gyro's temperature on the internal grid and as it reports it on the output grid."""
+
+    offset: FloatArray  # internal temperature minus the reference, K
+    rate: FloatArray  # its time derivative, K/s
+    measured: FloatArray  # output grid: as measured (bias, noise, quantisation), K
+    out_of_range: BoolArray  # output grid: outside the operating range
+
+
+def _temperatures(
+    model: GyroModel,
+    profile: Profile,
+    unit: UnitParameters,
+    seed: int,
+    bench: Rendered,
+    on: BoolArray,
+    grid: Grid,
+    tau: float,
+) -> _Temperatures:
+    """Environment plus self-heating (first-order lag with the warm-up time constant)."""
+    m = grid.oversampling
+    heat = model.temperature.self_heating.si
+    heated_before = heat if profile.start == "measurement" else 0.0
+    heating = chain.first_order_lag(heat * on.astype(np.float64), grid.dt, tau, heated_before)
+    temp_true = bench.temperature + heating
+    temp_rate = bench.temperature_rate
+    if heat and grid.n > 1:
+        temp_rate = temp_rate + np.gradient(heating, grid.dt)
+    rng = unit_rng(seed, unit.number, _STREAM_TEMP * 10**10 + _key(profile.name))
+    at_samples = temp_true[m - 1 :: m]
+    measured = (
+        at_samples
+        + unit.temperature_measurement_bias
+        + rng.standard_normal(grid.n_out) * model.temperature.measurement_noise.si
+    )
+    quantum = model.temperature.quantisation.si
+    if quantum > 0.0:
+        measured = np.floor(measured / quantum + 0.5) * quantum
+    out_of_range = (at_samples < model.temperature.operating_min.si) | (
+        at_samples > model.temperature.operating_max.si
+    )
+    return _Temperatures(
+        temp_true - model.temperature.reference.si, temp_rate, measured, out_of_range
+    )
+
+
 def simulate(
     model: GyroModel, profile: Profile, unit: UnitParameters, seed: int
 ) -> list[AxisOutput]:
@@ -204,32 +251,10 @@ def simulate(
     cycle = np.searchsorted(power_ons, bench.t, side="right")
     cycle = np.minimum(cycle, 63)
 
-    # Temperature: environment plus self-heating with the warm-up time constant.
     warm_up = model.start_up.warm_up_duration.si
     tau = warm_up / 5.0
-    heating_target = model.temperature.self_heating.si * on.astype(np.float64)
-    heated_before = model.temperature.self_heating.si if profile.start == "measurement" else 0.0
-    heating = chain.first_order_lag(heating_target, dt, tau, heated_before)
-    temp_true = bench.temperature + heating
-    temp_rate = bench.temperature_rate
-    if model.temperature.self_heating.si and grid.n > 1:
-        temp_rate = temp_rate + np.gradient(heating, dt)
-    temp_offset = temp_true - model.temperature.reference.si
-    measurement_error = unit.temperature_measurement_bias
+    temperature = _temperatures(model, profile, unit, seed, bench, on, grid, tau)
     warm_up_shape = np.exp(-modes_int.since_power_on / tau) if tau > 0 else np.zeros(grid.n)
-
-    rng_t = unit_rng(seed, unit.number, _STREAM_TEMP * 10**10 + _key(profile.name))
-    temp_meas = (
-        temp_true[m - 1 :: m]
-        + measurement_error
-        + rng_t.standard_normal(grid.n_out) * model.temperature.measurement_noise.si
-    )
-    quantum = model.temperature.quantisation.si
-    if quantum > 0.0:
-        temp_meas = np.floor(temp_meas / quantum + 0.5) * quantum
-    temp_flag = (temp_true[m - 1 :: m] < model.temperature.operating_min.si) | (
-        temp_true[m - 1 :: m] > model.temperature.operating_max.si
-    )
 
     rng_time = unit_rng(seed, unit.number, _STREAM_TIMING * 10**10 + _key(profile.name))
     tags = chain.time_tags(
@@ -255,14 +280,14 @@ def simulate(
         modes_int,
         modes_out,
         cycle,
-        temp_offset,
-        temp_rate,
+        temperature.offset,
+        temperature.rate,
         warm_up_shape,
         on,
         t_out,
         tags,
-        temp_meas,
-        temp_flag,
+        temperature.measured,
+        temperature.out_of_range,
         applied,
         segment_start,
     )
