@@ -45,14 +45,11 @@ FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]
 
-#: Streams of random draws, so that adding one term never changes another's draws.
-_STREAM_NOISE, _STREAM_SWITCH_ON, _STREAM_ENVIRONMENT, _STREAM_TIMING, _STREAM_TEMP = 1, 2, 3, 4, 5
-_STREAM_FAILURE = 6
 
-
-def _key(text: str) -> int:
-    """A stable integer for a name (profile, environment label) to key random streams."""
-    return zlib.crc32(text.encode("utf-8"))
+def _stream(seed: int, unit: UnitParameters, *names: str) -> np.random.Generator:
+    """The generator of one purpose, e.g. ('arw', profile, axis): every term draws from its
+    own stream, so adding a term or a profile never changes another's draws."""
+    return unit_rng(seed, unit.number, 1 + zlib.crc32("/".join(names).encode("utf-8")))
 
 
 @dataclass(frozen=True)
@@ -160,7 +157,7 @@ def _axis_offsets(
         labels.append((0.0, profile.environment.label))
     labels += [(step.at.si, step.environment) for step in profile.environment_steps]
     for at, label in labels:
-        rng = unit_rng(seed, unit.number, _STREAM_ENVIRONMENT * 10**10 + _key(label))
+        rng = _stream(seed, unit, "environment", label)
         draws = rng.standard_normal((len(model.axes), 4))[axis_index]
         shifts.append(
             (
@@ -171,7 +168,7 @@ def _axis_offsets(
                 draws[3] * model.alignment.environment_repeatability.si,
             )
         )
-    rng = unit_rng(seed, unit.number, _STREAM_SWITCH_ON * 10**10 + _key(profile.name))
+    rng = _stream(seed, unit, "switch-on", profile.name)
     cycles = rng.standard_normal((64, len(model.axes), 2))[:, axis_index, :]
     switch_bias = cycles[:, 0] * model.bias.switch_on_repeatability.si
     switch_sf = cycles[:, 1] * model.scale_factor.switch_on_repeatability.si
@@ -207,7 +204,7 @@ def _temperatures(
     temp_rate = bench.temperature_rate
     if heat and grid.n > 1:
         temp_rate = temp_rate + np.gradient(heating, grid.dt)
-    rng = unit_rng(seed, unit.number, _STREAM_TEMP * 10**10 + _key(profile.name))
+    rng = _stream(seed, unit, "temperature", profile.name)
     at_samples = temp_true[m - 1 :: m]
     measured = (
         at_samples
@@ -256,7 +253,7 @@ def simulate(
     temperature = _temperatures(model, profile, unit, seed, bench, on, grid, tau)
     warm_up_shape = np.exp(-modes_int.since_power_on / tau) if tau > 0 else np.zeros(grid.n)
 
-    rng_time = unit_rng(seed, unit.number, _STREAM_TIMING * 10**10 + _key(profile.name))
+    rng_time = _stream(seed, unit, "timing", profile.name)
     tags = chain.time_tags(
         t_out,
         scale_factor_error=unit.time_tag_scale_factor_error,
@@ -293,10 +290,8 @@ def simulate(
     )
     outputs = []
     for index, (axis_model, params) in enumerate(zip(model.axes, unit.axes, strict=True)):
-        stream = _key(profile.name) + index
-        rng = unit_rng(seed, unit.number, _STREAM_NOISE * 10**10 + stream)
         omega = _sensed_rate(run, index, params)
-        omega = omega + _noise(run, params, rng, axis_model.name)
+        omega = omega + _noise(run, params, axis_model.name)
         omega = omega + _stimulation(profile, axis_model.name, bench.t, modes_int.mode)
         omega, over = chain.saturate(omega, model.input_range.si)
         shift = round(model.timing.delay.si / dt)
@@ -309,10 +304,7 @@ def simulate(
             filtered = chain.anti_alias(omega, *filt)
             paths.append(("filtered", chain.point_sample(filtered, m) * grid.dt_out))
         for path, increments in paths:
-            rng_out = unit_rng(seed, unit.number, _STREAM_FAILURE * 10**10 + stream)
-            outputs.append(
-                _output(run, axis_model.name, path, increments, params, saturated, rng_out)
-            )
+            outputs.append(_output(run, axis_model.name, path, increments, params, saturated))
     return outputs
 
 
@@ -380,14 +372,19 @@ def _per_cycle(values: FloatArray, cycle: IntArray) -> FloatArray | float:
     return np.asarray(values[cycle], dtype=np.float64)
 
 
-def _noise(run: _Run, params: AxisParameters, rng: np.random.Generator, axis: str) -> FloatArray:
+def _noise(run: _Run, params: AxisParameters, axis: str) -> FloatArray:
     """ARW, flicker, RRW and rate ramp on the internal grid; degraded windows scale it."""
     grid, t = run.grid, run.bench.t
     n, dt, m = grid.n, grid.dt, grid.oversampling
-    rate = noise.white_rate(n, dt, abs(params.arw), rng)
+
+    def rng(term: str) -> np.random.Generator:
+        return _stream(run.seed, run.unit, term, run.profile.name, axis)
+
+    rate = noise.white_rate(n, dt, abs(params.arw), rng("arw"))
     if params.bias_instability:
-        rate += np.repeat(noise.flicker_rate(grid.n_out, abs(params.bias_instability), rng), m)
-    rate += noise.random_walk_rate(n, dt, abs(params.rrw), rng)
+        flicker = noise.flicker_rate(grid.n_out, abs(params.bias_instability), rng("flicker"))
+        rate += np.repeat(flicker, m)
+    rate += noise.random_walk_rate(n, dt, abs(params.rrw), rng("rrw"))
     rate += noise.rate_ramp(t, params.rate_ramp)
     for failure, inside in _windows(t, run.profile.failures, axis, "degraded"):
         rate = np.where(inside, rate * failure.noise_factor, rate)
@@ -417,7 +414,6 @@ def _output(
     increments: FloatArray,
     params: AxisParameters,
     saturated: BoolArray,
-    rng: np.random.Generator,
 ) -> AxisOutput:
     """Stages 5-6 for one axis and path: cumulate, quantise, failures, validity."""
     model, grid, modes = run.model, run.grid, run.modes_out
@@ -445,6 +441,7 @@ def _output(
         elif failure.failure == "degraded":
             bits = int(Health.DEGRADED)
         elif failure.failure == "invalid":
+            rng = _stream(run.seed, run.unit, "invalid", run.profile.name, axis, path)
             garbage = rng.uniform(-1.0, 1.0, grid.n_out) * model.input_range.si * grid.dt_out
             increments = np.where(inside, garbage, increments)
             bits = int(Health.INVALID_DATA)
@@ -454,7 +451,8 @@ def _output(
             health[inside] |= bits
 
     cumulated = chain.cumulate(increments, segment_start)
-    cumulated = cumulated + noise.white_angle(grid.n_out, abs(params.awn), rng) * delivering
+    awn = _stream(run.seed, run.unit, "awn", run.profile.name, axis)  # same for both paths
+    cumulated = cumulated + noise.white_angle(grid.n_out, abs(params.awn), awn) * delivering
     lsb = model.output.angle_lsb.si if model.output.angle_lsb is not None else None
     cumulated = noise.quantise_cumulated(cumulated, lsb)
     previous = np.concatenate(([0.0], cumulated[:-1]))
