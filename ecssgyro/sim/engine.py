@@ -19,7 +19,6 @@ Everything is vectorised numpy; random draws come from generators keyed by
 
 from __future__ import annotations
 
-import itertools
 import math
 import zlib
 from dataclasses import dataclass
@@ -27,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from ecssgyro.errors import UsageError
 from ecssgyro.sim import chain, noise
 from ecssgyro.sim.ensemble import AxisParameters, UnitParameters, unit_rng
 from ecssgyro.sim.modes import (
@@ -45,14 +45,11 @@ FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]
 
-#: Streams of random draws, so that adding one term never changes another's draws.
-_STREAM_NOISE, _STREAM_SWITCH_ON, _STREAM_ENVIRONMENT, _STREAM_TIMING, _STREAM_TEMP = 1, 2, 3, 4, 5
-_STREAM_FAILURE = 6
 
-
-def _key(text: str) -> int:
-    """A stable integer for a name (profile, environment label) to key random streams."""
-    return zlib.crc32(text.encode("utf-8"))
+def _stream(seed: int, unit: UnitParameters, *names: str) -> np.random.Generator:
+    """The generator of one purpose, e.g. ('arw', profile, axis): every term draws from its
+    own stream, so adding a term or a profile never changes another's draws."""
+    return unit_rng(seed, unit.number, 1 + zlib.crc32("/".join(names).encode("utf-8")))
 
 
 @dataclass(frozen=True)
@@ -98,6 +95,12 @@ def make_grid(model: GyroModel, profile: Profile) -> Grid:
     """The grids for a profile: as many whole output samples as its duration holds."""
     fs = model.output.sample_rate.si
     n_out = math.floor(profile.duration() * fs + 1e-9)
+    if n_out < 1:
+        raise UsageError(
+            f"profile '{profile.name}' lasts {profile.duration():g} s, less than one output "
+            f"sample at {model.output.sample_rate.text}",
+            hint="lengthen its segments",
+        )
     return Grid(fs, model.output.oversampling, n_out)
 
 
@@ -154,7 +157,7 @@ def _axis_offsets(
         labels.append((0.0, profile.environment.label))
     labels += [(step.at.si, step.environment) for step in profile.environment_steps]
     for at, label in labels:
-        rng = unit_rng(seed, unit.number, _STREAM_ENVIRONMENT * 10**10 + _key(label))
+        rng = _stream(seed, unit, "environment", label)
         draws = rng.standard_normal((len(model.axes), 4))[axis_index]
         shifts.append(
             (
@@ -165,11 +168,58 @@ def _axis_offsets(
                 draws[3] * model.alignment.environment_repeatability.si,
             )
         )
-    rng = unit_rng(seed, unit.number, _STREAM_SWITCH_ON * 10**10 + _key(profile.name))
+    rng = _stream(seed, unit, "switch-on", profile.name)
     cycles = rng.standard_normal((64, len(model.axes), 2))[:, axis_index, :]
     switch_bias = cycles[:, 0] * model.bias.switch_on_repeatability.si
     switch_sf = cycles[:, 1] * model.scale_factor.switch_on_repeatability.si
     return shifts, switch_bias, switch_sf
+
+
+@dataclass(frozen=True)
+class _Temperatures:
+    """The gyro's temperature on the internal grid and as it reports it on the output grid."""
+
+    offset: FloatArray  # internal temperature minus the reference, K
+    rate: FloatArray  # its time derivative, K/s
+    measured: FloatArray  # output grid: as measured (bias, noise, quantisation), K
+    out_of_range: BoolArray  # output grid: outside the operating range
+
+
+def _temperatures(
+    model: GyroModel,
+    profile: Profile,
+    unit: UnitParameters,
+    seed: int,
+    bench: Rendered,
+    on: BoolArray,
+    grid: Grid,
+    tau: float,
+) -> _Temperatures:
+    """Environment plus self-heating (first-order lag with the warm-up time constant)."""
+    m = grid.oversampling
+    heat = model.temperature.self_heating.si
+    heated_before = heat if profile.start == "measurement" else 0.0
+    heating = chain.first_order_lag(heat * on.astype(np.float64), grid.dt, tau, heated_before)
+    temp_true = bench.temperature + heating
+    temp_rate = bench.temperature_rate
+    if heat and grid.n > 1:
+        temp_rate = temp_rate + np.gradient(heating, grid.dt)
+    rng = _stream(seed, unit, "temperature", profile.name)
+    at_samples = temp_true[m - 1 :: m]
+    measured = (
+        at_samples
+        + unit.temperature_measurement_bias
+        + rng.standard_normal(grid.n_out) * model.temperature.measurement_noise.si
+    )
+    quantum = model.temperature.quantisation.si
+    if quantum > 0.0:
+        measured = np.floor(measured / quantum + 0.5) * quantum
+    out_of_range = (at_samples < model.temperature.operating_min.si) | (
+        at_samples > model.temperature.operating_max.si
+    )
+    return _Temperatures(
+        temp_true - model.temperature.reference.si, temp_rate, measured, out_of_range
+    )
 
 
 def simulate(
@@ -198,34 +248,12 @@ def simulate(
     cycle = np.searchsorted(power_ons, bench.t, side="right")
     cycle = np.minimum(cycle, 63)
 
-    # Temperature: environment plus self-heating with the warm-up time constant.
     warm_up = model.start_up.warm_up_duration.si
     tau = warm_up / 5.0
-    heating_target = model.temperature.self_heating.si * on.astype(np.float64)
-    heated_before = model.temperature.self_heating.si if profile.start == "measurement" else 0.0
-    heating = chain.first_order_lag(heating_target, dt, tau, heated_before)
-    temp_true = bench.temperature + heating
-    temp_rate = (
-        bench.temperature_rate + np.gradient(heating, dt) if grid.n > 1 else bench.temperature_rate
-    )
-    temp_offset = temp_true - model.temperature.reference.si
-    measurement_error = unit.temperature_measurement_bias
+    temperature = _temperatures(model, profile, unit, seed, bench, on, grid, tau)
     warm_up_shape = np.exp(-modes_int.since_power_on / tau) if tau > 0 else np.zeros(grid.n)
 
-    rng_t = unit_rng(seed, unit.number, _STREAM_TEMP * 10**10 + _key(profile.name))
-    temp_meas = (
-        temp_true[m - 1 :: m]
-        + measurement_error
-        + rng_t.standard_normal(grid.n_out) * model.temperature.measurement_noise.si
-    )
-    quantum = model.temperature.quantisation.si
-    if quantum > 0.0:
-        temp_meas = np.floor(temp_meas / quantum + 0.5) * quantum
-    temp_flag = (temp_true[m - 1 :: m] < model.temperature.operating_min.si) | (
-        temp_true[m - 1 :: m] > model.temperature.operating_max.si
-    )
-
-    rng_time = unit_rng(seed, unit.number, _STREAM_TIMING * 10**10 + _key(profile.name))
+    rng_time = _stream(seed, unit, "timing", profile.name)
     tags = chain.time_tags(
         t_out,
         scale_factor_error=unit.time_tag_scale_factor_error,
@@ -249,23 +277,21 @@ def simulate(
         modes_int,
         modes_out,
         cycle,
-        temp_offset,
-        temp_rate,
+        temperature.offset,
+        temperature.rate,
         warm_up_shape,
         on,
         t_out,
         tags,
-        temp_meas,
-        temp_flag,
+        temperature.measured,
+        temperature.out_of_range,
         applied,
         segment_start,
     )
     outputs = []
     for index, (axis_model, params) in enumerate(zip(model.axes, unit.axes, strict=True)):
-        stream = _key(profile.name) + index
-        rng = unit_rng(seed, unit.number, _STREAM_NOISE * 10**10 + stream)
         omega = _sensed_rate(run, index, params)
-        omega = omega + _noise(run, params, rng, axis_model.name)
+        omega = omega + _noise(run, params, axis_model.name)
         omega = omega + _stimulation(profile, axis_model.name, bench.t, modes_int.mode)
         omega, over = chain.saturate(omega, model.input_range.si)
         shift = round(model.timing.delay.si / dt)
@@ -278,10 +304,7 @@ def simulate(
             filtered = chain.anti_alias(omega, *filt)
             paths.append(("filtered", chain.point_sample(filtered, m) * grid.dt_out))
         for path, increments in paths:
-            rng_out = unit_rng(seed, unit.number, _STREAM_FAILURE * 10**10 + stream)
-            outputs.append(
-                _output(run, axis_model.name, path, increments, params, saturated, rng_out)
-            )
+            outputs.append(_output(run, axis_model.name, path, increments, params, saturated))
     return outputs
 
 
@@ -292,25 +315,27 @@ def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
     shifts, switch_bias, switch_sf = _axis_offsets(model, run.unit, profile, index, run.seed)
     t = bench.t
     nominal = np.array(model.axes[index].direction)
-    # Piecewise-constant environment shifts: bias, SF and misalignment change at each step.
-    env_bias = np.zeros_like(t)
-    env_sf = np.zeros_like(t)
+    # Environment shifts are piecewise constant: bias, SF and misalignment change at each step.
+    env_bias: FloatArray | float = 0.0
+    env_sf: FloatArray | float = 0.0
+    mis_x, mis_y = params.misalignment_x, params.misalignment_y
+    pieces = [(0, mis_x, mis_y)]  # (first sample, misalignment x, y) of each piece
+    for at, d_bias, d_sf, d_x, d_y in sorted(shifts):
+        first = int(np.searchsorted(t, at, side="left"))
+        step = np.zeros_like(t)
+        step[first:] = 1.0
+        env_bias = env_bias + d_bias * step
+        env_sf = env_sf + d_sf * step
+        mis_x, mis_y = mis_x + d_x, mis_y + d_y
+        if first <= pieces[-1][0]:
+            pieces[-1] = (pieces[-1][0], mis_x, mis_y)
+        else:
+            pieces.append((first, mis_x, mis_y))
     omega_true = np.empty_like(t)
-    starts = [0.0] + [s[0] for s in shifts if s[0] > 0.0] + [np.inf]
-    mis = [params.misalignment_x, params.misalignment_y]
-    for at, d_bias, d_sf, d_x, d_y in shifts:
-        after = t >= at
-        env_bias[after] += d_bias
-        env_sf[after] += d_sf
-        if at <= 0.0:
-            mis = [mis[0] + d_x, mis[1] + d_y]
-    for piece, (begin, end) in enumerate(itertools.pairwise(starts)):
-        if piece > 0:
-            _, _, _, d_x, d_y = [s for s in shifts if s[0] > 0.0][piece - 1]
-            mis = [mis[0] + d_x, mis[1] + d_y]
-        inside = (t >= begin) & (t < end)
-        axis = chain.sensing_axis(nominal, mis[0], mis[1])
-        omega_true[inside] = chain.project(bench.omega_ref[:, inside], axis)
+    ends = [p[0] for p in pieces[1:]] + [t.size]
+    for (first, mx, my), end in zip(pieces, ends, strict=True):
+        axis = chain.sensing_axis(nominal, mx, my)
+        omega_true[first:end] = chain.project(bench.omega_ref[:, first:end], axis)
 
     omega = chain.deadband(omega_true, model.deadband.width.si, model.deadband.kind)
     eps = chain.scale_factor_error(
@@ -322,7 +347,7 @@ def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
         thermal=params.sf_temperature_sensitivity * run.temp_offset
         - params.sf_residual_temperature_sensitivity * measurement_error
         + env_sf
-        + switch_sf[run.cycle],
+        + _per_cycle(switch_sf, run.cycle),
     )
     omega = chain.apply_scale_factor(omega, eps)
     bias = chain.bias_model(
@@ -331,21 +356,35 @@ def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
         temperature_offset=run.temp_offset,
         gradient_sensitivity=params.bias_gradient_sensitivity,
         temperature_rate=run.temp_rate,
-        extra=env_bias + switch_bias[run.cycle] + params.warm_up_bias * run.warm_up_shape,
+        extra=env_bias
+        + _per_cycle(switch_bias, run.cycle)
+        + params.warm_up_bias * run.warm_up_shape,
     )
     for failure, inside in _windows(t, profile.failures, model.axes[index].name, "degraded"):
         bias = bias + inside * failure.bias_shift.si
     return np.asarray(np.where(run.on, omega + bias, 0.0), dtype=np.float64)
 
 
-def _noise(run: _Run, params: AxisParameters, rng: np.random.Generator, axis: str) -> FloatArray:
+def _per_cycle(values: FloatArray, cycle: IntArray) -> FloatArray | float:
+    """The draw of each sample's switch-on cycle (a scalar when there is only one)."""
+    if cycle[0] == cycle[-1]:
+        return float(values[cycle[0]])
+    return np.asarray(values[cycle], dtype=np.float64)
+
+
+def _noise(run: _Run, params: AxisParameters, axis: str) -> FloatArray:
     """ARW, flicker, RRW and rate ramp on the internal grid; degraded windows scale it."""
     grid, t = run.grid, run.bench.t
     n, dt, m = grid.n, grid.dt, grid.oversampling
-    rate = noise.white_rate(n, dt, abs(params.arw), rng)
+
+    def rng(term: str) -> np.random.Generator:
+        return _stream(run.seed, run.unit, term, run.profile.name, axis)
+
+    rate = noise.white_rate(n, dt, abs(params.arw), rng("arw"))
     if params.bias_instability:
-        rate += np.repeat(noise.flicker_rate(grid.n_out, abs(params.bias_instability), rng), m)
-    rate += noise.random_walk_rate(n, dt, abs(params.rrw), rng)
+        flicker = noise.flicker_rate(grid.n_out, abs(params.bias_instability), rng("flicker"))
+        rate += np.repeat(flicker, m)
+    rate += noise.random_walk_rate(n, dt, abs(params.rrw), rng("rrw"))
     rate += noise.rate_ramp(t, params.rate_ramp)
     for failure, inside in _windows(t, run.profile.failures, axis, "degraded"):
         rate = np.where(inside, rate * failure.noise_factor, rate)
@@ -375,7 +414,6 @@ def _output(
     increments: FloatArray,
     params: AxisParameters,
     saturated: BoolArray,
-    rng: np.random.Generator,
 ) -> AxisOutput:
     """Stages 5-6 for one axis and path: cumulate, quantise, failures, validity."""
     model, grid, modes = run.model, run.grid, run.modes_out
@@ -403,6 +441,7 @@ def _output(
         elif failure.failure == "degraded":
             bits = int(Health.DEGRADED)
         elif failure.failure == "invalid":
+            rng = _stream(run.seed, run.unit, "invalid", run.profile.name, axis, path)
             garbage = rng.uniform(-1.0, 1.0, grid.n_out) * model.input_range.si * grid.dt_out
             increments = np.where(inside, garbage, increments)
             bits = int(Health.INVALID_DATA)
@@ -412,7 +451,8 @@ def _output(
             health[inside] |= bits
 
     cumulated = chain.cumulate(increments, segment_start)
-    cumulated = cumulated + noise.white_angle(grid.n_out, abs(params.awn), rng) * delivering
+    awn = _stream(run.seed, run.unit, "awn", run.profile.name, axis)  # same for both paths
+    cumulated = cumulated + noise.white_angle(grid.n_out, abs(params.awn), awn) * delivering
     lsb = model.output.angle_lsb.si if model.output.angle_lsb is not None else None
     cumulated = noise.quantise_cumulated(cumulated, lsb)
     previous = np.concatenate(([0.0], cumulated[:-1]))
