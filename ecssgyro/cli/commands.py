@@ -4,6 +4,34 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from ecssgyro.cli import noise
+from ecssgyro.cli import (
+    aa_filter,
+    bias,
+    check,
+    clauses,
+    datasheet,
+    init,
+    misalignment,
+    noise,
+    reqif,
+    scale_factor,
+    schema,
+    simulate,
+    verify,
+)
 
-MODULES: list[ModuleType] = [noise]
+MODULES: list[ModuleType] = [
+    check,
+    clauses,
+    init,
+    schema,
+    simulate,
+    verify,
+    datasheet,
+    reqif,
+    noise,
+    bias,
+    scale_factor,
+    misalignment,
+    aa_filter,
+]
