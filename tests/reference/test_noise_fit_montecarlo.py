@@ -6,9 +6,13 @@ non-negative fit. For each term the fraction of records whose true value lies in
 interval (or below the reported upper bound when not observable) is compared with the
 confidence level, within three binomial standard deviations.
 
-Measured (seeds 0..N-1, 2 cores shared, see the slow test for the large run):
-  fast, 40 records of 2**14 samples, 68.3 %: Q 0.65, N 0.78, B 0.88 (B often a bound)
-  slow, 400 records of 2**17 samples, 68.3 %: see MEASURED_SLOW below
+Measured (seeds 0..N-1; intervals at the level, or [0, bound] when not observable):
+  fast, 40 records of 2**14 samples, Q N B, 68.3 %: Q 0.65, N 0.78, B 0.88
+  fast, 30 records of 2**15 samples, Q N (Q dominant below 0.5 s), 68.3 %: Q 0.60, N 0.53
+    (100 records of the same: Q 0.60, N 0.65)
+  slow, 400 records of 2**17 samples, Q N B K, 68.3 %: Q 0.657, N 0.720, B 0.723, K 0.693
+    (K observable in 43 % of the records, a bound otherwise)
+  slow, same at 95 %: Q 0.940, N 0.965, B 0.970, K 1.000 (K observable in 3 %: bounds cover)
 """
 
 from __future__ import annotations
