@@ -5,13 +5,14 @@ The Allan variance of the rate is the sum of the IEEE 952 terms,
     sigma**2(tau) = 3 Q**2 / tau**2 + N**2 / tau + (2 ln 2 / pi) B**2
                     + K**2 tau / 3 + R**2 tau**2 / 2,
 
-linear in the squared coefficients. They are fitted by non-negative least squares weighted by
-the chi-square variance of each Allan variance point (2 sigma**4 / EDF, with the EDF of the
-model's dominant noise type at that tau, iterated), so no term comes out negative or NaN. The
-uncertainty of each squared coefficient comes from the weighted normal equations, counted on
-one independent point per octave (neighbouring taus of a dense grid share most of their data).
-A term whose interval reaches zero is not observable in this record and is reported as an
-upper bound (5.4.3.2b lists the six contributors a spec may limit).
+linear in the squared coefficients. They are fitted by non-negative least squares, so no term
+comes out negative or NaN, each point weighted by its chi-square standard deviation: the sum
+over the terms of sqrt(2 / EDF) times the term's share, with the Greenhall-Riley EDF of that
+term's noise type, iterated from the model. Neighbouring taus of a dense grid share most of
+their data, so the covariance of the solution is a sandwich with a model correlation of the
+points (per noise type, measured by simulation). A term whose interval reaches zero is not
+observable in this record and is reported as an upper bound (5.4.3.2b lists the six
+contributors a spec may limit).
 
 The slope method of IEEE 952 (read each term where the curve has its slope) is given as a
 cross-check. Templates of ADEV (5.4.3.2a.2) and PSD (5.4.3.2a.1) are checked point by point
@@ -157,6 +158,11 @@ def fit_noise_model(
         )
     t = tau[inside]
     measured = result.variance[inside]
+    if not np.all(measured > 0.0):
+        raise AnalysisError(
+            "the Allan variance is zero at some tau: the record shows no noise there",
+            hint="check that the output column is not constant or saturated",
+        )
     design = basis(t)
     active = np.array([name in terms for name in TERMS])
     sub = _subset(result, inside)
@@ -172,9 +178,9 @@ def fit_noise_model(
         squared = np.zeros(len(TERMS))
         squared[active] = solution * column_scale
         parts = _term_spreads(design, squared, term_edf)
-        spread = np.maximum(parts.sum(axis=1), 1e-300)
+        spread = np.maximum(parts.sum(axis=1), 1e-6 * measured)  # EDF below 2e12
     covariance = np.zeros((len(TERMS), len(TERMS)))
-    covariance[np.ix_(active, active)] = _sandwich_covariance(design[:, active], parts, t)
+    covariance[np.ix_(active, active)] = _sandwich_covariance(design[:, active], parts, spread, t)
     z = float(stats.norm.ppf(0.5 + level / 2.0))
     slopes = slope_method(result)
     coefficients: dict[str, Coefficient] = {}
@@ -236,7 +242,9 @@ def _covariance_of_points(parts: FloatArray, tau: FloatArray) -> FloatArray:
     return np.asarray((vectors * np.maximum(values, 0.0)) @ vectors.T, dtype=np.float64)
 
 
-def _sandwich_covariance(design: FloatArray, parts: FloatArray, tau: FloatArray) -> FloatArray:
+def _sandwich_covariance(
+    design: FloatArray, parts: FloatArray, spread: FloatArray, tau: FloatArray
+) -> FloatArray:
     """Covariance of the weighted least-squares solution when the points are correlated.
 
     H G^T R G H with G the design whitened by each point's standard deviation, H = (G^T G)^-1
@@ -244,7 +252,6 @@ def _sandwich_covariance(design: FloatArray, parts: FloatArray, tau: FloatArray)
     covariance does not. Columns are scaled to unit norm first: the terms differ by many
     decades and an unscaled inverse would lose the weakly determined ones.
     """
-    spread = np.maximum(parts.sum(axis=1), 1e-300)
     whitened = design / spread[:, None]
     scale = 1.0 / np.linalg.norm(whitened, axis=0)
     scaled = whitened * scale

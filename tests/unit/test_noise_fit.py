@@ -123,3 +123,9 @@ def test_integrated_angle_noise_of_arw() -> None:
     assert integrated_angle_noise(rate, dt, 10.0) == pytest.approx(arw * math.sqrt(10.0), rel=0.1)
     with pytest.raises(AnalysisError):
         integrated_angle_noise(rate, dt, 2000.0)
+
+
+def test_constant_record_is_refused() -> None:
+    curve = allan_deviation(np.full(1000, 3.0), 1.0)
+    with pytest.raises(AnalysisError, match="no noise"):
+        fit_noise_model(curve)
