@@ -55,6 +55,7 @@ def analyse_noise(
     grid: TauGrid | str = TauGrid.DENSE,
     per_decade: int = 10,
     max_tau: float | None = None,
+    fit_range: tuple[float | None, float | None] = (None, None),
     level: float = 0.683,
     noise_identification: str = "model",
     progress: Progress | None = None,
@@ -62,7 +63,8 @@ def analyse_noise(
     """Overlapping ADEV, fitted Q N B K R, and the confidence band of one record.
 
     `noise_identification` is ``'model'`` (noise type of the dominant fitted term at each
-    tau) or ``'lag1'`` (lag-1 autocorrelation of the averaged rate). Samples flagged invalid
+    tau) or ``'lag1'`` (lag-1 autocorrelation of the averaged rate). `fit_range` limits the
+    taus the coefficients are fitted on (s; None: the whole curve). Samples flagged invalid
     stop the analysis: the Allan variance needs one uninterrupted record.
     """
     invalid = record.first_invalid()
@@ -84,7 +86,7 @@ def analyse_noise(
         progress=progress,
     )
     del angle
-    model = fit_noise_model(adev, level=level)
+    model = fit_noise_model(adev, tau_min=fit_range[0], tau_max=fit_range[1], level=level)
     if noise_identification == "lag1":
         alphas = identified_alphas(record.rate(), adev)
     elif noise_identification == "model":

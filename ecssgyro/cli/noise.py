@@ -272,6 +272,12 @@ def noise(
     max_tau: Annotated[
         str | None, typer.Option("--max-tau", help="Longest tau, e.g. 3600s (default T/9).")
     ] = None,
+    fit_min: Annotated[
+        str | None, typer.Option("--fit-min", help="Shortest tau of the fit, e.g. 0.1s.")
+    ] = None,
+    fit_max: Annotated[
+        str | None, typer.Option("--fit-max", help="Longest tau of the fit, e.g. 1000s.")
+    ] = None,
     confidence: Annotated[
         str, typer.Option("--confidence", help="Confidence level (5.4.3.1a).")
     ] = "68.3%",
@@ -313,6 +319,10 @@ def noise(
         grid=taus,
         per_decade=per_decade,
         max_tau=si_value(max_tau, "time") if max_tau else None,
+        fit_range=(
+            si_value(fit_min, "time") if fit_min else None,
+            si_value(fit_max, "time") if fit_max else None,
+        ),
         level=level,
         noise_identification=noise_id,
         progress=progress,

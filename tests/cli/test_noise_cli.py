@@ -169,3 +169,15 @@ def test_progress_reports_on_a_stream() -> None:
     lines = stream.getvalue().splitlines()
     assert lines[0].startswith("Allan deviation: 1/40") and lines[-1].endswith("(100 %)")
     assert len(lines) == 5
+
+
+def test_fit_range_option(
+    tmp_path: Path, rate: np.ndarray, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "r.npy"
+    np.save(path, rate / DEG_H)
+    base = ["noise", str(path), "--sample-rate", "100Hz", "--unit", "deg/h"]
+    code, out, _ = run([*base, "--fit-min", "0.1s", "--fit-max", "30s"], capsys)
+    assert code == 0 and "fit over 0.1..25.12 s" in out
+    code, _, err = run([*base, "--fit-min", "5s", "--fit-max", "6s"], capsys)
+    assert code == 2 and "widen the fit range" in err
