@@ -120,6 +120,14 @@ def _as_json(analysis: NoiseAnalysis, check: TemplateCheck | None) -> str:
     return json.dumps(document, indent=2)
 
 
+def _digits_to_separate(*values: float) -> int:
+    """Significant digits (4 to 8) that print distinct values as distinct numbers."""
+    for digits in range(4, 9):
+        if len({f"{v:.{digits}g}" for v in values}) == len(set(values)):
+            return digits
+    return 8
+
+
 def _coefficient_row(label: str, value: str, interval: str, slope: str, unit: str) -> str:
     return f"  {label:<36} {value:>12}  {interval:<29} {slope:>12}  {unit}"
 
@@ -147,8 +155,10 @@ def _as_text(record: Record, analysis: NoiseAnalysis, check: TemplateCheck | Non
         slope = "-" if c.slope_value is None else f"{from_si(c.slope_value, unit):.4g}"
         label = f"{name}  {_TERM_NAMES[name]}"
         if c.observable:
-            interval = f"[{from_si(c.low, unit):.4g}, {from_si(c.high, unit):.4g}]"
-            value = f"{from_si(c.value, unit):.4g}"
+            low, mid, high = (from_si(v, unit) for v in (c.low, c.value, c.high))
+            digits = _digits_to_separate(low, mid, high)
+            interval = f"[{low:.{digits}g}, {high:.{digits}g}]"
+            value = f"{mid:.{digits}g}"
         else:
             interval = "(not observable: upper bound)"
             value = f"< {from_si(c.high, unit):.4g}"
