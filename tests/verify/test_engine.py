@@ -165,3 +165,14 @@ def test_cli_writes_results_exits_1_and_refuses_to_overwrite(
         ["verify", str(spec_file), str(campaign), "-o", str(tmp_path / "x.json"), "--only", "NOPE"]
     )
     assert code == 2
+
+
+def test_any_concurrent_futures_executor_runs_the_record_analyses(
+    spec_file: Path, campaign: Path, results: Results
+) -> None:
+    """Dask's Client is a concurrent.futures executor: the engine takes any of them."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        again = verify(load_spec(spec_file), campaign, executor=pool, only=["ARW-LOOSE"])
+    assert again.requirement("ARW-LOOSE") == results.requirement("ARW-LOOSE")
