@@ -6,6 +6,7 @@ from pathlib import Path
 
 import typer
 
+from ecssgyro.cli._output import check_writable
 from ecssgyro.errors import UsageError
 from ecssgyro.spec.draft import PRESETS, draft_text
 
@@ -19,13 +20,7 @@ def init(
     if preset not in PRESETS:
         choices = ", ".join(f"{name} ({what})" for name, what in PRESETS.items())
         raise UsageError(f"unknown preset '{preset}'", hint=f"use one of: {choices}")
-    if output.exists() and not force:
-        raise UsageError(
-            f"{output} exists; not overwriting it",
-            hint="choose another file, or add --force to replace it",
-        )
-    if output.parent and not output.parent.exists():
-        raise UsageError(f"folder {output.parent} does not exist", hint="create it first")
+    check_writable(output, force)
     output.write_text(draft_text(preset), encoding="utf-8")
     typer.echo(f"wrote {output} ({PRESETS[preset]}); next: ecssgyro check {output}")
 

@@ -9,6 +9,7 @@ from typing import Annotated
 
 import typer
 
+from ecssgyro.cli._output import check_writable
 from ecssgyro.errors import UsageError
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.analyses import Outcome, RecordTask
@@ -64,8 +65,7 @@ def verify_command(
     """Verify a spec against a campaign; exit 1 unless every requirement is compliant or NA."""
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
-    if output.exists() and not force:
-        raise UsageError(f"{output} exists; not overwriting it", hint="add --force to replace it")
+    check_writable(output, force, inputs=(spec, campaign))
     loaded = load_spec(spec)
     results = verify(
         loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
