@@ -37,6 +37,9 @@ def _definitions() -> list[str]:
 
 ureg: pint.UnitRegistry[Any] = pint.UnitRegistry(None, autoconvert_offset_to_baseunit=False)
 ureg.load_definitions(_definitions())
+# pint's plain base units take the gram for mass; the mks system makes SI mean kg, so that
+# tesla, watt and volt come out in SI too.
+ureg.default_system = "mks"
 ureg.define("LSB = [data_count] = lsb")
 
 Quantity = ureg.Quantity

@@ -63,3 +63,17 @@ def test_from_si_round_trips_including_offset_temperatures() -> None:
 def test_every_dimension_example_parses_as_its_dimension() -> None:
     for dimension in DIMENSIONS.values():
         parse_quantity(dimension.example, dimension.name)
+
+
+@pytest.mark.parametrize(
+    ("text", "dimension", "expected"),
+    [
+        ("1.5 kg", "mass", 1.5),
+        ("1 mT", "magnetic flux density", 1e-3),
+        ("10 W", "power", 10.0),
+        ("28 V", "voltage", 28.0),
+        ("55 g", "mass", 0.055),
+    ],
+)
+def test_mass_derived_units_are_si_in_kilograms(text: str, dimension: str, expected: float) -> None:
+    assert si_value(text, dimension) == pytest.approx(expected, rel=1e-12)
