@@ -19,6 +19,7 @@ import typer
 from ecssgyro.analysis.allan import TauGrid
 from ecssgyro.analysis.noise_analysis import NoiseAnalysis, analyse_noise
 from ecssgyro.analysis.noise_fit import TERMS, TemplateCheck, Verdict, check_adev_template
+from ecssgyro.cli._output import check_writable
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 from ecssgyro.errors import UsageError
@@ -305,6 +306,7 @@ def noise(
     plot: Annotated[
         Path | None, typer.Option("--plot", help="Write the plot to FILE.png or FILE.svg.")
     ] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing plot.")] = False,
 ) -> int:
     """Allan deviation, Q N B K R with intervals, and an optional ADEV template check (5.4.3)."""
     if output_format not in ("text", "json"):
@@ -315,6 +317,8 @@ def noise(
         raise UsageError(f"unknown noise identification '{noise_id}'", hint="use model or lag1")
     if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
         raise UsageError(f"cannot write a plot to '{plot}'", hint="name it FILE.png or FILE.svg")
+    if plot is not None:
+        check_writable(plot, force, inputs=(record_path,))
     level = si_value(confidence, "ratio")
     if not 0.0 < level < 1.0:
         raise UsageError(

@@ -181,3 +181,17 @@ def test_fit_range_option(
     assert code == 0 and "fit over 0.1..25.12 s" in out
     code, _, err = run([*base, "--fit-min", "5s", "--fit-max", "6s"], capsys)
     assert code == 2 and "widen the fit range" in err
+
+
+def test_plot_is_not_overwritten_without_force(
+    tmp_path: Path, rate: np.ndarray, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "r.npy"
+    np.save(path, rate[:4000] / DEG_H)
+    plot = tmp_path / "adev.png"
+    plot.write_bytes(b"old")
+    base = ["noise", str(path), "--sample-rate", "100Hz", "--unit", "deg/h", "--plot", str(plot)]
+    code, _, err = run(base, capsys)
+    assert code == 2 and "--force" in err and plot.read_bytes() == b"old"
+    code, _, _ = run([*base, "--force"], capsys)
+    assert code == 0 and plot.read_bytes()[:4] == b"\x89PNG"
