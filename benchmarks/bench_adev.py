@@ -51,6 +51,16 @@ def measure_memory(tool: str, samples: int) -> dict[str, int]:
     return dict(json.loads(out.strip().splitlines()[-1]))
 
 
+def numpy_oadev(rate: np.ndarray, factors: np.ndarray) -> np.ndarray:
+    """The plain numpy version (slices and temporaries per tau), for the record of why numba."""
+    phase = np.concatenate([[0.0], np.cumsum(rate - rate.mean())])
+    out = np.empty(factors.size)
+    for k, m in enumerate(factors.tolist()):
+        d = phase[2 * m :] - 2.0 * phase[m:-m] + phase[: -2 * m]
+        out[k] = np.sqrt(np.dot(d, d) / (2.0 * d.size)) / m
+    return out
+
+
 def _runs(times: list[float]) -> str:
     return ", ".join(f"{t:.3f}" for t in times)
 
@@ -70,7 +80,7 @@ def main() -> None:
     allan_deviation(rate[:1000], 1.0)
     first_call = time.perf_counter() - start
 
-    ours_times, peer_times = [], []
+    ours_times, peer_times, numpy_times = [], [], []
     for _ in range(options.repeat):
         start = time.perf_counter()
         ours = allan_deviation(rate, 1.0)
@@ -78,9 +88,13 @@ def main() -> None:
         start = time.perf_counter()
         taus, devs, _, _ = allantools.oadev(rate, rate=1.0, data_type="freq", taus=ours.tau)
         peer_times.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        plain = numpy_oadev(rate, ours.factor)
+        numpy_times.append(time.perf_counter() - start)
     np.testing.assert_array_equal(taus, ours.tau)
     worst = float(np.max(np.abs(ours.deviation / devs - 1.0)))
     assert worst < 1e-10, worst
+    assert float(np.max(np.abs(plain / devs - 1.0))) < 1e-10
 
     ours_best, peer_best = min(ours_times), min(peer_times)
     print(
@@ -90,6 +104,8 @@ def main() -> None:
     print(f"kernel load/compile (first call, small input): {first_call:.2f} s")
     print(f"ecssgyro   oadev: best {ours_best:.3f} s  (runs: {_runs(ours_times)})")
     print(f"allantools oadev: best {peer_best:.3f} s  (runs: {_runs(peer_times)})")
+    print(f"numpy slicing    : best {min(numpy_times):.3f} s  (runs: {_runs(numpy_times)})")
+    print(f"speed ratio (allantools / numpy slicing): {peer_best / min(numpy_times):.1f}x")
     print(
         f"speed ratio (allantools / ecssgyro, best of {options.repeat}):"
         f" {peer_best / ours_best:.1f}x"
