@@ -43,6 +43,7 @@ _TERM_NAMES = {
 }
 _PRINTED_UNITS = {"N": "deg/sqrt(h)", "K": "deg/h/sqrt(h)", "R": "deg/h/h"}
 _PROGRESS_FROM = 1_000_000
+_ALL_TAUS_UP_TO = 200_000
 
 
 class _Progress:
@@ -327,6 +328,12 @@ def noise(
     template = parse_template(adev_template) if adev_template else None
     awn_rate = si_value(awn_at, "frequency") if awn_at else None
     record = read_record(record_path, column=column, sample_rate=sample_rate, unit=unit)
+    if taus is TauGrid.ALL and record.size > _ALL_TAUS_UP_TO:
+        raise UsageError(
+            f"--taus all on {record.size} samples means up to {record.size // 9} averaging"
+            " times, each a pass over the whole record",
+            hint="use --taus dense (add --per-decade 50 for a finer curve)",
+        )
     progress = _Progress(sys.stderr) if record.size >= _PROGRESS_FROM else None
     analysis = analyse_noise(
         record,

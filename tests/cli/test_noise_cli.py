@@ -195,3 +195,14 @@ def test_plot_is_not_overwritten_without_force(
     assert code == 2 and "--force" in err and plot.read_bytes() == b"old"
     code, _, _ = run([*base, "--force"], capsys)
     assert code == 0 and plot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_all_taus_refused_on_a_long_record(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "long.npy"
+    np.save(path, np.random.default_rng(1).normal(size=300_000))
+    code, _, err = run(
+        ["noise", str(path), "--sample-rate", "1kHz", "--unit", "deg/h", "--taus", "all"], capsys
+    )
+    assert code == 2 and "--taus dense" in err
