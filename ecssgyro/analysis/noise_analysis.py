@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from ecssgyro.analysis import _kernels
 from ecssgyro.analysis.allan import (
@@ -32,12 +33,35 @@ from ecssgyro.errors import RecordError
 
 @dataclass(frozen=True)
 class NoiseAnalysis:
-    """What ``ecssgyro noise`` reports for one record."""
+    """What ``ecssgyro noise`` reports for one record.
+
+    `first_sample` and `samples` say which stretch was analysed: the whole record, or its
+    longest run of valid samples when some are flagged invalid (`left_out` of them).
+    """
 
     adev: AllanDeviation
     band: ConfidenceBand
     model: NoiseModel
     noise_identification: str
+    first_sample: int = 0
+    samples: int = 0
+    left_out: int = 0
+
+
+#: Shortest tau of the default fit for a rate output, in samples: a rate output has passed
+#: the anti-aliasing filter (5.4.10), which shapes the first taus, and its quantisation is
+#: covered by N and B (5.4.3.2b note 4). Increment outputs are fitted from the first tau.
+RATE_FIT_START = 10
+
+
+def longest_valid_run(valid: npt.NDArray[np.bool_]) -> tuple[int, int]:
+    """(start, stop) of the longest run of True; (0, 0) when there is none."""
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], valid.astype(np.int8), [0]])))
+    if edges.size == 0:
+        return 0, 0
+    starts, stops = edges[0::2], edges[1::2]
+    longest = int(np.argmax(stops - starts))
+    return int(starts[longest]), int(stops[longest])
 
 
 def _angle_of(record: Record) -> FloatArray:
@@ -64,16 +88,24 @@ def analyse_noise(
 
     `noise_identification` is ``'model'`` (noise type of the dominant fitted term at each
     tau) or ``'lag1'`` (lag-1 autocorrelation of the averaged rate). `fit_range` limits the
-    taus the coefficients are fitted on (s; None: the whole curve). Samples flagged invalid
-    stop the analysis: the Allan variance needs one uninterrupted record.
+    taus the coefficients are fitted on (s); its default starts at 10 samples for a rate
+    output (`RATE_FIT_START`) and at the first tau otherwise, and ends at the curve's end.
+    The Allan variance needs one uninterrupted record: when samples are flagged invalid, the
+    longest valid run is analysed (never bridged) and the result says which.
     """
-    invalid = record.first_invalid()
-    if invalid is not None:
-        raise RecordError(
-            f"{record.source}: sample {invalid} (t = {float(record.time[invalid]):.9g} s)"
-            " is flagged invalid",
-            hint="analyse the valid stretch only; ecssgyro never fills gaps",
-        )
+    whole = record.size
+    first, stop = 0, whole
+    if record.valid is not None and not bool(np.all(record.valid)):
+        first, stop = longest_valid_run(record.valid)
+        if stop - first < 3:
+            raise RecordError(
+                f"{record.source}: no run of valid samples long enough to analyse",
+                hint="check the valid column",
+            )
+        record = record.slice(first, stop)
+    lowest = fit_range[0]
+    if lowest is None and record.kind is OutputKind.RATE:
+        lowest = RATE_FIT_START * record.sample_interval
     angle = _angle_of(record)
     adev = allan_deviation(
         angle,
@@ -86,7 +118,9 @@ def analyse_noise(
         progress=progress,
     )
     del angle
-    model = fit_noise_model(adev, tau_min=fit_range[0], tau_max=fit_range[1], level=level)
+    if lowest is not None and np.count_nonzero(adev.tau >= lowest) < 3:
+        lowest = None  # a record too short for the default start: fit the whole curve
+    model = fit_noise_model(adev, tau_min=lowest, tau_max=fit_range[1], level=level)
     if noise_identification == "lag1":
         alphas = identified_alphas(record.rate(), adev)
     elif noise_identification == "model":
@@ -94,4 +128,6 @@ def analyse_noise(
     else:
         raise ValueError(f"unknown noise identification '{noise_identification}'")
     band = confidence_band(adev, alphas, level)
-    return NoiseAnalysis(adev, band, model, noise_identification)
+    return NoiseAnalysis(
+        adev, band, model, noise_identification, first, stop - first, whole - (stop - first)
+    )

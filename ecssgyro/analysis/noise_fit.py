@@ -182,7 +182,7 @@ def fit_noise_model(
     covariance = np.zeros((len(TERMS), len(TERMS)))
     covariance[np.ix_(active, active)] = _sandwich_covariance(design[:, active], parts, spread, t)
     z = float(stats.norm.ppf(0.5 + level / 2.0))
-    slopes = slope_method(result)
+    slopes = slope_method(sub)
     coefficients: dict[str, Coefficient] = {}
     for k, name in enumerate(TERMS):
         sigma = math.sqrt(max(covariance[k, k], 0.0))

@@ -130,6 +130,14 @@ def _digits_to_separate(*values: float) -> int:
     return 8
 
 
+def _stretch_note(analysis: NoiseAnalysis) -> str:
+    last = analysis.first_sample + analysis.samples - 1
+    return (
+        f"note        samples {analysis.first_sample}..{last} analysed, the longest run of"
+        f" valid samples ({analysis.left_out} samples left out, none bridged)"
+    )
+
+
 def _coefficient_row(label: str, value: str, interval: str, slope: str, unit: str) -> str:
     return f"  {label:<36} {value:>12}  {interval:<29} {slope:>12}  {unit}"
 
@@ -145,6 +153,7 @@ def _as_text(record: Record, analysis: NoiseAnalysis, check: TemplateCheck | Non
         f"from {adev.tau[0]:.4g} s to {adev.tau[-1]:.4g} s",
         f"confidence  {100 * band.level:.1f} % chi-square intervals, Greenhall-Riley EDF, "
         f"noise type from the {source}",
+        *([_stretch_note(analysis)] if analysis.left_out else []),
         "",
         "Noise coefficients (weighted non-negative fit over "
         f"{model.tau_min:.4g}..{model.tau_max:.4g} s)",
@@ -354,6 +363,8 @@ def noise(
         else None
     )
     if output_format == "json":
+        if analysis.left_out:
+            typer.echo(_stretch_note(analysis).replace("note        ", "note: "), err=True)
         text = _as_json(analysis, check)
         if awn_rate is not None:
             document = json.loads(text)

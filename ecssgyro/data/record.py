@@ -14,8 +14,9 @@ column; a `Record` built by hand is checked the same way by `Record.__post_init_
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -36,6 +37,18 @@ class OutputKind(StrEnum):
     """Angular increment over each sample interval, rad."""
     CUMULATED_INCREMENT = "cumulated_increment"
     """Angle accumulated since the start, rad, counter overflow already unwrapped."""
+
+
+#: The optional per-sample series of a record, besides the output.
+_SERIES = (
+    "timestamps",
+    "temperature",
+    "valid",
+    "health",
+    "applied_rate",
+    "mode",
+    "reference_time",
+)
 
 
 @dataclass(frozen=True)
@@ -71,15 +84,7 @@ class Record:
         if self.output.ndim != 1:
             raise RecordError(f"{self.source}: the output must be one-dimensional")
         n = self.output.shape[0]
-        for name in (
-            "timestamps",
-            "temperature",
-            "valid",
-            "health",
-            "applied_rate",
-            "mode",
-            "reference_time",
-        ):
+        for name in _SERIES:
             series = getattr(self, name)
             if series is not None and series.shape != (n,):
                 raise RecordError(
@@ -138,6 +143,22 @@ class Record:
         angle[0] = 0.0
         np.cumsum(increments, out=angle[1:])
         return angle
+
+    def slice(self, start: int, stop: int) -> Record:
+        """Samples start..stop-1 as a record of their own (views, no copy)."""
+        if not 0 <= start < stop <= self.size:
+            raise RecordError(f"{self.source}: samples {start}..{stop} are not in the record")
+        series: dict[str, Any] = {
+            name: getattr(self, name)[start:stop]
+            for name in _SERIES
+            if getattr(self, name) is not None
+        }
+        first = (
+            self.start + start * self.sample_interval
+            if self.timestamps is None
+            else float(self.timestamps[start])
+        )
+        return replace(self, output=self.output[start:stop], start=first, **series)
 
     def first_invalid(self) -> int | None:
         """Index of the first sample flagged invalid, or None if all are valid."""

@@ -119,12 +119,27 @@ def test_unusable_input_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert code == 2 and "unit" in err
 
 
-def test_invalid_samples_are_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_longest_valid_run_is_analysed_and_said(
+    tmp_path: Path, rate: np.ndarray, capsys: pytest.CaptureFixture[str]
+) -> None:
     path = tmp_path / "r.csv"
-    rows = [f"{0.1 * i:.1f},1.0,{0 if i == 50 else 1}" for i in range(200)]
-    path.write_text("time[s],rate[deg/h],valid\n" + "\n".join(rows) + "\n")
-    code, _, err = run(["noise", str(path)], capsys)
-    assert code == 2 and "sample 50" in err and "invalid" in err
+    valid = np.ones(4000, dtype=int)
+    valid[:100] = 0  # warm-up
+    valid[3000] = 0  # one bad sample: the run after it is shorter
+    time = np.arange(4000) * DT
+    np.savetxt(
+        path,
+        np.column_stack([time, rate[:4000] / DEG_H, valid]),
+        delimiter=",",
+        header="time[s],rate[deg/h],valid",
+        comments="",
+        fmt=["%.10g", "%.10g", "%d"],
+    )
+    code, out, _ = run(["noise", str(path)], capsys)
+    assert code == 0
+    assert "samples 100..2999 analysed" in out and "1100 samples left out" in out
+    code, _, err = run(["noise", str(path), "--format", "json"], capsys)
+    assert code == 0 and "note: samples 100..2999" in err
 
 
 def test_increment_record_and_progress_lines(

@@ -271,3 +271,19 @@ def test_large_csv_reads_without_python_loop(tmp_path: Path) -> None:
     record = read_record(path)
     assert record.size == n
     np.testing.assert_allclose(record.output, np.round(data[:, 1], 9) * DEG_H, rtol=1e-12)
+
+
+def test_record_slice_keeps_time_and_series() -> None:
+    record = Record(
+        output=np.arange(10.0),
+        kind=OutputKind.RATE,
+        sample_interval=0.5,
+        start=2.0,
+        temperature=np.full(10, 300.0),
+    )
+    part = record.slice(4, 8)
+    assert part.size == 4 and part.start == pytest.approx(4.0)
+    np.testing.assert_allclose(part.time, [4.0, 4.5, 5.0, 5.5])
+    assert part.temperature is not None and part.temperature.size == 4
+    with pytest.raises(RecordError):
+        record.slice(5, 20)
