@@ -294,7 +294,11 @@ def noise(
         str | None, typer.Option("--max-tau", help="Longest tau, e.g. 3600s (default T/9).")
     ] = None,
     fit_min: Annotated[
-        str | None, typer.Option("--fit-min", help="Shortest tau of the fit, e.g. 0.1s.")
+        str | None,
+        typer.Option(
+            "--fit-min",
+            help="Shortest tau of the fit, e.g. 0.1s (default: 10 samples for a rate output).",
+        ),
     ] = None,
     fit_max: Annotated[
         str | None, typer.Option("--fit-max", help="Longest tau of the fit, e.g. 1000s.")
