@@ -48,10 +48,31 @@ class NoiseAnalysis:
     left_out: int = 0
 
 
-#: Shortest tau of the default fit for a rate output, in samples: a rate output has passed
-#: the anti-aliasing filter (5.4.10), which shapes the first taus, and its quantisation is
-#: covered by N and B (5.4.3.2b note 4). Increment outputs are fitted from the first tau.
+#: Shortest tau of the default fit for a rate output, in samples, when the curve does not
+#: show where its filter stops acting: a rate output has passed the anti-aliasing filter
+#: (5.4.10), and its quantisation is covered by N and B (5.4.3.2b note 4).
 RATE_FIT_START = 10
+#: A filter flattens the first taus of the curve (local slope near 0 instead of -1/2 or -1);
+#: the fit starts at twice the first tau where the slope is this steep again.
+_ROLLED_IN_SLOPE = -0.48
+
+
+def filter_free_start(adev: AllanDeviation) -> float | None:
+    """The first tau free of the output filter's flattening, or None if the curve never shows.
+
+    The curve of white rate or white angle noise falls with slope -1/2 or -1; an output
+    filter (anti-aliasing, 5.4.10) lowers the first few taus and makes it flat there. The
+    start is the first tau if the curve is steep from the outset, else twice the tau where it
+    first gets as steep as -0.48 (the last percent or so of the roll-off).
+    """
+    if adev.tau.size < 3:
+        return None
+    slope = np.gradient(np.log(adev.deviation), np.log(adev.tau))
+    steep = np.flatnonzero(slope <= _ROLLED_IN_SLOPE)
+    if steep.size == 0:
+        return None
+    first = int(steep[0])
+    return float(adev.tau[0]) if first == 0 else 2.0 * float(adev.tau[first])
 
 
 def longest_valid_run(valid: npt.NDArray[np.bool_]) -> tuple[int, int]:
@@ -88,8 +109,9 @@ def analyse_noise(
 
     `noise_identification` is ``'model'`` (noise type of the dominant fitted term at each
     tau) or ``'lag1'`` (lag-1 autocorrelation of the averaged rate). `fit_range` limits the
-    taus the coefficients are fitted on (s); its default starts at 10 samples for a rate
-    output (`RATE_FIT_START`) and at the first tau otherwise, and ends at the curve's end.
+    taus the coefficients are fitted on (s); by default it starts where the output filter
+    stops flattening the curve (`filter_free_start`), or at 10 samples for a rate output
+    whose curve does not show it, and ends at the curve's end.
     The Allan variance needs one uninterrupted record: when samples are flagged invalid, the
     longest valid run is analysed (never bridged) and the result says which.
     """
@@ -103,9 +125,6 @@ def analyse_noise(
                 hint="check the valid column",
             )
         record = record.slice(first, stop)
-    lowest = fit_range[0]
-    if lowest is None and record.kind is OutputKind.RATE:
-        lowest = RATE_FIT_START * record.sample_interval
     angle = _angle_of(record)
     adev = allan_deviation(
         angle,
@@ -118,6 +137,11 @@ def analyse_noise(
         progress=progress,
     )
     del angle
+    lowest = fit_range[0]
+    if lowest is None:
+        lowest = filter_free_start(adev)
+    if lowest is None and record.kind is OutputKind.RATE:
+        lowest = RATE_FIT_START * record.sample_interval
     if lowest is not None and np.count_nonzero(adev.tau >= lowest) < 3:
         lowest = None  # a record too short for the default start: fit the whole curve
     model = fit_noise_model(adev, tau_min=lowest, tau_max=fit_range[1], level=level)

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy import signal
 
-from ecssgyro.analysis.noise_analysis import analyse_noise, longest_valid_run
+from ecssgyro.analysis.noise_analysis import RATE_FIT_START, analyse_noise, longest_valid_run
 from ecssgyro.analysis.noise_synthesis import synthetic_rate
 from ecssgyro.data.record import OutputKind, Record, unwrap_counter
 from ecssgyro.errors import RecordError
@@ -47,9 +48,19 @@ def test_longest_valid_run() -> None:
         analyse_noise(Record(rate, OutputKind.RATE, 1.0, valid=np.zeros(1000, dtype=bool)))
 
 
-def test_rate_records_are_fitted_from_ten_samples() -> None:
-    rate = synthetic_rate(20_000, DT, arw=1e-4, rng=np.random.default_rng(13))
-    as_rate = analyse_noise(Record(rate, OutputKind.RATE, DT))
-    as_increment = analyse_noise(Record(rate * DT, OutputKind.INCREMENT, DT))
-    assert as_rate.model.tau_min == pytest.approx(10 * DT)
-    assert as_increment.model.tau_min == pytest.approx(DT)
+def test_fit_starts_where_the_output_filter_stops_acting() -> None:
+    arw = 1e-4
+    rate = synthetic_rate(100_000, DT, arw=arw, rng=np.random.default_rng(13))
+    plain = analyse_noise(Record(rate, OutputKind.RATE, DT))
+    assert plain.model.tau_min == pytest.approx(DT)  # steep from the first tau
+    b, a = signal.butter(2, 0.1)  # a filter at a tenth of Nyquist flattens the first taus
+    filtered = analyse_noise(Record(signal.lfilter(b, a, rate), OutputKind.RATE, DT))
+    assert filtered.model.tau_min > 5 * DT
+    n = filtered.model.coefficients["N"]
+    assert n.observable and n.low <= arw <= n.high
+
+
+def test_rate_record_without_a_steep_start_is_fitted_from_ten_samples() -> None:
+    flicker = synthetic_rate(50_000, DT, bias_instability=1e-5, rng=np.random.default_rng(14))
+    result = analyse_noise(Record(flicker, OutputKind.RATE, DT))
+    assert result.model.tau_min == pytest.approx(RATE_FIT_START * DT)
