@@ -106,8 +106,13 @@ def scale_factor_error(
 
 
 def apply_scale_factor(omega: FloatArray, eps: FloatArray) -> FloatArray:
-    """Measured rate from the true one: SF = SF0 (1 + eps) (5.4.1)."""
-    return omega * (1.0 + eps)
+    """Measured rate from the true one, by the error equation of 5.4.1: SF x measurement =
+    rate, with SF = SF0 (1 + eps) and SF0 = 1, so measurement = rate / (1 + eps).
+
+    A positive error thus gives a smaller output, and the estimate of 5.4.4.3f (applied over
+    measured, minus one) reads eps back.
+    """
+    return omega / (1.0 + eps)
 
 
 def bias_model(

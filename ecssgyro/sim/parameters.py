@@ -199,7 +199,11 @@ class Timing(_Strict):
 
 
 class ScaleFactor(_Strict):
-    """Scale factor error (5.4.4): constant, non-linear, asymmetric and thermal parts."""
+    """Scale factor error (5.4.4): constant, non-linear, asymmetric and thermal parts.
+
+    The error eps is the one of 5.4.1: SF = SF0 (1 + eps) and SF x measurement = rate, so a
+    positive error makes the output smaller than the applied rate.
+    """
 
     error: RatioParam = Field(
         default_factory=zero(RatioParam, "ppm"), description="Uncompensated SF error."

@@ -68,7 +68,10 @@ def test_scale_factor_error_terms() -> None:
     )
     expected = 1e-4 + 5e-5 * np.abs(omega) / 10 + 1e-5 * np.sign(omega) + 1e-6
     assert eps == pytest.approx(expected)
-    assert chain.apply_scale_factor(omega, eps) == pytest.approx(omega * (1 + expected))
+    # 5.4.1: SF x measurement = rate with SF = 1 + eps; applied / measured - 1 gives eps back
+    measured = chain.apply_scale_factor(omega, eps)
+    assert measured == pytest.approx(omega / (1 + expected))
+    assert omega[-1] / measured[-1] - 1 == pytest.approx(expected[-1])
 
 
 def test_bias_model_terms() -> None:

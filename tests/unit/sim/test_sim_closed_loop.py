@@ -96,3 +96,48 @@ def test_noise_fit_recovers_arw_and_flicker(tmp_path: Path) -> None:
     assert b.value == pytest.approx(B, rel=0.3)
     adev = np.interp(1.0, curve.tau, curve.deviation)
     assert adev == pytest.approx(ARW, rel=0.1)  # ARW read at tau = 1 s
+
+
+SF_MODEL = """\
+name: closed-loop FOG
+serial_prefix: SF
+axes: [{name: Z, direction: [0, 0, 1]}]
+input_range: 20 deg/s
+output: {type: increment, sample_rate: 10 Hz, angle_lsb: 0.01 arcsec}
+scale_factor: {error: 300 ppm}
+bias: {value: 0.05 deg/h}
+noise: {arw: 0.002 deg/sqrt(h), bias_instability: 0.0015 deg/h}
+"""
+
+STEPS = """\
+name: steps
+role: motion-table
+site: {name: lab, latitude: 43.56 deg}
+segments:
+  - kind: steps
+    rates: [1 deg/s, -1 deg/s, 5 deg/s, -5 deg/s, 10 deg/s, -10 deg/s]
+    revolutions: 2
+"""
+
+
+def test_scale_factor_estimator_reads_the_model_error(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """5.4.1 sign convention end to end: a +300 ppm model error is estimated as +300 ppm."""
+    import json
+
+    from ecssgyro.cli.app import main
+
+    model = tmp_path / "model.yaml"
+    model.write_text(SF_MODEL, encoding="utf-8")
+    profile = tmp_path / "steps.yaml"
+    profile.write_text(STEPS, encoding="utf-8")
+    simulate_campaign(model, [profile], tmp_path / "out", case="nominal", formats=("npz",))
+    record = tmp_path / "out" / "records" / "SF-001" / "steps_Z_raw.npz"
+    code = main(["scale-factor", str(record), "--latitude", "43.56deg", "--format", "json"])
+    assert code == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["error_ppm"] == pytest.approx(
+        300.0, abs=3 * report["error_uncertainty_ppm"] + 0.5
+    )
+    assert report["bias_deg_h"] == pytest.approx(0.05, abs=3 * report["bias_uncertainty_deg_h"])

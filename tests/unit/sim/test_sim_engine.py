@@ -25,7 +25,7 @@ def run(m, p, seed=0, case="nominal"):  # type: ignore[no-untyped-def]
 def test_static_z_up_reads_vertical_earth_rate_with_bias_and_sf() -> None:
     m = model(bias={"value": "0.5 deg/h"}, scale_factor={"error": "1000 ppm"})
     out = run(m, profile([{"kind": "static", "duration": "100 s"}]))[("Z", "raw")]
-    expected = EARTH * math.sin(LAT) * (1 + 1e-3) + 0.5 * DEG_H
+    expected = EARTH * math.sin(LAT) / (1 + 1e-3) + 0.5 * DEG_H
     assert out.rate.mean() == pytest.approx(expected, rel=1e-9)
     assert out.valid.all() and not out.health.any()
     assert set(out.mode.tolist()) == {Mode.MEASUREMENT}
@@ -69,7 +69,7 @@ def test_rate_steps_whole_revolutions_give_sf_error_and_nonlinearity() -> None:
         eps = 200e-6 + 50e-6 * abs(w) / math.radians(100) + 10e-6 * math.copysign(1, w)
         measured = out.increment[inside].sum() / (inside.sum() * 0.1)
         # vertical Earth rate adds on Z; the table rate is along Z
-        assert measured == pytest.approx((w + EARTH * math.sin(LAT)) * (1 + eps), rel=2e-7)
+        assert measured == pytest.approx((w + EARTH * math.sin(LAT)) / (1 + eps), rel=2e-7)
     assert applied.size == out.rate.size
 
 
