@@ -57,6 +57,12 @@ class Orientation(_Strict):
     table_axis: tuple[float, float, float] = Field(
         description="Motion table rotation axis in ENU (first segment)."
     )
+    srf_x: tuple[float, float, float] | None = Field(
+        None, description="X of the axis's sensing reference frame in ENU (misalignment x)."
+    )
+    srf_y: tuple[float, float, float] | None = Field(
+        None, description="Y of the axis's sensing reference frame in ENU (misalignment y)."
+    )
 
 
 class SegmentSummary(_Strict):

@@ -27,6 +27,7 @@ from ecssgyro.sim.campaign import (
     SegmentSummary,
     dump_campaign,
 )
+from ecssgyro.sim.chain import srf_basis
 from ecssgyro.sim.engine import simulate
 from ecssgyro.sim.ensemble import draw_unit
 from ecssgyro.sim.parameters import GyroModel
@@ -123,6 +124,7 @@ def _record_entry(
 ) -> CampaignRecord:
     axis = model.axes[axis_index]
     direction = np.array(axis.direction)
+    srf_x, srf_y = srf_basis(direction)
     segments = _segments(profile, direction)
     rates: list[str] = []
     for segment in segments:
@@ -151,6 +153,8 @@ def _record_entry(
             "orientation": Orientation(
                 input_axis=_vector(orientation.matrix() @ direction),
                 table_axis=_vector(direction_vector(first.table_axis)),
+                srf_x=_vector(orientation.matrix() @ srf_x),
+                srf_y=_vector(orientation.matrix() @ srf_y),
             ),
             "applied_rates": rates,
             "stimulus": stimulus or None,

@@ -141,3 +141,64 @@ def test_scale_factor_estimator_reads_the_model_error(
         300.0, abs=3 * report["error_uncertainty_ppm"] + 0.5
     )
     assert report["bias_deg_h"] == pytest.approx(0.05, abs=3 * report["bias_uncertainty_deg_h"])
+
+
+MIS_MODEL = """\
+name: closed-loop misalignment
+serial_prefix: M
+axes: [{name: Z, direction: [0, 0, 1]}]
+input_range: 20 deg/s
+output: {type: increment, sample_rate: 10 Hz}
+alignment: {misalignment_x: 100 arcsec, misalignment_y: -50 arcsec}
+noise: {arw: 0.002 deg/sqrt(h)}
+"""
+
+MIS_RUN = """\
+name: mis-{axis}
+role: motion-table
+site: {{name: lab, latitude: 43.56 deg}}
+orientation: {orientation}
+segments:
+  - {{kind: steps, rates: [10 deg/s, -10 deg/s], revolutions: 2}}
+"""
+
+
+def test_misalignment_estimator_reads_the_model_projections(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """5.4.5.3 note 1: sensing axis horizontal, table axis along X_SRF then Y_SRF."""
+    import json
+
+    from ecssgyro.cli.app import main
+
+    model = tmp_path / "model.yaml"
+    model.write_text(MIS_MODEL, encoding="utf-8")
+    profiles = []
+    for axis, orientation in (("x", "{x: up, z: east}"), ("y", "{x: east, z: south}")):
+        path = tmp_path / f"{axis}.yaml"
+        path.write_text(MIS_RUN.format(axis=axis, orientation=orientation), encoding="utf-8")
+        profiles.append(path)
+    summary = simulate_campaign(model, profiles, tmp_path / "out", case="nominal")
+    campaign = yaml.safe_load(summary.campaign_file.read_text(encoding="utf-8"))
+    by_profile = {r["profile"]: r for r in campaign["records"] if r["processing"] == "raw"}
+    # the campaign says which SRF axis lies along the table axis in each run
+    assert by_profile["mis-x"]["orientation"]["srf_x"] == [0.0, 0.0, 1.0]
+    assert by_profile["mis-y"]["orientation"]["srf_y"] == [0.0, 0.0, 1.0]
+    records = tmp_path / "out" / "records" / "M-001"
+    code = main(
+        [
+            "misalignment",
+            f"x:{records / 'mis-x_Z_raw.npz'}",
+            f"y:{records / 'mis-y_Z_raw.npz'}",
+            "--latitude",
+            "43.56deg",
+            "--format",
+            "json",
+        ]
+    )
+    assert code == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["unit"] == "arcsec"
+    assert report["projection_x"]["value"] == pytest.approx(100.0, abs=1.0)
+    assert report["projection_y"]["value"] == pytest.approx(-50.0, abs=1.0)
+    assert report["half_cone"] == pytest.approx(math.hypot(100.0, 50.0), abs=1.0)
