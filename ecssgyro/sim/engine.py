@@ -30,13 +30,14 @@ from ecssgyro.errors import UsageError
 from ecssgyro.sim import chain, noise
 from ecssgyro.sim.ensemble import AxisParameters, UnitParameters, unit_rng
 from ecssgyro.sim.modes import (
+    DELIVERING_MODES,
     INVALIDATING,
-    VALID_MODES,
     Health,
     Mode,
     ModeSamples,
     sample,
     timeline,
+    valid_modes,
 )
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import Failure, Profile, Rendered, render
@@ -419,7 +420,7 @@ def _output(
     model, grid, modes = run.model, run.grid, run.modes_out
     t_out, segment_start = run.t_out, run.segment_start
     mode = modes.mode
-    delivering = np.isin(mode, [int(v) for v in VALID_MODES])
+    delivering = np.isin(mode, [int(v) for v in DELIVERING_MODES])
     starting = mode == Mode.START_UP
     if model.start_up.start_up_output == "transient":
         s = modes.since_init / max(model.start_up.start_up_duration.si, 1e-12)
@@ -466,7 +467,8 @@ def _output(
         else:
             increments = chain.freeze(increments, frozen)
             cumulated = chain.cumulate(increments, segment_start)
-    valid = np.isin(mode, [int(v) for v in VALID_MODES]) & ((health & int(INVALIDATING)) == 0)
+    valid_in = [int(v) for v in valid_modes(model.start_up.test_output_valid)]
+    valid = np.isin(mode, valid_in) & ((health & int(INVALIDATING)) == 0)
     return AxisOutput(
         axis=axis,
         path=path,

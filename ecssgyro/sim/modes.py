@@ -52,8 +52,13 @@ class Health(enum.IntFlag):
 INVALIDATING = ~Health.TEMPERATURE & Health(0x1FF)
 
 COMMANDS = ("power_on", "power_off", "reset", "test", "programmable", "measurement")
-#: Modes in which the gyro delivers valid inertial data.
-VALID_MODES = (Mode.WARM_UP, Mode.MEASUREMENT, Mode.TEST)
+#: Modes in which the gyro delivers measurement data (test mode: the stimulated output).
+DELIVERING_MODES = (Mode.WARM_UP, Mode.MEASUREMENT, Mode.TEST)
+
+
+def valid_modes(test_output_valid: bool) -> tuple[Mode, ...]:
+    """Modes whose data carry the validity flag (test mode only if the model says so)."""
+    return DELIVERING_MODES if test_output_valid else (Mode.WARM_UP, Mode.MEASUREMENT)
 
 
 def next_mode(mode: Mode, command: str, warmed_up: bool) -> Mode:

@@ -334,7 +334,7 @@ class Temperature(_Strict):
 
 
 class StartUp(_Strict):
-    """Start-up and warm-up phases (4.3, 4.4, Figure 4-1) and the reset (4.2.1i)."""
+    """Start-up and warm-up phases (4.3, 4.4, Figure 4-1), reset (4.2.1i) and test mode."""
 
     start_up_duration: TimeQ = Field(
         default_factory=qdef("time", "1 s"),
@@ -353,6 +353,11 @@ class StartUp(_Strict):
         "zero",
         description="What the output shows during start-up: zero, or the measured rate "
         "with a decaying oscillation (Figure 4-1); invalid either way.",
+    )
+    test_output_valid: bool = Field(
+        False,
+        description="Whether the validity flag stays set in test mode, where the output "
+        "carries the stimulation (4.10, 4.12); by default it is cleared.",
     )
     start_up_transient: RateQ = Field(
         default_factory=qdef("angular rate", "0 deg/s"),

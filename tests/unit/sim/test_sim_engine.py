@@ -272,6 +272,10 @@ def test_stimulation_only_in_test_mode() -> None:
     assert excess[(t > 21) & (t < 39)] == pytest.approx(100 * DEG_H, rel=1e-9)
     assert abs(excess[(t > 11) & (t < 19)]).max() < 1e-15
     assert (out.mode[(t > 21) & (t < 39)] == Mode.TEST).all()
+    # the stimulated output is flagged invalid unless the model says otherwise
+    assert not out.valid[(t > 21) & (t < 39)].any() and out.valid[t < 19].all()
+    flagged = run(model(start_up={"test_output_valid": True}), p)[("Z", "raw")]
+    assert flagged.valid[(t > 21) & (t < 39)].all()
 
 
 def test_environment_step_shifts_bias_by_repeatability_draw() -> None:
