@@ -9,12 +9,15 @@ from ecssgyro.cli import (
     bias,
     check,
     clauses,
+    datasheet,
     init,
     misalignment,
     noise,
+    reqif,
     scale_factor,
     schema,
     simulate,
+    verify,
 )
 
 MODULES: list[ModuleType] = [
@@ -23,6 +26,9 @@ MODULES: list[ModuleType] = [
     init,
     schema,
     simulate,
+    verify,
+    datasheet,
+    reqif,
     noise,
     bias,
     scale_factor,

@@ -1,6 +1,7 @@
 """`ecssgyro misalignment x:RECORD y:RECORD --latitude 43.6deg`: sensing axis misalignment
 from motion-table runs with the sensing axis perpendicular to the table axis, the table axis
-along X_SRF for the `x:` records and along Y_SRF for the `y:` records (5.4.5.3 note 1).
+along +X_SRF for the `x:` records and along +Y_SRF for the `y:` records (5.4.5.3 note 1); a
+positive table rate turns the unit positively about that axis.
 
 Each record holds runs at opposite table rates (a staircase in applied_rate), cut to whole
 revolutions; the result is the two angular projections and the half-cone value
@@ -19,6 +20,7 @@ from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.misalignment import AxisProjection, misalignment
 from ecssgyro.analysis.scale_factor import RateRun
 from ecssgyro.cli import _record_options as opts
+from ecssgyro.data.runs import rate_runs
 from ecssgyro.errors import UsageError
 from ecssgyro.units import from_si, si_value
 
@@ -62,7 +64,9 @@ def register(app: typer.Typer) -> None:
         ] = None,
         settle: opts.Settle = "0s",
         time_is_reference: opts.TimeIsReference = False,
-        unit: Annotated[str, typer.Option("--unit", help="Unit of the printed angles.")] = "arcsec",
+        unit: Annotated[
+            str, typer.Option("--out-unit", help="Unit of the printed angles.")
+        ] = "arcsec",
         column: opts.Column = None,
         output_format: opts.Format = "text",
     ) -> int:
@@ -79,11 +83,11 @@ def register(app: typer.Typer) -> None:
             for path in paths:
                 record = opts.load(path, column, None, None)
                 runs.extend(
-                    opts.rate_runs(
+                    rate_runs(
                         record, along_table, time_is_reference=time_is_reference, settle=settle_s
                     )
                 )
-            return runs
+            return opts.turning(runs)
 
         known_bias = si_value(bias, "angular rate") if bias else None
         result = misalignment(

@@ -24,6 +24,7 @@ from ecssgyro.analysis.scale_factor import (
     nonlinearity_over,
 )
 from ecssgyro.cli import _record_options as opts
+from ecssgyro.data.runs import rate_runs
 from ecssgyro.errors import AnalysisError
 from ecssgyro.units import si_value
 
@@ -65,8 +66,12 @@ def register(app: typer.Typer) -> None:
         for path in records:
             record = opts.load(path, column, None, None)
             runs.extend(
-                opts.rate_runs(record, earth, time_is_reference=time_is_reference, settle=settle_s)
+                rate_runs(record, earth, time_is_reference=time_is_reference, settle=settle_s)
             )
+        static_steps = 0
+        if not partial_revolutions:
+            kept = opts.turning(runs)
+            static_steps, runs = len(runs) - len(kept), kept
         fit = fit_scale_factor(
             runs,
             reference_scale_factor=sf0,
@@ -83,6 +88,7 @@ def register(app: typer.Typer) -> None:
         data: dict[str, Any] = {
             "clause": "5.4.4.3",
             "records": [str(p) for p in records],
+            "static_steps_skipped": static_steps,
             "latitude_deg": float(np.degrees(phi)),
             "earth_rate_deg_h": opts.in_unit(earth, "deg/h"),
             "scale_factor": fit.scale_factor,
@@ -91,6 +97,7 @@ def register(app: typer.Typer) -> None:
             "positive": fit.positive,
             "error_ppm": fit.error_ppm,
             "error_uncertainty_ppm": fit.error_uncertainty / PPM,
+            "output_gain_error_ppm": fit.output_gain_error / PPM,
             "bias_deg_h": opts.in_unit(fit.bias, "deg/h"),
             "bias_uncertainty_deg_h": opts.in_unit(fit.bias_uncertainty, "deg/h"),
             "runs": [
@@ -112,7 +119,8 @@ def register(app: typer.Typer) -> None:
             "asymmetry_uncertainty_ppm": None if asym is None else asym.uncertainty / PPM,
         }
         lines = [
-            f"scale factor (5.4.4.3): {len(fit.runs)} runs from {len(records)} record(s)",
+            f"scale factor (5.4.4.3): {len(fit.runs)} runs from {len(records)} record(s)"
+            + (f", {static_steps} static step(s) skipped" if static_steps else ""),
             f"SF = {fit.scale_factor:.9g} ± {fit.scale_factor_uncertainty:.2g}"
             f"  (SF0 = {sf0:g}; {'positive' if fit.positive else 'NEGATIVE, see 4.6.1c'})",
             f"scale factor error: {fit.error_ppm:.3f} ± {data['error_uncertainty_ppm']:.3f} ppm",
