@@ -46,7 +46,7 @@ scale_factor:
   environment_repeatability: 10 ppm
 bias:
   value: {nominal: 0 deg/h, spread: 0.1 deg/h, worst_case: 0.3 deg/h}
-  compensated_value: {nominal: 0 deg/h, spread: 0.0033 deg/h, worst_case: 0.01 deg/h}
+  compensated_value: {nominal: 0 deg/h, spread: 0.002 deg/h, worst_case: 0.006 deg/h}
   temperature_sensitivity: {nominal: 0 deg/h/degC, spread: 0.005 deg/h/degC}
   compensated_temperature_sensitivity: {nominal: 0 deg/h/degC, spread: 0.0002 deg/h/degC}
   temperature_gradient_sensitivity: {nominal: 0 deg/h/(degC/min), spread: 0.002 deg/h/(degC/min)}
@@ -60,7 +60,7 @@ noise:
   bias_instability: {nominal: 0.0015 deg/h, worst_case: 0.003 deg/h}   # ADEV floor 0.001 deg/h
   rrw: 0.0005 deg/h/sqrt(h)
 temperature:
-  reference: 20 degC
+  reference: 25 degC                     # internal temperature in the lab: 20 degC + self-heating
   self_heating: 5 delta_degC
   measurement_bias: {nominal: 0 delta_degC, spread: 0.3 delta_degC}
   measurement_noise: 0.02 delta_degC
