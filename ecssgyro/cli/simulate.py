@@ -27,6 +27,12 @@ def register(app: typer.Typer) -> None:
         ),
         formats: str = typer.Option("csv,npz", "--format", help="Record formats: csv, npz."),
         force: bool = typer.Option(False, "--force", help="Write into a non-empty folder."),
+        append: bool = typer.Option(
+            False, "--append", help="Add the units to the campaign already in the folder."
+        ),
+        first_unit: int = typer.Option(
+            1, "--first-unit", help="Number of the first unit (keys its draws and serial)."
+        ),
     ) -> None:
         """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
         from ecssgyro.sim.run import FORMATS, simulate_campaign
@@ -45,6 +51,8 @@ def register(app: typer.Typer) -> None:
             case=cast(Literal["nominal", "worst-case", "ensemble"], case),
             formats=chosen,
             force=force,
+            append=append,
+            first_unit=first_unit,
         )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "

@@ -26,10 +26,11 @@ from ecssgyro.sim.campaign import (
     Orientation,
     SegmentSummary,
     dump_campaign,
+    load_campaign,
 )
 from ecssgyro.sim.chain import srf_basis
-from ecssgyro.sim.engine import simulate
-from ecssgyro.sim.ensemble import draw_unit
+from ecssgyro.sim.engine import make_grid, simulate
+from ecssgyro.sim.ensemble import UnitParameters, draw_unit
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import (
     ConstantRate,
@@ -184,6 +185,64 @@ def check_output_dir(out_dir: Path, force: bool) -> None:
         )
 
 
+def _write_records(
+    model: GyroModel,
+    profile: Profile,
+    unit: UnitParameters,
+    out_dir: Path,
+    *,
+    seed: int,
+    case: Case,
+    formats: tuple[str, ...],
+) -> tuple[list[CampaignRecord], list[Path], int]:
+    """One unit through one profile: its record files and their campaign entries."""
+    folder = out_dir / "records" / unit.serial
+    folder.mkdir(parents=True, exist_ok=True)
+    entries: list[CampaignRecord] = []
+    written: list[Path] = []
+    samples = 0
+    names = [a.name for a in model.axes]
+    for output in simulate(model, profile, unit, seed):
+        data = columns(output, model.output.type, model.output.rate_unit, model.output.angle_unit)
+        stem = f"{profile.name}_{output.axis}_{output.path}"
+        comment = (
+            f"ecssgyro {__version__} simulate: model '{model.name}', unit {unit.serial}, "
+            f"axis {output.axis}, {output.path} output, profile '{profile.name}', "
+            f"seed {seed}, case {case}"
+        )
+        files = []
+        for fmt in formats:
+            path = folder / f"{stem}.{fmt}"
+            if fmt == "csv":
+                write_csv(path, data, [comment])
+            else:
+                write_npz(path, data)
+            written.append(path)
+            files.append(path.relative_to(out_dir).as_posix())
+        samples += output.rate.size
+        entries.append(
+            _record_entry(model, profile, unit.serial, names.index(output.axis), output.path, files)
+        )
+    return entries, written, samples
+
+
+def _previous_campaign(campaign_file: Path, latitude: float) -> Campaign:
+    """The campaign to append to; its site must be the profiles' site."""
+    if not campaign_file.is_file():
+        raise UsageError(
+            f"--append: there is no {campaign_file} to append to",
+            hint="run once without --append first",
+        )
+    previous = load_campaign(campaign_file)
+    if previous.site.latitude.si != latitude:
+        raise UsageError(
+            f"--append: the profiles' site latitude differs from {previous.site.latitude.text} "
+            f"in {campaign_file}",
+            hint="one campaign has one test site",
+        )
+    return previous
+
+
 def simulate_campaign(
     model_path: Path,
     profile_paths: list[Path],
@@ -194,10 +253,19 @@ def simulate_campaign(
     case: Case = "ensemble",
     formats: tuple[str, ...] = FORMATS,
     force: bool = False,
+    append: bool = False,
+    first_unit: int = 1,
 ) -> SimulationSummary:
-    """Simulate `units` units through every profile; write records and campaign.yaml."""
+    """Simulate `units` units through every profile; write records and campaign.yaml.
+
+    With `append`, the units join the campaign already in `out_dir` (same site, new serials):
+    a campaign can so mix units of several models, e.g. one out of its limits among good
+    ones. `first_unit` numbers the units (and keys their draws) from that number on.
+    """
     if units < 1:
         raise UsageError(f"--units {units}: at least one unit is needed")
+    if first_unit < 1:
+        raise UsageError(f"--first-unit {first_unit}: units are numbered from 1")
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
     if not profile_paths:
@@ -215,57 +283,54 @@ def simulate_campaign(
                 f"{site.latitude.text}",
                 hint="one campaign has one test site; simulate each site apart",
             )
-    check_output_dir(out_dir, force)
+    campaign_file = out_dir / "campaign.yaml"
+    previous = _previous_campaign(campaign_file, site.latitude.si) if append else None
+    if previous is None:
+        check_output_dir(out_dir, force)
     out_dir.mkdir(parents=True, exist_ok=True)
 
-    records: list[CampaignRecord] = []
+    records: list[CampaignRecord] = list(previous.records) if previous else []
     written: list[Path] = []
-    campaign_units: list[CampaignUnit] = []
+    campaign_units: list[CampaignUnit] = list(previous.units) if previous else []
+    drawn = [draw_unit(model, n, seed, case) for n in range(first_unit, first_unit + units)]
+    clash = sorted({u.serial for u in campaign_units} & {u.serial for u in drawn})
+    if clash:
+        raise UsageError(
+            f"unit {clash[0]} is already in {campaign_file}",
+            hint="use another serial_prefix in the model or --first-unit",
+        )
+    for profile in profiles:
+        make_grid(model, profile)  # refuse a profile too short before writing anything
     samples = 0
-    for number in range(1, units + 1):
-        unit = draw_unit(model, number, seed, case)
+    for unit in drawn:
         campaign_units.append(
             CampaignUnit(serial=unit.serial, model=model.name, simulated=True, truth=unit.truth())
         )
-        folder = out_dir / "records" / unit.serial
-        folder.mkdir(parents=True, exist_ok=True)
         for profile in profiles:
-            outputs = simulate(model, profile, unit, seed)
-            for output in outputs:
-                axis_index = [a.name for a in model.axes].index(output.axis)
-                data = columns(
-                    output, model.output.type, model.output.rate_unit, model.output.angle_unit
-                )
-                stem = f"{profile.name}_{output.axis}_{output.path}"
-                comments = [
-                    f"ecssgyro {__version__} simulate: model '{model.name}', unit {unit.serial}, "
-                    f"axis {output.axis}, {output.path} output, profile '{profile.name}', "
-                    f"seed {seed}, case {case}",
-                ]
-                files = []
-                for fmt in formats:
-                    path = folder / f"{stem}.{fmt}"
-                    if fmt == "csv":
-                        write_csv(path, data, comments)
-                    else:
-                        write_npz(path, data)
-                    written.append(path)
-                    files.append(path.relative_to(out_dir).as_posix())
-                samples += output.rate.size
-                records.append(
-                    _record_entry(model, profile, unit.serial, axis_index, output.path, files)
-                )
+            entries, files, count = _write_records(
+                model, profile, unit, out_dir, seed=seed, case=case, formats=formats
+            )
+            records += entries
+            written += files
+            samples += count
+    generator = f"ecssgyro {__version__} simulate {model_path.name} --units {units} " + (
+        f"--first-unit {first_unit} --seed {seed} --case {case}"
+    )
+    description = f"{units} unit(s) of '{model.name}' through {len(profiles)} profile(s)."
     campaign = Campaign(
-        campaign=f"{model.name}: simulated campaign",
-        description=f"{units} unit(s) of '{model.name}' through {len(profiles)} profile(s).",
-        generator=f"ecssgyro {__version__} simulate --units {units} --seed {seed} --case {case}",
-        site=CampaignSite.model_validate(
+        campaign=previous.campaign if previous else f"{model.name}: simulated campaign",
+        description=f"{previous.description} {description}" if previous else description,
+        generator=f"{previous.generator}; {generator}" if previous else generator,
+        site=previous.site
+        if previous
+        else CampaignSite.model_validate(
             {"name": site.name, "latitude": site.latitude.text, "earth_rate": site.earth_rate.text}
         ),
         units=campaign_units,
         records=records,
+        evidence=previous.evidence if previous else [],
+        eol_allowances=previous.eol_allowances if previous else [],
     )
-    campaign_file = out_dir / "campaign.yaml"
     campaign_file.write_text(dump_campaign(campaign), encoding="utf-8")
     return SimulationSummary(
         campaign_file, tuple(written), tuple(u.serial for u in campaign_units), samples

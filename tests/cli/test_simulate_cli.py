@@ -199,3 +199,58 @@ def test_examples_simulate(tmp_path: Path) -> None:
         for profile in profiles:
             args += ["-p", str(profile)]
         assert main(args) == 0
+
+
+def test_append_mixes_models_in_one_campaign(
+    inputs: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    model, profile = inputs
+    out = tmp_path / "out"
+    assert main(["simulate", str(model), "-p", str(profile), "-n", "2", "-o", str(out)]) == 0
+    before = _digest(out)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(
+        SMALL_MODEL.replace("serial_prefix: T", "serial_prefix: BAD")
+        + "alignment: {misalignment_x: 3 mrad}\n",
+        encoding="utf-8",
+    )
+    args = ["simulate", str(bad), "-p", str(profile), "-o", str(out), "--append"]
+    assert main([*args, "--first-unit", "3"]) == 0
+    campaign = yaml.safe_load((out / "campaign.yaml").read_text(encoding="utf-8"))
+    assert [u["serial"] for u in campaign["units"]] == ["T-001", "T-002", "BAD-003"]
+    assert {r["unit"] for r in campaign["records"]} == {"T-001", "T-002", "BAD-003"}
+    assert campaign["units"][2]["truth"]["axes"][0]["misalignment_x"] == pytest.approx(3e-3)
+    after = _digest(out)
+    assert all(after[name] == digest for name, digest in before.items() if name != "campaign.yaml")
+    capsys.readouterr()
+    # the same serial twice is refused, and nothing is written
+    assert main([*args, "--first-unit", "3"]) == 2
+    assert "already in" in capsys.readouterr().err
+    assert _digest(out) == after
+
+
+def test_append_needs_a_campaign_of_the_same_site(
+    inputs: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    model, profile = inputs
+    empty = tmp_path / "empty"
+    assert main(["simulate", str(model), "-p", str(profile), "-o", str(empty), "--append"]) == 2
+    assert "no " in capsys.readouterr().err
+    out = tmp_path / "out"
+    assert main(["simulate", str(model), "-p", str(profile), "-o", str(out)]) == 0
+    elsewhere = tmp_path / "elsewhere.yaml"
+    elsewhere.write_text(SMALL_PROFILE.replace("45 deg", "10 deg"), encoding="utf-8")
+    code = main(
+        [
+            "simulate",
+            str(model),
+            "-p",
+            str(elsewhere),
+            "-o",
+            str(out),
+            "--append",
+            "--first-unit",
+            "2",
+        ]
+    )
+    assert code == 2 and "latitude" in capsys.readouterr().err
