@@ -93,7 +93,10 @@ class Grid:
 
 
 def make_grid(model: GyroModel, profile: Profile) -> Grid:
-    """The grids for a profile: as many whole output samples as its duration holds."""
+    """The grids for a profile: as many whole output samples as its duration holds.
+
+    Also where a profile is checked against the model (length, axis names).
+    """
     fs = model.output.sample_rate.si
     n_out = math.floor(profile.duration() * fs + 1e-9)
     if n_out < 1:
@@ -102,6 +105,14 @@ def make_grid(model: GyroModel, profile: Profile) -> Grid:
             f"sample at {model.output.sample_rate.text}",
             hint="lengthen its segments",
         )
+    names = [axis.name for axis in model.axes]
+    for item in [*profile.failures, *profile.stimulation]:
+        if item.axis is not None and item.axis not in names:
+            raise UsageError(
+                f"profile '{profile.name}' names axis '{item.axis}', which model "
+                f"'{model.name}' does not have",
+                hint=f"its axes are {', '.join(names)}",
+            )
     return Grid(fs, model.output.oversampling, n_out)
 
 

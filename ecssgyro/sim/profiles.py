@@ -23,7 +23,7 @@ import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from ecssgyro.sim.chain import earth_rate_enu, rotate_about
-from ecssgyro.sim.modes import COMMANDS, Health
+from ecssgyro.sim.modes import Health
 from ecssgyro.sim.quantities import (
     AccelQ,
     AngleQ,
@@ -307,12 +307,6 @@ class Profile(_Strict):
     stimulation: list[Stimulation] = Field(
         default_factory=list, description="Stimulation windows (active in test mode only)."
     )
-
-    @model_validator(mode="after")
-    def _known_commands(self) -> Profile:
-        for command in self.commands:
-            assert command.command in COMMANDS
-        return self
 
     def duration(self) -> float:
         """Total length of the motion segments, s."""

@@ -300,7 +300,7 @@ def simulate_campaign(
             hint="use another serial_prefix in the model or --first-unit",
         )
     for profile in profiles:
-        make_grid(model, profile)  # refuse a profile too short before writing anything
+        make_grid(model, profile)  # check every profile against the model before writing
     samples = 0
     for unit in drawn:
         campaign_units.append(

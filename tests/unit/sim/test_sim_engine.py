@@ -340,3 +340,17 @@ def test_same_seed_same_outputs_other_seed_differs() -> None:
     c = run(m, p, seed=8, case="ensemble")[("Z", "raw")]
     assert np.array_equal(a.increment, b.increment) and np.array_equal(a.time_tag, b.time_tag)
     assert not np.array_equal(a.increment, c.increment)
+
+
+def test_profile_checked_against_the_model() -> None:
+    from ecssgyro.errors import UsageError
+
+    m = model()
+    typo = profile(
+        [{"kind": "static", "duration": "10 s"}],
+        failures=[{"at": "1 s", "failure": "frozen", "axis": "z"}],
+    )
+    with pytest.raises(UsageError, match="axis 'z'"):
+        run(m, typo)
+    with pytest.raises(UsageError, match="less than one output sample"):
+        run(m, profile([{"kind": "static", "duration": "0.05 s"}]))
