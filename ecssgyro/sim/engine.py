@@ -106,10 +106,11 @@ def make_grid(model: GyroModel, profile: Profile) -> Grid:
             hint="lengthen its segments",
         )
     names = [axis.name for axis in model.axes]
-    for item in [*profile.failures, *profile.stimulation]:
-        if item.axis is not None and item.axis not in names:
+    named = [f.axis for f in profile.failures] + [s.axis for s in profile.stimulation]
+    for axis in named:
+        if axis is not None and axis not in names:
             raise UsageError(
-                f"profile '{profile.name}' names axis '{item.axis}', which model "
+                f"profile '{profile.name}' names axis '{axis}', which model "
                 f"'{model.name}' does not have",
                 hint=f"its axes are {', '.join(names)}",
             )
