@@ -445,6 +445,8 @@ def _output(
     health[saturated & delivering] |= int(Health.SATURATION)
     health[run.temp_flag & (mode != Mode.OFF)] |= int(Health.TEMPERATURE)
     frozen = np.zeros(grid.n_out, dtype=bool)
+    corrupted = np.zeros(grid.n_out, dtype=bool)
+    garbage = np.zeros(grid.n_out)
     for failure, window in _windows(t_out - 0.5 * grid.dt_out, run.profile.failures, axis):
         inside = window & (mode != Mode.OFF)
         bits = 0
@@ -454,9 +456,11 @@ def _output(
         elif failure.failure == "degraded":
             bits = int(Health.DEGRADED)
         elif failure.failure == "invalid":
+            # corrupted output words; the gyro's internal counter is not affected
             rng = _stream(run.seed, run.unit, "invalid", run.profile.name, axis, path)
-            garbage = rng.uniform(-1.0, 1.0, grid.n_out) * model.input_range.si * grid.dt_out
-            increments = np.where(inside, garbage, increments)
+            words = rng.uniform(-1.0, 1.0, grid.n_out) * model.input_range.si * grid.dt_out
+            garbage = np.where(inside, words, garbage)
+            corrupted |= inside
             bits = int(Health.INVALID_DATA)
         else:
             bits = sum(int(Health[name]) for name in failure.bits)
@@ -479,6 +483,9 @@ def _output(
         else:
             increments = chain.freeze(increments, frozen)
             cumulated = chain.cumulate(increments, segment_start)
+    if corrupted.any():
+        increments = np.where(corrupted, garbage, increments)
+        cumulated = np.where(corrupted, cumulated + garbage, cumulated)
     valid_in = [int(v) for v in valid_modes(model.start_up.test_output_valid)]
     valid = np.isin(mode, valid_in) & ((health & int(INVALIDATING)) == 0)
     return AxisOutput(

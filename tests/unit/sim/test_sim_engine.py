@@ -230,6 +230,20 @@ def test_thermal_ramp_gradient_sensitivity() -> None:
     assert abs(excess[t < 290].mean()) < 1e-15
 
 
+def test_invalid_data_leave_the_cumulated_counter_intact() -> None:
+    m = model(output={"type": "cumulated_increment"})
+    clean = profile([{"kind": "static", "duration": "20 s"}])
+    broken = profile(
+        [{"kind": "static", "duration": "20 s"}],
+        role="failure",
+        failures=[{"at": "5 s", "failure": "invalid", "duration": "2 s"}],
+    )
+    a, b = run(m, clean)[("Z", "raw")], run(m, broken)[("Z", "raw")]
+    t = a.reference_time
+    assert not np.allclose(a.cumulated[(t > 5.05) & (t <= 7)], b.cumulated[(t > 5.05) & (t <= 7)])
+    assert np.array_equal(a.cumulated[t > 7.05], b.cumulated[t > 7.05])
+
+
 def test_failures_frozen_invalid_health_and_degraded() -> None:
     m = model(noise={"arw": "0.1 deg/sqrt(h)"})
     p = profile(
@@ -248,7 +262,9 @@ def test_failures_frozen_invalid_health_and_degraded() -> None:
     frozen = (t > 10.05) & (t <= 15)
     assert np.unique(out.increment[frozen]).size == 1
     assert (out.health[frozen] & Health.FROZEN).all() and not out.valid[frozen].any()
-    assert (out.health[(t > 30.05) & (t <= 35)] & Health.INVALID_DATA).all()
+    invalid = (t > 30.05) & (t <= 35)
+    assert (out.health[invalid] & Health.INVALID_DATA).all() and not out.valid[invalid].any()
+    assert np.abs(out.rate[invalid]).max() > 100 * np.abs(out.rate[~invalid]).max()
     memory = (t > 50.05) & (t <= 55)
     assert (out.health[memory] == Health.MEMORY).all() and not out.valid[memory].any()
     degraded = (t > 70.05) & (t <= 80)
