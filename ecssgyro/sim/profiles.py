@@ -20,6 +20,7 @@ from typing import Annotated, Literal
 
 import numpy as np
 import numpy.typing as npt
+import scipy.special
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from ecssgyro.sim.chain import earth_rate_enu, rotate_about
@@ -382,9 +383,62 @@ def temperature_history(profile: Profile, t: FloatArray) -> tuple[FloatArray, Fl
     return temperature, slopes[np.searchsorted(kt, t, side="right")]
 
 
-def render(profile: Profile, dt: float, n: int) -> Rendered:
-    """The profile on the grid t_i = (i + 1/2) dt, i < n (samples at their mid-times)."""
-    t = (np.arange(n, dtype=np.float64) + 0.5) * dt
+def _table_angle(
+    segment: Static | ConstantRate | Steps | Sine | Sweep | Ramp, tau: FloatArray
+) -> FloatArray:
+    """Angle the table has turned at times `tau` from the segment start, in closed form.
+
+    Closed forms (no running sum) make every sample's angle independent of how the record
+    is cut into chunks.
+    """
+    if isinstance(segment, Static):
+        return np.zeros_like(tau)
+    if isinstance(segment, ConstantRate):
+        return segment.rate.si * tau
+    if isinstance(segment, Steps):
+        angle = np.zeros_like(tau)
+        start = 0.0
+        for step in segment.rates:
+            turning = 2.0 * math.pi * segment.revolutions / abs(step.si)
+            angle += step.si * np.clip(tau - start, 0.0, turning)
+            start += turning + segment.rest.si
+        return angle
+    if isinstance(segment, Sine):
+        w = 2.0 * math.pi * segment.frequency.si
+        return segment.amplitude.si / w * (1.0 - np.cos(w * tau))
+    if isinstance(segment, Sweep):
+        return _sweep_angle(segment, tau)
+    return segment.rate_start.si * tau + 0.5 * segment.acceleration.si * tau * tau
+
+
+def _sweep_angle(segment: Sweep, tau: FloatArray) -> FloatArray:
+    """Integral of A sin(2 pi (f0 s + k s^2 / 2)) from 0 to tau, by Fresnel integrals."""
+    f0, f1, length = segment.f_start.si, segment.f_stop.si, segment.duration.si
+    amplitude = segment.amplitude.si
+    k = (f1 - f0) / length
+    if abs(k) * length < 1e-12 * max(f0, 1e-300):  # no sweep: a plain sine
+        w = 2.0 * math.pi * f0
+        return amplitude / w * (1.0 - np.cos(w * tau))
+    # phase = pi k (s + f0/k)^2 - c with c = pi f0^2 / k; v = (s + f0/k) sqrt(2 |k|)
+    c = math.pi * f0 * f0 / k
+    scale = math.sqrt(2.0 * abs(k))
+    s_hi, c_hi = scipy.special.fresnel((tau + f0 / k) * scale)
+    s_lo, c_lo = scipy.special.fresnel(np.array([f0 / k * scale]))
+    s_int, c_int = s_hi - s_lo[0], c_hi - c_lo[0]
+    if k > 0:
+        integral = (math.cos(c) * s_int - math.sin(c) * c_int) / scale
+    else:
+        integral = -(math.cos(c) * s_int + math.sin(c) * c_int) / scale
+    return np.asarray(amplitude * integral, dtype=np.float64)
+
+
+def render(profile: Profile, dt: float, n: int, first: int = 0) -> Rendered:
+    """The profile on samples first ... first + n - 1 of the grid t_i = (i + 1/2) dt.
+
+    Each sample depends on its time only, so a record rendered in chunks is the same as one
+    rendered whole.
+    """
+    t = (np.arange(first, first + n, dtype=np.float64) + 0.5) * dt
     earth_enu = earth_rate_enu(profile.site.latitude.si, profile.site.earth_rate.si)
     omega_ref = np.empty((3, n))
     table_rate = np.zeros(n)
@@ -393,27 +447,29 @@ def render(profile: Profile, dt: float, n: int) -> Rendered:
     start, table_angle = 0.0, 0.0
     for number, segment in enumerate(profile.segments):
         length = segment_length(segment)
-        first = int(np.searchsorted(t, start, side="left"))
-        last = int(np.searchsorted(t, start + length, side="left"))
-        if number == len(profile.segments) - 1:
-            last = n
+        lo = int(np.searchsorted(t, start, side="left"))
+        hi = (
+            n
+            if number == len(profile.segments) - 1
+            else int(np.searchsorted(t, start + length, side="left"))
+        )
         if segment.orientation is not None:
             orientation = segment.orientation
-        axis = direction_vector(segment.table_axis)
-        enu_to_ref = orientation.matrix().T
-        if isinstance(segment, Static):  # the table holds its angle: one vector for all
-            earth = rotate_about(axis, np.array([-table_angle]), earth_enu)[:, 0]
-            omega_ref[:, first:last] = (enu_to_ref @ earth)[:, None]
-        else:
-            rate = _table_rate(segment, t[first:last] - start)
-            # Angle at each mid-time by the midpoint rule, continuous across segments.
-            angle = table_angle + np.cumsum(rate) * dt - 0.5 * rate * dt
-            earth_in_table = rotate_about(axis, -angle, earth_enu)  # Earth rate on the table
-            omega_ref[:, first:last] = enu_to_ref @ (earth_in_table + axis[:, None] * rate)
-            table_rate[first:last] = rate
-            if rate.size:
-                table_angle = float(angle[-1] + 0.5 * rate[-1] * dt)
-        segment_index[first:last] = number
+        if hi > lo:
+            axis = direction_vector(segment.table_axis)
+            enu_to_ref = orientation.matrix().T
+            if isinstance(segment, Static):  # the table holds its angle: one vector for all
+                earth = rotate_about(axis, np.array([-table_angle]), earth_enu)[:, 0]
+                omega_ref[:, lo:hi] = (enu_to_ref @ earth)[:, None]
+            else:
+                tau = t[lo:hi] - start
+                rate = _table_rate(segment, tau)
+                angle = table_angle + _table_angle(segment, tau)
+                earth_in_table = rotate_about(axis, -angle, earth_enu)  # Earth rate on the table
+                omega_ref[:, lo:hi] = enu_to_ref @ (earth_in_table + axis[:, None] * rate)
+                table_rate[lo:hi] = rate
+            segment_index[lo:hi] = number
+        table_angle += float(_table_angle(segment, np.array([length]))[0])
         start += length
     temperature, temperature_rate = temperature_history(profile, t)
     return Rendered(t, omega_ref, table_rate, temperature, temperature_rate, segment_index)

@@ -264,3 +264,32 @@ def test_campaign_round_trip(tmp_path: Path) -> None:
     path = tmp_path / "campaign.yaml"
     path.write_text(dump_campaign(campaign), encoding="utf-8")
     assert load_campaign(path) == campaign
+
+
+def test_sweep_angle_closed_form_matches_the_running_sum() -> None:
+    from ecssgyro.sim.profiles import Sweep, _sweep_angle, _table_rate
+
+    for f0, f1 in ((0.1, 4.0), (4.0, 0.1), (1.0, 1.0)):
+        sweep = Sweep.model_validate(
+            {
+                "kind": "sweep",
+                "amplitude": "1 deg/s",
+                "f_start": f"{f0} Hz",
+                "f_stop": f"{f1} Hz",
+                "duration": "60 s",
+            }
+        )
+        dt = 1e-4
+        tau = (np.arange(600_000) + 0.5) * dt
+        running = np.cumsum(_table_rate(sweep, tau)) * dt
+        assert np.max(np.abs(running - _sweep_angle(sweep, tau + dt / 2))) < 1e-9
+
+
+def test_render_in_pieces_is_render_whole() -> None:
+    p = load_profile(FMM / "sine-and-sweep.yaml")
+    dt, n = 0.01, int(p.duration() / 0.01)
+    whole = render(p, dt, n)
+    cut = [render(p, dt, size, first) for first, size in ((0, 777), (777, 5000), (5777, n - 5777))]
+    assert np.array_equal(whole.omega_ref, np.concatenate([c.omega_ref for c in cut], axis=1))
+    assert np.array_equal(whole.table_rate, np.concatenate([c.table_rate for c in cut]))
+    assert np.array_equal(whole.temperature, np.concatenate([c.temperature for c in cut]))
