@@ -14,17 +14,24 @@ For one unit and one profile, on an internal grid M times finer than the output 
 6. failures (frozen, degraded, invalid, health bits), validity, datation, temperature output.
 
 Everything is vectorised numpy; random draws come from generators keyed by
-(seed, unit, purpose), so the same seed gives the same records.
+(seed, unit, purpose), so the same seed gives the same records. A record is generated in
+chunks of output samples (`simulate_chunks`): every stage either depends on each sample's
+time alone or carries its state (filters, running sums, delays, held values, generators)
+from one chunk to the next, so a record made in chunks equals one made whole. The flicker
+noise is the exception: it is drawn whole per axis (true 1/f down to the record's lowest
+frequency needs the whole record), one float per output sample.
 """
 
 from __future__ import annotations
 
 import math
 import zlib
-from dataclasses import dataclass
+from collections.abc import Iterator
+from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
+import scipy.signal
 
 from ecssgyro.errors import UsageError
 from ecssgyro.sim import chain, noise
@@ -117,31 +124,6 @@ def make_grid(model: GyroModel, profile: Profile) -> Grid:
     return Grid(fs, model.output.oversampling, n_out)
 
 
-@dataclass(frozen=True)
-class _Run:
-    """What every axis of one run shares: inputs, grids, modes, temperature, tags."""
-
-    model: GyroModel
-    profile: Profile
-    unit: UnitParameters
-    seed: int
-    grid: Grid
-    bench: Rendered
-    modes_int: ModeSamples
-    modes_out: ModeSamples
-    cycle: IntArray
-    temp_offset: FloatArray
-    temp_rate: FloatArray
-    warm_up_shape: FloatArray
-    on: BoolArray
-    t_out: FloatArray
-    tags: FloatArray
-    temp_meas: FloatArray
-    temp_flag: BoolArray
-    applied: FloatArray
-    segment_start: IntArray
-
-
 def _windows(
     t: FloatArray, failures: list[Failure], axis: str, kind: str | None = None
 ) -> list[tuple[Failure, BoolArray]]:
@@ -153,11 +135,6 @@ def _windows(
         end = np.inf if failure.duration is None else failure.at.si + failure.duration.si
         masks.append((failure, (t >= failure.at.si) & (t < end)))
     return masks
-
-
-def _segment_start(ids: IntArray) -> IntArray:
-    """For each sample, the index of the first sample carrying the same (sorted) id."""
-    return np.searchsorted(ids, ids, side="left").astype(np.int64)
 
 
 def _axis_offsets(
@@ -189,143 +166,372 @@ def _axis_offsets(
 
 
 @dataclass(frozen=True)
-class _Temperatures:
-    """The gyro's temperature on the internal grid and as it reports it on the output grid."""
+class _Chunk:
+    """What every axis of one chunk shares: bench, modes, temperature, tags."""
 
-    offset: FloatArray  # internal temperature minus the reference, K
-    rate: FloatArray  # its time derivative, K/s
-    measured: FloatArray  # output grid: as measured (bias, noise, quantisation), K
-    out_of_range: BoolArray  # output grid: outside the operating range
+    first: int  # index of the chunk's first output sample in the record
+    bench: Rendered
+    modes_int: ModeSamples
+    modes_out: ModeSamples
+    on: BoolArray
+    cycle: IntArray
+    temp_offset: FloatArray
+    temp_rate: FloatArray
+    warm_up_shape: FloatArray
+    t_out: FloatArray
+    tags: FloatArray
+    temp_meas: FloatArray
+    temp_flag: BoolArray
+    applied: FloatArray
+    segment_first: IntArray  # record index of the first sample of each sample's segment
 
 
-def _temperatures(
+@dataclass
+class _Cumulator:
+    """Running sum of increments restarting at each segment, carried across chunks."""
+
+    total: float = 0.0
+    before: float = 0.0  # the running total just before the current segment began
+    segment: int = -1  # record index of the current segment's first sample
+
+    def __call__(self, increments: FloatArray, segment_first: IntArray, first: int) -> FloatArray:
+        # running[i] is the total after record sample first + i - 1 (running[0]: the carry)
+        running = np.cumsum(np.concatenate(([self.total], increments)))
+        out = np.empty_like(increments)
+        changes = np.flatnonzero(np.diff(segment_first)) + 1  # segment_first never decreases
+        for start in segment_first[np.concatenate(([0], changes))]:
+            if start != self.segment:
+                self.before = float(running[start - first]) if start >= first else self.before
+                self.segment = int(start)
+            inside = segment_first == start
+            out[inside] = running[1:][inside] - self.before
+        self.total = float(running[-1])
+        return out
+
+
+@dataclass
+class _Differ:
+    """Increments from a cumulated angle, the first of a segment being its own value."""
+
+    last: float = 0.0
+
+    def __call__(self, cumulated: FloatArray, segment_first: IntArray, first: int) -> FloatArray:
+        previous = np.concatenate(([self.last], cumulated[:-1]))
+        self.last = float(cumulated[-1])
+        starts = segment_first == np.arange(first, first + cumulated.size)
+        return np.asarray(np.where(starts, cumulated, cumulated - previous), dtype=np.float64)
+
+
+@dataclass
+class _Freezer:
+    """Frozen outputs (3.2.15) holding the last good value, across chunks."""
+
+    held: float | None = None
+
+    def __call__(self, values: FloatArray, frozen: BoolArray) -> FloatArray:
+        held = float(values[0]) if self.held is None else self.held
+        index = np.arange(values.size)
+        last_good = np.maximum.accumulate(np.where(frozen, -1, index))
+        holding = np.where(last_good >= 0, values[np.maximum(last_good, 0)], held)
+        out = np.asarray(np.where(frozen, holding, values), dtype=np.float64)
+        self.held = float(out[-1])
+        return out
+
+
+@dataclass
+class _PathState:
+    """State of one output path (raw or filtered) of one axis."""
+
+    awn: np.random.Generator
+    words: np.random.Generator
+    cumulate: _Cumulator = field(default_factory=_Cumulator)
+    differ: _Differ = field(default_factory=_Differ)
+    freeze: _Freezer = field(default_factory=_Freezer)
+    recumulate: _Cumulator = field(default_factory=_Cumulator)
+    rediffer: _Differ = field(default_factory=_Differ)
+
+
+@dataclass
+class _AxisState:
+    """State of one sensing axis: its generators, running sums and filter memories."""
+
+    arw: np.random.Generator
+    rrw: np.random.Generator
+    flicker: FloatArray | None
+    paths: dict[str, _PathState]
+    rrw_last: float = 0.0
+    filter_zi: FloatArray | None = None
+    delay_tail: FloatArray | None = None
+    over_tail: BoolArray | None = None
+
+
+class _Runner:
+    """One unit through one profile, chunk after chunk."""
+
+    def __init__(self, model: GyroModel, profile: Profile, unit: UnitParameters, seed: int):
+        self.model, self.profile, self.unit, self.seed = model, profile, unit, seed
+        self.grid = grid = make_grid(model, profile)
+        initial = {"measurement": Mode.MEASUREMENT, "switch-on": Mode.START_UP, "off": Mode.OFF}
+        self.transitions = timeline(
+            [(c.at.si, c.command) for c in profile.commands],
+            initial=initial[profile.start],
+            start_up=model.start_up.start_up_duration.si,
+            warm_up=model.start_up.warm_up_duration.si,
+            duration=grid.n_out * grid.dt_out,
+        )
+        self.power_ons = np.array(
+            [tr.t for tr in self.transitions if tr.mode == Mode.START_UP and tr.t == tr.power_on]
+        )
+        self.tau = model.start_up.warm_up_duration.si / 5.0
+        heat = model.temperature.self_heating.si
+        self.heating = heat if profile.start == "measurement" else 0.0
+        self.temperature_rng = _stream(seed, unit, "temperature", profile.name)
+        self.timing_rng = _stream(seed, unit, "timing", profile.name)
+        self.offsets = [
+            _axis_offsets(model, unit, profile, index, seed) for index in range(len(model.axes))
+        ]
+        self.filter = None
+        if model.anti_aliasing.enabled:
+            cutoff = model.anti_aliasing.cutoff_ratio * model.filter_frequency
+            self.filter = chain.butterworth(
+                model.anti_aliasing.order, cutoff, grid.sample_rate * grid.oversampling
+            )
+        self.shift = round(model.timing.delay.si / grid.dt)
+        paths = ["raw", "filtered"] if self.filter is not None else ["raw"]
+        self.axes: list[_AxisState] = []
+        for axis, params in zip(model.axes, unit.axes, strict=True):
+            names = (profile.name, axis.name)
+            flicker = None
+            if params.bias_instability:
+                flicker = noise.flicker_rate(
+                    grid.n_out,
+                    abs(params.bias_instability),
+                    _stream(seed, unit, "flicker", *names),
+                )
+            self.axes.append(
+                _AxisState(
+                    arw=_stream(seed, unit, "arw", *names),
+                    rrw=_stream(seed, unit, "rrw", *names),
+                    flicker=flicker,
+                    paths={
+                        path: _PathState(
+                            awn=_stream(seed, unit, "awn", *names),  # same for both paths
+                            words=_stream(seed, unit, "invalid", *names, path),
+                        )
+                        for path in paths
+                    },
+                )
+            )
+        # record index of the first output sample of each (re)initialisation segment, by the
+        # index of the transition that opens it (0 for a record that starts running)
+        self.segment_lookup = np.array(
+            [
+                self._first_output_at(tr.t) if tr.mode == Mode.START_UP else 0
+                for tr in self.transitions
+            ],
+            dtype=np.int64,
+        )
+
+    def _first_output_at(self, t: float) -> int:
+        """The first output sample whose (slightly early) reading time is at or after t."""
+        dt_out = self.grid.dt_out
+        k = max(0, math.floor(t / dt_out) - 2)
+        while (k + 1.0) * dt_out - 1e-9 * dt_out < t:
+            k += 1
+        return k
+
+    def chunk(self, first: int, count: int) -> list[AxisOutput]:
+        """Output samples first ... first + count - 1 of every axis and path."""
+        model, grid = self.model, self.grid
+        m, dt = grid.oversampling, grid.dt
+        bench = render(self.profile, dt, count * m, first * m)
+        t_out = (np.arange(first, first + count, dtype=np.float64) + 1.0) * grid.dt_out
+        modes_int = sample(self.transitions, bench.t)
+        modes_out = sample(self.transitions, t_out - 1e-9 * grid.dt_out)
+        on = modes_int.mode != Mode.OFF
+        cycle = np.minimum(np.searchsorted(self.power_ons, bench.t, side="right"), 63)
+        offset, rate, measured, flag = self._temperatures(bench, on, count)
+        warm_up_shape = (
+            np.exp(-modes_int.since_power_on / self.tau) if self.tau > 0 else np.zeros(bench.t.size)
+        )
+        tags = chain.time_tags(
+            t_out,
+            scale_factor_error=self.unit.time_tag_scale_factor_error,
+            jitter=model.timing.time_tag_jitter.si,
+            quantum=model.timing.time_tag_quantisation.si,
+            rng=self.timing_rng,
+        )
+        segment_first = self.segment_lookup[modes_out.segment]
+        shared = _Chunk(
+            first=first,
+            bench=bench,
+            modes_int=modes_int,
+            modes_out=modes_out,
+            on=on,
+            cycle=cycle,
+            temp_offset=offset,
+            temp_rate=rate,
+            warm_up_shape=warm_up_shape,
+            t_out=t_out,
+            tags=tags,
+            temp_meas=measured,
+            temp_flag=flag,
+            applied=chain.integrate_and_sample(bench.table_rate, dt, m) / grid.dt_out,
+            segment_first=segment_first,
+        )
+        outputs = []
+        for index, (axis_model, params) in enumerate(zip(model.axes, self.unit.axes, strict=True)):
+            state = self.axes[index]
+            omega = _sensed_rate(self, shared, index, params)
+            omega = omega + self._noise(shared, state, params, axis_model.name)
+            omega = omega + _stimulation(self.profile, axis_model.name, bench.t, modes_int.mode)
+            omega, over = chain.saturate(omega, model.input_range.si)
+            omega, over = self._delay(state, omega, over)
+            saturated = np.asarray(over.reshape(count, m).any(axis=1), dtype=np.bool_)
+            paths = [("raw", chain.integrate_and_sample(omega, dt, m))]
+            if self.filter is not None:
+                b, a = self.filter
+                if state.filter_zi is None:
+                    state.filter_zi = scipy.signal.lfilter_zi(b, a) * omega[0]
+                filtered, state.filter_zi = scipy.signal.lfilter(b, a, omega, zi=state.filter_zi)
+                paths.append(("filtered", chain.point_sample(filtered, m) * grid.dt_out))
+            for path, increments in paths:
+                outputs.append(
+                    _output(
+                        self,
+                        shared,
+                        state.paths[path],
+                        axis_model.name,
+                        path,
+                        increments,
+                        params,
+                        saturated,
+                    )
+                )
+        return outputs
+
+    def _temperatures(
+        self, bench: Rendered, on: BoolArray, count: int
+    ) -> tuple[FloatArray, FloatArray, FloatArray, BoolArray]:
+        """Environment plus self-heating (first-order lag with the warm-up time constant)."""
+        model, m = self.model, self.grid.oversampling
+        heat = model.temperature.self_heating.si
+        target = heat * on.astype(np.float64)
+        heating = chain.first_order_lag(target, self.grid.dt, self.tau, self.heating)
+        if heating.size:
+            self.heating = float(heating[-1])
+        temp_true = bench.temperature + heating
+        temp_rate = bench.temperature_rate
+        if heat and self.tau > 0:
+            temp_rate = temp_rate + (target - heating) / self.tau
+        at_samples = temp_true[m - 1 :: m]
+        measured = (
+            at_samples
+            + self.unit.temperature_measurement_bias
+            + self.temperature_rng.standard_normal(count) * model.temperature.measurement_noise.si
+        )
+        quantum = model.temperature.quantisation.si
+        if quantum > 0.0:
+            measured = np.floor(measured / quantum + 0.5) * quantum
+        flag = (at_samples < model.temperature.operating_min.si) | (
+            at_samples > model.temperature.operating_max.si
+        )
+        return temp_true - model.temperature.reference.si, temp_rate, measured, flag
+
+    def _noise(
+        self, chunk: _Chunk, state: _AxisState, params: AxisParameters, axis: str
+    ) -> FloatArray:
+        """ARW, flicker, RRW and rate ramp on the internal grid; degraded windows scale it."""
+        t, dt, m = chunk.bench.t, self.grid.dt, self.grid.oversampling
+        n = t.size
+        rate = noise.white_rate(n, dt, abs(params.arw), state.arw)
+        if state.flicker is not None:
+            rate += np.repeat(state.flicker[chunk.first : chunk.first + n // m], m)
+        if params.rrw:
+            steps = state.rrw.standard_normal(n) * (abs(params.rrw) * math.sqrt(dt))
+            walk = np.cumsum(np.concatenate(([state.rrw_last], steps)))[1:]
+            state.rrw_last = float(walk[-1])
+            rate += walk
+        rate += noise.rate_ramp(t, params.rate_ramp)
+        for failure, inside in _windows(t, self.profile.failures, axis, "degraded"):
+            rate = np.where(inside, rate * failure.noise_factor, rate)
+        return rate
+
+    def _delay(
+        self, state: _AxisState, omega: FloatArray, over: BoolArray
+    ) -> tuple[FloatArray, BoolArray]:
+        """Delay by whole internal samples, the record's first value held before it starts."""
+        if self.shift <= 0:
+            return omega, over
+        if state.delay_tail is None or state.over_tail is None:
+            state.delay_tail = np.full(self.shift, omega[0])
+            state.over_tail = np.full(self.shift, bool(over[0]), dtype=np.bool_)
+        joined = np.concatenate((state.delay_tail, omega))
+        joined_over = np.concatenate((state.over_tail, over)).astype(np.bool_)
+        state.delay_tail, state.over_tail = joined[omega.size :], joined_over[omega.size :]
+        return joined[: omega.size], joined_over[: omega.size]
+
+
+def simulate_chunks(
     model: GyroModel,
     profile: Profile,
     unit: UnitParameters,
     seed: int,
-    bench: Rendered,
-    on: BoolArray,
-    grid: Grid,
-    tau: float,
-) -> _Temperatures:
-    """Environment plus self-heating (first-order lag with the warm-up time constant)."""
-    m = grid.oversampling
-    heat = model.temperature.self_heating.si
-    heated_before = heat if profile.start == "measurement" else 0.0
-    heating = chain.first_order_lag(heat * on.astype(np.float64), grid.dt, tau, heated_before)
-    temp_true = bench.temperature + heating
-    temp_rate = bench.temperature_rate
-    if heat and grid.n > 1:
-        temp_rate = temp_rate + np.gradient(heating, grid.dt)
-    rng = _stream(seed, unit, "temperature", profile.name)
-    at_samples = temp_true[m - 1 :: m]
-    measured = (
-        at_samples
-        + unit.temperature_measurement_bias
-        + rng.standard_normal(grid.n_out) * model.temperature.measurement_noise.si
-    )
-    quantum = model.temperature.quantisation.si
-    if quantum > 0.0:
-        measured = np.floor(measured / quantum + 0.5) * quantum
-    out_of_range = (at_samples < model.temperature.operating_min.si) | (
-        at_samples > model.temperature.operating_max.si
-    )
-    return _Temperatures(
-        temp_true - model.temperature.reference.si, temp_rate, measured, out_of_range
-    )
+    chunk: int = 1 << 18,
+) -> Iterator[list[AxisOutput]]:
+    """The outputs of every axis and path, `chunk` output samples at a time."""
+    if chunk < 1:
+        raise UsageError(f"chunk of {chunk} samples", hint="at least one sample per chunk")
+    runner = _Runner(model, profile, unit, seed)
+    for first in range(0, runner.grid.n_out, chunk):
+        yield runner.chunk(first, min(chunk, runner.grid.n_out - first))
 
 
 def simulate(
-    model: GyroModel, profile: Profile, unit: UnitParameters, seed: int
+    model: GyroModel,
+    profile: Profile,
+    unit: UnitParameters,
+    seed: int,
+    chunk: int | None = None,
 ) -> list[AxisOutput]:
-    """Run one unit through one profile: the raw (and filtered) outputs of every axis."""
-    grid = make_grid(model, profile)
-    dt, m = grid.dt, grid.oversampling
-    bench = render(profile, dt, grid.n)
-    t_out = (np.arange(grid.n_out, dtype=np.float64) + 1.0) * grid.dt_out
+    """Run one unit through one profile: the raw (and filtered) outputs of every axis.
 
-    initial = {"measurement": Mode.MEASUREMENT, "switch-on": Mode.START_UP, "off": Mode.OFF}
-    transitions = timeline(
-        [(c.at.si, c.command) for c in profile.commands],
-        initial=initial[profile.start],
-        start_up=model.start_up.start_up_duration.si,
-        warm_up=model.start_up.warm_up_duration.si,
-        duration=grid.n_out * grid.dt_out,
-    )
-    modes_int = sample(transitions, bench.t)
-    modes_out = sample(transitions, t_out - 1e-9 * grid.dt_out)
-    on = modes_int.mode != Mode.OFF
-    power_ons = np.array(
-        [tr.t for tr in transitions if tr.mode == Mode.START_UP and tr.t == tr.power_on]
-    )
-    cycle = np.searchsorted(power_ons, bench.t, side="right")
-    cycle = np.minimum(cycle, 63)
-
-    warm_up = model.start_up.warm_up_duration.si
-    tau = warm_up / 5.0
-    temperature = _temperatures(model, profile, unit, seed, bench, on, grid, tau)
-    warm_up_shape = np.exp(-modes_int.since_power_on / tau) if tau > 0 else np.zeros(grid.n)
-
-    rng_time = _stream(seed, unit, "timing", profile.name)
-    tags = chain.time_tags(
-        t_out,
-        scale_factor_error=unit.time_tag_scale_factor_error,
-        jitter=model.timing.time_tag_jitter.si,
-        quantum=model.timing.time_tag_quantisation.si,
-        rng=rng_time,
-    )
-    applied = chain.integrate_and_sample(bench.table_rate, dt, m) / grid.dt_out
-    segment_start = _segment_start(modes_out.segment)
-
-    if model.anti_aliasing.enabled:
-        cutoff = model.anti_aliasing.cutoff_ratio * model.filter_frequency
-        filt = chain.butterworth(model.anti_aliasing.order, cutoff, grid.sample_rate * m)
-    run = _Run(
-        model,
-        profile,
-        unit,
-        seed,
-        grid,
-        bench,
-        modes_int,
-        modes_out,
-        cycle,
-        temperature.offset,
-        temperature.rate,
-        warm_up_shape,
-        on,
-        t_out,
-        tags,
-        temperature.measured,
-        temperature.out_of_range,
-        applied,
-        segment_start,
-    )
-    outputs = []
-    for index, (axis_model, params) in enumerate(zip(model.axes, unit.axes, strict=True)):
-        omega = _sensed_rate(run, index, params)
-        omega = omega + _noise(run, params, axis_model.name)
-        omega = omega + _stimulation(profile, axis_model.name, bench.t, modes_int.mode)
-        omega, over = chain.saturate(omega, model.input_range.si)
-        shift = round(model.timing.delay.si / dt)
-        omega = chain.delay(omega, shift)
-        over = chain.delay(over.astype(np.float64), shift) > 0.5
-        saturated = np.asarray(over.reshape(grid.n_out, m).any(axis=1), dtype=np.bool_)
-
-        paths = [("raw", chain.integrate_and_sample(omega, dt, m))]
-        if model.anti_aliasing.enabled:
-            filtered = chain.anti_alias(omega, *filt)
-            paths.append(("filtered", chain.point_sample(filtered, m) * grid.dt_out))
-        for path, increments in paths:
-            outputs.append(_output(run, axis_model.name, path, increments, params, saturated))
-    return outputs
+    The record is made in one chunk unless `chunk` (output samples) is given; the result
+    does not depend on it.
+    """
+    size = chunk if chunk is not None else make_grid(model, profile).n_out
+    parts = list(simulate_chunks(model, profile, unit, seed, size))
+    if len(parts) == 1:
+        return parts[0]
+    return [join_outputs([part[i] for part in parts]) for i in range(len(parts[0]))]
 
 
-def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
+def join_outputs(parts: list[AxisOutput]) -> AxisOutput:
+    """Consecutive chunks of one axis and path as one output."""
+    first = parts[0]
+    arrays = {
+        name: np.concatenate([getattr(part, name) for part in parts])
+        for name in (
+            "time_tag",
+            "reference_time",
+            "increment",
+            "cumulated",
+            "rate",
+            "valid",
+            "health",
+            "mode",
+            "temperature",
+            "applied_rate",
+        )
+    }
+    return AxisOutput(axis=first.axis, path=first.path, **arrays)
+
+
+def _sensed_rate(run: _Runner, chunk: _Chunk, index: int, params: AxisParameters) -> FloatArray:
     """Stages 2-5 for one axis: projection, deadband, scale factor, bias (rad/s)."""
-    model, profile, bench = run.model, run.profile, run.bench
+    model, profile, bench = run.model, run.profile, chunk.bench
     measurement_error = run.unit.temperature_measurement_bias
-    shifts, switch_bias, switch_sf = _axis_offsets(model, run.unit, profile, index, run.seed)
+    shifts, switch_bias, switch_sf = run.offsets[index]
     t = bench.t
     nominal = np.array(model.axes[index].direction)
     # Environment shifts are piecewise constant: bias, SF and misalignment change at each step.
@@ -357,25 +563,25 @@ def _sensed_rate(run: _Run, index: int, params: AxisParameters) -> FloatArray:
         non_linearity=params.sf_non_linearity,
         asymmetry=params.sf_asymmetry,
         input_range=model.input_range.si,
-        thermal=params.sf_temperature_sensitivity * run.temp_offset
+        thermal=params.sf_temperature_sensitivity * chunk.temp_offset
         - params.sf_residual_temperature_sensitivity * measurement_error
         + env_sf
-        + _per_cycle(switch_sf, run.cycle),
+        + _per_cycle(switch_sf, chunk.cycle),
     )
     omega = chain.apply_scale_factor(omega, eps)
     bias = chain.bias_model(
         constant=params.bias - params.bias_residual_temperature_sensitivity * measurement_error,
         temperature_sensitivity=params.bias_temperature_sensitivity,
-        temperature_offset=run.temp_offset,
+        temperature_offset=chunk.temp_offset,
         gradient_sensitivity=params.bias_gradient_sensitivity,
-        temperature_rate=run.temp_rate,
+        temperature_rate=chunk.temp_rate,
         extra=env_bias
-        + _per_cycle(switch_bias, run.cycle)
-        + params.warm_up_bias * run.warm_up_shape,
+        + _per_cycle(switch_bias, chunk.cycle)
+        + params.warm_up_bias * chunk.warm_up_shape,
     )
     for failure, inside in _windows(t, profile.failures, model.axes[index].name, "degraded"):
         bias = bias + inside * failure.bias_shift.si
-    return np.asarray(np.where(run.on, omega + bias, 0.0), dtype=np.float64)
+    return np.asarray(np.where(chunk.on, omega + bias, 0.0), dtype=np.float64)
 
 
 def _per_cycle(values: FloatArray, cycle: IntArray) -> FloatArray | float:
@@ -383,25 +589,6 @@ def _per_cycle(values: FloatArray, cycle: IntArray) -> FloatArray | float:
     if cycle[0] == cycle[-1]:
         return float(values[cycle[0]])
     return np.asarray(values[cycle], dtype=np.float64)
-
-
-def _noise(run: _Run, params: AxisParameters, axis: str) -> FloatArray:
-    """ARW, flicker, RRW and rate ramp on the internal grid; degraded windows scale it."""
-    grid, t = run.grid, run.bench.t
-    n, dt, m = grid.n, grid.dt, grid.oversampling
-
-    def rng(term: str) -> np.random.Generator:
-        return _stream(run.seed, run.unit, term, run.profile.name, axis)
-
-    rate = noise.white_rate(n, dt, abs(params.arw), rng("arw"))
-    if params.bias_instability:
-        flicker = noise.flicker_rate(grid.n_out, abs(params.bias_instability), rng("flicker"))
-        rate += np.repeat(flicker, m)
-    rate += noise.random_walk_rate(n, dt, abs(params.rrw), rng("rrw"))
-    rate += noise.rate_ramp(t, params.rate_ramp)
-    for failure, inside in _windows(t, run.profile.failures, axis, "degraded"):
-        rate = np.where(inside, rate * failure.noise_factor, rate)
-    return rate
 
 
 def _stimulation(profile: Profile, axis: str, t: FloatArray, mode: IntArray) -> FloatArray:
@@ -421,7 +608,9 @@ def _stimulation(profile: Profile, axis: str, t: FloatArray, mode: IntArray) -> 
 
 
 def _output(
-    run: _Run,
+    run: _Runner,
+    chunk: _Chunk,
+    state: _PathState,
     axis: str,
     path: str,
     increments: FloatArray,
@@ -429,8 +618,9 @@ def _output(
     saturated: BoolArray,
 ) -> AxisOutput:
     """Stages 5-6 for one axis and path: cumulate, quantise, failures, validity."""
-    model, grid, modes = run.model, run.grid, run.modes_out
-    t_out, segment_start = run.t_out, run.segment_start
+    model, grid, modes = run.model, run.grid, chunk.modes_out
+    t_out, segment_first, first = chunk.t_out, chunk.segment_first, chunk.first
+    count = t_out.size
     mode = modes.mode
     delivering = np.isin(mode, [int(v) for v in DELIVERING_MODES])
     starting = mode == Mode.START_UP
@@ -441,13 +631,20 @@ def _output(
         delivering = delivering | starting
     increments = np.where(delivering, increments, 0.0)
 
-    health = np.zeros(grid.n_out, dtype=np.int64)
+    health = np.zeros(count, dtype=np.int64)
     health[saturated & delivering] |= int(Health.SATURATION)
-    health[run.temp_flag & (mode != Mode.OFF)] |= int(Health.TEMPERATURE)
-    frozen = np.zeros(grid.n_out, dtype=bool)
-    corrupted = np.zeros(grid.n_out, dtype=bool)
-    garbage = np.zeros(grid.n_out)
-    for failure, window in _windows(t_out - 0.5 * grid.dt_out, run.profile.failures, axis):
+    health[chunk.temp_flag & (mode != Mode.OFF)] |= int(Health.TEMPERATURE)
+    failures = _windows(t_out - 0.5 * grid.dt_out, run.profile.failures, axis)
+    kinds = {failure.failure for failure, _ in failures}
+    frozen = np.zeros(count, dtype=bool)
+    corrupted = np.zeros(count, dtype=bool)
+    # corrupted output words; drawn every chunk so that chunks do not change the draws
+    words = (
+        state.words.uniform(-1.0, 1.0, count) * model.input_range.si * grid.dt_out
+        if "invalid" in kinds
+        else np.zeros(count)
+    )
+    for failure, window in failures:
         inside = window & (mode != Mode.OFF)
         bits = 0
         if failure.failure == "frozen":
@@ -456,42 +653,35 @@ def _output(
         elif failure.failure == "degraded":
             bits = int(Health.DEGRADED)
         elif failure.failure == "invalid":
-            # corrupted output words; the gyro's internal counter is not affected
-            rng = _stream(run.seed, run.unit, "invalid", run.profile.name, axis, path)
-            words = rng.uniform(-1.0, 1.0, grid.n_out) * model.input_range.si * grid.dt_out
-            garbage = np.where(inside, words, garbage)
-            corrupted |= inside
+            corrupted |= inside  # the gyro's internal counter is not affected
             bits = int(Health.INVALID_DATA)
         else:
             bits = sum(int(Health[name]) for name in failure.bits)
         if failure.detected:
             health[inside] |= bits
 
-    cumulated = chain.cumulate(increments, segment_start)
-    awn = _stream(run.seed, run.unit, "awn", run.profile.name, axis)  # same for both paths
-    cumulated = cumulated + noise.white_angle(grid.n_out, abs(params.awn), awn) * delivering
+    cumulated = state.cumulate(increments, segment_first, first)
+    awn = noise.white_angle(count, abs(params.awn), state.awn)
+    cumulated = cumulated + awn * delivering
     lsb = model.output.angle_lsb.si if model.output.angle_lsb is not None else None
     cumulated = noise.quantise_cumulated(cumulated, lsb)
-    previous = np.concatenate(([0.0], cumulated[:-1]))
-    first = segment_start == np.arange(grid.n_out)
-    increments = np.where(first, cumulated, cumulated - previous)
-    if frozen.any():
+    increments = state.differ(cumulated, segment_first, first)
+    if "frozen" in kinds:
         if model.output.type == "cumulated_increment":
-            cumulated = chain.freeze(cumulated, frozen)
-            previous = np.concatenate(([0.0], cumulated[:-1]))
-            increments = np.where(first, cumulated, cumulated - previous)
+            cumulated = state.freeze(cumulated, frozen)
+            increments = state.rediffer(cumulated, segment_first, first)
         else:
-            increments = chain.freeze(increments, frozen)
-            cumulated = chain.cumulate(increments, segment_start)
-    if corrupted.any():
-        increments = np.where(corrupted, garbage, increments)
-        cumulated = np.where(corrupted, cumulated + garbage, cumulated)
+            increments = state.freeze(increments, frozen)
+            cumulated = state.recumulate(increments, segment_first, first)
+    if "invalid" in kinds:
+        increments = np.where(corrupted, words, increments)
+        cumulated = np.where(corrupted, cumulated + words, cumulated)
     valid_in = [int(v) for v in valid_modes(model.start_up.test_output_valid)]
     valid = np.isin(mode, valid_in) & ((health & int(INVALIDATING)) == 0)
     return AxisOutput(
         axis=axis,
         path=path,
-        time_tag=run.tags,
+        time_tag=chunk.tags,
         reference_time=t_out,
         increment=increments,
         cumulated=cumulated,
@@ -499,6 +689,6 @@ def _output(
         valid=valid.astype(np.int8),
         health=health,
         mode=mode.astype(np.int64),
-        temperature=run.temp_meas,
-        applied_rate=run.applied,
+        temperature=chunk.temp_meas,
+        applied_rate=chunk.applied,
     )

@@ -16,6 +16,7 @@ import io
 import zipfile
 from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -71,12 +72,82 @@ def write_csv(path: Path, data: Columns, comments: Iterable[str] = ()) -> None:
         handle.writelines(",".join(row) + "\n" for row in zip(*text_columns, strict=True))
 
 
-def write_npz(path: Path, data: Columns) -> None:
-    """An NPZ record: one array per column, named like the CSV header, fixed timestamps."""
+def _pack_npz(path: Path, arrays: Iterable[tuple[str, npt.NDArray[np.generic]]]) -> None:
+    """Store arrays as ``<name>.npy`` entries of an uncompressed zip with fixed timestamps."""
+    block = 1 << 20
     with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_STORED) as archive:
-        for name, values in data.items():
-            buffer = io.BytesIO()
-            np.lib.format.write_array(buffer, np.ascontiguousarray(values), allow_pickle=False)
+        for name, values in arrays:
+            header = io.BytesIO()
+            np.lib.format.write_array_header_1_0(
+                header, np.lib.format.header_data_from_array_1_0(values)
+            )
             info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
             info.external_attr = 0o644 << 16
-            archive.writestr(info, buffer.getvalue())
+            info.file_size = len(header.getvalue()) + values.nbytes
+            with archive.open(info, "w") as handle:
+                handle.write(header.getvalue())
+                for start in range(0, values.size, block):
+                    handle.write(np.ascontiguousarray(values[start : start + block]).tobytes())
+
+
+def write_npz(path: Path, data: Columns) -> None:
+    """An NPZ record: one array per column, named like the CSV header, fixed timestamps."""
+    _pack_npz(path, data.items())
+
+
+class RecordWriter:
+    """A record written chunk by chunk, so that a long one never sits whole in memory.
+
+    CSV rows are appended as they come; NPZ columns go to temporary ``.npy`` files beside
+    the record and are packed when it is closed. The files are byte for byte those that
+    `write_csv` and `write_npz` give for the whole record.
+    """
+
+    def __init__(
+        self, stem: Path, formats: tuple[str, ...], rows: int, comments: Iterable[str] = ()
+    ):
+        self.stem, self.formats, self.rows = stem, formats, rows
+        self.comments = list(comments)
+        self.written = 0
+        self.csv: io.TextIOWrapper | None = None
+        self.columns: dict[str, np.memmap[Any, Any]] = {}
+        self.parts: list[Path] = []
+
+    def append(self, data: Columns) -> None:
+        """The next rows of every column."""
+        if "csv" in self.formats:
+            if self.csv is None:
+                self.csv = self.stem.with_suffix(".csv").open("w", encoding="utf-8", newline="\n")
+                for comment in self.comments:
+                    self.csv.write(f"# {comment}\n")
+                self.csv.write(",".join(data) + "\n")
+            text_columns = [_text(values) for values in data.values()]
+            self.csv.writelines(",".join(row) + "\n" for row in zip(*text_columns, strict=True))
+        if "npz" in self.formats:
+            if not self.columns:
+                for number, (name, values) in enumerate(data.items()):
+                    part = self.stem.with_name(f".{self.stem.name}.{number}.npy")
+                    self.parts.append(part)
+                    self.columns[name] = np.lib.format.open_memmap(
+                        part, mode="w+", dtype=values.dtype, shape=(self.rows,)
+                    )
+            for name, values in data.items():
+                self.columns[name][self.written : self.written + values.size] = values
+        self.written += next(iter(data.values())).size
+
+    def close(self) -> list[Path]:
+        """Finish the files; returns them."""
+        out = []
+        if self.csv is not None:
+            self.csv.close()
+            out.append(self.stem.with_suffix(".csv"))
+        if self.columns:
+            path = self.stem.with_suffix(".npz")
+            for column in self.columns.values():
+                column.flush()
+            _pack_npz(path, self.columns.items())
+            self.columns = {}
+            for part in self.parts:
+                part.unlink()
+            out.append(path)
+        return out

@@ -29,7 +29,7 @@ from ecssgyro.sim.campaign import (
     load_campaign,
 )
 from ecssgyro.sim.chain import srf_basis
-from ecssgyro.sim.engine import make_grid, simulate
+from ecssgyro.sim.engine import make_grid, simulate_chunks
 from ecssgyro.sim.ensemble import UnitParameters, draw_unit
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import (
@@ -42,7 +42,7 @@ from ecssgyro.sim.profiles import (
     segment_length,
 )
 from ecssgyro.sim.quantities import Case
-from ecssgyro.sim.records import columns, write_csv, write_npz
+from ecssgyro.sim.records import RecordWriter, columns
 
 FORMATS = ("csv", "npz")
 
@@ -194,36 +194,41 @@ def _write_records(
     seed: int,
     case: Case,
     formats: tuple[str, ...],
+    chunk: int,
 ) -> tuple[list[CampaignRecord], list[Path], int]:
-    """One unit through one profile: its record files and their campaign entries."""
+    """One unit through one profile, chunk by chunk: its record files and campaign entries."""
     folder = out_dir / "records" / unit.serial
     folder.mkdir(parents=True, exist_ok=True)
+    names = [a.name for a in model.axes]
+    rows = make_grid(model, profile).n_out
+    writers: list[RecordWriter] = []
+    keys: list[tuple[str, str]] = []
+    for parts in simulate_chunks(model, profile, unit, seed, chunk):
+        if not writers:
+            for output in parts:
+                comment = (
+                    f"ecssgyro {__version__} simulate: model '{model.name}', unit "
+                    f"{unit.serial}, axis {output.axis}, {output.path} output, profile "
+                    f"'{profile.name}', seed {seed}, case {case}"
+                )
+                stem = folder / f"{profile.name}_{output.axis}_{output.path}"
+                writers.append(RecordWriter(stem, formats, rows, [comment]))
+                keys.append((output.axis, output.path))
+        for writer, output in zip(writers, parts, strict=True):
+            out = model.output
+            writer.append(columns(output, out.type, out.rate_unit, out.angle_unit))
     entries: list[CampaignRecord] = []
     written: list[Path] = []
-    samples = 0
-    names = [a.name for a in model.axes]
-    for output in simulate(model, profile, unit, seed):
-        data = columns(output, model.output.type, model.output.rate_unit, model.output.angle_unit)
-        stem = f"{profile.name}_{output.axis}_{output.path}"
-        comment = (
-            f"ecssgyro {__version__} simulate: model '{model.name}', unit {unit.serial}, "
-            f"axis {output.axis}, {output.path} output, profile '{profile.name}', "
-            f"seed {seed}, case {case}"
-        )
-        files = []
-        for fmt in formats:
-            path = folder / f"{stem}.{fmt}"
-            if fmt == "csv":
-                write_csv(path, data, [comment])
-            else:
-                write_npz(path, data)
-            written.append(path)
-            files.append(path.relative_to(out_dir).as_posix())
-        samples += output.rate.size
+    for writer, (axis, path) in zip(writers, keys, strict=True):
+        files = writer.close()
+        # list the files in the order of --format, the first being the record's main file
+        files.sort(key=lambda f: formats.index(f.suffix.lstrip(".")))
+        written += files
+        relative = [f.relative_to(out_dir).as_posix() for f in files]
         entries.append(
-            _record_entry(model, profile, unit.serial, names.index(output.axis), output.path, files)
+            _record_entry(model, profile, unit.serial, names.index(axis), path, relative)
         )
-    return entries, written, samples
+    return entries, written, rows * len(writers)
 
 
 def _previous_campaign(campaign_file: Path, latitude: float) -> Campaign:
@@ -255,12 +260,14 @@ def simulate_campaign(
     force: bool = False,
     append: bool = False,
     first_unit: int = 1,
+    chunk: int = 1 << 18,
 ) -> SimulationSummary:
     """Simulate `units` units through every profile; write records and campaign.yaml.
 
     With `append`, the units join the campaign already in `out_dir` (same site, new serials):
     a campaign can so mix units of several models, e.g. one out of its limits among good
     ones. `first_unit` numbers the units (and keys their draws) from that number on.
+    Records are generated and written `chunk` output samples at a time.
     """
     if units < 1:
         raise UsageError(f"--units {units}: at least one unit is needed")
@@ -308,7 +315,7 @@ def simulate_campaign(
         )
         for profile in profiles:
             entries, files, count = _write_records(
-                model, profile, unit, out_dir, seed=seed, case=case, formats=formats
+                model, profile, unit, out_dir, seed=seed, case=case, formats=formats, chunk=chunk
             )
             records += entries
             written += files

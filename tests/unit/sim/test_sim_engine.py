@@ -370,3 +370,104 @@ def test_profile_checked_against_the_model() -> None:
         run(m, typo)
     with pytest.raises(UsageError, match="less than one output sample"):
         run(m, profile([{"kind": "static", "duration": "0.05 s"}]))
+
+
+@pytest.mark.parametrize("output_type", ["increment", "cumulated_increment", "rate"])
+def test_chunked_generation_equals_one_shot(output_type: str) -> None:
+    """Every stateful stage carried across chunks: the record does not depend on the cuts."""
+    m = model(
+        axes=[{"name": "X", "direction": [1, 0, 0]}, {"name": "Z", "direction": [0, 0, 1]}],
+        output={"type": output_type, "angle_lsb": "0.01 arcsec"},
+        noise={
+            "arw": "0.1 deg/sqrt(h)",
+            "bias_instability": "0.5 deg/h",
+            "awn": "0.5 arcsec",
+            "rrw": "0.2 deg/h/sqrt(h)",
+            "rate_ramp": "0.01 deg/h/h",
+        },
+        bias={
+            "value": "1 deg/h",
+            "temperature_sensitivity": "0.1 deg/h/degC",
+            "temperature_gradient_sensitivity": "0.05 deg/h/(degC/min)",
+            "switch_on_repeatability": "0.5 deg/h",
+            "environment_repeatability": "0.3 deg/h",
+        },
+        alignment={"environment_repeatability": "20 arcsec"},
+        timing={"delay": "0.23 s", "time_tag_jitter": "1 ms", "time_tag_quantisation": "0.1 ms"},
+        temperature={
+            "self_heating": "4 delta_degC",
+            "measurement_noise": "0.1 delta_degC",
+            "quantisation": "0.01 delta_degC",
+        },
+        start_up={
+            "start_up_duration": "2 s",
+            "warm_up_duration": "30 s",
+            "warm_up_bias_transient": "5 deg/h",
+            "start_up_output": "transient",
+            "start_up_transient": "1 deg/s",
+        },
+    )
+    p = profile(
+        [
+            {"kind": "static", "duration": "40 s"},
+            {"kind": "steps", "rates": ["5 deg/s", "-5 deg/s"], "revolutions": 1, "rest": "3 s"},
+            {
+                "kind": "sweep",
+                "amplitude": "2 deg/s",
+                "f_start": "0.1 Hz",
+                "f_stop": "2 Hz",
+                "duration": "30 s",
+            },
+        ],
+        start="switch-on",
+        role="failure",
+        thermal=[
+            {"plateau": "20 degC", "duration": "50 s"},
+            {"ramp_to": "30 degC", "rate": "10 delta_degC/min"},
+        ],
+        commands=[
+            {"at": "60 s", "command": "test"},
+            {"at": "70 s", "command": "measurement"},
+            {"at": "90 s", "command": "reset"},
+            {"at": "110 s", "command": "power_off"},
+            {"at": "113 s", "command": "power_on"},
+        ],
+        stimulation=[
+            {
+                "start": "62 s",
+                "duration": "5 s",
+                "kind": "sine",
+                "amplitude": "10 deg/h",
+                "frequency": "0.5 Hz",
+            }
+        ],
+        failures=[
+            {"at": "45 s", "failure": "frozen", "duration": "3 s"},
+            {"at": "50 s", "failure": "invalid", "duration": "1 s", "axis": "X"},
+            {"at": "75 s", "failure": "degraded", "duration": "4 s", "bias_shift": "2 deg/h"},
+            {"at": "120 s", "failure": "health", "duration": "2 s", "bits": ["MEMORY"]},
+        ],
+        environment_steps=[{"at": "80 s", "environment": "shock"}],
+    )
+    unit = draw_unit(m, 1, 4, "nominal")
+    whole = simulate(m, p, unit, 4)
+    for chunk in (29, 500):
+        cut = simulate(m, p, unit, 4, chunk=chunk)
+        for a, b in zip(whole, cut, strict=True):
+            for name in (
+                "time_tag",
+                "increment",
+                "cumulated",
+                "valid",
+                "health",
+                "mode",
+                "temperature",
+                "applied_rate",
+                "reference_time",
+            ):
+                assert np.array_equal(getattr(a, name), getattr(b, name)), (
+                    chunk,
+                    a.axis,
+                    a.path,
+                    name,
+                )
