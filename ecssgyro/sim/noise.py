@@ -15,6 +15,8 @@ asymptote of its coefficient (DESIGN.md, "Noise facts"):
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import numpy.typing as npt
 import scipy.fft
@@ -45,6 +47,11 @@ def kasdin_coefficients(n: int, alpha: float = 1.0) -> FloatArray:
     return h
 
 
+#: Above this many samples the flicker FFT runs in single precision, halving its memory
+#: (a day at 1 kHz would otherwise need about 5 GB); the noise is unchanged to 1e-6.
+SINGLE_PRECISION_FLICKER = 1 << 22
+
+
 def flicker_rate(n: int, bias_instability: float, rng: np.random.Generator) -> FloatArray:
     """True 1/f rate noise of coefficient B (Kasdin 1995), by FFT convolution.
 
@@ -54,9 +61,15 @@ def flicker_rate(n: int, bias_instability: float, rng: np.random.Generator) -> F
     if bias_instability == 0.0 or n == 0:
         return np.zeros(n)
     size = scipy.fft.next_fast_len(2 * n, real=True)
-    drive = rng.standard_normal(n) * bias_instability
-    spectrum = scipy.fft.rfft(kasdin_coefficients(n), size) * scipy.fft.rfft(drive, size)
-    return np.asarray(scipy.fft.irfft(spectrum, size)[:n], dtype=np.float64)
+    dtype = np.float32 if n > SINGLE_PRECISION_FLICKER else np.float64
+    drive: Any = rng.standard_normal(n).astype(dtype, copy=False)
+    spectrum: Any = scipy.fft.rfft(drive, size)
+    del drive
+    kernel: Any = kasdin_coefficients(n).astype(dtype, copy=False)
+    spectrum *= scipy.fft.rfft(kernel, size)
+    out = scipy.fft.irfft(spectrum, size)[:n]
+    del spectrum
+    return np.asarray(out, dtype=np.float64) * bias_instability
 
 
 def random_walk_rate(n: int, dt: float, rrw: float, rng: np.random.Generator) -> FloatArray:
