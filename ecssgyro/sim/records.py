@@ -13,6 +13,7 @@ written with fixed zip timestamps so that the same arrays give the same bytes.
 from __future__ import annotations
 
 import io
+import shutil
 import zipfile
 from collections.abc import Iterable
 from pathlib import Path
@@ -72,20 +73,31 @@ def write_csv(path: Path, data: Columns, comments: Iterable[str] = ()) -> None:
         handle.writelines(",".join(row) + "\n" for row in zip(*text_columns, strict=True))
 
 
+def _npy_header(dtype: np.dtype[Any], rows: int) -> bytes:
+    """The .npy header of a 1-D array (format 1.0), as `numpy.save` writes it."""
+    header = io.BytesIO()
+    np.lib.format.write_array_header_1_0(
+        header,
+        {"descr": np.lib.format.dtype_to_descr(dtype), "fortran_order": False, "shape": (rows,)},
+    )
+    return header.getvalue()
+
+
+def _entry(name: str, size: int) -> zipfile.ZipInfo:
+    info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+    info.external_attr = 0o644 << 16
+    info.file_size = size
+    return info
+
+
 def _pack_npz(path: Path, arrays: Iterable[tuple[str, npt.NDArray[np.generic]]]) -> None:
     """Store arrays as ``<name>.npy`` entries of an uncompressed zip with fixed timestamps."""
     block = 1 << 20
     with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_STORED) as archive:
         for name, values in arrays:
-            header = io.BytesIO()
-            np.lib.format.write_array_header_1_0(
-                header, np.lib.format.header_data_from_array_1_0(values)
-            )
-            info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
-            info.external_attr = 0o644 << 16
-            info.file_size = len(header.getvalue()) + values.nbytes
-            with archive.open(info, "w") as handle:
-                handle.write(header.getvalue())
+            header = _npy_header(values.dtype, values.size)
+            with archive.open(_entry(name, len(header) + values.nbytes), "w") as handle:
+                handle.write(header)
                 for start in range(0, values.size, block):
                     handle.write(np.ascontiguousarray(values[start : start + block]).tobytes())
 
@@ -98,9 +110,9 @@ def write_npz(path: Path, data: Columns) -> None:
 class RecordWriter:
     """A record written chunk by chunk, so that a long one never sits whole in memory.
 
-    CSV rows are appended as they come; NPZ columns go to temporary ``.npy`` files beside
-    the record and are packed when it is closed. The files are byte for byte those that
-    `write_csv` and `write_npz` give for the whole record.
+    CSV rows are appended as they come; each NPZ column is appended to a temporary ``.npy``
+    file beside the record, and the columns are packed into the archive when it is closed.
+    The files are byte for byte those that `write_csv` and `write_npz` give for the whole.
     """
 
     def __init__(
@@ -108,10 +120,8 @@ class RecordWriter:
     ):
         self.stem, self.formats, self.rows = stem, formats, rows
         self.comments = list(comments)
-        self.written = 0
         self.csv: io.TextIOWrapper | None = None
-        self.columns: dict[str, np.memmap[Any, Any]] = {}
-        self.parts: list[Path] = []
+        self.parts: dict[str, tuple[Path, Any, int]] = {}  # name -> (file, handle, size)
 
     def append(self, data: Columns) -> None:
         """The next rows of every column."""
@@ -124,16 +134,16 @@ class RecordWriter:
             text_columns = [_text(values) for values in data.values()]
             self.csv.writelines(",".join(row) + "\n" for row in zip(*text_columns, strict=True))
         if "npz" in self.formats:
-            if not self.columns:
+            if not self.parts:
                 for number, (name, values) in enumerate(data.items()):
                     part = self.stem.with_name(f".{self.stem.name}.{number}.npy")
-                    self.parts.append(part)
-                    self.columns[name] = np.lib.format.open_memmap(
-                        part, mode="w+", dtype=values.dtype, shape=(self.rows,)
-                    )
+                    handle = part.open("wb")
+                    header = _npy_header(values.dtype, self.rows)
+                    handle.write(header)
+                    size = len(header) + self.rows * values.dtype.itemsize
+                    self.parts[name] = (part, handle, size)
             for name, values in data.items():
-                self.columns[name][self.written : self.written + values.size] = values
-        self.written += next(iter(data.values())).size
+                self.parts[name][1].write(np.ascontiguousarray(values).tobytes())
 
     def close(self) -> list[Path]:
         """Finish the files; returns them."""
@@ -141,13 +151,14 @@ class RecordWriter:
         if self.csv is not None:
             self.csv.close()
             out.append(self.stem.with_suffix(".csv"))
-        if self.columns:
+        if self.parts:
             path = self.stem.with_suffix(".npz")
-            for column in self.columns.values():
-                column.flush()
-            _pack_npz(path, self.columns.items())
-            self.columns = {}
-            for part in self.parts:
-                part.unlink()
+            with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_STORED) as archive:
+                for name, (part, handle, size) in self.parts.items():
+                    handle.close()
+                    with part.open("rb") as source, archive.open(_entry(name, size), "w") as sink:
+                        shutil.copyfileobj(source, sink, 1 << 20)
+                    part.unlink()
+            self.parts = {}
             out.append(path)
         return out
