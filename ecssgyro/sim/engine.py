@@ -257,7 +257,7 @@ class _AxisState:
 
     arw: np.random.Generator
     rrw: np.random.Generator
-    flicker: FloatArray | None
+    flicker: noise.RealArray | None
     paths: dict[str, _PathState]
     rrw_last: float = 0.0
     filter_zi: FloatArray | None = None

@@ -20,8 +20,11 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 import scipy.fft
+import scipy.special
 
 FloatArray = npt.NDArray[np.float64]
+#: Double, or single precision for the long flicker series.
+RealArray = npt.NDArray[np.floating[Any]]
 
 
 def white_rate(n: int, dt: float, arw: float, rng: np.random.Generator) -> FloatArray:
@@ -38,13 +41,30 @@ def white_angle(n: int, awn: float, rng: np.random.Generator) -> FloatArray:
     return rng.standard_normal(n) * awn
 
 
-def kasdin_coefficients(n: int, alpha: float = 1.0) -> FloatArray:
-    """Impulse response of Kasdin's 1/f^alpha filter: h0 = 1, h_k = h_(k-1) (k-1+a/2) / k."""
-    k = np.arange(1, n, dtype=np.float64)
-    h = np.empty(n)
-    h[0] = 1.0
-    h[1:] = np.cumprod((k - 1.0 + alpha / 2.0) / k)
-    return h
+def kasdin_coefficients(n: int, alpha: float = 1.0, dtype: type = np.float64) -> RealArray:
+    """Impulse response of Kasdin's 1/f^alpha filter: h0 = 1, h_k = h_(k-1) (k-1+a/2) / k.
+
+    Up to `SINGLE_PRECISION_FLICKER` taps by the recursion itself; beyond, by its closed form
+    h_k = Gamma(k + a/2) / (Gamma(a/2) Gamma(k + 1)), block by block in `dtype`, so that a
+    long kernel needs no double-precision copy.
+    """
+    if n <= SINGLE_PRECISION_FLICKER:
+        k = np.arange(1, n, dtype=np.float64)
+        h = np.empty(n)
+        h[0] = 1.0
+        h[1:] = np.cumprod((k - 1.0 + alpha / 2.0) / k)
+        return np.asarray(h, dtype=dtype)
+    out: RealArray = np.empty(n, dtype=dtype)
+    block = 1 << 20
+    for start in range(0, n, block):
+        k = np.arange(start, min(n, start + block), dtype=np.float64)
+        log_h = (
+            scipy.special.gammaln(k + alpha / 2.0)
+            - scipy.special.gammaln(alpha / 2.0)
+            - scipy.special.gammaln(k + 1.0)
+        )
+        out[start : start + k.size] = np.exp(log_h)
+    return out
 
 
 #: Above this many samples the flicker FFT runs in single precision, halving its memory
@@ -52,24 +72,32 @@ def kasdin_coefficients(n: int, alpha: float = 1.0) -> FloatArray:
 SINGLE_PRECISION_FLICKER = 1 << 22
 
 
-def flicker_rate(n: int, bias_instability: float, rng: np.random.Generator) -> FloatArray:
+def flicker_rate(n: int, bias_instability: float, rng: np.random.Generator) -> RealArray:
     """True 1/f rate noise of coefficient B (Kasdin 1995), by FFT convolution.
 
     The driving white noise has variance B^2 whatever the sample interval, which gives the
-    one-sided PSD B^2/(pi f) down to the record's lowest frequency.
+    one-sided PSD B^2/(pi f) down to the record's lowest frequency. Above
+    `SINGLE_PRECISION_FLICKER` samples the work (and the result) is single precision.
     """
     if bias_instability == 0.0 or n == 0:
         return np.zeros(n)
     size = scipy.fft.next_fast_len(2 * n, real=True)
-    dtype = np.float32 if n > SINGLE_PRECISION_FLICKER else np.float64
+    single = n > SINGLE_PRECISION_FLICKER
+    dtype = np.float32 if single else np.float64
     drive: Any = rng.standard_normal(n).astype(dtype, copy=False)
     spectrum: Any = scipy.fft.rfft(drive, size)
     del drive
-    kernel: Any = kasdin_coefficients(n).astype(dtype, copy=False)
-    spectrum *= scipy.fft.rfft(kernel, size)
-    out = scipy.fft.irfft(spectrum, size)[:n]
+    kernel: Any = kasdin_coefficients(n, dtype=dtype)
+    kernel_spectrum: Any = scipy.fft.rfft(kernel, size)
+    del kernel
+    spectrum *= kernel_spectrum
+    del kernel_spectrum
+    convolved: Any = scipy.fft.irfft(spectrum, size, overwrite_x=True)
     del spectrum
-    return np.asarray(out, dtype=np.float64) * bias_instability
+    out: RealArray = np.array(convolved[:n], dtype=dtype)  # a copy: the 2n array is freed
+    del convolved
+    out *= bias_instability
+    return out
 
 
 def random_walk_rate(n: int, dt: float, rrw: float, rng: np.random.Generator) -> FloatArray:

@@ -114,3 +114,20 @@ def test_zero_coefficients_give_zero() -> None:
     assert not noise.flicker_rate(10, 0.0, rng).any()
     assert not noise.random_walk_rate(10, 0.1, 0.0, rng).any()
     assert noise.quantise_cumulated(np.array([0.3]), None)[0] == 0.3
+
+
+def test_long_flicker_path_closed_form_kernel_and_single_precision(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Beyond the threshold the kernel comes from the Gamma closed form, the FFT in float32."""
+    recursion = noise.kasdin_coefficients(5000)
+    monkeypatch.setattr(noise, "SINGLE_PRECISION_FLICKER", 10)
+    closed = noise.kasdin_coefficients(5000)
+    assert closed == pytest.approx(recursion, rel=1e-12)
+    b = 0.5 * DEG_H
+    floors = []
+    for seed in range(4):
+        rate = noise.flicker_rate(2**17, b, np.random.default_rng(seed))
+        assert rate.dtype == np.float32
+        floors += [oadev(rate.astype(np.float64), 1.0, m) for m in (10, 30, 100)]
+    assert np.mean(floors) == pytest.approx(0.664 * b, rel=0.08)
