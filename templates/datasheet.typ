@@ -36,14 +36,14 @@
 )
 
 == EOL performance
-#text(9pt)[#data.eol_life; #data.eol_temperature.]
+#text(9pt, data.eol_life + "; " + data.eol_temperature + ".")
 
 #let measured = data.has_measured
 #table(
   columns: if measured {
-    (20mm, 1fr, 31mm, 27mm, 36mm, 23mm)
+    (19mm, 1fr, 33mm, 30mm, 33mm, 24mm)
   } else {
-    (20mm, 1fr, 34mm, 42mm, 23mm)
+    (19mm, 1fr, 35mm, 42mm, 24mm)
   },
   table.header(
     ..([Line], [What], [Specified], ..if measured { ([Measured],) } else { () },
