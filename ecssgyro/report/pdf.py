@@ -13,6 +13,7 @@ import datetime as dt
 import json
 import shutil
 import tempfile
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -47,7 +48,7 @@ def render_pdf(template: str, view: Any) -> bytes:
         for image in images_of(view):
             (root / image.name).write_bytes(image.data)
         try:
-            pdf = typst.compile(
+            pdf, warnings_of_typst = typst.compile_with_warnings(
                 root / template,
                 root=root,
                 format="pdf",
@@ -61,5 +62,12 @@ def render_pdf(template: str, view: Any) -> bytes:
                 f"the PDF could not be typeset: {error.message}",
                 hint="check the images the spec points to; --debug shows the details",
             ) from error
+    for warning in warnings_of_typst:
+        # a missing glyph or an unknown font would silently change the PDF; say so
+        warnings.warn(f"typst: {warning.message}", TypstWarning, stacklevel=2)
     assert isinstance(pdf, bytes)
     return pdf
+
+
+class TypstWarning(UserWarning):
+    """A warning Typst gave while typesetting a report (tests turn it into an error)."""
