@@ -13,13 +13,14 @@ import contextlib
 import json
 import re
 import xml.etree.ElementTree as ET
+import zipfile
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import yaml
-from reqif.models.error_handling import ReqIFXMLParsingError
-from reqif.parser import ReqIFParser
+from reqif.models.error_handling import ReqIFXMLParsingError, ReqIFZParsingError
+from reqif.parser import ReqIFParser, ReqIFZParser
 from reqif.reqif_bundle import ReqIFBundle
 
 from ecssgyro.errors import Location, SpecError
@@ -149,33 +150,75 @@ def _requirement(values: dict[str, str], taken: set[str], fallback_id: str) -> d
     return requirement
 
 
-def read_reqif(path: Path) -> dict[str, Any]:
-    """The spec skeleton (plain data) of a ReqIF file."""
+#: Limits of a .reqifz archive: its members are read whole.
+MAX_ARCHIVE_BYTES = 200_000_000
+MAX_ARCHIVE_MEMBERS = 1000
+
+
+def _check_archive(path: Path) -> None:
+    """Refuse an archive that would expand to more than the limits before reading it."""
     try:
-        bundle = ReqIFParser.parse(str(path))
-    except FileNotFoundError:
-        raise SpecError(f"{path} does not exist", hint="give the .reqif file to import") from None
-    except (ReqIFXMLParsingError, UnicodeDecodeError, ValueError) as error:
+        with zipfile.ZipFile(path) as archive:
+            members = archive.infolist()
+    except (zipfile.BadZipFile, OSError) as error:
+        raise SpecError(
+            f"not a readable .reqifz archive: {error}",
+            where=Location(str(path)),
+            hint="a .reqifz is a zip of .reqif files",
+        ) from None
+    if len(members) > MAX_ARCHIVE_MEMBERS or sum(m.file_size for m in members) > MAX_ARCHIVE_BYTES:
+        raise SpecError(
+            f"{path.name} expands to more than {MAX_ARCHIVE_BYTES // 1_000_000} MB "
+            f"or {MAX_ARCHIVE_MEMBERS} files",
+            where=Location(str(path)),
+            hint="unzip it and import the .reqif files one by one",
+        )
+
+
+def _bundles(path: Path) -> list[ReqIFBundle]:
+    """The ReqIF documents of a .reqif file, or of each .reqif member of a .reqifz archive."""
+    if not path.is_file():
+        raise SpecError(f"{path} does not exist", hint="give the .reqif file to import")
+    try:
+        if path.suffix.lower() == ".reqifz":
+            _check_archive(path)
+            archive = ReqIFZParser.parse(str(path))
+            bundles = [archive.reqif_bundles[name] for name in sorted(archive.reqif_bundles)]
+            if not bundles:
+                raise SpecError(
+                    f"{path.name} holds no .reqif file",
+                    where=Location(str(path)),
+                    hint="a .reqifz is a zip of .reqif files",
+                )
+            return bundles
+        return [ReqIFParser.parse(str(path))]
+    except (ReqIFXMLParsingError, ReqIFZParsingError, UnicodeDecodeError, ValueError) as error:
         raise SpecError(
             f"not a readable ReqIF file: {error}",
             where=Location(str(path)),
-            hint="give a ReqIF 1.0 XML file (.reqif); unzip a .reqifz first",
+            hint="give a ReqIF 1.0 XML file (.reqif) or a zip of them (.reqifz)",
         ) from None
-    attribute_names, type_names = _definitions(bundle)
+
+
+def read_reqif(path: Path) -> dict[str, Any]:
+    """The spec skeleton (plain data) of a ReqIF file or archive."""
+    bundles = _bundles(path)
     requirements: list[dict[str, Any]] = []
     taken: set[str] = set()
-    for spec_object in _objects_in_order(bundle):
-        type_name = type_names.get(spec_object.spec_object_type, "")
-        values = _values(spec_object.attributes, attribute_names)
-        is_heading = type_name == names.HEADING_TYPE or (
-            names.CHAPTER_NAME in values and not values.get(names.TEXT)
-        )
-        if is_heading or not (values.get(names.METRIC) or values.get(names.TEXT)):
-            continue
-        requirements.append(_requirement(values, taken, spec_object.identifier))
+    for bundle in bundles:
+        attribute_names, type_names = _definitions(bundle)
+        for spec_object in _objects_in_order(bundle):
+            type_name = type_names.get(spec_object.spec_object_type, "")
+            values = _values(spec_object.attributes, attribute_names)
+            is_heading = type_name == names.HEADING_TYPE or (
+                names.CHAPTER_NAME in values and not values.get(names.TEXT)
+            )
+            if is_heading or not (values.get(names.METRIC) or values.get(names.TEXT)):
+                continue
+            requirements.append(_requirement(values, taken, spec_object.identifier))
     return {
         "ecssgyro": 1,
-        "document": _document(bundle, attribute_names, path),
+        "document": _document(bundles[0], _definitions(bundles[0])[0], path),
         "requirements": requirements,
     }
 

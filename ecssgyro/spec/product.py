@@ -10,13 +10,19 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any, TypeAlias
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from ecssgyro.spec.quantities import Frequency, TemperatureRange, Time, quantity, quantity_range
+from ecssgyro.spec.quantities import (
+    Frequency,
+    Quantity,
+    Range,
+    TemperatureRange,
+    Time,
+    quantity,
+    quantity_range,
+)
 
 if TYPE_CHECKING:
-    from ecssgyro.spec.quantities import Quantity, Range
-
     Power: TypeAlias = Quantity | str
     Voltage: TypeAlias = Quantity | str
     VoltageRange: TypeAlias = Range | str
@@ -105,3 +111,14 @@ class Product(_ProductModel):
     other_features: list[str] = Field(
         default_factory=list, description="Further special features worth a line on the sheet."
     )
+
+    @model_validator(mode="after")
+    def _nominal_voltage_in_range(self) -> Product:
+        nominal, supply = self.voltage, self.voltage_range
+        if (
+            isinstance(nominal, Quantity)
+            and isinstance(supply, Range)
+            and not supply.low.si <= nominal.si <= supply.high.si
+        ):
+            raise ValueError(f"nominal voltage {nominal} lies outside voltage_range {supply}")
+        return self

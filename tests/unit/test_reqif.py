@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import re
 import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -196,3 +197,32 @@ def test_a_file_that_is_not_reqif_is_a_spec_error(tmp_path: Path) -> None:
     path.write_text("<not-closed", encoding="utf-8")
     with pytest.raises(SpecError, match="not a readable ReqIF file"):
         read_reqif(path)
+
+
+def test_a_reqifz_archive_is_read_member_by_member(tmp_path: Path) -> None:
+    archive = tmp_path / "both.reqifz"
+    with zipfile.ZipFile(archive, "w") as zipped:
+        for spec in EXAMPLES:
+            zipped.write(exported(spec, tmp_path), f"{spec.stem}.reqif")
+        zipped.writestr("logo.png", b"not read as ReqIF")
+    data = read_reqif(archive)
+    ids = [requirement["id"] for requirement in data["requirements"]]
+    assert ids[0] == "GYR-BIAS-010" and "MRS-B-01" in ids and len(ids) == 64 + 55
+    assert data["document"]["id"] == "GEO-AOCS-GYR-SPEC-0001"
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [(b"not a zip", "not a readable .reqifz archive"), (None, "holds no .reqif file")],
+)
+def test_a_bad_reqifz_archive_is_a_spec_error(
+    tmp_path: Path, content: bytes | None, message: str
+) -> None:
+    archive = tmp_path / "bad.reqifz"
+    if content is None:
+        with zipfile.ZipFile(archive, "w") as zipped:
+            zipped.writestr("readme.txt", "nothing here")
+    else:
+        archive.write_bytes(content)
+    with pytest.raises(SpecError, match=message):
+        read_reqif(archive)
