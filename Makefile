@@ -29,8 +29,8 @@ demo: $(STAMP)
 		--units 2 --seed 1 --format npz -o out/campaign --force
 	$(BIN)/ecssgyro verify $(DEMO_SPEC) out/campaign/campaign.yaml -o out/results.json \
 		--jobs 2 --force --quiet || test $$? -eq 1
-	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --format html -o out/datasheet.html
-	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --format pdf -o out/datasheet.pdf
+	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --results out/results.json -o out/datasheet.html --force
+	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --results out/results.json -o out/datasheet.pdf --force
 	@echo
 	@echo "demo outputs in out/:"
 	@ls -1 out | sed 's/^/  out\//'

@@ -6,11 +6,11 @@ from pathlib import Path
 
 import typer
 
-from ecssgyro.cli.outputs import check_output
+from ecssgyro.cli._output import check_writable
 from ecssgyro.errors import UsageError
 from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.html import render_html
-from ecssgyro.report.measured import read_measured
+from ecssgyro.report.measured import measured_values
 from ecssgyro.report.pdf import render_pdf
 from ecssgyro.spec.loader import load_spec
 
@@ -23,19 +23,22 @@ def datasheet(
     format: str | None = typer.Option(
         None, "--format", help="html or pdf; by default the output file's suffix decides."
     ),
+    force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
     results: Path | None = typer.Option(
         None,
         "--results",
-        help='Measured values as JSON {"measured": {"<requirement id>": "<value>"}}.',
+        help="Results JSON of `ecssgyro verify`: measured values beside the specified ones.",
     ),
 ) -> None:
     """Write the data sheet of Figure B-1: product facts, EOL performance, special features."""
     chosen = format or output.suffix.lstrip(".").lower()
     if chosen not in FORMATS:
         raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
-    check_output(output, overwrite=True)
-    measured = read_measured(results) if results is not None else None
-    view = datasheet_view(load_spec(spec), measured)
+    inputs = (spec,) if results is None else (spec, results)
+    check_writable(output, force, inputs=inputs)
+    loaded = load_spec(spec)
+    measured = None if results is None else measured_values(results, loaded.spec.document.id)
+    view = datasheet_view(loaded, measured)
     if chosen == "html":
         output.write_text(render_html("datasheet.html.j2", view), encoding="utf-8")
     else:

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import typer
 
-from ecssgyro.cli.outputs import check_output
+from ecssgyro.cli._output import check_writable
 from ecssgyro.report.reqif_export import export_reqif
 from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
 from ecssgyro.spec.loader import load_spec
@@ -23,9 +23,10 @@ import_app = typer.Typer(help="Import a spec from another tool's format.", no_ar
 def export_reqif_command(
     spec: Path = typer.Argument(..., help="The spec YAML file."),
     output: Path = typer.Option(..., "-o", "--output", help="The .reqif file to write."),
+    force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
 ) -> None:
     """Write the spec's requirements as ReqIF 1.0 (stable identifiers between exports)."""
-    check_output(output, overwrite=True)
+    check_writable(output, force, inputs=(spec,))
     loaded = load_spec(spec)
     output.write_bytes(export_reqif(loaded.spec))
     typer.echo(f"wrote {output} ({len(loaded.spec.requirements)} requirements)")
@@ -38,7 +39,7 @@ def import_reqif_command(
     force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
 ) -> None:
     """Write a spec skeleton (document and requirements) from a ReqIF file."""
-    check_output(output, overwrite=force)
+    check_writable(output, force, inputs=(reqif_file,))
     data = read_reqif(reqif_file)
     output.write_text(skeleton_yaml(data, reqif_file), encoding="utf-8")
     count = len(data["requirements"])

@@ -246,7 +246,7 @@ def _requirement_lines(
             label = requirement.title or requirement.metric_info.title
             line = f"{label}: {specified_text(spec, requirement)} [{requirement.id}]"
             if requirement.id in measured:
-                line += f"; measured {measured[requirement.id]}"
+                line += f"; measured: {measured[requirement.id]}"
             lines.append(line)
     return lines
 

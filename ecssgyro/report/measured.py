@@ -1,35 +1,60 @@
-"""Measured values beside specified ones: the small interface the data sheet reads.
+"""Measured values beside specified ones: the results of `ecssgyro verify`, as data sheet text.
 
-Until the verification engine's results format is settled, the data sheet takes measured
-values as a JSON object ``{"measured": {"<requirement id>": "<measured value as text>"}}``,
-e.g. ``{"measured": {"GYR-NOISE-050": "0.0021 deg/sqrt(h)"}}``. The text is printed as
-given; nothing here converts or judges it.
+The data sheet view takes a mapping requirement id -> measured text; this module makes it from
+the results JSON (format ``ecssgyro-results/1``): the value as the engine printed it in the
+limit's unit, its uncertainty, and the verdict's short form, e.g.
+``0.0021 deg/sqrt(h) ± 0.0001 deg/sqrt(h) (C)``. A requirement with no value shows its verdict
+in words (``not verified``). Nothing here converts or judges: the engine did.
 """
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
+from pydantic import ValidationError
+
 from ecssgyro.errors import Location, UsageError
+from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, Results
 
-SHAPE_HINT = 'write {"measured": {"<requirement id>": "<value with unit>", ...}}'
+HINT = "give the results JSON that `ecssgyro verify SPEC CAMPAIGN -o results.json` wrote"
 
 
-def read_measured(path: Path) -> dict[str, str]:
-    """Requirement id -> measured text, from a JSON file of the documented shape."""
+def measured_text(result: RequirementResult) -> str:
+    """One requirement's measured value as the data sheet prints it."""
+    if result.measured is None:
+        return result.verdict.replace("-", " ")
+    text = result.measured.text
+    if result.measured.uncertainty_text:
+        text += f" ± {result.measured.uncertainty_text}"
+    return f"{text} ({VERDICT_ABBREVIATIONS[result.verdict]})"
+
+
+def read_results(path: Path) -> Results:
+    """The results JSON of `ecssgyro verify`, or a UsageError saying what is wrong with it."""
     where = Location(str(path))
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise UsageError(f"{path} does not exist", hint="give the results JSON file") from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as error:
-        raise UsageError(f"not JSON: {error}", where=where, hint=SHAPE_HINT) from None
-    measured = data.get("measured") if isinstance(data, dict) else None
-    if not isinstance(measured, dict) or not all(
-        isinstance(key, str) and isinstance(value, str) for key, value in measured.items()
-    ):
+        raise UsageError(f"{path} does not exist", hint=HINT) from None
+    except UnicodeDecodeError as error:
+        raise UsageError(f"not a results file: {error}", where=where, hint=HINT) from None
+    try:
+        return Results.model_validate_json(text)
+    except ValidationError as error:
+        first = error.errors()[0]
+        place = ".".join(str(part) for part in first["loc"]) or "the file"
         raise UsageError(
-            "expected an object 'measured' of requirement ids to text", where=where, hint=SHAPE_HINT
+            f"not an ecssgyro results file: {place}: {first['msg']}", where=where, hint=HINT
+        ) from None
+
+
+def measured_values(path: Path, document_id: str) -> dict[str, str]:
+    """Requirement id -> measured text, from results made for the spec `document_id`."""
+    results = read_results(path)
+    if results.spec.id not in (None, document_id):
+        raise UsageError(
+            f"{path} holds results of spec {results.spec.id}, not of {document_id}",
+            where=Location(str(path)),
+            hint="verify this spec first, or give the results that belong to it",
         )
-    return dict(measured)
+    return {result.id: measured_text(result) for result in results.requirements}

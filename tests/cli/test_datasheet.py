@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from ecssgyro.cli.app import main
+from ecssgyro.verify.results import Measured, RequirementResult, Results, Source
 from tests.conftest import SPECS
 
 FOG = str(SPECS / "fog-geo-3axis.yaml")
@@ -30,21 +31,66 @@ def test_format_option_overrides_the_suffix(tmp_path: Path) -> None:
     assert target.read_bytes().startswith(b"%PDF-")
 
 
+def results_json(spec_id: str = "GEO-AOCS-GYR-SPEC-0001") -> str:
+    """A results file as `ecssgyro verify` writes it, with two requirements."""
+    source = {"path": "x", "sha256": "0" * 64}
+    arw = RequirementResult(
+        id="GYR-NOISE-050",
+        clause="5.4.3.2b.3",
+        metric="noise.arw",
+        title="ARW",
+        methods=["test"],
+        verdict="compliant",
+        justification="below the limit",
+        measured=Measured(
+            si=1e-5, text="0.00213 deg/sqrt(h)", uncertainty_text="2e-05 deg/sqrt(h)"
+        ),
+    )
+    rrw = RequirementResult(
+        id="GYR-NOISE-070",
+        clause="5.4.3.2b.5",
+        metric="noise.rrw",
+        title="RRW",
+        methods=["test"],
+        verdict="not-verified",
+        justification="no record long enough",
+    )
+    results = Results(
+        tool="ecssgyro test",
+        spec=Source(**source, id=spec_id, issue="2.1"),
+        campaign=Source(**source),
+        summary={"compliant": 1, "not-verified": 1},
+        requirements=[arw, rrw],
+        clauses=[],
+    )
+    return results.model_dump_json()
+
+
 def test_results_put_measured_values_on_the_sheet(tmp_path: Path) -> None:
     results = tmp_path / "results.json"
-    results.write_text(json.dumps({"measured": {"GYR-NOISE-050": "0.00213 deg/sqrt(h)"}}))
+    results.write_text(results_json())
     target = tmp_path / "sheet.html"
     assert main(["datasheet", FOG, "--results", str(results), "-o", str(target)]) == 0
-    assert "0.00213 deg/sqrt(h)" in target.read_text(encoding="utf-8")
+    html = target.read_text(encoding="utf-8")
+    assert "0.00213 deg/sqrt(h) ± 2e-05 deg/sqrt(h) (C)" in html
+    assert '<td class="measured">not verified</td>' in html
+
+
+def test_existing_output_needs_force(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    target = tmp_path / "sheet.html"
+    target.write_text("mine")
+    assert main(["datasheet", FOG, "-o", str(target)]) == 2
+    assert "not overwriting" in capsys.readouterr().err and target.read_text() == "mine"
+    assert main(["datasheet", FOG, "-o", str(target), "--force"]) == 0
+    assert target.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
 
 
 @pytest.mark.parametrize(
     ("content", "message"),
     [
-        ("{not json", "not JSON"),
-        (json.dumps({"requirements": []}), "expected an object 'measured'"),
-        (json.dumps({"measured": {"GYR-NOISE-050": 0.002}}), "expected an object 'measured'"),
-        (json.dumps({"measured": {"NO-SUCH-ID": "1 s"}}), "NO-SUCH-ID"),
+        ("{not json", "not an ecssgyro results file"),
+        (json.dumps({"measured": {"GYR-NOISE-050": "1"}}), "not an ecssgyro results file"),
+        (results_json(spec_id="OTHER-SPEC"), "results of spec OTHER-SPEC"),
     ],
 )
 def test_bad_results_are_unusable_input(

@@ -41,6 +41,20 @@ def test_import_never_overwrites_without_force(
     assert skeleton.read_text(encoding="utf-8").count("- id: MRS-") == 55
 
 
+def test_export_never_overwrites_without_force(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    reqif_file = tmp_path / "mems.reqif"
+    reqif_file.write_text("older export")
+    assert main(["export", "reqif", MEMS, "-o", str(reqif_file)]) == 2
+    assert "not overwriting" in capsys.readouterr().err
+    assert main(["export", "reqif", MEMS, "-o", str(reqif_file), "--force"]) == 0
+    assert reqif_file.read_bytes().startswith(b"<?xml")
+    # an import never writes over the file it reads, even with --force
+    assert main(["import", "reqif", str(reqif_file), "-o", str(reqif_file), "--force"]) == 2
+    assert "also an input" in capsys.readouterr().err
+
+
 def test_unreadable_input_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     junk = tmp_path / "junk.reqif"
     junk.write_bytes(b"\x00\xff not xml")

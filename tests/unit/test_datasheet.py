@@ -115,7 +115,7 @@ def test_measured_values_stand_beside_the_specified_ones() -> None:
     assert rows["GYR-NOISE-050"].measured == "0.0021 deg/sqrt(h)"
     assert rows["GYR-NOISE-070"].measured == ""
     start = {entry.label: entry.lines for entry in view.features}["Start-up and warm-up time"]
-    assert any(line.endswith("measured 3.2 s") for line in start)
+    assert any(line.endswith("; measured: 3.2 s") for line in start)
     html = render_html("datasheet.html.j2", view)
     assert '<th scope="col">Measured</th>' in html and "0.0021 deg/sqrt(h)" in html
     assert '<th scope="col">Measured</th>' not in render_html("datasheet.html.j2", fog_view())
