@@ -55,7 +55,7 @@
       row.item,
       row.detail,
       row.specified,
-      ..if measured { (row.measured,) } else { () },
+      ..if measured { (text(8.5pt, row.measured),) } else { () },
       text(8.5pt, row.conditions),
       text(8.5pt)[#row.requirement_id \ #text(fill: luma(90), row.clause)],
     )).flatten(),

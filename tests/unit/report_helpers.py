@@ -41,11 +41,16 @@ def tiny_png(width: int = 4, height: int = 3) -> bytes:
     )
 
 
-def pdf_text(pdf: Path) -> str | None:
-    """The text of a PDF through pdftotext, or None when poppler-utils is not installed."""
+def pdf_text(pdf: Path, layout: bool = True) -> str | None:
+    """The text of a PDF through pdftotext, or None when poppler-utils is not installed.
+
+    With `layout` the page's columns are kept side by side; without, each table cell's text
+    comes out in one piece.
+    """
     if shutil.which("pdftotext") is None:
         return None
+    options = ["-layout"] if layout else []
     done = subprocess.run(
-        ["pdftotext", "-layout", str(pdf), "-"], capture_output=True, check=True, timeout=60
+        ["pdftotext", *options, str(pdf), "-"], capture_output=True, check=True, timeout=60
     )
     return done.stdout.decode("utf-8")

@@ -23,7 +23,8 @@ def hostile(data: dict[str, Any]) -> None:
     data["product"]["name"] = f"Gyro {SCRIPT} {TYPST_READ}"
     data["product"]["flight_experience"] = TYPST_MARKUP
     data["product"]["supplier"] = '#eval("1 + 1") & <b>x</b>'
-    data["requirements"][0]["title"] = f"bias {TYPST_READ} {SCRIPT}"
+    arw = next(r for r in data["requirements"] if r["metric"] == "noise.arw")
+    arw["title"] = f"arw {TYPST_READ} <i>{SCRIPT}</i>"
 
 
 @pytest.fixture
@@ -35,6 +36,7 @@ def test_html_escapes_markup_from_the_spec(hostile_view: Any) -> None:
     html = render_html("datasheet.html.j2", hostile_view)
     assert SCRIPT not in html and "<b>x</b>" not in html
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in html
+    assert "arw #read(&#34;/etc/passwd&#34;) &lt;i&gt;" in html
     assert "&lt;b&gt;x&lt;/b&gt;" in html
     assert "<script" not in html
 
@@ -49,5 +51,7 @@ def test_pdf_prints_typst_code_from_the_spec_as_text(hostile_view: Any, tmp_path
     assert TYPST_READ in flat
     assert SCRIPT in flat
     assert '#eval("1 + 1")' in flat
+    cells = " ".join((pdf_text(pdf, layout=False) or "").split())
+    assert f"arw {TYPST_READ} <i>{SCRIPT}</i>" in cells
     assert " ".join(TYPST_MARKUP.split()) in flat
     assert "root:" not in text
