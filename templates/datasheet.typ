@@ -1,6 +1,6 @@
 // The Annex B data sheet (Figure B-1). The DatasheetView arrives as JSON in sys.inputs.data:
 // every string in it is printed as text, never evaluated as markup.
-#import "report.typ": report, lines
+#import "report.typ": report, lines, measured as measured-value
 #let data = json(bytes(sys.inputs.data))
 #show: report.with(data.header)
 
@@ -55,7 +55,7 @@
       row.item,
       row.detail,
       row.specified,
-      ..if measured { (text(8.5pt, row.measured),) } else { () },
+      ..if measured { (measured-value(row.measured),) } else { () },
       text(8.5pt, row.conditions),
       text(8.5pt)[#row.requirement_id \ #text(fill: luma(90), row.clause)],
     )).flatten(),

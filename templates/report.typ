@@ -34,3 +34,25 @@
 
 // Lines of an Entry view stacked in one cell.
 #let lines(entry) = stack(dir: ttb, spacing: 0.35em, ..entry.lines.map(line => [#line]))
+
+// A verdict's short form (C, PC, NC, NA, NV, TBS) as a coloured badge; nothing for "".
+#let verdict-colours = (
+  C: rgb("#1b7f3b"),
+  PC: rgb("#b26b00"),
+  NC: rgb("#b3261e"),
+  NA: rgb("#8a939e"),
+  NV: rgb("#55657a"),
+  TBS: rgb("#6a4c93"),
+)
+#let verdict(short) = if short != "" {
+  box(
+    fill: verdict-colours.at(short, default: luma(110)),
+    inset: (x: 2.5pt, y: 1.5pt),
+    outset: (y: 1pt),
+    radius: 1.5pt,
+    text(fill: white, size: 7pt, weight: "bold", short),
+  )
+}
+
+// A measured value (a MeasuredValue view, or none) with its verdict badge.
+#let measured(value) = if value != none [#text(8.5pt, value.text) #verdict(value.verdict)]

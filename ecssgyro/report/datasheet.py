@@ -5,7 +5,7 @@ fallback (configuration, interface, output frequency, operating temperature, lif
 EOL performance table takes each of its lines (ARW, AWN, RRW, rate flicker; bias, scale factor
 and misalignment stability, sensitivity and repeatability) from the requirements of the
 matching metrics, printed in the units the spec was written in. Measured values, when given,
-are a mapping requirement id -> measured text and appear beside the specified ones.
+are a mapping requirement id -> `MeasuredValue` and appear beside the specified ones.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from ecssgyro.errors import UsageError
 from ecssgyro.report.texts import NOT_GIVEN, NOT_SPECIFIED, conditions_text, specified_text, text_of
-from ecssgyro.report.views import Entry, Header, Image
+from ecssgyro.report.views import Entry, Header, Image, MeasuredValue
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Conditions, Requirement, Spec
 from ecssgyro.spec.product import Product
@@ -100,7 +100,7 @@ class PerformanceRow:
     detail: str
     requirement_id: str
     specified: str
-    measured: str
+    measured: MeasuredValue | None
     conditions: str
     clause: str
 
@@ -148,7 +148,7 @@ def _requirements(spec: Spec, metric: str) -> list[Requirement]:
 
 
 def _performance_rows(
-    spec: Spec, item: str, metrics: tuple[str, ...], measured: Mapping[str, str]
+    spec: Spec, item: str, metrics: tuple[str, ...], measured: Mapping[str, MeasuredValue]
 ) -> list[PerformanceRow]:
     rows = []
     for metric in metrics:
@@ -159,7 +159,7 @@ def _performance_rows(
                     detail=requirement.title or requirement.metric_info.title,
                     requirement_id=requirement.id,
                     specified=specified_text(spec, requirement),
-                    measured=measured.get(requirement.id, ""),
+                    measured=measured.get(requirement.id),
                     conditions=conditions_text(requirement),
                     clause=requirement.traced_clause,
                 )
@@ -171,7 +171,7 @@ def _performance_rows(
                 detail="",
                 requirement_id="",
                 specified=NOT_SPECIFIED,
-                measured="",
+                measured=None,
                 conditions="",
                 clause="",
             )
@@ -179,7 +179,7 @@ def _performance_rows(
     return rows
 
 
-def _groups(spec: Spec, measured: Mapping[str, str]) -> tuple[PerformanceGroup, ...]:
+def _groups(spec: Spec, measured: Mapping[str, MeasuredValue]) -> tuple[PerformanceGroup, ...]:
     groups: dict[str, list[PerformanceRow]] = {}
     for group, item, metrics in PERFORMANCE_LINES:
         groups.setdefault(group, []).extend(_performance_rows(spec, item, metrics, measured))
@@ -238,7 +238,7 @@ def _identity(spec: Spec, product: Product) -> tuple[Entry, ...]:
 
 
 def _requirement_lines(
-    spec: Spec, metrics: tuple[str, ...], measured: Mapping[str, str]
+    spec: Spec, metrics: tuple[str, ...], measured: Mapping[str, MeasuredValue]
 ) -> list[str]:
     lines = []
     for metric in metrics:
@@ -246,12 +246,14 @@ def _requirement_lines(
             label = requirement.title or requirement.metric_info.title
             line = f"{label}: {specified_text(spec, requirement)} [{requirement.id}]"
             if requirement.id in measured:
-                line += f"; measured: {measured[requirement.id]}"
+                line += f"; measured: {measured[requirement.id].line}"
             lines.append(line)
     return lines
 
 
-def _features(spec: Spec, product: Product, measured: Mapping[str, str]) -> tuple[Entry, ...]:
+def _features(
+    spec: Spec, product: Product, measured: Mapping[str, MeasuredValue]
+) -> tuple[Entry, ...]:
     def entry(label: str, *lines: object, metrics: tuple[str, ...] = ()) -> Entry:
         texts = [text_of(line) for line in lines if is_given(line)]
         texts.extend(_requirement_lines(spec, metrics, measured))
@@ -321,7 +323,7 @@ def _image(loaded: LoadedSpec, field: str, name: str) -> Image | None:
     return Image.read(loaded.path.parent / path, name, where)
 
 
-def _check_measured(spec: Spec, measured: Mapping[str, str]) -> None:
+def _check_measured(spec: Spec, measured: Mapping[str, MeasuredValue]) -> None:
     known = {requirement.id for requirement in spec.requirements}
     unknown = sorted(set(measured) - known)
     if unknown:
@@ -331,8 +333,10 @@ def _check_measured(spec: Spec, measured: Mapping[str, str]) -> None:
         )
 
 
-def datasheet_view(loaded: LoadedSpec, measured: Mapping[str, str] | None = None) -> DatasheetView:
-    """The data sheet of the spec's product; `measured` maps requirement ids to measured text."""
+def datasheet_view(
+    loaded: LoadedSpec, measured: Mapping[str, MeasuredValue] | None = None
+) -> DatasheetView:
+    """The data sheet of the spec's product; `measured` maps requirement ids to their values."""
     spec = loaded.spec
     measured = dict(measured or {})
     _check_measured(spec, measured)

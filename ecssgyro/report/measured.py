@@ -1,10 +1,10 @@
-"""Measured values beside specified ones: the results of `ecssgyro verify`, as data sheet text.
+"""Measured values beside specified ones: the results of `ecssgyro verify`, as report text.
 
-The data sheet view takes a mapping requirement id -> measured text; this module makes it from
+The data sheet view takes a mapping requirement id -> `MeasuredValue`; this module makes it from
 the results JSON (format ``ecssgyro-results/1``): the value as the engine printed it in the
-limit's unit, its uncertainty, and the verdict's short form, e.g.
-``0.0021 deg/sqrt(h) ± 0.0001 deg/sqrt(h) (C)``. A requirement with no value shows its verdict
-in words (``not verified``). Nothing here converts or judges: the engine did.
+limit's unit with its uncertainty (``0.0021 deg/sqrt(h) ± 0.0001 deg/sqrt(h)``) and the
+verdict, short (``C``) and in words (``not verified``). Nothing here converts or judges: the
+engine did.
 """
 
 from __future__ import annotations
@@ -14,19 +14,24 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from ecssgyro.errors import Location, UsageError
+from ecssgyro.report.views import MeasuredValue
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, Results
 
 HINT = "give the results JSON that `ecssgyro verify SPEC CAMPAIGN -o results.json` wrote"
 
 
-def measured_text(result: RequirementResult) -> str:
-    """One requirement's measured value as the data sheet prints it."""
-    if result.measured is None:
-        return result.verdict.replace("-", " ")
-    text = result.measured.text
-    if result.measured.uncertainty_text:
-        text += f" ± {result.measured.uncertainty_text}"
-    return f"{text} ({VERDICT_ABBREVIATIONS[result.verdict]})"
+def measured_value(result: RequirementResult) -> MeasuredValue:
+    """One requirement's measured value and verdict as a report prints them."""
+    text = ""
+    if result.measured is not None:
+        text = result.measured.text
+        if result.measured.uncertainty_text:
+            text += f" ± {result.measured.uncertainty_text}"
+    return MeasuredValue(
+        text=text,
+        verdict=VERDICT_ABBREVIATIONS[result.verdict],
+        verdict_name=result.verdict.replace("-", " "),
+    )
 
 
 def read_results(path: Path) -> Results:
@@ -48,8 +53,8 @@ def read_results(path: Path) -> Results:
         ) from None
 
 
-def measured_values(path: Path, document_id: str) -> dict[str, str]:
-    """Requirement id -> measured text, from results made for the spec `document_id`."""
+def measured_values(path: Path, document_id: str) -> dict[str, MeasuredValue]:
+    """Requirement id -> measured value, from results made for the spec `document_id`."""
     results = read_results(path)
     if results.spec.id not in (None, document_id):
         raise UsageError(
@@ -57,4 +62,4 @@ def measured_values(path: Path, document_id: str) -> dict[str, str]:
             where=Location(str(path)),
             hint="verify this spec first, or give the results that belong to it",
         )
-    return {result.id: measured_text(result) for result in results.requirements}
+    return {result.id: measured_value(result) for result in results.requirements}

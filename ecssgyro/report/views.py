@@ -98,6 +98,20 @@ class Entry:
     lines: tuple[str, ...]
 
 
+@dataclass(frozen=True)
+class MeasuredValue:
+    """A measured value as a report prints it, with the verdict on its requirement."""
+
+    text: str
+    verdict: str
+    verdict_name: str
+
+    @property
+    def line(self) -> str:
+        """One line for running text: '0.0021 deg/sqrt(h) (C)', or the verdict in words."""
+        return f"{self.text} ({self.verdict})" if self.text else self.verdict_name
+
+
 def plain_data(view: Any) -> Any:
     """A view as JSON-ready data (for the Typst renderer); images become their file names."""
     if isinstance(view, Image):

@@ -12,6 +12,7 @@ from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.html import render_html
 from ecssgyro.report.pdf import render_pdf, view_json
 from ecssgyro.report.texts import NOT_GIVEN, NOT_SPECIFIED
+from ecssgyro.report.views import MeasuredValue
 from ecssgyro.spec.loader import load_spec
 from tests.conftest import SPECS
 from tests.unit.report_helpers import edited_spec, tiny_png
@@ -49,7 +50,7 @@ FIGURE_B1_FEATURES = [
 ]
 
 
-def fog_view(measured: dict[str, str] | None = None) -> Any:
+def fog_view(measured: dict[str, MeasuredValue] | None = None) -> Any:
     return datasheet_view(load_spec(SPECS / "fog-geo-3axis.yaml"), measured)
 
 
@@ -109,21 +110,25 @@ def test_a_spec_without_product_still_gives_a_sheet(tmp_path: Path) -> None:
 
 
 def test_measured_values_stand_beside_the_specified_ones() -> None:
-    view = fog_view({"GYR-NOISE-050": "0.0021 deg/sqrt(h)", "GYR-START-010": "3.2 s"})
+    arw = MeasuredValue("0.0021 deg/sqrt(h)", "C", "compliant")
+    start_up = MeasuredValue("", "NV", "not verified")
+    view = fog_view({"GYR-NOISE-050": arw, "GYR-START-010": start_up})
     rows = {row.requirement_id: row for group in view.groups for row in group.rows}
     assert view.has_measured
-    assert rows["GYR-NOISE-050"].measured == "0.0021 deg/sqrt(h)"
-    assert rows["GYR-NOISE-070"].measured == ""
+    assert rows["GYR-NOISE-050"].measured == arw
+    assert rows["GYR-NOISE-070"].measured is None
     start = {entry.label: entry.lines for entry in view.features}["Start-up and warm-up time"]
-    assert any(line.endswith("; measured: 3.2 s") for line in start)
+    assert any(line.endswith("; measured: not verified") for line in start)
     html = render_html("datasheet.html.j2", view)
-    assert '<th scope="col">Measured</th>' in html and "0.0021 deg/sqrt(h)" in html
+    assert '<th scope="col">Measured</th>' in html
+    assert '0.0021 deg/sqrt(h) <span class="verdict verdict-C" title="compliant">C</span>' in html
+    assert render_pdf("datasheet.typ", view).startswith(b"%PDF-")
     assert '<th scope="col">Measured</th>' not in render_html("datasheet.html.j2", fog_view())
 
 
 def test_measured_values_for_unknown_requirements_are_refused() -> None:
     with pytest.raises(UsageError, match="NOPE-1"):
-        fog_view({"NOPE-1": "1 s"})
+        fog_view({"NOPE-1": MeasuredValue("1 s", "C", "compliant")})
 
 
 def test_the_photograph_is_embedded_in_html_and_pdf(tmp_path: Path) -> None:
