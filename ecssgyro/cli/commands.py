@@ -13,6 +13,7 @@ from ecssgyro.cli import (
     init,
     misalignment,
     noise,
+    report,
     reqif,
     scale_factor,
     schema,
@@ -34,4 +35,5 @@ MODULES: list[ModuleType] = [
     scale_factor,
     misalignment,
     aa_filter,
+    report,
 ]

@@ -1,0 +1,410 @@
+"""The compliance matrix as a view: one row per clause, the VCD, traceability, open items.
+
+Built from the results JSON alone (it carries the spec's and the campaign's identities), so a
+supplier can hand the matrix on without the test data. Every cell is ready-to-print text: the
+renderers (HTML, PDF, XLSX, CSV, Markdown) only lay it out.
+
+The VCD view follows ECSS-E-ST-10-02: per requirement the verification methods, whether it
+complies (yes, partial, no) and whether its close-out is open or closed.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+
+from ecssgyro import __version__
+from ecssgyro.report.plots import Figure, figures_of
+from ecssgyro.report.views import Entry, Header
+from ecssgyro.standard import catalogue
+from ecssgyro.standard.model import Catalogue
+from ecssgyro.verify.results import (
+    VERDICT_ABBREVIATIONS,
+    VERDICT_ORDER,
+    ClauseStatus,
+    RequirementResult,
+    Results,
+)
+
+#: Verdicts that leave something to do: the open items of the summary.
+OPEN_VERDICTS = ("non-compliant", "partially-compliant", "not-verified", "to-be-specified")
+
+#: ECSS-E-ST-10-02 compliance word of each verdict ("-" while there is no verdict yet).
+COMPLIANCE = {
+    "compliant": "yes",
+    "partially-compliant": "partial",
+    "non-compliant": "no",
+    "not-applicable": "n/a",
+    "not-verified": "-",
+    "to-be-specified": "-",
+}
+
+NO_REQUIREMENT = "no-requirement"
+NO_REQUIREMENT_ABBREVIATION = "-"
+
+TAILORING_TEXT = {
+    "applicable": "applicable",
+    "modified": "applicable with modification",
+    "not-applicable": "not applicable",
+}
+
+METHOD_TEXT = {
+    "test": "T",
+    "analysis": "A",
+    "review-of-design": "R",
+    "inspection": "I",
+}
+
+
+def verdict_abbreviation(status: str) -> str:
+    """``compliant`` -> ``C``; a clause with no requirement prints ``-``."""
+    return VERDICT_ABBREVIATIONS.get(status, NO_REQUIREMENT_ABBREVIATION)
+
+
+def verdict_css(status: str) -> str:
+    """The CSS class that colours a verdict: ``v-c``, ``v-nc``, ... ``v-none``."""
+    abbreviation = VERDICT_ABBREVIATIONS.get(status)
+    return f"v-{abbreviation.lower()}" if abbreviation else "v-none"
+
+
+def short_sha(digest: str) -> str:
+    """The first 12 hex digits of a SHA-256: enough to tell files apart, short enough to read."""
+    return digest[:12]
+
+
+def short_path(path: str) -> str:
+    """The last two parts of a record path (unit folder and file), for narrow cells."""
+    return "/".join(path.replace("\\", "/").split("/")[-2:])
+
+
+def group_of(section: str) -> str:
+    """The clause group a section belongs to in the filters: ``5.4.2.2.2`` -> ``5.4.2``.
+
+    Chapter 4 and the first sections of 5 group by two levels, the metrics of 5.4 by three,
+    and Annex A is one group.
+    """
+    if section.startswith("A"):
+        return "A"
+    parts = section.split(".")
+    depth = 3 if parts[:2] == ["5", "4"] else 2
+    return ".".join(parts[:depth])
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """A record (file and short SHA-256) or a document (reference and issue) behind a verdict."""
+
+    kind: str
+    name: str
+    short_name: str
+    reference: str
+    detail: str
+
+    @property
+    def text(self) -> str:
+        return f"{self.name} [{self.reference}]"
+
+
+@dataclass(frozen=True)
+class RequirementRow:
+    """One requirement with its verdict, values and evidence, as text."""
+
+    id: str
+    title: str
+    clause: str
+    clause_title: str
+    clause_known: bool
+    metric: str
+    methods: str
+    methods_short: str
+    verdict: str
+    abbreviation: str
+    css: str
+    measured: str
+    limit: str
+    margin: str
+    margin_percent: float | None
+    statistics: str
+    justification: str
+    evidence: tuple[Evidence, ...]
+    compliance: str
+    close_out: str
+
+    @property
+    def evidence_text(self) -> str:
+        return "; ".join(item.text for item in self.evidence)
+
+
+@dataclass(frozen=True)
+class ClauseRow:
+    """One clause of the standard with its tailoring, status and the requirements tracing to it."""
+
+    id: str
+    group: str
+    title: str
+    actor: str
+    tailoring: str
+    note: str
+    status: str
+    abbreviation: str
+    css: str
+    customer_specifies: bool
+    uncovered: bool
+    requirements: tuple[RequirementRow, ...]
+
+    @property
+    def verdicts(self) -> str:
+        """Every verdict shown in the row (for the HTML filter), space separated."""
+        shown = {self.abbreviation, *(r.abbreviation for r in self.requirements)}
+        return " ".join(sorted(shown))
+
+
+@dataclass(frozen=True)
+class Group:
+    """A clause group of the filter: ``5.4.3`` Noise."""
+
+    key: str
+    heading: str
+    clauses: int
+
+
+@dataclass(frozen=True)
+class Count:
+    """How many requirements (or clauses) have one verdict."""
+
+    verdict: str
+    abbreviation: str
+    css: str
+    count: int
+
+
+@dataclass(frozen=True)
+class MatrixView:
+    """Everything the compliance matrix shows, in the order it shows it."""
+
+    header: Header
+    sources: tuple[Entry, ...]
+    counts: tuple[Count, ...]
+    clause_counts: tuple[Count, ...]
+    open_items: tuple[RequirementRow, ...]
+    clauses: tuple[ClauseRow, ...]
+    groups: tuple[Group, ...]
+    requirements: tuple[RequirementRow, ...]
+    orphans: tuple[RequirementRow, ...]
+    uncovered: tuple[ClauseRow, ...]
+    figures: tuple[Figure, ...]
+    legend: tuple[Entry, ...]
+
+    @property
+    def total(self) -> int:
+        return len(self.requirements)
+
+
+def _measured_text(result: RequirementResult) -> str:
+    measured = result.measured
+    if measured is None:
+        return "-"
+    text = measured.text
+    if measured.uncertainty_text:
+        text += f" ± {measured.uncertainty_text}"
+    if result.worst_unit:
+        text += f" ({result.worst_unit})"
+    return text
+
+
+def _limit_text(result: RequirementResult) -> str:
+    if result.limit is None:
+        return "-"
+    sign = "≥" if result.bound == "lower" else "≤"
+    return f"{sign} {result.limit}"
+
+
+def _margin_text(result: RequirementResult) -> str:
+    if result.margin is None:
+        return "-"
+    if result.margin_percent is None:
+        return result.margin.text
+    return f"{result.margin.text} ({result.margin_percent:+.0f} %)"
+
+
+def _statistics_text(result: RequirementResult) -> str:
+    parts = [result.performance_type, result.statistical_interpretation]
+    if result.confidence_level is not None:
+        parts.append(f"{100 * result.confidence_level:g} % confidence")
+    if result.eol_allowance is not None:
+        parts.append(f"EOL allowance {result.eol_allowance.text}")
+    return ", ".join(part for part in parts if part)
+
+
+def _evidence(result: RequirementResult) -> tuple[Evidence, ...]:
+    records = [
+        Evidence(
+            kind="record",
+            name=record.file,
+            short_name=short_path(record.file),
+            reference=short_sha(record.sha256),
+            detail=f"{record.unit}, {record.role}: {record.kernel}",
+        )
+        for record in result.records
+    ]
+    documents = [
+        Evidence(
+            kind="document",
+            name=document.document,
+            short_name=document.document,
+            reference=f"issue {document.issue}",
+            detail=f"{document.method} by {document.responsible}"
+            + (f": {document.declared}" if document.declared else ""),
+        )
+        for document in result.documents
+    ]
+    return (*records, *documents)
+
+
+def requirement_row(result: RequirementResult, standard: Catalogue) -> RequirementRow:
+    """The text of one requirement result."""
+    clause = standard.get(result.clause)
+    return RequirementRow(
+        id=result.id,
+        title=result.title,
+        clause=result.clause,
+        clause_title=clause.title if clause is not None else "not a clause of the standard",
+        clause_known=clause is not None,
+        metric=result.metric,
+        methods=", ".join(result.methods) or "-",
+        methods_short="/".join(METHOD_TEXT.get(m, m) for m in result.methods) or "-",
+        verdict=result.verdict,
+        abbreviation=verdict_abbreviation(result.verdict),
+        css=verdict_css(result.verdict),
+        measured=_measured_text(result),
+        limit=_limit_text(result),
+        margin=_margin_text(result),
+        margin_percent=result.margin_percent,
+        statistics=_statistics_text(result),
+        justification=result.justification,
+        evidence=_evidence(result),
+        compliance=COMPLIANCE[result.verdict],
+        close_out="closed" if result.verdict in ("compliant", "not-applicable") else "open",
+    )
+
+
+def _clause_row(
+    status: ClauseStatus, rows: dict[str, RequirementRow], standard: Catalogue
+) -> ClauseRow:
+    clause = standard.get(status.id)
+    customer = clause.customer_specifies if clause is not None else False
+    section = clause.section if clause is not None else status.id
+    tracing = tuple(rows[r] for r in status.requirements if r in rows)
+    return ClauseRow(
+        id=status.id,
+        group=group_of(section),
+        title=status.title,
+        actor=status.actor,
+        tailoring=TAILORING_TEXT[status.tailoring],
+        note=status.note or "",
+        status=status.status,
+        abbreviation=verdict_abbreviation(status.status),
+        css=verdict_css(status.status),
+        customer_specifies=customer,
+        uncovered=customer and not tracing and status.tailoring != "not-applicable",
+        requirements=tracing,
+    )
+
+
+def _counts(verdicts: list[str], order: tuple[str, ...]) -> tuple[Count, ...]:
+    counted = Counter(verdicts)
+    return tuple(
+        Count(verdict, verdict_abbreviation(verdict), verdict_css(verdict), counted[verdict])
+        for verdict in order
+    )
+
+
+def _groups(clauses: tuple[ClauseRow, ...], standard: Catalogue) -> tuple[Group, ...]:
+    counted = Counter(row.group for row in clauses)
+    groups = []
+    for key in dict.fromkeys(row.group for row in clauses):
+        try:
+            heading = standard.heading(key)
+        except KeyError:
+            heading = key
+        groups.append(Group(key, heading, counted[key]))
+    return tuple(groups)
+
+
+def _header(results: Results) -> Header:
+    return Header(
+        document_id=results.spec.id or results.spec.path,
+        issue=results.spec.issue or "-",
+        title="",
+        customer="",
+        date="",
+        report_title="Compliance matrix",
+        generator=f"ecssgyro {__version__}",
+    )
+
+
+def _sources(results: Results) -> tuple[Entry, ...]:
+    spec, campaign = results.spec, results.campaign
+    return (
+        Entry("Standard", (results.standard,)),
+        Entry(
+            "Specification",
+            (
+                f"{spec.id or spec.path} issue {spec.issue or '-'}",
+                f"{spec.path} [{short_sha(spec.sha256)}]",
+            ),
+        ),
+        Entry(
+            "Test campaign",
+            (campaign.id or campaign.path, f"{campaign.path} [{short_sha(campaign.sha256)}]"),
+        ),
+        Entry("Verified by", (results.tool,)),
+    )
+
+
+LEGEND: tuple[Entry, ...] = (
+    Entry(
+        "Verdicts",
+        (
+            "C compliant, PC partially compliant, NC non-compliant, NA not applicable "
+            "(tailored out), NV not verified (no evidence yet), TBS to be specified "
+            "(a customer value left open), - no requirement traces to the clause",
+        ),
+    ),
+    Entry("Methods", ("T test, A analysis, R review of design, I inspection (ECSS-E-ST-10-02)",)),
+    Entry(
+        "Evidence",
+        ("record files with the first 12 hex digits of their SHA-256; documents with issue",),
+    ),
+)
+
+
+def matrix_view(results: Results, standard: Catalogue | None = None) -> MatrixView:
+    """The compliance matrix of a verification."""
+    standard = standard or catalogue()
+    rows = {r.id: requirement_row(r, standard) for r in results.requirements}
+    requirements = tuple(rows.values())
+    clauses = tuple(_clause_row(status, rows, standard) for status in results.clauses)
+    known = {row.id for row in clauses}
+    orphans = tuple(r for r in requirements if r.clause not in known or not r.clause_known)
+    return MatrixView(
+        header=_header(results),
+        sources=_sources(results),
+        counts=_counts([r.verdict for r in results.requirements], VERDICT_ORDER),
+        clause_counts=_counts(
+            [c.status for c in results.clauses], (*VERDICT_ORDER, NO_REQUIREMENT)
+        ),
+        open_items=tuple(
+            sorted(
+                (r for r in requirements if r.verdict in OPEN_VERDICTS),
+                key=lambda r: OPEN_VERDICTS.index(r.verdict),
+            )
+        ),
+        clauses=clauses,
+        groups=_groups(clauses, standard),
+        requirements=requirements,
+        orphans=orphans,
+        uncovered=tuple(c for c in clauses if c.uncovered),
+        figures=figures_of(results),
+        legend=LEGEND,
+    )

@@ -1,0 +1,218 @@
+"""Plots of the results: Allan deviation against its template (5.4.3.2a), scale factor
+non-linearity against input rate (5.4.4.2.1), drawn with matplotlib's Agg-free SVG canvas.
+
+The plot data of a requirement arrive in SI (rad/s, s, fractions) and are drawn in the units
+engineers read: deg/h, deg/s, ppm. The same results give the same SVG bytes: the hash salt of
+the clip-path ids is fixed and no date is written. A plot kind this module does not know, or
+data it cannot draw, gives no figure rather than a failed report.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import re
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import PurePosixPath
+from typing import Any
+
+import matplotlib
+from cycler import cycler
+from matplotlib.figure import Figure as MplFigure
+
+from ecssgyro.report.views import Image
+from ecssgyro.verify.results import RequirementResult, Results
+
+RAD_PER_S_IN_DEG_PER_H = 180.0 / math.pi * 3600.0
+RAD_PER_S_IN_DEG_PER_S = 180.0 / math.pi
+PPM = 1e6
+
+#: Fixed settings that make the SVG bytes depend on the data only.
+STYLE: dict[Any, Any] = {
+    "svg.hashsalt": "ecssgyro",
+    "svg.fonttype": "path",
+    "font.family": "DejaVu Sans",
+    "font.size": 9.0,
+    "axes.grid": True,
+    "grid.alpha": 0.35,
+    "axes.prop_cycle": cycler(
+        color=["#1f4e79", "#2e8b57", "#c27c0e", "#7b3294", "#0f7c8c", "#8c564b", "#4d4d4d"]
+    ),
+    "path.simplify": False,
+}
+TEMPLATE_COLOUR = "#c0392b"
+_XML_PROLOGUE = re.compile(r"^.*?(?=<svg)", re.DOTALL)
+_XML_COMMENT = re.compile(r"<!--.*?-->\s*", re.DOTALL)
+
+
+@dataclass(frozen=True)
+class Figure:
+    """One plot of a requirement: an SVG image and the words around it."""
+
+    requirement_id: str
+    title: str
+    caption: str
+    image: Image
+
+    @property
+    def svg(self) -> str:
+        """The SVG element alone, ready to sit inline in HTML (no XML prologue, no comments)."""
+        text = self.image.data.decode("utf-8")
+        return _XML_COMMENT.sub("", _XML_PROLOGUE.sub("", text, count=1))
+
+
+def plain_label(text: str) -> str:
+    """Text drawn as is: no mathtext from ``$``, no legend entry hidden by a leading ``_``."""
+    text = text.replace("$", r"\$")
+    return f" {text}" if text.startswith("_") else text
+
+
+def _svg_bytes(figure: MplFigure) -> bytes:
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="svg", metadata={"Date": None, "Creator": None})
+    return buffer.getvalue()
+
+
+def _record_label(unit: str, file: str) -> str:
+    return plain_label(f"{unit} {PurePosixPath(file).stem}")
+
+
+def _floats(values: Sequence[Any]) -> list[float]:
+    return [float(value) for value in values]
+
+
+def adev_figure(result: RequirementResult, plot: dict[str, Any]) -> MplFigure:
+    """ADEV of each record with its confidence band and fitted model, and the template."""
+    figure = MplFigure(figsize=(7.0, 4.2), dpi=100)
+    axes = figure.add_subplot()
+    for curve in plot["curves"]:
+        tau = _floats(curve["tau"])
+        adev = [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(curve["adev"])]
+        (line,) = axes.plot(tau, adev, lw=1.2, label=_record_label(curve["unit"], curve["file"]))
+        colour = line.get_color()
+        low, high = curve.get("low"), curve.get("high")
+        if low and high:
+            axes.fill_between(
+                tau,
+                [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(low)],
+                [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(high)],
+                color=colour,
+                alpha=0.15,
+                lw=0,
+            )
+        if curve.get("model"):
+            model = [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(curve["model"])]
+            axes.plot(tau, model, lw=0.9, ls="--", color=colour)
+    template_tau = _floats(plot.get("template_tau") or [])
+    if template_tau:
+        template = [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(plot["template_adev"])]
+        axes.plot(
+            template_tau,
+            template,
+            color=TEMPLATE_COLOUR,
+            lw=2.0,
+            marker="o",
+            ms=4,
+            label="template (limit)",
+        )
+    axes.plot([], [], color="#555555", ls="--", lw=0.9, label="fitted noise model")
+    axes.fill_between([], [], [], color="#555555", alpha=0.15, lw=0, label="confidence band")
+    axes.set_xscale("log")
+    axes.set_yscale("log")
+    axes.set_xlabel("averaging time τ [s]")
+    axes.set_ylabel("Allan deviation [deg/h]")
+    axes.grid(True, which="minor", alpha=0.15)
+    axes.legend(fontsize=7, loc="best", ncols=2)
+    figure.tight_layout()
+    return figure
+
+
+def non_linearity_figure(result: RequirementResult, plot: dict[str, Any]) -> MplFigure:
+    """Scale factor non-linearity of each unit and axis against the input rate, with the limit."""
+    figure = MplFigure(figsize=(7.0, 3.6), dpi=100)
+    axes = figure.add_subplot()
+    for series in plot["series"]:
+        points = sorted(
+            zip(_floats(series["rates"]), _floats(series["non_linearity"]), strict=True)
+        )
+        axes.plot(
+            [rate * RAD_PER_S_IN_DEG_PER_S for rate, _ in points],
+            [value * PPM for _, value in points],
+            marker="o",
+            ms=4,
+            lw=1.0,
+            label=plain_label(f"{series['unit']} {series['axis']}"),
+        )
+    if result.limit_si is not None and result.metric == "scale-factor.non-linearity":
+        limit = result.limit_si * PPM
+        axes.axhline(limit, color=TEMPLATE_COLOUR, lw=1.6, label="limit")
+        axes.axhline(-limit, color=TEMPLATE_COLOUR, lw=1.6)
+    axes.axhline(0.0, color="#333333", lw=0.6)
+    axes.set_xlabel("input rate [deg/s]")
+    axes.set_ylabel("non-linearity [ppm]")
+    axes.legend(fontsize=7, loc="best")
+    figure.tight_layout()
+    return figure
+
+
+_DRAWERS: dict[str, tuple[Callable[[RequirementResult, dict[str, Any]], MplFigure], str]] = {
+    "adev": (
+        adev_figure,
+        "Allan deviation of each record (solid) with its confidence band (shaded) and fitted "
+        "noise model (dashed), against the template (red).",
+    ),
+    "non-linearity": (
+        non_linearity_figure,
+        "Scale factor non-linearity of each unit and axis against the input rate; the red "
+        "lines are the limit.",
+    ),
+}
+
+
+def figure_of(result: RequirementResult) -> Figure | None:
+    """The figure of one requirement, or None when it has no plot this module can draw."""
+    plot = result.plot
+    if not isinstance(plot, dict) or plot.get("kind") not in _DRAWERS:
+        return None
+    draw, caption = _DRAWERS[plot["kind"]]
+    with matplotlib.rc_context(STYLE):
+        try:
+            figure = draw(result, plot)
+        except (KeyError, TypeError, ValueError):
+            return None
+        data = _svg_bytes(figure)
+    return Figure(
+        requirement_id=result.id,
+        title=result.title,
+        caption=caption,
+        image=Image(
+            name=f"plot-{_file_safe(result.id)}.svg", media_type="image/svg+xml", data=data
+        ),
+    )
+
+
+def _file_safe(text: str) -> str:
+    """A file name part made of the id's letters and digits (the id comes from the spec)."""
+    return re.sub(r"[^A-Za-z0-9_.-]", "_", text)[:80]
+
+
+def figures_of(results: Results) -> tuple[Figure, ...]:
+    """The figures of every requirement that has plot data, in the results' order."""
+    figures = []
+    seen: set[str] = set()
+    for result in results.requirements:
+        figure = figure_of(result)
+        if figure is None:
+            continue
+        name = figure.image.name
+        index = 2
+        while name in seen:
+            name = f"{figure.image.name[:-4]}-{index}.svg"
+            index += 1
+        seen.add(name)
+        if name != figure.image.name:
+            image = Image(name=name, media_type=figure.image.media_type, data=figure.image.data)
+            figure = Figure(figure.requirement_id, figure.title, figure.caption, image)
+        figures.append(figure)
+    return tuple(figures)

@@ -1,0 +1,114 @@
+"""CSV and XLSX writers of the matrix tables, safe against spreadsheet formula injection.
+
+Text from a spec or a campaign that starts with ``=``, ``+``, ``-``, ``@`` (or a tab or a
+carriage return) would run as a formula when the file is opened in a spreadsheet. In CSV,
+which carries no cell types, such text gets a leading apostrophe (the OWASP advice); in XLSX
+the cell is stored as a string with the quote-prefix style, so it shows the text unchanged
+and never evaluates.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime as dt
+import io
+from collections.abc import Sequence
+from typing import Any
+
+from openpyxl import Workbook
+from openpyxl.styles import Alignment, Font, PatternFill
+from openpyxl.utils import get_column_letter
+
+from ecssgyro.report.tables import Cell, Table
+
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+#: Fill colours of the verdict cells (light, so that black text stays legible in print).
+VERDICT_FILLS = {
+    "C": "C6EFCE",
+    "PC": "FFE699",
+    "NC": "F4B6B6",
+    "NA": "E7E6E6",
+    "NV": "DDEBF7",
+    "TBS": "E4D7F5",
+}
+HEADER_FILL = "1F4E79"
+WORKBOOK_DATE = dt.datetime(2000, 1, 1)
+
+
+def is_formula_like(text: str) -> bool:
+    """Whether a spreadsheet would take this text for a formula."""
+    return text.startswith(FORMULA_STARTS)
+
+
+def csv_cell(cell: Cell) -> str:
+    """A cell as CSV text: numbers as written, formula-like text behind an apostrophe."""
+    if cell is None:
+        return ""
+    if isinstance(cell, int | float):
+        return f"{cell:g}" if isinstance(cell, float) else str(cell)
+    return f"'{cell}" if is_formula_like(cell) else cell
+
+
+def render_csv(table: Table) -> str:
+    """The table as CSV (comma separated, quoted where needed, a header row), one string."""
+    buffer = io.StringIO(newline="")
+    writer = csv.writer(buffer, lineterminator="\r\n")
+    writer.writerow([csv_cell(name) for name in table.header])
+    for row in table.rows:
+        writer.writerow([csv_cell(cell) for cell in row])
+    return buffer.getvalue()
+
+
+def render_xlsx(tables: Sequence[Table]) -> bytes:
+    """A workbook with one sheet per table: bold frozen header, autofilter, verdict colours."""
+    workbook = Workbook()
+    workbook.remove(workbook.active)
+    workbook.properties.creator = "ecssgyro"
+    workbook.properties.created = WORKBOOK_DATE
+    workbook.properties.modified = WORKBOOK_DATE
+    for table in tables:
+        _write_sheet(workbook, table)
+    buffer = io.BytesIO()
+    workbook.save(buffer)
+    return buffer.getvalue()
+
+
+def _write_sheet(workbook: Workbook, table: Table) -> None:
+    sheet = workbook.create_sheet(title=table.name[:31])
+    header_font = Font(bold=True, color="FFFFFF")
+    header_fill = PatternFill("solid", fgColor=HEADER_FILL)
+    for column, spec in enumerate(table.columns, start=1):
+        cell = sheet.cell(row=1, column=column)
+        _set_text(cell, spec.name)
+        cell.font = header_font
+        cell.fill = header_fill
+        cell.alignment = Alignment(wrap_text=True, vertical="top")
+        sheet.column_dimensions[get_column_letter(column)].width = spec.width
+    verdict_column = table.header.index("Verdict") if "Verdict" in table.header else None
+    for row_number, row in enumerate(table.rows, start=2):
+        for column, value in enumerate(row, start=1):
+            cell = sheet.cell(row=row_number, column=column)
+            if isinstance(value, str):
+                _set_text(cell, value)
+            elif value is not None:
+                cell.value = value
+            cell.alignment = Alignment(wrap_text=table.columns[column - 1].wrap, vertical="top")
+        if verdict_column is not None:
+            verdict = row[verdict_column]
+            fill = VERDICT_FILLS.get(verdict) if isinstance(verdict, str) else None
+            if fill is not None:
+                sheet.cell(row=row_number, column=verdict_column + 1).fill = PatternFill(
+                    "solid", fgColor=fill
+                )
+    sheet.freeze_panes = "A2"
+    last = get_column_letter(len(table.columns))
+    sheet.auto_filter.ref = f"A1:{last}{max(1, len(table.rows) + 1)}"
+
+
+def _set_text(cell: Any, text: str) -> None:
+    """Store text as a string cell; formula-like text keeps its characters and never runs."""
+    cell.value = text
+    cell.data_type = "s"
+    if is_formula_like(text):
+        cell.quotePrefix = True

@@ -1,0 +1,242 @@
+"""The compliance matrix as plain tables (columns and rows of text) for CSV, XLSX and Markdown.
+
+Three tables: the matrix (clause, tailoring, requirement, method, measured, limit, margin,
+verdict, justification, evidence), the VCD of ECSS-E-ST-10-02 (per requirement: methods,
+compliance, close-out) and the traceability (clause -> requirement -> method -> evidence ->
+verdict, with the requirements that trace to no clause and the customer-specified clauses
+that no requirement covers flagged).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ecssgyro.report.matrix import ClauseRow, MatrixView, RequirementRow
+
+#: A cell: text, a number (a count, the margin in percent) or empty.
+Cell = str | int | float | None
+
+FLAG_ORPHAN = "requirement traces to no clause of the standard"
+FLAG_UNCOVERED = "customer-specified clause with no requirement"
+
+
+@dataclass(frozen=True)
+class Column:
+    """A column: its heading and a width in characters (a hint for XLSX)."""
+
+    name: str
+    width: int = 14
+    wrap: bool = False
+
+
+@dataclass(frozen=True)
+class Table:
+    """A named table: the sheet of an XLSX workbook, a CSV file or a Markdown section."""
+
+    name: str
+    title: str
+    columns: tuple[Column, ...]
+    rows: tuple[tuple[Cell, ...], ...]
+
+    @property
+    def header(self) -> tuple[str, ...]:
+        return tuple(column.name for column in self.columns)
+
+    def column_index(self, name: str) -> int:
+        return self.header.index(name)
+
+
+#: The values of a requirement, shared by the matrix and the requirement list.
+_VALUE_COLUMNS = (
+    Column("Method", 16),
+    Column("Measured", 24, wrap=True),
+    Column("Limit", 18, wrap=True),
+    Column("Margin", 20, wrap=True),
+    Column("Margin [%]", 10),
+)
+_VERDICT_COLUMNS = (
+    Column("Verdict", 8),
+    Column("Justification", 60, wrap=True),
+    Column("Evidence", 60, wrap=True),
+)
+
+MATRIX_COLUMNS = (
+    Column("Clause", 11),
+    Column("Clause title", 34, wrap=True),
+    Column("Tailoring", 14, wrap=True),
+    Column("Clause status", 9),
+    Column("Requirement", 15),
+    Column("Requirement title", 34, wrap=True),
+    *_VALUE_COLUMNS,
+    *_VERDICT_COLUMNS,
+)
+
+REQUIREMENT_COLUMNS = (
+    Column("Requirement", 15),
+    Column("Title", 34, wrap=True),
+    Column("Clause", 11),
+    *_VALUE_COLUMNS,
+    Column("Statistics", 28, wrap=True),
+    *_VERDICT_COLUMNS,
+)
+
+VCD_COLUMNS = (
+    Column("Requirement", 15),
+    Column("Title", 34, wrap=True),
+    Column("Clause", 11),
+    Column("Test", 6),
+    Column("Analysis", 8),
+    Column("Review of design", 8),
+    Column("Inspection", 8),
+    Column("Compliance", 11),
+    Column("Close-out", 10),
+    Column("Verdict", 8),
+    Column("Evidence", 50, wrap=True),
+    Column("Remark", 60, wrap=True),
+)
+
+TRACE_COLUMNS = (
+    Column("Clause", 11),
+    Column("Clause title", 34, wrap=True),
+    Column("Customer specifies", 10),
+    Column("Requirement", 15),
+    Column("Method", 16),
+    Column("Evidence", 44, wrap=True),
+    Column("Reference", 14),
+    Column("Verdict", 8),
+    Column("Flag", 36, wrap=True),
+)
+
+
+def _blank(text: str) -> str:
+    """A missing value ("-" in the HTML and PDF) is an empty cell in a spreadsheet."""
+    return "" if text == "-" else text
+
+
+def _requirement_cells(row: RequirementRow) -> tuple[Cell, ...]:
+    return (
+        row.id,
+        row.title,
+        _blank(row.methods),
+        _blank(row.measured),
+        _blank(row.limit),
+        _blank(row.margin),
+        None if row.margin_percent is None else round(row.margin_percent, 1),
+        row.abbreviation,
+        row.justification,
+        row.evidence_text,
+    )
+
+
+def _clause_cells(clause: ClauseRow) -> tuple[Cell, ...]:
+    tailoring = clause.tailoring + (f": {clause.note}" if clause.note else "")
+    return (clause.id, clause.title, tailoring, clause.abbreviation)
+
+
+def matrix_table(view: MatrixView) -> Table:
+    """One row per clause, repeated for each requirement tracing to it."""
+    rows: list[tuple[Cell, ...]] = []
+    for clause in view.clauses:
+        if not clause.requirements:
+            empty: tuple[Cell, ...] = ("",) * 10
+            rows.append((*_clause_cells(clause), *empty))
+        for requirement in clause.requirements:
+            rows.append((*_clause_cells(clause), *_requirement_cells(requirement)))
+    for orphan in view.orphans:
+        rows.append((orphan.clause, FLAG_ORPHAN, "", "", *_requirement_cells(orphan)))
+    return Table("Matrix", "Compliance matrix", MATRIX_COLUMNS, tuple(rows))
+
+
+def requirements_table(view: MatrixView) -> Table:
+    """One row per requirement (the CSV export): its clause, values, verdict and evidence."""
+    rows = []
+    for row in view.requirements:
+        cells = _requirement_cells(row)
+        rows.append((cells[0], cells[1], row.clause, *cells[2:7], row.statistics, *cells[7:]))
+    return Table("Requirements", "Requirements", REQUIREMENT_COLUMNS, tuple(rows))
+
+
+def _mark(row: RequirementRow, method: str) -> str:
+    return "x" if method in row.methods.split(", ") else ""
+
+
+def vcd_table(view: MatrixView) -> Table:
+    """The verification control document: methods, compliance and close-out per requirement."""
+    rows = tuple(
+        (
+            row.id,
+            row.title,
+            row.clause,
+            _mark(row, "test"),
+            _mark(row, "analysis"),
+            _mark(row, "review-of-design"),
+            _mark(row, "inspection"),
+            row.compliance,
+            row.close_out,
+            row.abbreviation,
+            row.evidence_text,
+            row.justification,
+        )
+        for row in view.requirements
+    )
+    return Table("VCD", "Verification control document", VCD_COLUMNS, rows)
+
+
+def traceability_table(view: MatrixView) -> Table:
+    """Clause -> requirement -> method -> evidence -> verdict, one row per piece of evidence."""
+    rows: list[tuple[Cell, ...]] = []
+    for clause in view.clauses:
+        customer = "yes" if clause.customer_specifies else ""
+        if clause.uncovered:
+            rows.append((clause.id, clause.title, customer, "", "", "", "", "", FLAG_UNCOVERED))
+        for requirement in clause.requirements:
+            rows.extend(_trace_rows(clause.id, clause.title, customer, requirement, ""))
+    for orphan in view.orphans:
+        rows.extend(_trace_rows(orphan.clause, "", "", orphan, FLAG_ORPHAN))
+    return Table("Traceability", "Traceability", TRACE_COLUMNS, tuple(rows))
+
+
+def _trace_rows(
+    clause: str, title: str, customer: str, requirement: RequirementRow, flag: str
+) -> list[tuple[Cell, ...]]:
+    head = (clause, title, customer, requirement.id, requirement.methods)
+    if not requirement.evidence:
+        return [(*head, "no evidence", "", requirement.abbreviation, flag)]
+    return [
+        (*head, item.name, item.reference, requirement.abbreviation, flag)
+        for item in requirement.evidence
+    ]
+
+
+def summary_table(view: MatrixView) -> Table:
+    """Number of requirements and of clauses per verdict."""
+    by_clause = {count.verdict: count.count for count in view.clause_counts}
+    rows = tuple(
+        (count.abbreviation, count.verdict, count.count, by_clause[count.verdict])
+        for count in view.counts
+    )
+    no_requirement = next(c for c in view.clause_counts if c.verdict == "no-requirement")
+    rows += (("-", "no requirement", 0, no_requirement.count),)
+    columns = (
+        Column("Verdict", 8),
+        Column("Meaning", 22),
+        Column("Requirements", 13),
+        Column("Clauses", 10),
+    )
+    return Table("Summary", "Summary", columns, rows)
+
+
+def open_items_table(view: MatrixView) -> Table:
+    """The requirements still open (NC, PC, NV, TBS) and why."""
+    rows = tuple(
+        (row.abbreviation, row.id, row.title, row.clause, row.justification)
+        for row in view.open_items
+    )
+    columns = (
+        Column("Verdict", 8),
+        Column("Requirement", 15),
+        Column("Title", 34, wrap=True),
+        Column("Clause", 11),
+        Column("Why", 80, wrap=True),
+    )
+    return Table("Open items", "Open items", columns, rows)

@@ -1,0 +1,160 @@
+// The compliance matrix (MatrixView, ecssgyro/report/matrix.py), A4 landscape. The view
+// arrives as JSON in sys.inputs.data: every string in it is printed as text, never as markup.
+#import "report.typ": report
+#let data = json(bytes(sys.inputs.data))
+#show: report.with(data.header)
+#set page(flipped: true, margin: (x: 12mm, top: 20mm, bottom: 16mm))
+#set text(size: 8pt)
+
+#let fills = (
+  "C": rgb("#d4edda"), "PC": rgb("#fff0c2"), "NC": rgb("#f8d0d0"),
+  "NA": rgb("#eceff1"), "NV": rgb("#dbe8f6"), "TBS": rgb("#eadff7"),
+)
+#let inks = (
+  "C": rgb("#155724"), "PC": rgb("#7a5200"), "NC": rgb("#8b0000"),
+  "NA": rgb("#4a545e"), "NV": rgb("#1b3f66"), "TBS": rgb("#4b2a7a"),
+)
+#let badge(abbreviation) = box(
+  fill: fills.at(abbreviation, default: white),
+  stroke: 0.4pt + luma(170),
+  inset: (x: 2.5pt, y: 1.5pt),
+  radius: 1.5pt,
+  text(weight: "bold", fill: inks.at(abbreviation, default: luma(110)), abbreviation),
+)
+#let muted(body) = text(fill: luma(95), body)
+#let head(..cells) = table.header(..cells.pos().map(c => text(weight: "bold", c)))
+#let evidence(row) = if row.evidence.len() == 0 { muted[none] } else {
+  stack(dir: ttb, spacing: 2pt, ..row.evidence.map(item => text(6.5pt)[#item.short_name #muted(item.reference)]))
+}
+
+#text(8pt, fill: luma(90))[Compliance matrix]
+#v(-0.8em)
+= #data.header.document_id issue #data.header.issue
+#v(0.3em)
+
+#grid(
+  columns: (1fr, 1fr),
+  column-gutter: 8mm,
+  table(
+    columns: (28mm, 1fr),
+    stroke: none,
+    inset: (x: 0pt, y: 2pt),
+    ..data.sources.map(entry => ([*#entry.label*], stack(dir: ttb, spacing: 3pt, ..entry.lines.map(l => [#l])))).flatten(),
+  ),
+  [
+    *Requirements by verdict* (#data.requirements.len() requirements)
+    #v(0.2em)
+    #table(
+      columns: data.counts.len(),
+      align: center,
+      ..data.counts.map(c => [#badge(c.abbreviation) #c.verdict]),
+      ..data.counts.map(c => text(12pt, weight: "bold", str(c.count))),
+    )
+    *Clauses by status* (#data.clauses.len() clauses)
+    #v(0.2em)
+    #table(
+      columns: data.clause_counts.len(),
+      align: center,
+      ..data.clause_counts.map(c => [#badge(c.abbreviation)]),
+      ..data.clause_counts.map(c => str(c.count)),
+    )
+  ],
+)
+
+== Open items (#data.open_items.len())
+#if data.open_items.len() == 0 [No open items: every requirement is compliant or not applicable.] else {
+  table(
+    columns: (12mm, 30mm, 60mm, 20mm, 1fr),
+    head[Verdict][Requirement][Title][Clause][Why],
+    ..data.open_items.map(r => (badge(r.abbreviation), r.id, r.title, r.clause, text(7.5pt, r.justification))).flatten(),
+  )
+}
+
+#pagebreak()
+== Compliance matrix by clause
+#let matrix-columns = (52mm, 15mm, 31mm, 10mm, 25mm, 18mm, 22mm, 12mm, 1fr, 42mm)
+#table(
+  columns: matrix-columns,
+  head[Clause][Tailoring][Requirement][Meth.][Measured][Limit][Margin][Verd.][Justification][Evidence],
+  ..data.clauses.enumerate().map(((index, clause)) => {
+    let span = calc.max(clause.requirements.len(), 1)
+    let group-row = if index == 0 or data.clauses.at(index - 1).group != clause.group {
+      let group = data.groups.find(g => g.key == clause.group)
+      (table.cell(colspan: 10, fill: luma(232))[*#clause.group #group.heading*],)
+    } else { () }
+    let clause-cell = table.cell(rowspan: span)[
+      #badge(clause.abbreviation) *#clause.id* #clause.title
+      #muted(text(7pt, clause.actor))
+      #if clause.uncovered { box(fill: rgb("#fde7cf"), inset: 1.5pt, text(6.5pt, weight: "bold")[no requirement]) }
+    ]
+    let tailoring-cell = table.cell(rowspan: span)[#text(7pt, clause.tailoring) #if clause.note != "" { muted(text(7pt, clause.note)) }]
+    if clause.requirements.len() == 0 {
+      (..group-row, clause-cell, tailoring-cell, table.cell(colspan: 8, muted[no requirement traces to this clause]))
+    } else {
+      (..group-row, clause-cell, tailoring-cell, ..clause.requirements.enumerate().map(((i, r)) => (
+        [*#r.id* \ #r.title],
+        r.methods_short,
+        r.measured,
+        r.limit,
+        r.margin,
+        badge(r.abbreviation),
+        text(7pt, r.justification),
+        evidence(r),
+      )).flatten())
+    }
+  }).flatten(),
+)
+#text(7pt, fill: luma(90))[#for entry in data.legend [*#entry.label:* #entry.lines.join(" ") \ ]]
+
+#if data.figures.len() > 0 {
+  pagebreak()
+  [== Plots]
+  grid(
+    columns: (1fr, 1fr),
+    column-gutter: 6mm,
+    row-gutter: 5mm,
+    ..data.figures.map(f => block(breakable: false)[
+      #image(f.image.name, width: 100%)
+      #text(7.5pt)[*#f.requirement_id* #f.title. #f.caption]
+    ]),
+  )
+}
+
+#pagebreak()
+== Verification control document
+#table(
+  columns: (30mm, 60mm, 20mm, 7mm, 7mm, 7mm, 7mm, 18mm, 15mm, 12mm, 1fr),
+  head[Requirement][Title][Clause][T][A][R][I][Compliance][Close-out][Verdict][Evidence],
+  ..data.requirements.map(r => {
+    let methods = r.methods.split(", ")
+    (r.id, r.title, r.clause,
+     ..("test", "analysis", "review-of-design", "inspection").map(m => if m in methods [x] else []),
+     r.compliance, r.close_out, badge(r.abbreviation), evidence(r))
+  }).flatten(),
+)
+
+== Traceability: requirement to clause
+#table(
+  columns: (32mm, 70mm, 22mm, 1fr, 28mm, 12mm),
+  head[Requirement][Title][Clause][Clause title][Method][Verdict],
+  ..data.requirements.map(r => (
+    r.id, r.title, r.clause,
+    if r.clause_known [#r.clause_title] else { text(fill: rgb("#8b0000"), weight: "bold", r.clause_title) },
+    r.methods, badge(r.abbreviation),
+  )).flatten(),
+)
+
+=== Requirements that trace to no clause of the standard (#data.orphans.len())
+#if data.orphans.len() == 0 [None: every requirement traces to a clause of the standard.] else {
+  for r in data.orphans [- *#r.id* #r.title: clause #r.clause is not in the catalogue \ ]
+}
+
+=== Customer-specified clauses with no requirement (#data.uncovered.len())
+#muted[The spec may still fill some of them through its other fields; `ecssgyro check` judges that completeness.]
+#if data.uncovered.len() > 0 {
+  table(
+    columns: (24mm, 1fr, 20mm, 40mm),
+    head[Clause][Title][Group][Tailoring],
+    ..data.uncovered.map(c => (c.id, c.title, c.group, c.tailoring)).flatten(),
+  )
+}

@@ -1,0 +1,73 @@
+"""Plots of the results: drawn in the units engineers read, deterministic, never markup."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from ecssgyro.report.plots import adev_figure, figure_of, non_linearity_figure, plain_label
+from ecssgyro.units import from_si
+from ecssgyro.verify.results import RequirementResult
+from tests.unit.matrix_helpers import SCRIPT, make_results
+
+
+def _result(identifier: str, hostile: bool = False) -> RequirementResult:
+    return make_results(hostile).requirement(identifier)
+
+
+def test_adev_is_drawn_in_deg_per_h_against_the_template() -> None:
+    result = _result("R-ARW")
+    assert result.plot is not None
+    figure = adev_figure(result, result.plot)
+    axes = figure.axes[0]
+    lines = {line.get_label(): line for line in axes.get_lines()}
+    template = lines["template (limit)"]
+    expected = [from_si(v, "deg/h") for v in result.plot["template_adev"]]
+    assert list(template.get_ydata()) == pytest.approx(expected)
+    curve = next(line for label, line in lines.items() if "static_X" in label)
+    first = from_si(result.plot["curves"][0]["adev"][0], "deg/h")
+    assert curve.get_ydata()[0] == pytest.approx(first)
+    assert axes.get_xscale() == "log" and axes.get_yscale() == "log"
+
+
+def test_non_linearity_in_ppm_against_deg_per_s_with_the_limit() -> None:
+    result = _result("R-NL")
+    assert result.plot is not None
+    axes = non_linearity_figure(result, result.plot).axes[0]
+    series = next(line for line in axes.get_lines() if line.get_label() == "SN-1 Z")
+    rates = sorted(result.plot["series"][0]["rates"])
+    assert list(series.get_xdata()) == pytest.approx([from_si(r, "deg/s") for r in rates])
+    assert max(abs(v) for v in series.get_ydata()) == pytest.approx(4.0)
+    limits = [line for line in axes.get_lines() if line.get_label() == "limit"]
+    assert limits and limits[0].get_ydata()[0] == pytest.approx(3.0)
+
+
+def test_same_results_give_the_same_svg_bytes() -> None:
+    first = figure_of(_result("R-ARW"))
+    second = figure_of(_result("R-ARW"))
+    assert first is not None and second is not None
+    assert first.image.data == second.image.data
+    assert b"<dc:date>" not in first.image.data
+
+
+def test_hostile_unit_names_are_not_markup_in_the_svg() -> None:
+    figure = figure_of(_result("R-ARW", hostile=True))
+    assert figure is not None
+    assert SCRIPT.encode() not in figure.image.data
+    assert "<script" not in figure.svg
+    assert figure.svg.startswith("<svg")
+
+
+@pytest.mark.parametrize(
+    "plot",
+    [{"kind": "psd"}, {"kind": "adev", "curves": [{"tau": [1.0]}]}, {"no": "kind"}, None],
+)
+def test_unknown_or_broken_plot_data_give_no_figure(plot: dict[str, Any] | None) -> None:
+    result = _result("R-ARW").model_copy(update={"plot": plot})
+    assert figure_of(result) is None
+
+
+def test_labels_are_not_mathtext() -> None:
+    assert plain_label("$x^2$") == r"\$x^2\$"
+    assert plain_label("_hidden") == " _hidden"
