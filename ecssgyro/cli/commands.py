@@ -10,6 +10,7 @@ from ecssgyro.cli import (
     check,
     clauses,
     datasheet,
+    fmm_doc,
     init,
     misalignment,
     noise,
@@ -36,4 +37,5 @@ MODULES: list[ModuleType] = [
     misalignment,
     aa_filter,
     report,
+    fmm_doc,
 ]

@@ -42,6 +42,7 @@ STYLE: dict[Any, Any] = {
     "path.simplify": False,
 }
 TEMPLATE_COLOUR = "#c0392b"
+MODEL = "fitted noise model"
 _XML_PROLOGUE = re.compile(r"^.*?(?=<svg)", re.DOTALL)
 _XML_COMMENT = re.compile(r"<!--.*?-->\s*", re.DOTALL)
 
@@ -82,7 +83,7 @@ def _floats(values: Sequence[Any]) -> list[float]:
     return [float(value) for value in values]
 
 
-def adev_figure(result: RequirementResult, plot: dict[str, Any]) -> MplFigure:
+def adev_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
     """ADEV of each record with its confidence band and fitted model, and the template."""
     figure = MplFigure(figsize=(7.0, 4.2), dpi=100)
     axes = figure.add_subplot()
@@ -116,8 +117,11 @@ def adev_figure(result: RequirementResult, plot: dict[str, Any]) -> MplFigure:
             ms=4,
             label="template (limit)",
         )
-    axes.plot([], [], color="#555555", ls="--", lw=0.9, label="fitted noise model")
-    axes.fill_between([], [], [], color="#555555", alpha=0.15, lw=0, label="confidence band")
+    curves = plot["curves"]
+    if any(curve.get("model") for curve in curves):
+        axes.plot([], [], color="#555555", ls="--", lw=0.9, label=plot.get("model_label", MODEL))
+    if any(curve.get("low") for curve in curves):
+        axes.fill_between([], [], [], color="#555555", alpha=0.15, lw=0, label="confidence band")
     axes.set_xscale("log")
     axes.set_yscale("log")
     axes.set_xlabel("averaging time τ [s]")
@@ -128,7 +132,7 @@ def adev_figure(result: RequirementResult, plot: dict[str, Any]) -> MplFigure:
     return figure
 
 
-def non_linearity_figure(result: RequirementResult, plot: dict[str, Any]) -> MplFigure:
+def non_linearity_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
     """Scale factor non-linearity of each unit and axis against the input rate, with the limit."""
     figure = MplFigure(figsize=(7.0, 3.6), dpi=100)
     axes = figure.add_subplot()
@@ -144,10 +148,9 @@ def non_linearity_figure(result: RequirementResult, plot: dict[str, Any]) -> Mpl
             lw=1.0,
             label=plain_label(f"{series['unit']} {series['axis']}"),
         )
-    if result.limit_si is not None and result.metric == "scale-factor.non-linearity":
-        limit = result.limit_si * PPM
-        axes.axhline(limit, color=TEMPLATE_COLOUR, lw=1.6, label="limit")
-        axes.axhline(-limit, color=TEMPLATE_COLOUR, lw=1.6)
+    if limit is not None:
+        axes.axhline(limit * PPM, color=TEMPLATE_COLOUR, lw=1.6, label="limit")
+        axes.axhline(-limit * PPM, color=TEMPLATE_COLOUR, lw=1.6)
     axes.axhline(0.0, color="#333333", lw=0.6)
     axes.set_xlabel("input rate [deg/s]")
     axes.set_ylabel("non-linearity [ppm]")
@@ -156,7 +159,7 @@ def non_linearity_figure(result: RequirementResult, plot: dict[str, Any]) -> Mpl
     return figure
 
 
-_DRAWERS: dict[str, tuple[Callable[[RequirementResult, dict[str, Any]], MplFigure], str]] = {
+_DRAWERS: dict[str, tuple[Callable[[dict[str, Any], float | None], MplFigure], str]] = {
     "adev": (
         adev_figure,
         "Allan deviation of each record (solid) with its confidence band (shaded) and fitted "
@@ -170,26 +173,36 @@ _DRAWERS: dict[str, tuple[Callable[[RequirementResult, dict[str, Any]], MplFigur
 }
 
 
-def figure_of(result: RequirementResult) -> Figure | None:
-    """The figure of one requirement, or None when it has no plot this module can draw."""
-    plot = result.plot
+def figure_from_plot(
+    plot: Any, identifier: str, title: str, limit: float | None = None
+) -> Figure | None:
+    """The figure of plot data (a dict with a known "kind"), or None when it cannot be drawn.
+
+    `limit` (SI) draws the limit lines of a non-linearity plot.
+    """
     if not isinstance(plot, dict) or plot.get("kind") not in _DRAWERS:
         return None
     draw, caption = _DRAWERS[plot["kind"]]
     with matplotlib.rc_context(STYLE):
         try:
-            figure = draw(result, plot)
-        except (KeyError, TypeError, ValueError):
+            figure = draw(plot, limit)
+        except (KeyError, TypeError, ValueError, AttributeError):
             return None
         data = _svg_bytes(figure)
     return Figure(
-        requirement_id=result.id,
-        title=result.title,
-        caption=caption,
+        requirement_id=identifier,
+        title=title,
+        caption=str(plot.get("caption", caption)),
         image=Image(
-            name=f"plot-{_file_safe(result.id)}.svg", media_type="image/svg+xml", data=data
+            name=f"plot-{_file_safe(identifier)}.svg", media_type="image/svg+xml", data=data
         ),
     )
+
+
+def figure_of(result: RequirementResult) -> Figure | None:
+    """The figure of one requirement, or None when it has no plot this module can draw."""
+    limit = result.limit_si if result.metric == "scale-factor.non-linearity" else None
+    return figure_from_plot(result.plot, result.id, result.title, limit)
 
 
 def _file_safe(text: str) -> str:

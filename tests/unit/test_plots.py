@@ -19,7 +19,7 @@ def _result(identifier: str, hostile: bool = False) -> RequirementResult:
 def test_adev_is_drawn_in_deg_per_h_against_the_template() -> None:
     result = _result("R-ARW")
     assert result.plot is not None
-    figure = adev_figure(result, result.plot)
+    figure = adev_figure(result.plot)
     axes = figure.axes[0]
     lines = {line.get_label(): line for line in axes.get_lines()}
     template = lines["template (limit)"]
@@ -34,7 +34,7 @@ def test_adev_is_drawn_in_deg_per_h_against_the_template() -> None:
 def test_non_linearity_in_ppm_against_deg_per_s_with_the_limit() -> None:
     result = _result("R-NL")
     assert result.plot is not None
-    axes = non_linearity_figure(result, result.plot).axes[0]
+    axes = non_linearity_figure(result.plot, result.limit_si).axes[0]
     series = next(line for line in axes.get_lines() if line.get_label() == "SN-1 Z")
     rates = sorted(result.plot["series"][0]["rates"])
     assert list(series.get_xdata()) == pytest.approx([from_si(r, "deg/s") for r in rates])

@@ -1,0 +1,64 @@
+"""`ecssgyro fmm-doc MODEL.yaml -o FILE`: the Annex A FMM description, HTML or PDF."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from ecssgyro.cli.outputs import check_output
+from ecssgyro.errors import UsageError
+from ecssgyro.report.fmm_doc import fmm_doc_view
+from ecssgyro.report.html import render_html
+from ecssgyro.report.pdf import render_pdf
+from ecssgyro.sim.run import load_gyro_model, load_profile
+
+FORMATS = ("html", "pdf")
+
+
+def fmm_doc(
+    model: Annotated[Path, typer.Argument(help="The FMM model YAML.")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="The file to write.")],
+    format: Annotated[
+        str | None, typer.Option("--format", help="html or pdf; by default the suffix decides.")
+    ] = None,
+    profile: Annotated[
+        Path | None,
+        typer.Option(
+            "--profile",
+            "-p",
+            help="Input profile of the expected outputs; default: one hour static.",
+        ),
+    ] = None,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the simulated unit.")] = 1,
+    document_id: Annotated[
+        str | None, typer.Option("--document-id", help="Document id; default FMM-<model name>.")
+    ] = None,
+    issue: Annotated[str, typer.Option("--issue", help="Document issue.")] = "1",
+) -> None:
+    """Describe an FMM as the DRD of Annex A asks, with its expected outputs simulated."""
+    chosen = (format or output.suffix.lstrip(".")).lower()
+    if chosen not in FORMATS:
+        raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
+    if seed < 0:
+        raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
+    check_output(output, overwrite=True)
+    view = fmm_doc_view(
+        load_gyro_model(model),
+        model,
+        profile=load_profile(profile) if profile is not None else None,
+        profile_paths=(profile,) if profile is not None else (),
+        seed=seed,
+        document_id=document_id,
+        issue=issue,
+    )
+    if chosen == "html":
+        output.write_text(render_html("fmm.html.j2", view), encoding="utf-8")
+    else:
+        output.write_bytes(render_pdf("fmm.typ", view))
+    typer.echo(f"wrote {output}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("fmm-doc")(fmm_doc)
