@@ -57,6 +57,12 @@ class Orientation(_Strict):
     table_axis: tuple[float, float, float] = Field(
         description="Motion table rotation axis in ENU (first segment)."
     )
+    frame: tuple[tuple[float, float, float], ...] | None = Field(
+        None,
+        description="The unit reference frame's X, Y and Z axes in ENU at table angle zero "
+        "(first segment); lets a procedure express the table axis in the unit's frame "
+        "(misalignment, 5.4.5.3).",
+    )
 
 
 class SegmentSummary(_Strict):
@@ -70,6 +76,16 @@ class SegmentSummary(_Strict):
         description="Nominal sensing axis in ENU at table angle zero during the segment."
     )
     frequency: str | None = Field(None, description="Sine frequency or sweep range.")
+    table_axis: tuple[float, float, float] | None = Field(
+        None,
+        description="Motion table rotation axis in ENU during the segment; none: the "
+        "record's orientation.table_axis.",
+    )
+    frame: tuple[tuple[float, float, float], ...] | None = Field(
+        None,
+        description="The unit reference frame's X, Y and Z axes in ENU at table angle zero "
+        "during the segment; none: the record's orientation.frame.",
+    )
 
 
 class Conditions(_Strict):

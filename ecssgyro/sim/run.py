@@ -70,14 +70,22 @@ def _vector(values: npt.NDArray[np.float64]) -> tuple[float, float, float]:
     return (rounded[0], rounded[1], rounded[2])
 
 
+def _frame(matrix: npt.NDArray[np.float64]) -> tuple[tuple[float, float, float], ...]:
+    """The reference frame's X, Y, Z axes (columns of reference -> ENU) as ENU vectors."""
+    return tuple(_vector(matrix[:, k]) for k in range(3))
+
+
 def _segments(profile: Profile, direction: npt.NDArray[np.float64]) -> list[SegmentSummary]:
     out = []
     start = 0.0
     orientation = profile.orientation
+    first_orientation = profile.segments[0].orientation or orientation
+    first_table = profile.segments[0].table_axis
     for segment in profile.segments:
         if segment.orientation is not None:
             orientation = segment.orientation
         length = segment_length(segment)
+        same = orientation == first_orientation and segment.table_axis == first_table
         rates: list[str] = []
         frequency = None
         if isinstance(segment, ConstantRate):
@@ -98,6 +106,9 @@ def _segments(profile: Profile, direction: npt.NDArray[np.float64]) -> list[Segm
                     "rates": rates,
                     "input_axis": _vector(orientation.matrix() @ direction),
                     "frequency": frequency,
+                    # only where the mounting differs from the first segment's
+                    "table_axis": None if same else _vector(direction_vector(segment.table_axis)),
+                    "frame": None if same else _frame(orientation.matrix()),
                 }
             )
         )
@@ -151,6 +162,7 @@ def _record_entry(
             "orientation": Orientation(
                 input_axis=_vector(orientation.matrix() @ direction),
                 table_axis=_vector(direction_vector(first.table_axis)),
+                frame=_frame(orientation.matrix()),
             ),
             "applied_rates": rates,
             "stimulus": stimulus or None,

@@ -595,6 +595,8 @@ def _limit(requirement: Requirement) -> float:
     return limit.si if isinstance(limit, Quantity) else math.inf
 
 
+from ecssgyro.verify.procedures_alignment import alignment_procedures  # noqa: E402
+
 PROCEDURES: dict[str, Callable[[], Procedure]] = {
     **{metric: NoiseCoefficient for metric in _TERM_OF_METRIC},
     "noise.adev-template": AdevTemplate,
@@ -611,4 +613,5 @@ PROCEDURES: dict[str, Callable[[], Procedure]] = {
     "output.bandwidth": Bandwidth,
     "failure-detection.false-alarm": FalseAlarms,
     "output.quantisation": DataQuantisation,
+    **alignment_procedures(),
 }

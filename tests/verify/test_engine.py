@@ -99,7 +99,7 @@ def test_measured_arw_matches_the_simulated_truth(results: Results, campaign: Pa
 
 def test_requirements_without_usable_records_say_what_the_test_lacks(results: Results) -> None:
     reasons = {r.id: r.justification for r in results.requirements if r.verdict == "not-verified"}
-    assert "no test procedure for misalignment.absolute" in reasons["MIS"]
+    assert "two perpendicular orientations" in reasons["MIS"]
     assert "no sine record" in reasons["BW"]
     assert "gives no evidence" in reasons["DOC"]
 
