@@ -176,6 +176,8 @@ def raise_missing(record: Record, column: str, why: str) -> None:
     raise RecordError(f"{record.source}: no {column} column", hint=why)
 
 
+from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES  # noqa: E402
+
 ANALYSES = {
     "noise": _noise,
     "bias": _bias,
@@ -183,4 +185,5 @@ ANALYSES = {
     "sine": _sine,
     "health": _health,
     "quantisation": _quantisation,
+    **ANALYSES_CYCLES,
 }

@@ -46,7 +46,9 @@ from ecssgyro.verify.statistics import assess
 Progress = Callable[[int, int, RecordTask, Outcome], None]
 
 #: Metrics whose procedure reads the start-up or warm-up phase itself.
-_PHASE_AWARE: frozenset[str] = frozenset()
+_PHASE_AWARE: frozenset[str] = frozenset(
+    {"start-up.duration", "start-up.rate-error", "warm-up.duration", "warm-up.integrated-drift"}
+)
 
 
 @dataclass

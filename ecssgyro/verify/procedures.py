@@ -596,6 +596,7 @@ def _limit(requirement: Requirement) -> float:
 
 
 from ecssgyro.verify.procedures_alignment import alignment_procedures  # noqa: E402
+from ecssgyro.verify.procedures_switch_on import SWITCH_ON_PROCEDURES  # noqa: E402
 
 PROCEDURES: dict[str, Callable[[], Procedure]] = {
     **{metric: NoiseCoefficient for metric in _TERM_OF_METRIC},
@@ -614,4 +615,5 @@ PROCEDURES: dict[str, Callable[[], Procedure]] = {
     "failure-detection.false-alarm": FalseAlarms,
     "output.quantisation": DataQuantisation,
     **alignment_procedures(),
+    **SWITCH_ON_PROCEDURES,
 }
