@@ -177,6 +177,7 @@ def raise_missing(record: Record, column: str, why: str) -> None:
 
 
 from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES  # noqa: E402
+from ecssgyro.verify.analyses_thermal import ANALYSES_THERMAL  # noqa: E402
 
 ANALYSES = {
     "noise": _noise,
@@ -186,4 +187,5 @@ ANALYSES = {
     "health": _health,
     "quantisation": _quantisation,
     **ANALYSES_CYCLES,
+    **ANALYSES_THERMAL,
 }

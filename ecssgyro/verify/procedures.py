@@ -597,6 +597,8 @@ def _limit(requirement: Requirement) -> float:
 
 from ecssgyro.verify.procedures_alignment import alignment_procedures  # noqa: E402
 from ecssgyro.verify.procedures_switch_on import SWITCH_ON_PROCEDURES  # noqa: E402
+from ecssgyro.verify.procedures_thermal import THERMAL_PROCEDURES  # noqa: E402
+from ecssgyro.verify.procedures_timing import TIMING_PROCEDURES  # noqa: E402
 
 PROCEDURES: dict[str, Callable[[], Procedure]] = {
     **{metric: NoiseCoefficient for metric in _TERM_OF_METRIC},
@@ -616,4 +618,6 @@ PROCEDURES: dict[str, Callable[[], Procedure]] = {
     "output.quantisation": DataQuantisation,
     **alignment_procedures(),
     **SWITCH_ON_PROCEDURES,
+    **THERMAL_PROCEDURES,
+    **TIMING_PROCEDURES,
 }
