@@ -21,7 +21,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from ecssgyro.sim._yaml import load_model
 from ecssgyro.sim.profiles import Role
-from ecssgyro.sim.quantities import AngleQ, RateQ, TemperatureQ, TimeQ
+from ecssgyro.sim.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
 
 
 class _Strict(BaseModel):
@@ -153,6 +153,28 @@ class EolAllowance(_Strict):
     analysis: str = Field(description="Reference of the supporting analysis.")
 
 
+class DeclaredFilter(_Strict):
+    """An anti-aliasing filter as the supplier declares it (5.4.10.2), for the template check
+    where a sine test cannot reach the template's frequencies."""
+
+    model: str | None = Field(None, description="Unit model it applies to; none: every unit.")
+    processing: Literal["filtered", "raw"] = Field(
+        "filtered", description="Output path the filter shapes."
+    )
+    kind: Literal["butterworth", "digital"] = Field(
+        description="butterworth (order and cut-off) or digital (b, a at a sampling frequency)."
+    )
+    order: int | None = Field(None, ge=1, description="Butterworth order.")
+    cutoff: FrequencyQ | None = Field(None, description="Butterworth -3 dB cut-off frequency.")
+    b: list[float] = Field(default_factory=list, description="Digital numerator in z.")
+    a: list[float] = Field(default_factory=list, description="Digital denominator in z.")
+    sampling_frequency: FrequencyQ | None = Field(
+        None, description="Rate the digital filter runs at."
+    )
+    delay: TimeQ | None = Field(None, description="Pure delay added to the filter (latency).")
+    document: str = Field(description="Where the filter is declared (design file, model).")
+
+
 class Campaign(_Strict):
     """A test campaign: site, units, records, evidence, EOL allowances."""
 
@@ -165,6 +187,9 @@ class Campaign(_Strict):
     evidence: list[Evidence] = Field(default_factory=list, description="Non-test evidence.")
     eol_allowances: list[EolAllowance] = Field(
         default_factory=list, description="Declared EOL allowances."
+    )
+    filters: list[DeclaredFilter] = Field(
+        default_factory=list, description="Declared anti-aliasing filters (5.4.10.2)."
     )
 
     def record_path(self, record: CampaignRecord, campaign_file: Path) -> Path:

@@ -23,6 +23,7 @@ from ecssgyro.sim.campaign import (
     CampaignSite,
     CampaignUnit,
     Conditions,
+    DeclaredFilter,
     Orientation,
     SegmentSummary,
     dump_campaign,
@@ -181,6 +182,29 @@ def _record_entry(
     )
 
 
+def _declared_filters(model: GyroModel) -> list[DeclaredFilter]:
+    """The FMM's anti-aliasing filter, as a supplier would declare it (5.4.10.2).
+
+    The simulator runs it digitally at the oversampled rate and reads it at each output
+    sample; declared as the analog Butterworth it discretises, with the model's delay.
+    """
+    if not model.anti_aliasing.enabled:
+        return []
+    cutoff = model.anti_aliasing.cutoff_ratio * model.filter_frequency
+    return [
+        DeclaredFilter.model_validate(
+            {
+                "model": model.name,
+                "kind": "butterworth",
+                "order": model.anti_aliasing.order,
+                "cutoff": f"{cutoff!r} Hz",
+                "delay": model.timing.delay.text,
+                "document": f"FMM model '{model.name}'",
+            }
+        )
+    ]
+
+
 def check_output_dir(out_dir: Path, force: bool) -> None:
     """Refuse a non-empty output folder unless forced."""
     if out_dir.exists() and not out_dir.is_dir():
@@ -272,6 +296,7 @@ def simulate_campaign(
         ),
         units=campaign_units,
         records=records,
+        filters=_declared_filters(model),
     )
     campaign_file = out_dir / "campaign.yaml"
     campaign_file.write_text(dump_campaign(campaign), encoding="utf-8")

@@ -491,9 +491,12 @@ class Bandwidth(Procedure):
     clause = "5.4.9.2a"
     kernel = "frequency.sine_response + output_bandwidth"
 
+    def _sine_records(self, context: Context) -> list[CampaignRecord]:
+        return context.records("sine")
+
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         plans: Plan = []
-        for record in context.records("sine"):
+        for record in self._sine_records(context):
             sines = [s for s in record.segments if s.kind == "sine" and s.frequency]
             if not sines:
                 continue
@@ -596,6 +599,7 @@ def _limit(requirement: Requirement) -> float:
 
 
 from ecssgyro.verify.procedures_alignment import alignment_procedures  # noqa: E402
+from ecssgyro.verify.procedures_filter import FILTER_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_switch_on import SWITCH_ON_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_thermal import THERMAL_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_timing import TIMING_PROCEDURES  # noqa: E402
@@ -620,4 +624,5 @@ PROCEDURES: dict[str, Callable[[], Procedure]] = {
     **SWITCH_ON_PROCEDURES,
     **THERMAL_PROCEDURES,
     **TIMING_PROCEDURES,
+    **FILTER_PROCEDURES,
 }

@@ -1,0 +1,81 @@
+"""Anti-aliasing template (5.4.10.2) on the FMM's declared filter and on sine tests.
+
+Reference values (DESIGN.md, checked numerically): a 2nd-order Butterworth with cut-off
+1.02 Fr gives 4.97 deg at Fr/16, -2.84 dB at Fr and -31.5 dB at 6.25 Fr; at exactly Fr it
+misses -3 dB by 0.01 dB; a 3rd-order one lags 7.0 deg at Fr/16.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from ecssgyro.sim.campaign import dump_campaign, load_campaign
+from tests.verify.simulated import model_variant, run, simulate
+
+STATIC = "role: static\nsegments:\n  - {kind: static, duration: 5 s}\n"
+SPEC = """\
+requirements:
+  - id: AA
+    metric: anti-aliasing.template
+    filter_frequency: 2 Hz
+    static_gain: 0 dB
+    max_overshoot: 3 dB
+    points:
+      - {at: Fr/16, max_phase: 6 deg}
+      - {at: Fr, min_gain: -3 dB}
+      - {at: 6.25 Fr, max_gain: -14 dB}
+"""
+
+
+@pytest.mark.parametrize(
+    ("replacements", "verdict", "worst"),
+    [
+        ({}, "compliant", 10 ** ((-3 + 2.84) / 20)),  # the gain at Fr is the closest
+        ({"cutoff_ratio: 1.02": "cutoff_ratio: 1.0"}, "non-compliant", 10 ** (0.01 / 20)),
+        ({"order: 2\n": "order: 3\n"}, "non-compliant", 7.0 / 6.0),
+    ],
+)
+def test_declared_filter_against_the_template(
+    tmp_path: Path, replacements: dict[str, str], verdict: str, worst: float
+) -> None:
+    model = model_variant(tmp_path, replacements)
+    campaign = simulate(tmp_path, {"static": STATIC}, model=model)
+    found = run(tmp_path, SPEC, campaign).requirement("AA")
+    assert found.verdict == verdict
+    assert found.measured is not None
+    # the 2 ms delay adds 0.09 deg at Fr/16; the published figures are rounded
+    assert found.measured.si == pytest.approx(worst, abs=0.02)
+
+
+def test_sine_response_checks_what_it_reaches_and_says_what_it_does_not(tmp_path: Path) -> None:
+    sine = (
+        "role: sine\nsegments:\n"
+        "  - {kind: sine, amplitude: 1 deg/s, frequency: 0.125 Hz, duration: 16 s}\n"
+        "  - {kind: sine, amplitude: 1 deg/s, frequency: 2 Hz, duration: 10 s}\n"
+    )
+    campaign = simulate(tmp_path, {"sine": sine})
+    undeclared = load_campaign(campaign).model_copy(update={"filters": []})
+    campaign.write_text(dump_campaign(undeclared), encoding="utf-8")
+    found = run(tmp_path, SPEC, campaign).requirement("AA")
+    assert found.plot is not None
+    checks = {c[0]: c[2] for c in found.plot["checks"][0]["checks"]}
+    # The measured gain at Fr is the Butterworth's -2.84 dB over the FMM's applied-rate
+    # column, a mean over each 0.1 s sample, which attenuates a 2 Hz sine by sinc(0.2).
+    averaging = math.sin(math.pi * 0.2) / (math.pi * 0.2)
+    gain = 10 ** (-2.84 / 20) / averaging
+    # within 0.2 dB: the FMM runs a digital filter at 4 Fs and reads it once per sample
+    assert checks["gain at 1 Fr"] == pytest.approx(10 ** (-3 / 20) / gain, rel=0.025)
+    assert "not tested: 6.25 Fr (12.5 Hz)" in found.justification
+    assert found.verdict in ("partially-compliant", "non-compliant")
+
+
+def test_no_filter_and_no_sine_record_is_not_verified(tmp_path: Path) -> None:
+    campaign = simulate(tmp_path, {"static": STATIC})
+    plain = load_campaign(campaign).model_copy(update={"filters": []})
+    campaign.write_text(dump_campaign(plain), encoding="utf-8")
+    found = run(tmp_path, SPEC, campaign).requirement("AA")
+    assert found.verdict == "not-verified"
+    assert "declares no anti-aliasing filter" in found.justification
