@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ecssgyro.cli.outputs import check_output
+from ecssgyro.cli._output import check_writable
 from ecssgyro.errors import UsageError
 from ecssgyro.report.fmm_doc import fmm_doc_view
 from ecssgyro.report.html import render_html
@@ -36,6 +36,7 @@ def fmm_doc(
         str | None, typer.Option("--document-id", help="Document id; default FMM-<model name>.")
     ] = None,
     issue: Annotated[str, typer.Option("--issue", help="Document issue.")] = "1",
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Describe an FMM as the DRD of Annex A asks, with its expected outputs simulated."""
     chosen = (format or output.suffix.lstrip(".")).lower()
@@ -43,7 +44,7 @@ def fmm_doc(
         raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
-    check_output(output, overwrite=True)
+    check_writable(output, force, inputs=(model,) + ((profile,) if profile is not None else ()))
     view = fmm_doc_view(
         load_gyro_model(model),
         model,

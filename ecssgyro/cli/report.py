@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ecssgyro.cli.outputs import check_output
+from ecssgyro.cli._output import check_writable
 from ecssgyro.errors import UsageError
 from ecssgyro.report.compliance import FORMATS, read_results, write_report
 
@@ -19,6 +19,7 @@ def report(
         str | None,
         typer.Option("--format", help="html, pdf, xlsx, csv or md; by default the suffix decides."),
     ] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Write the compliance matrix, VCD and traceability of a verification."""
     chosen = (format or output.suffix.lstrip(".")).lower()
@@ -28,7 +29,7 @@ def report(
         raise UsageError(
             f"unknown report format '{chosen}'", hint="use --format " + ", ".join(FORMATS)
         )
-    check_output(output, overwrite=True)
+    check_writable(output, force, inputs=(results,))
     write_report(read_results(results), chosen, output)
     typer.echo(f"wrote {output}")
 
