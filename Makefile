@@ -31,6 +31,11 @@ demo: $(STAMP)
 		--jobs 2 --force --quiet || test $$? -eq 1
 	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --results out/results.json -o out/datasheet.html --force
 	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --results out/results.json -o out/datasheet.pdf --force
+	$(BIN)/ecssgyro report out/results.json -o out/compliance.html --force
+	$(BIN)/ecssgyro report out/results.json -o out/compliance.pdf --force
+	$(BIN)/ecssgyro report out/results.json -o out/compliance.xlsx --force
+	$(BIN)/ecssgyro fmm-doc $(DEMO_MODEL) -o out/fmm-description.html --force
+	$(BIN)/ecssgyro fmm-doc $(DEMO_MODEL) -o out/fmm-description.pdf --force
 	@echo
 	@echo "demo outputs in out/:"
 	@ls -1 out | sed 's/^/  out\//'
