@@ -176,6 +176,9 @@ def raise_missing(record: Record, column: str, why: str) -> None:
     raise RecordError(f"{record.source}: no {column} column", hint=why)
 
 
+from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES  # noqa: E402
+from ecssgyro.verify.analyses_thermal import ANALYSES_THERMAL  # noqa: E402
+
 ANALYSES = {
     "noise": _noise,
     "bias": _bias,
@@ -183,4 +186,6 @@ ANALYSES = {
     "sine": _sine,
     "health": _health,
     "quantisation": _quantisation,
+    **ANALYSES_CYCLES,
+    **ANALYSES_THERMAL,
 }
