@@ -358,6 +358,7 @@ def _evaluate(
         plot=judgement.plot,
         eol=allowance or None,
         dimensionless=judgement.dimensionless_limit,
+        ratio_of=judgement.ratio_of,
         per_unit=[
             UnitValue(
                 unit=unit,
@@ -366,6 +367,7 @@ def _evaluate(
                     None,
                     requirement,
                     judgement.dimensionless_limit,
+                    judgement.ratio_of,
                 ),
                 records=sorted(set(judgement.records.get(unit, []))),
             )
@@ -390,6 +392,7 @@ def _verdict_result(
     plot: dict[str, Any] | None = None,
     eol: float | None = None,
     dimensionless: float | None = None,
+    ratio_of: str = "the template",
     per_unit: list[UnitValue] | None = None,
 ) -> RequirementResult:
     limit = dimensionless if dimensionless is not None else base["limit_si"]
@@ -403,8 +406,8 @@ def _verdict_result(
         verdict = "partially-compliant"
     else:
         verdict = "compliant"
-    measured = _measured(value, uncertainty, requirement, dimensionless)
-    limit_text = "the template" if dimensionless is not None else base["limit"]
+    measured = _measured(value, uncertainty, requirement, dimensionless, ratio_of)
+    limit_text = ratio_of if dimensionless is not None else base["limit"]
     relation = {
         "compliant": "meets",
         "partially-compliant": "meets, within its uncertainty,",
@@ -421,9 +424,11 @@ def _verdict_result(
         verdict=verdict,
         justification=justification,
         measured=measured,
-        margin=_measured(margin, None, requirement, dimensionless),
+        margin=_measured(margin, None, requirement, dimensionless, ratio_of),
         margin_percent=100.0 * margin / limit if limit else None,
-        eol_allowance=None if eol is None else _measured(eol, None, requirement, dimensionless),
+        eol_allowance=None
+        if eol is None
+        else _measured(eol, None, requirement, dimensionless, ratio_of),
         worst_unit=worst_unit,
         per_unit=per_unit or [],
         records=records or [],
@@ -444,14 +449,20 @@ def _display_unit(requirement: Requirement) -> str:
 
 
 def _measured(
-    value: float, uncertainty: float | None, requirement: Requirement, dimensionless: float | None
+    value: float,
+    uncertainty: float | None,
+    requirement: Requirement,
+    dimensionless: float | None,
+    ratio_of: str = "the template",
 ) -> Measured:
     if dimensionless is not None:
         return Measured(
             si=value,
-            text=f"{value:.3g} x template",
+            text=f"{value:.3g} x {ratio_of.removeprefix('the ')}",
             uncertainty_si=uncertainty,
-            uncertainty_text=None if uncertainty is None else f"{uncertainty:.2g} x template",
+            uncertainty_text=None
+            if uncertainty is None
+            else f"{uncertainty:.2g} x {ratio_of.removeprefix('the ')}",
         )
     unit = _display_unit(requirement)
 

@@ -88,6 +88,8 @@ class Judgement:
     """Judge the deviations from each unit's mean (stability), not the values themselves."""
     dimensionless_limit: float | None = None
     """The limit the values compare with when they are ratios to a template (then 1)."""
+    ratio_of: str = "the template"
+    """What the ratios are ratios of, for the report: 'the template', 'the allowed error'."""
 
 
 Plan = list[tuple[CampaignRecord, RecordTask]]

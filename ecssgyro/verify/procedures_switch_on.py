@@ -147,6 +147,7 @@ class StartUp(Procedure):
             raise NotVerifiable("no valid output follows any switch-on of the records")
         if self.rate_error:
             judgement.dimensionless_limit = 1.0
+            judgement.ratio_of = "the allowed error"
             judgement.note = (
                 "first valid rate error over the allowed error, max(ratio x input rate, "
                 "absolute error)"
