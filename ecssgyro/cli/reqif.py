@@ -34,7 +34,7 @@ def export_reqif_command(
 
 @import_app.command("reqif")
 def import_reqif_command(
-    reqif_file: Path = typer.Argument(..., help="The .reqif file to read."),
+    reqif_file: Path = typer.Argument(..., help="The .reqif file (or .reqifz archive) to read."),
     output: Path = typer.Option(..., "-o", "--output", help="The spec YAML file to write."),
     force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
 ) -> None:

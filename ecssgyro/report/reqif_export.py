@@ -20,7 +20,7 @@ from ecssgyro.report import reqif_model as names
 from ecssgyro.report.reqif_model import REQIF_NAMESPACE, identifier
 from ecssgyro.report.texts import conditions_text, specified_text
 from ecssgyro.spec.model import Requirement, Spec
-from ecssgyro.spec.quantities import is_given
+from ecssgyro.spec.quantities import TBS, is_given
 
 #: Requirement fields that have an attribute of their own; the rest go to ECSS.Parameters.
 _OWN_ATTRIBUTES = {
@@ -79,6 +79,8 @@ def requirement_text(spec: Spec, requirement: Requirement) -> str:
 
 def _effective(spec: Spec, requirement: Requirement, attribute: str) -> str:
     value = spec.resolved(requirement, attribute)
+    if value == TBS:
+        return TBS  # still to be specified: the importer writes it back as TBS
     if not is_given(value):
         return ""
     if isinstance(value, list):

@@ -26,6 +26,7 @@ from reqif.reqif_bundle import ReqIFBundle
 from ecssgyro.errors import Location, SpecError
 from ecssgyro.report import reqif_model as names
 from ecssgyro.spec.metrics import METRICS_BY_NAME
+from ecssgyro.spec.quantities import TBS
 
 _ID = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
 
@@ -106,7 +107,18 @@ def _safe_id(text: str, taken: set[str]) -> str:
     return unique
 
 
-def _requirement(values: dict[str, str], taken: set[str], fallback_id: str) -> dict[str, Any]:
+#: Attributes a requirement may leave to the spec defaults, where TBS is allowed.
+_DEFAULTABLE = {
+    names.PERFORMANCE_TYPE: "performance_type",
+    names.CONFIDENCE_LEVEL: "confidence_level",
+    names.INTERPRETATION: "statistical_interpretation",
+}
+
+
+def _requirement(
+    values: dict[str, str], taken: set[str], fallback_id: str, open_defaults: set[str]
+) -> dict[str, Any]:
+    """One requirement's data; attributes exported as TBS go to `open_defaults` instead."""
     metric_name = values.get(names.METRIC, "")
     metric = METRICS_BY_NAME.get(metric_name)
     requirement: dict[str, Any] = {
@@ -126,13 +138,10 @@ def _requirement(values: dict[str, str], taken: set[str], fallback_id: str) -> d
         requirement["title"] = title
     if values.get(names.LIMIT):
         requirement["limit"] = values[names.LIMIT]
-    for attribute, key in (
-        (names.PERFORMANCE_TYPE, "performance_type"),
-        (names.CONFIDENCE_LEVEL, "confidence_level"),
-        (names.INTERPRETATION, "statistical_interpretation"),
-        (names.RATIONALE, "rationale"),
-    ):
-        if values.get(attribute):
+    for attribute, key in (*_DEFAULTABLE.items(), (names.RATIONALE, "rationale")):
+        if values.get(attribute) == TBS and attribute in _DEFAULTABLE:
+            open_defaults.add(key)  # a requirement cannot say TBS; the defaults can
+        elif values.get(attribute):
             requirement[key] = values[attribute]
     if values.get(names.VERIFICATION):
         requirement["verification"] = [m.strip() for m in values[names.VERIFICATION].split(",")]
@@ -205,6 +214,7 @@ def read_reqif(path: Path) -> dict[str, Any]:
     bundles = _bundles(path)
     requirements: list[dict[str, Any]] = []
     taken: set[str] = set()
+    open_defaults: set[str] = set()
     for bundle in bundles:
         attribute_names, type_names = _definitions(bundle)
         for spec_object in _objects_in_order(bundle):
@@ -215,12 +225,16 @@ def read_reqif(path: Path) -> dict[str, Any]:
             )
             if is_heading or not (values.get(names.METRIC) or values.get(names.TEXT)):
                 continue
-            requirements.append(_requirement(values, taken, spec_object.identifier))
-    return {
+            requirement = _requirement(values, taken, spec_object.identifier, open_defaults)
+            requirements.append(requirement)
+    data: dict[str, Any] = {
         "ecssgyro": 1,
         "document": _document(bundles[0], _definitions(bundles[0])[0], path),
-        "requirements": requirements,
     }
+    if open_defaults:
+        data["defaults"] = {key: TBS for key in sorted(open_defaults)}
+    data["requirements"] = requirements
+    return data
 
 
 def skeleton_yaml(data: dict[str, Any], source: Path) -> str:

@@ -88,6 +88,7 @@ def test_html_sheet_renders_in_chromium(spec: str, tmp_path: Path) -> None:
 def test_pdf_sheet_has_its_pages_and_text(spec: str, tmp_path: Path) -> None:
     need("pdftotext", "poppler-utils")
     need("pdftoppm", "poppler-utils")
+    need("pdfinfo", "poppler-utils")
     pdf = sheet(tmp_path, spec, "pdf")
     info = run("pdfinfo", str(pdf))
     assert re.search(r"^Pages:\s+2$", info, re.MULTILINE)

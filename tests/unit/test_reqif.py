@@ -18,6 +18,7 @@ from ecssgyro.errors import SpecError
 from ecssgyro.report.reqif_export import export_reqif
 from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
 from ecssgyro.report.reqif_model import CHAPTERS, REQIF_NAMESPACE
+from ecssgyro.spec.draft import draft_text
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.spec.model import Spec
 from tests.conftest import SPECS
@@ -163,6 +164,17 @@ def test_round_trip_keeps_ids_metrics_clauses_limits(spec: Path, tmp_path: Path)
     assert imported.document.id == original.document.id
     assert imported.document.issue == original.document.issue
     assert requirement_facts(imported) == requirement_facts(original)
+
+
+def test_round_trip_of_a_draft_keeps_its_tbs_limits(tmp_path: Path) -> None:
+    draft = tmp_path / "draft.yaml"
+    draft.write_text(draft_text("blank"), encoding="utf-8")
+    original = load_spec(draft).spec
+    assert any(r.limit == "TBS" for r in original.requirements)
+    reqif_file = exported(draft, tmp_path)
+    back = tmp_path / "back.yaml"
+    back.write_text(skeleton_yaml(read_reqif(reqif_file), reqif_file), encoding="utf-8")
+    assert requirement_facts(load_spec(back).spec) == requirement_facts(original)
 
 
 def test_round_trip_keeps_hostile_text(tmp_path: Path) -> None:
