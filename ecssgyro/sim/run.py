@@ -23,12 +23,15 @@ from ecssgyro.sim.campaign import (
     CampaignSite,
     CampaignUnit,
     Conditions,
+    DeclaredFilter,
     Orientation,
     SegmentSummary,
     dump_campaign,
+    load_campaign,
 )
-from ecssgyro.sim.engine import simulate
-from ecssgyro.sim.ensemble import draw_unit
+from ecssgyro.sim.chain import srf_basis
+from ecssgyro.sim.engine import make_grid, simulate_chunks
+from ecssgyro.sim.ensemble import UnitParameters, draw_unit
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import (
     ConstantRate,
@@ -40,7 +43,7 @@ from ecssgyro.sim.profiles import (
     segment_length,
 )
 from ecssgyro.sim.quantities import Case
-from ecssgyro.sim.records import columns, write_csv, write_npz
+from ecssgyro.sim.records import RecordWriter, columns
 
 FORMATS = ("csv", "npz")
 
@@ -70,14 +73,22 @@ def _vector(values: npt.NDArray[np.float64]) -> tuple[float, float, float]:
     return (rounded[0], rounded[1], rounded[2])
 
 
+def _frame(matrix: npt.NDArray[np.float64]) -> tuple[tuple[float, float, float], ...]:
+    """The reference frame's X, Y, Z axes (columns of reference -> ENU) as ENU vectors."""
+    return tuple(_vector(matrix[:, k]) for k in range(3))
+
+
 def _segments(profile: Profile, direction: npt.NDArray[np.float64]) -> list[SegmentSummary]:
     out = []
     start = 0.0
     orientation = profile.orientation
+    first_orientation = profile.segments[0].orientation or orientation
+    first_table = profile.segments[0].table_axis
     for segment in profile.segments:
         if segment.orientation is not None:
             orientation = segment.orientation
         length = segment_length(segment)
+        same = orientation == first_orientation and segment.table_axis == first_table
         rates: list[str] = []
         frequency = None
         if isinstance(segment, ConstantRate):
@@ -98,6 +109,9 @@ def _segments(profile: Profile, direction: npt.NDArray[np.float64]) -> list[Segm
                     "rates": rates,
                     "input_axis": _vector(orientation.matrix() @ direction),
                     "frequency": frequency,
+                    # only where the mounting differs from the first segment's
+                    "table_axis": None if same else _vector(direction_vector(segment.table_axis)),
+                    "frame": None if same else _frame(orientation.matrix()),
                 }
             )
         )
@@ -123,6 +137,7 @@ def _record_entry(
 ) -> CampaignRecord:
     axis = model.axes[axis_index]
     direction = np.array(axis.direction)
+    srf_x, srf_y = srf_basis(direction)
     segments = _segments(profile, direction)
     rates: list[str] = []
     for segment in segments:
@@ -151,6 +166,9 @@ def _record_entry(
             "orientation": Orientation(
                 input_axis=_vector(orientation.matrix() @ direction),
                 table_axis=_vector(direction_vector(first.table_axis)),
+                srf_x=_vector(orientation.matrix() @ srf_x),
+                srf_y=_vector(orientation.matrix() @ srf_y),
+                frame=_frame(orientation.matrix()),
             ),
             "applied_rates": rates,
             "stimulus": stimulus or None,
@@ -169,6 +187,29 @@ def _record_entry(
     )
 
 
+def _declared_filters(model: GyroModel) -> list[DeclaredFilter]:
+    """The FMM's anti-aliasing filter, as a supplier would declare it (5.4.10.2).
+
+    The simulator runs it digitally at the oversampled rate and reads it at each output
+    sample; declared as the analog Butterworth it discretises, with the model's delay.
+    """
+    if not model.anti_aliasing.enabled:
+        return []
+    cutoff = model.anti_aliasing.cutoff_ratio * model.filter_frequency
+    return [
+        DeclaredFilter.model_validate(
+            {
+                "model": model.name,
+                "kind": "butterworth",
+                "order": model.anti_aliasing.order,
+                "cutoff": f"{cutoff!r} Hz",
+                "delay": model.timing.delay.text,
+                "document": f"FMM model '{model.name}'",
+            }
+        )
+    ]
+
+
 def check_output_dir(out_dir: Path, force: bool) -> None:
     """Refuse a non-empty output folder unless forced."""
     if out_dir.exists() and not out_dir.is_dir():
@@ -178,6 +219,69 @@ def check_output_dir(out_dir: Path, force: bool) -> None:
             f"output folder {out_dir} is not empty",
             hint="choose an empty folder, or pass --force to write over its files",
         )
+
+
+def _write_records(
+    model: GyroModel,
+    profile: Profile,
+    unit: UnitParameters,
+    out_dir: Path,
+    *,
+    seed: int,
+    case: Case,
+    formats: tuple[str, ...],
+    chunk: int,
+) -> tuple[list[CampaignRecord], list[Path], int]:
+    """One unit through one profile, chunk by chunk: its record files and campaign entries."""
+    folder = out_dir / "records" / unit.serial
+    folder.mkdir(parents=True, exist_ok=True)
+    names = [a.name for a in model.axes]
+    rows = make_grid(model, profile).n_out
+    writers: list[RecordWriter] = []
+    keys: list[tuple[str, str]] = []
+    for parts in simulate_chunks(model, profile, unit, seed, chunk):
+        if not writers:
+            for output in parts:
+                comment = (
+                    f"ecssgyro {__version__} simulate: model '{model.name}', unit "
+                    f"{unit.serial}, axis {output.axis}, {output.path} output, profile "
+                    f"'{profile.name}', seed {seed}, case {case}"
+                )
+                stem = folder / f"{profile.name}_{output.axis}_{output.path}"
+                writers.append(RecordWriter(stem, formats, rows, [comment]))
+                keys.append((output.axis, output.path))
+        for writer, output in zip(writers, parts, strict=True):
+            out = model.output
+            writer.append(columns(output, out.type, out.rate_unit, out.angle_unit))
+    entries: list[CampaignRecord] = []
+    written: list[Path] = []
+    for writer, (axis, path) in zip(writers, keys, strict=True):
+        files = writer.close()
+        # list the files in the order of --format, the first being the record's main file
+        files.sort(key=lambda f: formats.index(f.suffix.lstrip(".")))
+        written += files
+        relative = [f.relative_to(out_dir).as_posix() for f in files]
+        entries.append(
+            _record_entry(model, profile, unit.serial, names.index(axis), path, relative)
+        )
+    return entries, written, rows * len(writers)
+
+
+def _previous_campaign(campaign_file: Path, latitude: float) -> Campaign:
+    """The campaign to append to; its site must be the profiles' site."""
+    if not campaign_file.is_file():
+        raise UsageError(
+            f"--append: there is no {campaign_file} to append to",
+            hint="run once without --append first",
+        )
+    previous = load_campaign(campaign_file)
+    if previous.site.latitude.si != latitude:
+        raise UsageError(
+            f"--append: the profiles' site latitude differs from {previous.site.latitude.text} "
+            f"in {campaign_file}",
+            hint="one campaign has one test site",
+        )
+    return previous
 
 
 def simulate_campaign(
@@ -190,10 +294,21 @@ def simulate_campaign(
     case: Case = "ensemble",
     formats: tuple[str, ...] = FORMATS,
     force: bool = False,
+    append: bool = False,
+    first_unit: int = 1,
+    chunk: int = 1 << 18,
 ) -> SimulationSummary:
-    """Simulate `units` units through every profile; write records and campaign.yaml."""
+    """Simulate `units` units through every profile; write records and campaign.yaml.
+
+    With `append`, the units join the campaign already in `out_dir` (same site, new serials):
+    a campaign can so mix units of several models, e.g. one out of its limits among good
+    ones. `first_unit` numbers the units (and keys their draws) from that number on.
+    Records are generated and written `chunk` output samples at a time.
+    """
     if units < 1:
         raise UsageError(f"--units {units}: at least one unit is needed")
+    if first_unit < 1:
+        raise UsageError(f"--first-unit {first_unit}: units are numbered from 1")
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
     if not profile_paths:
@@ -211,57 +326,55 @@ def simulate_campaign(
                 f"{site.latitude.text}",
                 hint="one campaign has one test site; simulate each site apart",
             )
-    check_output_dir(out_dir, force)
+    campaign_file = out_dir / "campaign.yaml"
+    previous = _previous_campaign(campaign_file, site.latitude.si) if append else None
+    if previous is None:
+        check_output_dir(out_dir, force)
     out_dir.mkdir(parents=True, exist_ok=True)
 
-    records: list[CampaignRecord] = []
+    records: list[CampaignRecord] = list(previous.records) if previous else []
     written: list[Path] = []
-    campaign_units: list[CampaignUnit] = []
+    campaign_units: list[CampaignUnit] = list(previous.units) if previous else []
+    drawn = [draw_unit(model, n, seed, case) for n in range(first_unit, first_unit + units)]
+    clash = sorted({u.serial for u in campaign_units} & {u.serial for u in drawn})
+    if clash:
+        raise UsageError(
+            f"unit {clash[0]} is already in {campaign_file}",
+            hint="use another serial_prefix in the model or --first-unit",
+        )
+    for profile in profiles:
+        make_grid(model, profile)  # check every profile against the model before writing
     samples = 0
-    for number in range(1, units + 1):
-        unit = draw_unit(model, number, seed, case)
+    for unit in drawn:
         campaign_units.append(
             CampaignUnit(serial=unit.serial, model=model.name, simulated=True, truth=unit.truth())
         )
-        folder = out_dir / "records" / unit.serial
-        folder.mkdir(parents=True, exist_ok=True)
         for profile in profiles:
-            outputs = simulate(model, profile, unit, seed)
-            for output in outputs:
-                axis_index = [a.name for a in model.axes].index(output.axis)
-                data = columns(
-                    output, model.output.type, model.output.rate_unit, model.output.angle_unit
-                )
-                stem = f"{profile.name}_{output.axis}_{output.path}"
-                comments = [
-                    f"ecssgyro {__version__} simulate: model '{model.name}', unit {unit.serial}, "
-                    f"axis {output.axis}, {output.path} output, profile '{profile.name}', "
-                    f"seed {seed}, case {case}",
-                ]
-                files = []
-                for fmt in formats:
-                    path = folder / f"{stem}.{fmt}"
-                    if fmt == "csv":
-                        write_csv(path, data, comments)
-                    else:
-                        write_npz(path, data)
-                    written.append(path)
-                    files.append(path.relative_to(out_dir).as_posix())
-                samples += output.rate.size
-                records.append(
-                    _record_entry(model, profile, unit.serial, axis_index, output.path, files)
-                )
+            entries, files, count = _write_records(
+                model, profile, unit, out_dir, seed=seed, case=case, formats=formats, chunk=chunk
+            )
+            records += entries
+            written += files
+            samples += count
+    generator = f"ecssgyro {__version__} simulate {model_path.name} --units {units} " + (
+        f"--first-unit {first_unit} --seed {seed} --case {case}"
+    )
+    description = f"{units} unit(s) of '{model.name}' through {len(profiles)} profile(s)."
     campaign = Campaign(
-        campaign=f"{model.name}: simulated campaign",
-        description=f"{units} unit(s) of '{model.name}' through {len(profiles)} profile(s).",
-        generator=f"ecssgyro {__version__} simulate --units {units} --seed {seed} --case {case}",
-        site=CampaignSite.model_validate(
+        campaign=previous.campaign if previous else f"{model.name}: simulated campaign",
+        description=f"{previous.description} {description}" if previous else description,
+        generator=f"{previous.generator}; {generator}" if previous else generator,
+        site=previous.site
+        if previous
+        else CampaignSite.model_validate(
             {"name": site.name, "latitude": site.latitude.text, "earth_rate": site.earth_rate.text}
         ),
         units=campaign_units,
         records=records,
+        evidence=previous.evidence if previous else [],
+        eol_allowances=previous.eol_allowances if previous else [],
+        filters=_declared_filters(model),
     )
-    campaign_file = out_dir / "campaign.yaml"
     campaign_file.write_text(dump_campaign(campaign), encoding="utf-8")
     return SimulationSummary(
         campaign_file, tuple(written), tuple(u.serial for u in campaign_units), samples
