@@ -19,6 +19,8 @@ From inertial rate to output, as `ecssgyro.sim.engine` strings them:
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -148,13 +150,17 @@ def butterworth(order: int, cutoff: float, sample_rate: float) -> tuple[FloatArr
     return np.asarray(b, dtype=np.float64), np.asarray(a, dtype=np.float64)
 
 
-def anti_alias(omega: FloatArray, b: FloatArray, a: FloatArray) -> FloatArray:
-    """Run the anti-aliasing filter from rest at the first input value (no start transient)."""
-    if omega.size == 0:
-        return omega
-    zi = scipy.signal.lfilter_zi(b, a) * omega[0]
-    filtered, _ = scipy.signal.lfilter(b, a, omega, zi=zi)
-    return np.asarray(filtered, dtype=np.float64)
+def anti_alias(
+    omega: FloatArray, b: FloatArray, a: FloatArray, state: FloatArray | None = None
+) -> tuple[FloatArray, FloatArray]:
+    """Run the anti-aliasing filter; also return its state, to go on with the next chunk.
+
+    Without a state the filter starts from rest at the first input value (no start transient).
+    """
+    if state is None:
+        state = scipy.signal.lfilter_zi(b, a) * (omega[0] if omega.size else 0.0)
+    filtered, state = scipy.signal.lfilter(b, a, omega, zi=state)
+    return np.asarray(filtered, dtype=np.float64), np.asarray(state, dtype=np.float64)
 
 
 def integrate_and_sample(omega_int: FloatArray, dt_int: float, oversampling: int) -> FloatArray:
@@ -173,22 +179,63 @@ def point_sample(omega_int: FloatArray, oversampling: int) -> FloatArray:
     return np.asarray(omega_int[oversampling - 1 :: oversampling], dtype=np.float64)
 
 
-def cumulate(increments: FloatArray, segment_start: IntArray) -> FloatArray:
+@dataclass
+class Counter:
+    """What `cumulate` carries from one chunk to the next."""
+
+    total: float = 0.0  # sum of every increment so far
+    before: float = 0.0  # that sum just before the current segment began
+    segment: int = -1  # record index of the current segment's first sample
+
+
+def cumulate(
+    increments: FloatArray, segment_first: IntArray, first: int = 0, counter: Counter | None = None
+) -> FloatArray:
     """Cumulated angle restarting at 0 at each segment start (power-on or reset).
 
-    `segment_start[k]` is the index of the first sample of the segment sample k is in.
+    `segment_first[k]` is the record index of the first sample of the segment that sample
+    `first + k` is in; `counter` (updated) carries the sums between chunks.
     """
-    total = np.cumsum(increments)
-    before = np.concatenate(([0.0], total))[segment_start]
-    return np.asarray(total - before, dtype=np.float64)
+    counter = counter if counter is not None else Counter()
+    # running[i]: the total after record sample first + i - 1 (running[0]: the carry)
+    running = np.cumsum(np.concatenate(([counter.total], increments)))
+    out = np.empty_like(increments)
+    changes = np.flatnonzero(np.diff(segment_first)) + 1  # segment_first never decreases
+    for start in segment_first[np.concatenate(([0], changes))] if increments.size else []:
+        if start != counter.segment:
+            counter.before = float(running[start - first]) if start >= first else counter.before
+            counter.segment = int(start)
+        inside = segment_first == start
+        out[inside] = running[1:][inside] - counter.before
+    counter.total = float(running[-1])
+    return out
 
 
-def delay(signal: FloatArray, samples: int) -> FloatArray:
-    """Delay by whole samples, holding the first value before the record starts."""
+def difference(
+    cumulated: FloatArray, segment_first: IntArray, first: int = 0, last: float = 0.0
+) -> FloatArray:
+    """Increments back from a cumulated angle; a segment's first increment is its value.
+
+    `last` is the cumulated value of the sample before `first`.
+    """
+    previous = np.concatenate(([last], cumulated[:-1]))
+    starts = segment_first == np.arange(first, first + cumulated.size)
+    return np.asarray(np.where(starts, cumulated, cumulated - previous), dtype=np.float64)
+
+
+def delay(
+    signal: npt.NDArray[Any], samples: int, history: npt.NDArray[Any] | None = None
+) -> tuple[npt.NDArray[Any], npt.NDArray[Any] | None]:
+    """Delay by whole samples; also return the last `samples` inputs for the next chunk.
+
+    Without a history the first value is held before the record starts.
+    """
     if samples <= 0 or signal.size == 0:
-        return signal
-    samples = min(samples, signal.size)
-    return np.concatenate((np.full(samples, signal[0]), signal[:-samples]))
+        return signal, history
+    if history is None:
+        history = np.full(samples, signal[0], dtype=signal.dtype)
+    joined = np.concatenate((history, signal))
+    return joined[: signal.size], joined[signal.size :]
 
 
 def time_tags(
@@ -212,14 +259,19 @@ def time_tags(
     return np.asarray(tags, dtype=np.float64)
 
 
-def freeze(values: FloatArray, frozen: BoolArray) -> FloatArray:
-    """Frozen output (3.2.15): inside each frozen run, repeat the last value before it."""
+def freeze(values: FloatArray, frozen: BoolArray, held: float | None = None) -> FloatArray:
+    """Frozen output (3.2.15): inside each frozen run, repeat the last value before it.
+
+    `held` is the value output just before these samples (the previous chunk's last); a run
+    frozen from the very start of the record holds its first sample.
+    """
     if not frozen.any():
         return values
     index = np.arange(values.size)
     last_good = np.maximum.accumulate(np.where(frozen, -1, index))
-    held = values[np.maximum(last_good, 0)]  # a run frozen from the start holds sample 0
-    return np.asarray(np.where(frozen, held, values), dtype=np.float64)
+    before = float(values[0]) if held is None else held
+    holding = np.where(last_good >= 0, values[np.maximum(last_good, 0)], before)
+    return np.asarray(np.where(frozen, holding, values), dtype=np.float64)
 
 
 def first_order_lag(target: FloatArray, dt: float, tau: float, initial: float) -> FloatArray:

@@ -31,7 +31,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
-import scipy.signal
 
 from ecssgyro.errors import UsageError
 from ecssgyro.sim import chain, noise
@@ -187,53 +186,23 @@ class _Chunk:
 
 
 @dataclass
-class _Cumulator:
-    """Running sum of increments restarting at each segment, carried across chunks."""
+class _Carry:
+    """A cumulated angle chain's memory: running sums, last value, held value."""
 
-    total: float = 0.0
-    before: float = 0.0  # the running total just before the current segment began
-    segment: int = -1  # record index of the current segment's first sample
+    counter: chain.Counter = field(default_factory=chain.Counter)
+    last: float = 0.0  # last cumulated value, for the differences
+    held: float | None = None  # last output value, for frozen outputs
 
-    def __call__(self, increments: FloatArray, segment_first: IntArray, first: int) -> FloatArray:
-        # running[i] is the total after record sample first + i - 1 (running[0]: the carry)
-        running = np.cumsum(np.concatenate(([self.total], increments)))
-        out = np.empty_like(increments)
-        changes = np.flatnonzero(np.diff(segment_first)) + 1  # segment_first never decreases
-        for start in segment_first[np.concatenate(([0], changes))]:
-            if start != self.segment:
-                self.before = float(running[start - first]) if start >= first else self.before
-                self.segment = int(start)
-            inside = segment_first == start
-            out[inside] = running[1:][inside] - self.before
-        self.total = float(running[-1])
+    def cumulate(self, increments: FloatArray, segment_first: IntArray, first: int) -> FloatArray:
+        return chain.cumulate(increments, segment_first, first, self.counter)
+
+    def difference(self, cumulated: FloatArray, segment_first: IntArray, first: int) -> FloatArray:
+        out = chain.difference(cumulated, segment_first, first, self.last)
+        self.last = float(cumulated[-1])
         return out
 
-
-@dataclass
-class _Differ:
-    """Increments from a cumulated angle, the first of a segment being its own value."""
-
-    last: float = 0.0
-
-    def __call__(self, cumulated: FloatArray, segment_first: IntArray, first: int) -> FloatArray:
-        previous = np.concatenate(([self.last], cumulated[:-1]))
-        self.last = float(cumulated[-1])
-        starts = segment_first == np.arange(first, first + cumulated.size)
-        return np.asarray(np.where(starts, cumulated, cumulated - previous), dtype=np.float64)
-
-
-@dataclass
-class _Freezer:
-    """Frozen outputs (3.2.15) holding the last good value, across chunks."""
-
-    held: float | None = None
-
-    def __call__(self, values: FloatArray, frozen: BoolArray) -> FloatArray:
-        held = float(values[0]) if self.held is None else self.held
-        index = np.arange(values.size)
-        last_good = np.maximum.accumulate(np.where(frozen, -1, index))
-        holding = np.where(last_good >= 0, values[np.maximum(last_good, 0)], held)
-        out = np.asarray(np.where(frozen, holding, values), dtype=np.float64)
+    def freeze(self, values: FloatArray, frozen: BoolArray) -> FloatArray:
+        out = chain.freeze(values, frozen, self.held)
         self.held = float(out[-1])
         return out
 
@@ -244,11 +213,8 @@ class _PathState:
 
     awn: np.random.Generator
     words: np.random.Generator
-    cumulate: _Cumulator = field(default_factory=_Cumulator)
-    differ: _Differ = field(default_factory=_Differ)
-    freeze: _Freezer = field(default_factory=_Freezer)
-    recumulate: _Cumulator = field(default_factory=_Cumulator)
-    rediffer: _Differ = field(default_factory=_Differ)
+    measured: _Carry = field(default_factory=_Carry)  # the gyro's own counter
+    delivered: _Carry = field(default_factory=_Carry)  # what a frozen output delivers
 
 
 @dataclass
@@ -260,9 +226,9 @@ class _AxisState:
     flicker: noise.RealArray | None
     paths: dict[str, _PathState]
     rrw_last: float = 0.0
-    filter_zi: FloatArray | None = None
-    delay_tail: FloatArray | None = None
-    over_tail: BoolArray | None = None
+    filter_state: FloatArray | None = None
+    delay_history: FloatArray | None = None
+    over_history: BoolArray | None = None
 
 
 class _Runner:
@@ -386,14 +352,14 @@ class _Runner:
             omega = omega + self._noise(shared, state, params, axis_model.name)
             omega = omega + _stimulation(self.profile, axis_model.name, bench.t, modes_int.mode)
             omega, over = chain.saturate(omega, model.input_range.si)
-            omega, over = self._delay(state, omega, over)
+            omega, state.delay_history = chain.delay(omega, self.shift, state.delay_history)
+            over, state.over_history = chain.delay(over, self.shift, state.over_history)
             saturated = np.asarray(over.reshape(count, m).any(axis=1), dtype=np.bool_)
             paths = [("raw", chain.integrate_and_sample(omega, dt, m))]
             if self.filter is not None:
-                b, a = self.filter
-                if state.filter_zi is None:
-                    state.filter_zi = scipy.signal.lfilter_zi(b, a) * omega[0]
-                filtered, state.filter_zi = scipy.signal.lfilter(b, a, omega, zi=state.filter_zi)
+                filtered, state.filter_state = chain.anti_alias(
+                    omega, *self.filter, state.filter_state
+                )
                 paths.append(("filtered", chain.point_sample(filtered, m) * grid.dt_out))
             for path, increments in paths:
                 outputs.append(
@@ -456,20 +422,6 @@ class _Runner:
         for failure, inside in _windows(t, self.profile.failures, axis, "degraded"):
             rate = np.where(inside, rate * failure.noise_factor, rate)
         return rate
-
-    def _delay(
-        self, state: _AxisState, omega: FloatArray, over: BoolArray
-    ) -> tuple[FloatArray, BoolArray]:
-        """Delay by whole internal samples, the record's first value held before it starts."""
-        if self.shift <= 0:
-            return omega, over
-        if state.delay_tail is None or state.over_tail is None:
-            state.delay_tail = np.full(self.shift, omega[0])
-            state.over_tail = np.full(self.shift, bool(over[0]), dtype=np.bool_)
-        joined = np.concatenate((state.delay_tail, omega))
-        joined_over = np.concatenate((state.over_tail, over)).astype(np.bool_)
-        state.delay_tail, state.over_tail = joined[omega.size :], joined_over[omega.size :]
-        return joined[: omega.size], joined_over[: omega.size]
 
 
 def simulate_chunks(
@@ -660,19 +612,20 @@ def _output(
         if failure.detected:
             health[inside] |= bits
 
-    cumulated = state.cumulate(increments, segment_first, first)
+    cumulated = state.measured.cumulate(increments, segment_first, first)
     awn = noise.white_angle(count, abs(params.awn), state.awn)
     cumulated = cumulated + awn * delivering
     lsb = model.output.angle_lsb.si if model.output.angle_lsb is not None else None
     cumulated = noise.quantise_cumulated(cumulated, lsb)
-    increments = state.differ(cumulated, segment_first, first)
+    increments = state.measured.difference(cumulated, segment_first, first)
     if "frozen" in kinds:
+        out = state.delivered
         if model.output.type == "cumulated_increment":
-            cumulated = state.freeze(cumulated, frozen)
-            increments = state.rediffer(cumulated, segment_first, first)
+            cumulated = out.freeze(cumulated, frozen)
+            increments = out.difference(cumulated, segment_first, first)
         else:
-            increments = state.freeze(increments, frozen)
-            cumulated = state.recumulate(increments, segment_first, first)
+            increments = out.freeze(increments, frozen)
+            cumulated = out.cumulate(increments, segment_first, first)
     if "invalid" in kinds:
         increments = np.where(corrupted, words, increments)
         cumulated = np.where(corrupted, cumulated + words, cumulated)

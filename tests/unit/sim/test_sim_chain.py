@@ -126,8 +126,14 @@ def test_third_order_butterworth_fails_the_phase() -> None:
 
 def test_anti_alias_starts_at_rest_and_keeps_dc() -> None:
     b, a = chain.butterworth(2, 2.5, 40.0)
-    out = chain.anti_alias(np.full(200, 3.0), b, a)
+    out, state = chain.anti_alias(np.full(200, 3.0), b, a)
     assert out == pytest.approx(np.full(200, 3.0))
+    # in two chunks, the carried state gives the same output as one pass
+    x = np.sin(np.arange(300) * 0.3)
+    whole, _ = chain.anti_alias(x, b, a)
+    first, state = chain.anti_alias(x[:111], b, a)
+    second, _ = chain.anti_alias(x[111:], b, a, state)
+    assert np.array_equal(whole, np.concatenate((first, second)))
 
 
 def test_integrate_and_sample_constant_rate() -> None:
@@ -141,12 +147,21 @@ def test_cumulate_restarts_at_segment_starts() -> None:
     inc = np.ones(6)
     start = np.array([0, 0, 0, 3, 3, 3])
     assert chain.cumulate(inc, start).tolist() == [1, 2, 3, 1, 2, 3]
+    counter = chain.Counter()
+    head = chain.cumulate(inc[:4], start[:4], 0, counter)
+    tail = chain.cumulate(inc[4:], start[4:], 4, counter)
+    assert np.concatenate((head, tail)).tolist() == [1, 2, 3, 1, 2, 3]
+    cumulated = np.array([1.0, 3.0, 6.0, 2.0, 5.0, 9.0])
+    assert chain.difference(cumulated, start).tolist() == [1, 2, 3, 2, 3, 4]
 
 
 def test_delay_whole_samples() -> None:
     x = np.arange(5.0)
-    assert chain.delay(x, 2).tolist() == [0, 0, 0, 1, 2]
-    assert chain.delay(x, 0) is x
+    delayed, history = chain.delay(x, 2)
+    assert delayed.tolist() == [0, 0, 0, 1, 2] and history is not None
+    assert history.tolist() == [3, 4]
+    assert chain.delay(np.array([5.0, 6.0]), 2, history)[0].tolist() == [3, 4]
+    assert chain.delay(x, 0)[0] is x
 
 
 def test_time_tag_jitter_bound_and_quantum() -> None:
@@ -170,6 +185,8 @@ def test_freeze_holds_the_last_good_value() -> None:
     frozen = np.array([False, False, True, True, False, True])
     assert chain.freeze(x, frozen).tolist() == [1, 2, 2, 2, 5, 5]
     assert chain.freeze(x, np.array([True] * 2 + [False] * 4)).tolist() == [1, 1, 3, 4, 5, 6]
+    # a chunk that starts frozen holds the value carried from the previous chunk
+    assert chain.freeze(x, np.array([True] * 2 + [False] * 4), held=9.0).tolist()[:2] == [9, 9]
 
 
 def test_first_order_lag_step_response() -> None:
