@@ -23,6 +23,7 @@ from ecssgyro.sim.campaign import (
     CampaignSite,
     CampaignUnit,
     Conditions,
+    DeclaredFilter,
     Orientation,
     SegmentSummary,
     dump_campaign,
@@ -72,14 +73,22 @@ def _vector(values: npt.NDArray[np.float64]) -> tuple[float, float, float]:
     return (rounded[0], rounded[1], rounded[2])
 
 
+def _frame(matrix: npt.NDArray[np.float64]) -> tuple[tuple[float, float, float], ...]:
+    """The reference frame's X, Y, Z axes (columns of reference -> ENU) as ENU vectors."""
+    return tuple(_vector(matrix[:, k]) for k in range(3))
+
+
 def _segments(profile: Profile, direction: npt.NDArray[np.float64]) -> list[SegmentSummary]:
     out = []
     start = 0.0
     orientation = profile.orientation
+    first_orientation = profile.segments[0].orientation or orientation
+    first_table = profile.segments[0].table_axis
     for segment in profile.segments:
         if segment.orientation is not None:
             orientation = segment.orientation
         length = segment_length(segment)
+        same = orientation == first_orientation and segment.table_axis == first_table
         rates: list[str] = []
         frequency = None
         if isinstance(segment, ConstantRate):
@@ -100,6 +109,9 @@ def _segments(profile: Profile, direction: npt.NDArray[np.float64]) -> list[Segm
                     "rates": rates,
                     "input_axis": _vector(orientation.matrix() @ direction),
                     "frequency": frequency,
+                    # only where the mounting differs from the first segment's
+                    "table_axis": None if same else _vector(direction_vector(segment.table_axis)),
+                    "frame": None if same else _frame(orientation.matrix()),
                 }
             )
         )
@@ -156,6 +168,7 @@ def _record_entry(
                 table_axis=_vector(direction_vector(first.table_axis)),
                 srf_x=_vector(orientation.matrix() @ srf_x),
                 srf_y=_vector(orientation.matrix() @ srf_y),
+                frame=_frame(orientation.matrix()),
             ),
             "applied_rates": rates,
             "stimulus": stimulus or None,
@@ -172,6 +185,29 @@ def _record_entry(
             ),
         }
     )
+
+
+def _declared_filters(model: GyroModel) -> list[DeclaredFilter]:
+    """The FMM's anti-aliasing filter, as a supplier would declare it (5.4.10.2).
+
+    The simulator runs it digitally at the oversampled rate and reads it at each output
+    sample; declared as the analog Butterworth it discretises, with the model's delay.
+    """
+    if not model.anti_aliasing.enabled:
+        return []
+    cutoff = model.anti_aliasing.cutoff_ratio * model.filter_frequency
+    return [
+        DeclaredFilter.model_validate(
+            {
+                "model": model.name,
+                "kind": "butterworth",
+                "order": model.anti_aliasing.order,
+                "cutoff": f"{cutoff!r} Hz",
+                "delay": model.timing.delay.text,
+                "document": f"FMM model '{model.name}'",
+            }
+        )
+    ]
 
 
 def check_output_dir(out_dir: Path, force: bool) -> None:
@@ -337,6 +373,7 @@ def simulate_campaign(
         records=records,
         evidence=previous.evidence if previous else [],
         eol_allowances=previous.eol_allowances if previous else [],
+        filters=_declared_filters(model),
     )
     campaign_file.write_text(dump_campaign(campaign), encoding="utf-8")
     return SimulationSummary(
