@@ -121,8 +121,8 @@ def test_scale_factor_switch_on_deviations_are_the_drawn_ones(
     for series in found.plot["series"]:
         sf = _draws(campaign)[2][1]
         measured = np.array(series["estimates"])
-        # the kernel's SF error is rate / output - 1: minus the FMM's output gain error
-        assert measured - measured.mean() == pytest.approx(-(sf - sf.mean()), abs=3e-6)
+        # the kernel's SF error is rate / output - 1: the FMM's eps of 5.4.1 itself
+        assert measured - measured.mean() == pytest.approx(sf - sf.mean(), abs=3e-6)
 
 
 def test_warm_up_ends_when_the_transient_is_within_the_bias_limit(
