@@ -177,6 +177,7 @@ def raise_missing(record: Record, column: str, why: str) -> None:
 
 
 from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES  # noqa: E402
+from ecssgyro.verify.analyses_noise import ANALYSES_NOISE  # noqa: E402
 from ecssgyro.verify.analyses_thermal import ANALYSES_THERMAL  # noqa: E402
 
 ANALYSES = {
@@ -188,4 +189,5 @@ ANALYSES = {
     "quantisation": _quantisation,
     **ANALYSES_CYCLES,
     **ANALYSES_THERMAL,
+    **ANALYSES_NOISE,
 }

@@ -1,0 +1,74 @@
+"""Record analyses for the spectral and integrated noise requirements (5.4.3.2a.1, 5.4.3.2b).
+
+`psd`: the one-sided Welch rate PSD of a static record, bias removed, with its chi-square
+band, checked against a template passed as parameters, and its power over a band;
+`integrated`: the spread of the angle accumulated over consecutive periods.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from ecssgyro.analysis.noise_fit import check_psd_template, integrated_angle_noise
+from ecssgyro.analysis.psd import integrated_psd, rate_psd
+from ecssgyro.data.record import Record
+from ecssgyro.data.runs import rate_and_time, valid_mask
+from ecssgyro.verify.analyses import RecordTask
+
+
+def _static_rate(record: Record) -> np.ndarray[Any, np.dtype[np.float64]]:
+    rate, _ = rate_and_time(record)
+    keep = valid_mask(record, len(rate))
+    return np.asarray(rate[keep] - np.mean(rate[keep]), dtype=np.float64)
+
+
+def _psd(record: Record, task: RecordTask) -> dict[str, Any]:
+    """PSD with the template ratios (largest measured / template, and its upper bound)."""
+    values = dict(task.parameters)
+    result = rate_psd(_static_rate(record), record.sample_interval)
+    out: dict[str, Any] = {
+        "edf": result.edf,
+        "averages": result.averages,
+        "segment_length": result.segment_length,
+        "nyquist": 0.5 / record.sample_interval,
+    }
+    points = int(values.get("points", 0))
+    if points:
+        template_f = np.array([values[f"f{i}"] for i in range(points)])
+        template_psd = np.array([values[f"psd{i}"] for i in range(points)])
+        check = check_psd_template(result, template_f, template_psd)
+        out.update(
+            ratio=float(np.max(check.measured / check.limit)),
+            high_ratio=float(np.max(check.high / check.limit)),
+            frequency=check.x.tolist(),
+            psd=check.measured.tolist(),
+            low=check.low.tolist(),
+            high=check.high.tolist(),
+            reached=float(check.x[-1]),
+        )
+    if "band_low" in values:
+        power = integrated_psd(result, values["band_low"], values["band_high"])
+        # each PSD value has `edf` degrees of freedom and the band holds about n of them
+        inside = (result.frequency >= values["band_low"]) & (
+            result.frequency <= values["band_high"]
+        )
+        relative = math.sqrt(2.0 / (result.edf * max(int(np.count_nonzero(inside)), 1)))
+        out.update(
+            band_rms=math.sqrt(power), band_rms_uncertainty=0.5 * relative * math.sqrt(power)
+        )
+    return out
+
+
+def _integrated(record: Record, task: RecordTask) -> dict[str, Any]:
+    """Angle spread over consecutive periods; the RMS of n periods is known to 1/sqrt(2n)."""
+    rate = _static_rate(record)
+    period = task.parameter("period")
+    value = integrated_angle_noise(rate, record.sample_interval, period)
+    count = len(rate) // max(1, round(period / record.sample_interval))
+    return {"value": value, "uncertainty": value / math.sqrt(2 * count), "periods": count}
+
+
+ANALYSES_NOISE = {"psd": _psd, "integrated": _integrated}

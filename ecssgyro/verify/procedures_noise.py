@@ -1,0 +1,152 @@
+"""Spectral and integrated noise procedures (5.4.3.2a.1, 5.4.3.2b notes, 5.4.3.3d).
+
+On the static records: the one-sided Welch rate PSD against the spec's template (each
+frequency inside it; the largest ratio decides, its chi-square band says whether the test
+is long enough), the rate RMS over a band from the integrated PSD, and the spread of the
+angle accumulated over a period.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.quantities import Quantity, Range
+from ecssgyro.verify.analyses import RecordTask
+from ecssgyro.verify.judging import add_value
+from ecssgyro.verify.procedures import (
+    Context,
+    Judgement,
+    NotVerifiable,
+    Outcomes,
+    Plan,
+    Procedure,
+    _usable,
+)
+
+
+def _static_tasks(
+    context: Context, analysis: str, parameters: tuple[tuple[str, float], ...]
+) -> Plan:
+    records = context.records("static")
+    if not records:
+        raise NotVerifiable(f"no static record in the campaign for the {analysis} (5.4.3.3)")
+    return [(r, RecordTask(analysis, context.path_of(r), parameters)) for r in records]
+
+
+class PsdTemplate(Procedure):
+    """The measured one-sided rate PSD under the template at every frequency (5.4.3.2a.1)."""
+
+    clause = "5.4.3.3d"
+    kernel = "psd.rate_psd (Welch, Hann, 50 %) + noise_fit.check_psd_template"
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        if context.spec.psd_sidedness == "double-sided":
+            raise NotVerifiable(
+                "the spec states a double-sided PSD convention, but the template of "
+                "5.4.3.2a.1 is one-sided: restate the template"
+            )
+        points = requirement.points  # type: ignore[attr-defined]
+        parameters: list[tuple[str, float]] = [("points", float(len(points)))]
+        for i, point in enumerate(points):
+            parameters += [(f"f{i}", point.frequency.si), (f"psd{i}", point.psd.si)]
+        return _static_tasks(context, "psd", tuple(parameters))
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        judgement = Judgement(
+            {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
+        )
+        points = requirement.points  # type: ignore[attr-defined]
+        plot: dict[str, Any] = {
+            "kind": "psd",
+            "template_frequency": [p.frequency.si for p in points],
+            "template_psd": [p.psd.si for p in points],
+            "curves": [],
+        }
+        for record, values in _usable(outcomes):
+            add_value(
+                judgement, record.unit, values["ratio"], values["high_ratio"] - values["ratio"]
+            )
+            judgement.records.setdefault(record.unit, []).append(record.file)
+            if values["high_ratio"] > 1.0 >= values["ratio"]:
+                judgement.inconclusive = True
+            plot["curves"].append(
+                {
+                    "unit": record.unit,
+                    "file": record.file,
+                    **{k: values[k] for k in ("frequency", "psd", "low", "high")},
+                }
+            )
+            judgement.parameters = {"edf": values["edf"], "averages": values["averages"]}
+        top = max(p.frequency.si for p in points)
+        nyquist = min(v["nyquist"] for _, v in _usable(outcomes))
+        judgement.plot = plot
+        judgement.note = "largest ratio of measured to template PSD (68.3 % chi-square band)"
+        if nyquist < top * (1 - 1e-6):
+            judgement.inconclusive = True
+            judgement.note += (
+                f"; the records reach {nyquist:g} Hz (Nyquist) of the template's {top:g} Hz"
+            )
+        return judgement
+
+
+class IntegratedPsd(Procedure):
+    """Rate RMS over a band, from the one-sided PSD integrated over it (5.4.3.2b note)."""
+
+    clause = "5.4.3.2b"
+    kernel = "psd.rate_psd + psd.integrated_psd"
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        band = getattr(requirement, "band", None)
+        if not isinstance(band, Range):
+            raise NotVerifiable("the requirement gives no frequency band")
+        low, high = sorted((band.low.si, band.high.si))
+        plans = _static_tasks(context, "psd", (("band_low", low), ("band_high", high)))
+        fs = getattr(requirement, "sampling_frequency", None)
+        if isinstance(fs, Quantity):
+            rates = {r.sample_rate for r, _ in plans}
+            if high > fs.si / 2:
+                raise NotVerifiable(f"the band reaches beyond half the {fs} sampling frequency")
+            self.note = f"at the records' sampling ({', '.join(sorted(rates))}); the spec's {fs}"
+        return plans
+
+    note = ""
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        judgement = Judgement({}, kernel=self.kernel)
+        for record, values in _usable(outcomes):
+            add_value(judgement, record.unit, values["band_rms"], values["band_rms_uncertainty"])
+            judgement.records.setdefault(record.unit, []).append(record.file)
+        judgement.note = "square root of the one-sided rate PSD integrated over the band"
+        if self.note:
+            judgement.note += f" ({self.note})"
+        return judgement
+
+
+class IntegratedNoise(Procedure):
+    """Spread of the angle accumulated over the period, bias removed (5.4.3.2b note)."""
+
+    clause = "5.4.3.2b"
+    kernel = "noise_fit.integrated_angle_noise"
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        period = getattr(requirement, "period", None)
+        if not isinstance(period, Quantity):
+            raise NotVerifiable("the requirement gives no period")
+        return _static_tasks(context, "integrated", (("period", period.si),))
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        judgement = Judgement({}, kernel=self.kernel)
+        for record, values in _usable(outcomes):
+            add_value(judgement, record.unit, values["value"], values["uncertainty"])
+            judgement.records.setdefault(record.unit, []).append(record.file)
+            judgement.parameters = {"periods": values["periods"]}
+        judgement.note = "RMS of the angle over consecutive periods of the static records"
+        return judgement
+
+
+NOISE_PROCEDURES: dict[str, Any] = {
+    "noise.psd-template": PsdTemplate,
+    "noise.integrated-psd": IntegratedPsd,
+    "noise.integrated": IntegratedNoise,
+}
