@@ -34,6 +34,15 @@ def _static_tasks(
     return [(r, RecordTask(analysis, context.path_of(r), parameters)) for r in records]
 
 
+def _per_record(kernel: str, outcomes: Outcomes, value: str, uncertainty: str) -> Judgement:
+    """One value per record with its uncertainty, gathered per unit."""
+    judgement = Judgement({}, kernel=kernel)
+    for record, values in _usable(outcomes):
+        add_value(judgement, record.unit, values[value], values[uncertainty])
+        judgement.records.setdefault(record.unit, []).append(record.file)
+    return judgement
+
+
 class PsdTemplate(Procedure):
     """The measured one-sided rate PSD under the template at every frequency (5.4.3.2a.1)."""
 
@@ -113,10 +122,7 @@ class IntegratedPsd(Procedure):
     note = ""
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        judgement = Judgement({}, kernel=self.kernel)
-        for record, values in _usable(outcomes):
-            add_value(judgement, record.unit, values["band_rms"], values["band_rms_uncertainty"])
-            judgement.records.setdefault(record.unit, []).append(record.file)
+        judgement = _per_record(self.kernel, outcomes, "band_rms", "band_rms_uncertainty")
         judgement.note = "square root of the one-sided rate PSD integrated over the band"
         if self.note:
             judgement.note += f" ({self.note})"
@@ -136,11 +142,8 @@ class IntegratedNoise(Procedure):
         return _static_tasks(context, "integrated", (("period", period.si),))
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        judgement = Judgement({}, kernel=self.kernel)
-        for record, values in _usable(outcomes):
-            add_value(judgement, record.unit, values["value"], values["uncertainty"])
-            judgement.records.setdefault(record.unit, []).append(record.file)
-            judgement.parameters = {"periods": values["periods"]}
+        judgement = _per_record(self.kernel, outcomes, "value", "uncertainty")
+        judgement.parameters = {"periods": _usable(outcomes)[0][1]["periods"]}
         judgement.note = "RMS of the angle over consecutive periods of the static records"
         return judgement
 
