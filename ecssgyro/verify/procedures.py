@@ -600,6 +600,7 @@ def _limit(requirement: Requirement) -> float:
 
 from ecssgyro.verify.procedures_alignment import alignment_procedures  # noqa: E402
 from ecssgyro.verify.procedures_filter import FILTER_PROCEDURES  # noqa: E402
+from ecssgyro.verify.procedures_health import HEALTH_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_noise import NOISE_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_switch_on import SWITCH_ON_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_thermal import THERMAL_PROCEDURES  # noqa: E402
@@ -627,4 +628,5 @@ PROCEDURES: dict[str, Callable[[], Procedure]] = {
     **TIMING_PROCEDURES,
     **FILTER_PROCEDURES,
     **NOISE_PROCEDURES,
+    **HEALTH_PROCEDURES,
 }
