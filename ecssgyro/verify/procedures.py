@@ -602,6 +602,7 @@ from ecssgyro.verify.procedures_alignment import alignment_procedures  # noqa: E
 from ecssgyro.verify.procedures_filter import FILTER_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_health import HEALTH_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_noise import NOISE_PROCEDURES  # noqa: E402
+from ecssgyro.verify.procedures_scale_factor import SCALE_FACTOR_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_switch_on import SWITCH_ON_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_thermal import THERMAL_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_timing import TIMING_PROCEDURES  # noqa: E402
@@ -629,4 +630,5 @@ PROCEDURES: dict[str, Callable[[], Procedure]] = {
     **FILTER_PROCEDURES,
     **NOISE_PROCEDURES,
     **HEALTH_PROCEDURES,
+    **SCALE_FACTOR_PROCEDURES,
 }

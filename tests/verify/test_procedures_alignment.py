@@ -40,6 +40,7 @@ requirements:
   - {id: REL, metric: misalignment.relative, limit: 30 arcsec}
   - {id: REP, metric: misalignment.repeatability.absolute.mechanical, limit: 5 arcsec}
   - {id: REPREL, metric: misalignment.repeatability.relative.mechanical, limit: 5 arcsec}
+  - {id: SFREP, metric: scale-factor.repeatability.mechanical, limit: 50 ppm}
 """
 
 
@@ -131,3 +132,28 @@ def test_one_orientation_only_is_not_verified_with_the_reason(tmp_path: Path) ->
     rep = results.requirement("REP")
     assert rep.verdict == "not-verified"
     assert "before and after a mechanical environment" in rep.justification
+
+
+def test_scale_factor_repeatability_is_the_drawn_environment_shift(
+    results: Results, campaign: Path
+) -> None:
+    model = load_gyro_model(FMM / "astrix120-fog.yaml")
+    folder = campaign.parent.parent
+    found = results.requirement("SFREP")
+    assert found.verdict == "compliant"
+    for unit in found.per_unit:
+        drawn = draw_unit(model, int(unit.unit.rsplit("-", 1)[1]), 11, "ensemble")
+        changes = []
+        # X (mount-x) and Z (mount-z) lie along the table
+        for axis, mount in ((0, "x"), (2, "z")):
+            after = _axis_offsets(
+                model, drawn, load_profile(folder / f"mount-{mount}-after.yaml"), axis, 11
+            )
+            before = _axis_offsets(
+                model, drawn, load_profile(folder / f"mount-{mount}-before.yaml"), axis, 11
+            )
+            # the environment shift, plus each record's own switch-on draw (the FMM powers
+            # the unit on for every profile); the kernel's error is minus the output gain's
+            gain = after[0][0][2] + after[2][0] - before[2][0]
+            changes.append(-gain)
+        assert unit.value.si == pytest.approx(max(abs(c) for c in changes), abs=1.5e-6)
