@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ecssgyro.analysis.bias import estimate_bias
+from ecssgyro.analysis.bias import bias_per_window, estimate_bias
 from ecssgyro.analysis.scale_factor import RateRun, fit_scale_factor, run_mean
 from ecssgyro.analysis.timing import warm_up
 from ecssgyro.data.record import Record
@@ -119,6 +119,20 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
                 }
             except EcssGyroError as error:
                 entry["warm_up_problem"] = str(error)
+        warm_window = dict(task.parameters).get("warm_window", 0.0)
+        if switch_on and warm_window > 0 and settle > 0:
+            # the bias over the warm-up phase itself (5.4.8.2b): windows of T up to its end
+            warming = np.flatnonzero(inside & valid & (t < start + settle) & (applied == 0.0))
+            try:
+                windows = bias_per_window(
+                    tags[warming], rate[warming], warm_window, earth_rate=earth
+                )
+                entry["warm_up_bias"] = {
+                    "estimates": [e.estimate for e in windows.estimates],
+                    "uncertainties": [e.uncertainty for e in windows.estimates],
+                }
+            except EcssGyroError as error:
+                entry["warm_up_bias_problem"] = str(error)
         stabilised = inside & valid & (t >= start + settle) & (applied == 0.0)
         chosen = np.flatnonzero(stabilised)
         if window > 0:

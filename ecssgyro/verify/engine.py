@@ -47,7 +47,14 @@ Progress = Callable[[int, int, RecordTask, Outcome], None]
 
 #: Metrics whose procedure reads the start-up or warm-up phase itself.
 _PHASE_AWARE: frozenset[str] = frozenset(
-    {"start-up.duration", "start-up.rate-error", "warm-up.duration", "warm-up.integrated-drift"}
+    {
+        "start-up.duration",
+        "start-up.rate-error",
+        "warm-up.duration",
+        "warm-up.integrated-drift",
+        "bias.compensated",
+        "bias.uncompensated",
+    }
 )
 
 

@@ -21,6 +21,7 @@ from ecssgyro.verify.analyses import RecordTask
 from ecssgyro.verify.analyses_cycles import cycle_parameters
 from ecssgyro.verify.judging import add_value, timed_events
 from ecssgyro.verify.procedures import (
+    BiasOverT,
     Context,
     Judgement,
     NotVerifiable,
@@ -71,6 +72,7 @@ def plan_cycles(
     tolerance: float = -1.0,
     settle: float = 0.0,
     scale_factor: bool = False,
+    warm_window: float = 0.0,
     what: str,
 ) -> Plan:
     """A 'cycles' task for every switch-on or start-up record with enough switch-ons."""
@@ -89,6 +91,7 @@ def plan_cycles(
                 ("window", window),
                 ("tolerance", tolerance),
                 ("scale_factor", float(scale_factor)),
+                ("warm_window", warm_window),
                 *cycle_parameters(
                     ons, offs, on_at_start=on_at_start, switched_on_at_start=switched
                 ),
@@ -290,7 +293,68 @@ class SwitchOnRepeatability(Procedure):
         return judgement
 
 
+class PhaseAwareBias(Procedure):
+    """Bias over T: in the measurement phase on static records (BiasOverT), in the warm-up
+    phase on the windows of T from switch-on to the spec's warm-up duration (5.4.8.2b)."""
+
+    clause = "5.4.8.2b"
+    kernel = "bias.bias_per_window over the warm-up phase of each switch-on"
+
+    def __init__(self, compensated: bool):
+        self.measurement = BiasOverT(compensated)
+
+    def _warm_up(self, requirement: Requirement, context: Context) -> bool:
+        return bool(context.spec.resolved(requirement, "phase") == "warm-up")
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        if context.spec.resolved(requirement, "phase") == "start-up":
+            raise NotVerifiable(
+                f"this version verifies {requirement.metric} in the measurement and warm-up "
+                "phases, not over the start-up phase"
+            )
+        if not self._warm_up(requirement, context):
+            return self.measurement.plan(requirement, context)
+        self.kernel = PhaseAwareBias.kernel
+        warm_up = _limit_of(context, "warm-up.duration")
+        if warm_up is None:
+            raise NotVerifiable(
+                "the warm-up phase is bounded by the spec's warm-up.duration, which the spec "
+                "does not give"
+            )
+        return plan_cycles(
+            context,
+            minimum_switch_ons=1,
+            settle=warm_up.si,
+            warm_window=self.measurement._window(requirement),
+            what="the warm-up phase starts at a switch-on",
+        )
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        if not self._warm_up(requirement, context):
+            return self.measurement.judge(requirement, context, outcomes)
+        judgement = Judgement({}, kernel=self.kernel)
+        problems = []
+        for record, cycle in _cycles_of(outcomes):
+            found = cycle.get("warm_up_bias")
+            if found is None:
+                if "warm_up_bias_problem" in cycle:
+                    problems.append(cycle["warm_up_bias_problem"])
+                continue
+            for value, sigma in zip(found["estimates"], found["uncertainties"], strict=True):
+                add_value(judgement, record.unit, value, sigma)
+            judgement.records.setdefault(record.unit, []).append(record.file)
+        if not judgement.per_unit:
+            raise NotVerifiable(
+                "no window of T fits in the warm-up phase of the switch-ons: "
+                + ("; ".join(sorted(set(problems))) or "no switch-on")
+            )
+        judgement.note = "bias per window of T from switch-on to the end of the warm-up phase"
+        return judgement
+
+
 SWITCH_ON_PROCEDURES: dict[str, Any] = {
+    "bias.compensated": lambda: PhaseAwareBias(True),
+    "bias.uncompensated": lambda: PhaseAwareBias(False),
     "start-up.duration": lambda: StartUp(rate_error=False),
     "start-up.rate-error": lambda: StartUp(rate_error=True),
     "warm-up.duration": lambda: WarmUp(drift=False),

@@ -39,6 +39,10 @@ PROFILE = (
 SPEC = """\
 requirements:
   - {id: BIAS, metric: bias.compensated, limit: 0.1 deg/h, observation_time: 50 s}
+  - {id: BIAS-WARM, metric: bias.compensated, limit: 2 deg/h, observation_time: 50 s,
+     phase: warm-up}
+  - {id: BIAS-START, metric: bias.compensated, limit: 2 deg/h, observation_time: 50 s,
+     phase: start-up}
   - {id: SU, metric: start-up.duration, limit: 10 s}
   - {id: SU-TIGHT, metric: start-up.duration, limit: 2 s}
   - {id: SUE, metric: start-up.rate-error, limit: 1 %, absolute_error: 3 deg/h}
@@ -145,6 +149,29 @@ def test_warm_up_ends_when_the_transient_is_within_the_bias_limit(
         assert cycle["excess_drift"] == pytest.approx(excess, abs=3 * sigma + 0.1 * abs(excess))
     drift = results.requirement("WUD")
     assert drift.verdict in ("compliant", "partially-compliant")  # phase: warm-up is read
+
+
+def test_bias_over_the_warm_up_phase_reads_the_transient(results: Results, campaign: Path) -> None:
+    found = results.requirement("BIAS-WARM")
+    assert found.measured is not None
+    axes = truth(campaign).units[0].truth["axes"]  # type: ignore[index]
+    # windows of 50 s from switch-on within the 150 s warm-up: the first holds the bias of
+    # that cycle plus the mean of the transient w exp(-t / 24 s) over [5.1 s, 55.1 s]
+    tau = 24.0
+    largest = max(
+        abs(
+            a["bias"]  # type: ignore[index]
+            + switch_on
+            + a["warm_up_bias"] * tau * (math.exp(-5.1 / tau) - math.exp(-55.1 / tau)) / 50.0  # type: ignore[index]
+        )
+        for a, (bias, _) in zip(axes, _draws(campaign), strict=True)  # type: ignore[arg-type]
+        for switch_on in bias
+    )
+    # a window mean of 50 s: about 0.02 deg/h of noise
+    assert found.measured.si == pytest.approx(largest, abs=0.03 * DEG_PER_H)
+    assert found.verdict == "compliant"
+    assert "measurement" in results.requirement("BIAS-START").justification
+    assert results.requirement("BIAS-START").verdict == "not-verified"
 
 
 def test_off_shorter_than_asked_and_missing_records_are_not_verified(
