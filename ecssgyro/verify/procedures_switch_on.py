@@ -194,7 +194,7 @@ class WarmUp(Procedure):
             found = cycle.get("warm_up")
             if found is None:
                 if "warm_up_problem" in cycle:
-                    problems.append(f"{record.file}: {cycle['warm_up_problem']}")
+                    problems.append(cycle["warm_up_problem"])
                 continue
             judgement.records.setdefault(record.unit, []).append(record.file)
             if self.drift:
@@ -205,7 +205,8 @@ class WarmUp(Procedure):
             plot["cycles"].append({"unit": record.unit, "axis": record.axis, **found})
         if not judgement.per_unit:
             raise NotVerifiable(
-                "no switch-on reaches full performance: " + ("; ".join(problems) or "no cycle")
+                "no switch-on reaches full performance: "
+                + ("; ".join(sorted(set(problems))) or "no cycle")
             )
         judgement.plot = plot
         judgement.note = (

@@ -5,7 +5,8 @@ Thermal records are cut into plateaus and ramps by the slope of the gyro's own t
 measurement, in windows of 60 s: under 0.1 K/min is a plateau (its first 120 s dropped, so
 that the unit is stabilised inside), over 0.3 K/min a ramp. The bias of each plateau,
 regressed on its mean temperature, gives the thermal sensitivity; the requirement's value
-is that slope across the required temperature range. The bias of each ramp, with the
+is that slope across the required temperature range (signed, so that the engine applies
+the performance type to the ensemble of axes and units). The bias of each ramp, with the
 plateau slope removed, regressed on the ramp's temperature slope, gives the gradient
 sensitivity, from rising and falling ramps both. Motion-table runs on several plateaus give
 one scale factor per temperature and their slope.
@@ -126,7 +127,7 @@ class BiasThermalSensitivity(_Thermal):
                 slope, sigma, span = _plateau_slope(plateaus)
             except EcssGyroError as error:
                 raise NotVerifiable(f"{unit} axis {axis}: {error}") from None
-            add_value(judgement, unit, abs(slope) * width, sigma * width)
+            add_value(judgement, unit, slope * width, sigma * width)
             plot["series"].append(
                 {"unit": unit, "axis": axis, "slope": slope, "plateaus": plateaus}
             )
@@ -175,7 +176,7 @@ class BiasGradientSensitivity(_Thermal):
                 )
             except EcssGyroError as error:
                 raise NotVerifiable(f"{unit} axis {axis}: {error}") from None
-            add_value(judgement, unit, abs(fit.estimate), fit.uncertainty)
+            add_value(judgement, unit, fit.estimate, fit.uncertainty)
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no unit axis has both a rising and a falling temperature ramp (5.4.2.3.2h)"
@@ -213,7 +214,7 @@ class ScaleFactorThermalSensitivity(_Thermal):
                 found = sf_thermal_sensitivity(temperatures, fits)
             except EcssGyroError as error:
                 raise NotVerifiable(f"{unit} axis {axis}: {error}") from None
-            add_value(judgement, unit, abs(found.estimate) * width, found.uncertainty * width)
+            add_value(judgement, unit, found.estimate * width, found.uncertainty * width)
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no unit axis has motion-table runs at opposite rates on two temperature "
