@@ -1,6 +1,6 @@
 // The Annex B data sheet (Figure B-1). The DatasheetView arrives as JSON in sys.inputs.data:
 // every string in it is printed as text, never evaluated as markup.
-#import "report.typ": report, lines
+#import "report.typ": report, lines, measured as measured-value
 #let data = json(bytes(sys.inputs.data))
 #show: report.with(data.header)
 
@@ -36,14 +36,14 @@
 )
 
 == EOL performance
-#text(9pt)[#data.eol_life; #data.eol_temperature.]
+#text(9pt, data.eol_life + "; " + data.eol_temperature + ".")
 
 #let measured = data.has_measured
 #table(
   columns: if measured {
-    (20mm, 1fr, 31mm, 27mm, 36mm, 23mm)
+    (19mm, 1fr, 33mm, 30mm, 33mm, 24mm)
   } else {
-    (20mm, 1fr, 34mm, 42mm, 23mm)
+    (19mm, 1fr, 35mm, 42mm, 24mm)
   },
   table.header(
     ..([Line], [What], [Specified], ..if measured { ([Measured],) } else { () },
@@ -55,7 +55,7 @@
       row.item,
       row.detail,
       row.specified,
-      ..if measured { (row.measured,) } else { () },
+      ..if measured { (measured-value(row.measured),) } else { () },
       text(8.5pt, row.conditions),
       text(8.5pt)[#row.requirement_id \ #text(fill: luma(90), row.clause)],
     )).flatten(),

@@ -10,9 +10,11 @@ from ecssgyro.cli import (
     check,
     clauses,
     datasheet,
+    fmm_doc,
     init,
     misalignment,
     noise,
+    report,
     reqif,
     scale_factor,
     schema,
@@ -34,4 +36,6 @@ MODULES: list[ModuleType] = [
     scale_factor,
     misalignment,
     aa_filter,
+    report,
+    fmm_doc,
 ]

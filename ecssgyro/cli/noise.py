@@ -19,6 +19,7 @@ import typer
 from ecssgyro.analysis.allan import TauGrid
 from ecssgyro.analysis.noise_analysis import NoiseAnalysis, analyse_noise
 from ecssgyro.analysis.noise_fit import TERMS, TemplateCheck, Verdict, check_adev_template
+from ecssgyro.cli._output import check_writable
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 from ecssgyro.errors import UsageError
@@ -42,6 +43,7 @@ _TERM_NAMES = {
 }
 _PRINTED_UNITS = {"N": "deg/sqrt(h)", "K": "deg/h/sqrt(h)", "R": "deg/h/h"}
 _PROGRESS_FROM = 1_000_000
+_ALL_TAUS_UP_TO = 200_000
 
 
 class _Progress:
@@ -120,6 +122,22 @@ def _as_json(analysis: NoiseAnalysis, check: TemplateCheck | None) -> str:
     return json.dumps(document, indent=2)
 
 
+def _digits_to_separate(*values: float) -> int:
+    """Significant digits (4 to 8) that print distinct values as distinct numbers."""
+    for digits in range(4, 9):
+        if len({f"{v:.{digits}g}" for v in values}) == len(set(values)):
+            return digits
+    return 8
+
+
+def _stretch_note(analysis: NoiseAnalysis) -> str:
+    last = analysis.first_sample + analysis.samples - 1
+    return (
+        f"note        samples {analysis.first_sample}..{last} analysed, the longest run of"
+        f" valid samples ({analysis.left_out} samples left out, none bridged)"
+    )
+
+
 def _coefficient_row(label: str, value: str, interval: str, slope: str, unit: str) -> str:
     return f"  {label:<36} {value:>12}  {interval:<29} {slope:>12}  {unit}"
 
@@ -135,6 +153,7 @@ def _as_text(record: Record, analysis: NoiseAnalysis, check: TemplateCheck | Non
         f"from {adev.tau[0]:.4g} s to {adev.tau[-1]:.4g} s",
         f"confidence  {100 * band.level:.1f} % chi-square intervals, Greenhall-Riley EDF, "
         f"noise type from the {source}",
+        *([_stretch_note(analysis)] if analysis.left_out else []),
         "",
         "Noise coefficients (weighted non-negative fit over "
         f"{model.tau_min:.4g}..{model.tau_max:.4g} s)",
@@ -147,8 +166,10 @@ def _as_text(record: Record, analysis: NoiseAnalysis, check: TemplateCheck | Non
         slope = "-" if c.slope_value is None else f"{from_si(c.slope_value, unit):.4g}"
         label = f"{name}  {_TERM_NAMES[name]}"
         if c.observable:
-            interval = f"[{from_si(c.low, unit):.4g}, {from_si(c.high, unit):.4g}]"
-            value = f"{from_si(c.value, unit):.4g}"
+            low, mid, high = (from_si(v, unit) for v in (c.low, c.value, c.high))
+            digits = _digits_to_separate(low, mid, high)
+            interval = f"[{low:.{digits}g}, {high:.{digits}g}]"
+            value = f"{mid:.{digits}g}"
         else:
             interval = "(not observable: upper bound)"
             value = f"< {from_si(c.high, unit):.4g}"
@@ -272,6 +293,12 @@ def noise(
     max_tau: Annotated[
         str | None, typer.Option("--max-tau", help="Longest tau, e.g. 3600s (default T/9).")
     ] = None,
+    fit_min: Annotated[
+        str | None, typer.Option("--fit-min", help="Shortest tau of the fit, e.g. 0.1s.")
+    ] = None,
+    fit_max: Annotated[
+        str | None, typer.Option("--fit-max", help="Longest tau of the fit, e.g. 1000s.")
+    ] = None,
     confidence: Annotated[
         str, typer.Option("--confidence", help="Confidence level (5.4.3.1a).")
     ] = "68.3%",
@@ -289,6 +316,7 @@ def noise(
     plot: Annotated[
         Path | None, typer.Option("--plot", help="Write the plot to FILE.png or FILE.svg.")
     ] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing plot.")] = False,
 ) -> int:
     """Allan deviation, Q N B K R with intervals, and an optional ADEV template check (5.4.3)."""
     if output_format not in ("text", "json"):
@@ -299,6 +327,8 @@ def noise(
         raise UsageError(f"unknown noise identification '{noise_id}'", hint="use model or lag1")
     if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
         raise UsageError(f"cannot write a plot to '{plot}'", hint="name it FILE.png or FILE.svg")
+    if plot is not None:
+        check_writable(plot, force, inputs=(record_path,))
     level = si_value(confidence, "ratio")
     if not 0.0 < level < 1.0:
         raise UsageError(
@@ -307,12 +337,22 @@ def noise(
     template = parse_template(adev_template) if adev_template else None
     awn_rate = si_value(awn_at, "frequency") if awn_at else None
     record = read_record(record_path, column=column, sample_rate=sample_rate, unit=unit)
+    if taus is TauGrid.ALL and record.size > _ALL_TAUS_UP_TO:
+        raise UsageError(
+            f"--taus all on {record.size} samples means up to {record.size // 9} averaging"
+            " times, each a pass over the whole record",
+            hint="use --taus dense (add --per-decade 50 for a finer curve)",
+        )
     progress = _Progress(sys.stderr) if record.size >= _PROGRESS_FROM else None
     analysis = analyse_noise(
         record,
         grid=taus,
         per_decade=per_decade,
         max_tau=si_value(max_tau, "time") if max_tau else None,
+        fit_range=(
+            si_value(fit_min, "time") if fit_min else None,
+            si_value(fit_max, "time") if fit_max else None,
+        ),
         level=level,
         noise_identification=noise_id,
         progress=progress,
@@ -323,6 +363,8 @@ def noise(
         else None
     )
     if output_format == "json":
+        if analysis.left_out:
+            typer.echo(_stretch_note(analysis).replace("note        ", "note: "), err=True)
         text = _as_json(analysis, check)
         if awn_rate is not None:
             document = json.loads(text)

@@ -119,9 +119,105 @@ def test_unusable_input_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert code == 2 and "unit" in err
 
 
-def test_invalid_samples_are_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_longest_valid_run_is_analysed_and_said(
+    tmp_path: Path, rate: np.ndarray, capsys: pytest.CaptureFixture[str]
+) -> None:
     path = tmp_path / "r.csv"
-    rows = [f"{0.1 * i:.1f},1.0,{0 if i == 50 else 1}" for i in range(200)]
-    path.write_text("time[s],rate[deg/h],valid\n" + "\n".join(rows) + "\n")
-    code, _, err = run(["noise", str(path)], capsys)
-    assert code == 2 and "sample 50" in err and "invalid" in err
+    valid = np.ones(4000, dtype=int)
+    valid[:100] = 0  # warm-up
+    valid[3000] = 0  # one bad sample: the run after it is shorter
+    time = np.arange(4000) * DT
+    np.savetxt(
+        path,
+        np.column_stack([time, rate[:4000] / DEG_H, valid]),
+        delimiter=",",
+        header="time[s],rate[deg/h],valid",
+        comments="",
+        fmt=["%.10g", "%.10g", "%d"],
+    )
+    code, out, _ = run(["noise", str(path)], capsys)
+    assert code == 0
+    assert "samples 100..2999 analysed" in out and "1100 samples left out" in out
+    code, _, err = run(["noise", str(path), "--format", "json"], capsys)
+    assert code == 0 and "note: samples 100..2999" in err
+
+
+def test_increment_record_and_progress_lines(
+    tmp_path: Path, rate: np.ndarray, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "inc.npz"
+    increments = rate * DT / (math.pi / 180 / 3600)  # arcsec per sample
+    np.savez(path, **{"time[s]": np.arange(rate.size) * DT, "increment[arcsec]": increments})
+    code, out, _ = run(["noise", str(path), "--format", "json", "--taus", "decade"], capsys)
+    assert code == 0
+    from_increments = json.loads(out)
+    npy = tmp_path / "r.npy"
+    np.save(npy, rate / DEG_H)
+    code, out, _ = run(
+        [
+            "noise",
+            str(npy),
+            "--sample-rate",
+            "100Hz",
+            "--unit",
+            "deg/h",
+            "--format",
+            "json",
+            "--taus",
+            "decade",
+        ],
+        capsys,
+    )
+    from_rate = json.loads(out)
+    np.testing.assert_allclose(from_increments["adev"], from_rate["adev"], rtol=1e-9)
+
+
+def test_progress_reports_on_a_stream() -> None:
+    import io
+
+    from ecssgyro.cli.noise import _Progress
+
+    stream = io.StringIO()
+    progress = _Progress(stream)
+    for done in range(1, 41):
+        progress(done, 40)
+    lines = stream.getvalue().splitlines()
+    assert lines[0].startswith("Allan deviation: 1/40") and lines[-1].endswith("(100 %)")
+    assert len(lines) == 5
+
+
+def test_fit_range_option(
+    tmp_path: Path, rate: np.ndarray, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "r.npy"
+    np.save(path, rate / DEG_H)
+    base = ["noise", str(path), "--sample-rate", "100Hz", "--unit", "deg/h"]
+    code, out, _ = run([*base, "--fit-min", "0.1s", "--fit-max", "30s"], capsys)
+    assert code == 0 and "fit over 0.1..25.12 s" in out
+    code, _, err = run([*base, "--fit-min", "5s", "--fit-max", "6s"], capsys)
+    assert code == 2 and "widen the fit range" in err
+
+
+def test_plot_is_not_overwritten_without_force(
+    tmp_path: Path, rate: np.ndarray, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "r.npy"
+    np.save(path, rate[:4000] / DEG_H)
+    plot = tmp_path / "adev.png"
+    plot.write_bytes(b"old")
+    base = ["noise", str(path), "--sample-rate", "100Hz", "--unit", "deg/h", "--plot", str(plot)]
+    code, _, err = run(base, capsys)
+    assert code == 2 and "--force" in err and plot.read_bytes() == b"old"
+    code, _, _ = run([*base, "--force"], capsys)
+    assert code == 0 and plot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_all_taus_refused_on_a_long_record(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "long.npy"
+    np.save(path, np.random.default_rng(1).normal(size=300_000))
+    code, _, err = run(
+        ["noise", str(path), "--sample-rate", "1kHz", "--unit", "deg/h", "--taus", "all"], capsys
+    )
+    assert code == 2 and "--taus dense" in err

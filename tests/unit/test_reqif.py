@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import re
 import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +18,7 @@ from ecssgyro.errors import SpecError
 from ecssgyro.report.reqif_export import export_reqif
 from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
 from ecssgyro.report.reqif_model import CHAPTERS, REQIF_NAMESPACE
+from ecssgyro.spec.draft import draft_text
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.spec.model import Spec
 from tests.conftest import SPECS
@@ -164,6 +166,17 @@ def test_round_trip_keeps_ids_metrics_clauses_limits(spec: Path, tmp_path: Path)
     assert requirement_facts(imported) == requirement_facts(original)
 
 
+def test_round_trip_of_a_draft_keeps_its_tbs_limits(tmp_path: Path) -> None:
+    draft = tmp_path / "draft.yaml"
+    draft.write_text(draft_text("blank"), encoding="utf-8")
+    original = load_spec(draft).spec
+    assert any(r.limit == "TBS" for r in original.requirements)
+    reqif_file = exported(draft, tmp_path)
+    back = tmp_path / "back.yaml"
+    back.write_text(skeleton_yaml(read_reqif(reqif_file), reqif_file), encoding="utf-8")
+    assert requirement_facts(load_spec(back).spec) == requirement_facts(original)
+
+
 def test_round_trip_keeps_hostile_text(tmp_path: Path) -> None:
     spec = edited_spec(tmp_path, hostile)
     reqif_file = exported(spec, tmp_path)
@@ -196,3 +209,32 @@ def test_a_file_that_is_not_reqif_is_a_spec_error(tmp_path: Path) -> None:
     path.write_text("<not-closed", encoding="utf-8")
     with pytest.raises(SpecError, match="not a readable ReqIF file"):
         read_reqif(path)
+
+
+def test_a_reqifz_archive_is_read_member_by_member(tmp_path: Path) -> None:
+    archive = tmp_path / "both.reqifz"
+    with zipfile.ZipFile(archive, "w") as zipped:
+        for spec in EXAMPLES:
+            zipped.write(exported(spec, tmp_path), f"{spec.stem}.reqif")
+        zipped.writestr("logo.png", b"not read as ReqIF")
+    data = read_reqif(archive)
+    ids = [requirement["id"] for requirement in data["requirements"]]
+    assert ids[0] == "GYR-BIAS-010" and "MRS-B-01" in ids and len(ids) == 64 + 55
+    assert data["document"]["id"] == "GEO-AOCS-GYR-SPEC-0001"
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [(b"not a zip", "not a readable .reqifz archive"), (None, "holds no .reqif file")],
+)
+def test_a_bad_reqifz_archive_is_a_spec_error(
+    tmp_path: Path, content: bytes | None, message: str
+) -> None:
+    archive = tmp_path / "bad.reqifz"
+    if content is None:
+        with zipfile.ZipFile(archive, "w") as zipped:
+            zipped.writestr("readme.txt", "nothing here")
+    else:
+        archive.write_bytes(content)
+    with pytest.raises(SpecError, match=message):
+        read_reqif(archive)

@@ -25,7 +25,7 @@ def run(m, p, seed=0, case="nominal"):  # type: ignore[no-untyped-def]
 def test_static_z_up_reads_vertical_earth_rate_with_bias_and_sf() -> None:
     m = model(bias={"value": "0.5 deg/h"}, scale_factor={"error": "1000 ppm"})
     out = run(m, profile([{"kind": "static", "duration": "100 s"}]))[("Z", "raw")]
-    expected = EARTH * math.sin(LAT) * (1 + 1e-3) + 0.5 * DEG_H
+    expected = EARTH * math.sin(LAT) / (1 + 1e-3) + 0.5 * DEG_H
     assert out.rate.mean() == pytest.approx(expected, rel=1e-9)
     assert out.valid.all() and not out.health.any()
     assert set(out.mode.tolist()) == {Mode.MEASUREMENT}
@@ -69,7 +69,7 @@ def test_rate_steps_whole_revolutions_give_sf_error_and_nonlinearity() -> None:
         eps = 200e-6 + 50e-6 * abs(w) / math.radians(100) + 10e-6 * math.copysign(1, w)
         measured = out.increment[inside].sum() / (inside.sum() * 0.1)
         # vertical Earth rate adds on Z; the table rate is along Z
-        assert measured == pytest.approx((w + EARTH * math.sin(LAT)) * (1 + eps), rel=2e-7)
+        assert measured == pytest.approx((w + EARTH * math.sin(LAT)) / (1 + eps), rel=2e-7)
     assert applied.size == out.rate.size
 
 
@@ -230,6 +230,20 @@ def test_thermal_ramp_gradient_sensitivity() -> None:
     assert abs(excess[t < 290].mean()) < 1e-15
 
 
+def test_invalid_data_leave_the_cumulated_counter_intact() -> None:
+    m = model(output={"type": "cumulated_increment"})
+    clean = profile([{"kind": "static", "duration": "20 s"}])
+    broken = profile(
+        [{"kind": "static", "duration": "20 s"}],
+        role="failure",
+        failures=[{"at": "5 s", "failure": "invalid", "duration": "2 s"}],
+    )
+    a, b = run(m, clean)[("Z", "raw")], run(m, broken)[("Z", "raw")]
+    t = a.reference_time
+    assert not np.allclose(a.cumulated[(t > 5.05) & (t <= 7)], b.cumulated[(t > 5.05) & (t <= 7)])
+    assert np.array_equal(a.cumulated[t > 7.05], b.cumulated[t > 7.05])
+
+
 def test_failures_frozen_invalid_health_and_degraded() -> None:
     m = model(noise={"arw": "0.1 deg/sqrt(h)"})
     p = profile(
@@ -248,7 +262,9 @@ def test_failures_frozen_invalid_health_and_degraded() -> None:
     frozen = (t > 10.05) & (t <= 15)
     assert np.unique(out.increment[frozen]).size == 1
     assert (out.health[frozen] & Health.FROZEN).all() and not out.valid[frozen].any()
-    assert (out.health[(t > 30.05) & (t <= 35)] & Health.INVALID_DATA).all()
+    invalid = (t > 30.05) & (t <= 35)
+    assert (out.health[invalid] & Health.INVALID_DATA).all() and not out.valid[invalid].any()
+    assert np.abs(out.rate[invalid]).max() > 100 * np.abs(out.rate[~invalid]).max()
     memory = (t > 50.05) & (t <= 55)
     assert (out.health[memory] == Health.MEMORY).all() and not out.valid[memory].any()
     degraded = (t > 70.05) & (t <= 80)
@@ -272,6 +288,10 @@ def test_stimulation_only_in_test_mode() -> None:
     assert excess[(t > 21) & (t < 39)] == pytest.approx(100 * DEG_H, rel=1e-9)
     assert abs(excess[(t > 11) & (t < 19)]).max() < 1e-15
     assert (out.mode[(t > 21) & (t < 39)] == Mode.TEST).all()
+    # the stimulated output is flagged invalid unless the model says otherwise
+    assert not out.valid[(t > 21) & (t < 39)].any() and out.valid[t < 19].all()
+    flagged = run(model(start_up={"test_output_valid": True}), p)[("Z", "raw")]
+    assert flagged.valid[(t > 21) & (t < 39)].all()
 
 
 def test_environment_step_shifts_bias_by_repeatability_draw() -> None:
@@ -336,3 +356,118 @@ def test_same_seed_same_outputs_other_seed_differs() -> None:
     c = run(m, p, seed=8, case="ensemble")[("Z", "raw")]
     assert np.array_equal(a.increment, b.increment) and np.array_equal(a.time_tag, b.time_tag)
     assert not np.array_equal(a.increment, c.increment)
+
+
+def test_profile_checked_against_the_model() -> None:
+    from ecssgyro.errors import UsageError
+
+    m = model()
+    typo = profile(
+        [{"kind": "static", "duration": "10 s"}],
+        failures=[{"at": "1 s", "failure": "frozen", "axis": "z"}],
+    )
+    with pytest.raises(UsageError, match="axis 'z'"):
+        run(m, typo)
+    with pytest.raises(UsageError, match="less than one output sample"):
+        run(m, profile([{"kind": "static", "duration": "0.05 s"}]))
+
+
+@pytest.mark.parametrize("output_type", ["increment", "cumulated_increment", "rate"])
+def test_chunked_generation_equals_one_shot(output_type: str) -> None:
+    """Every stateful stage carried across chunks: the record does not depend on the cuts."""
+    m = model(
+        axes=[{"name": "X", "direction": [1, 0, 0]}, {"name": "Z", "direction": [0, 0, 1]}],
+        output={"type": output_type, "angle_lsb": "0.01 arcsec"},
+        noise={
+            "arw": "0.1 deg/sqrt(h)",
+            "bias_instability": "0.5 deg/h",
+            "awn": "0.5 arcsec",
+            "rrw": "0.2 deg/h/sqrt(h)",
+            "rate_ramp": "0.01 deg/h/h",
+        },
+        bias={
+            "value": "1 deg/h",
+            "temperature_sensitivity": "0.1 deg/h/degC",
+            "temperature_gradient_sensitivity": "0.05 deg/h/(degC/min)",
+            "switch_on_repeatability": "0.5 deg/h",
+            "environment_repeatability": "0.3 deg/h",
+        },
+        alignment={"environment_repeatability": "20 arcsec"},
+        timing={"delay": "0.23 s", "time_tag_jitter": "1 ms", "time_tag_quantisation": "0.1 ms"},
+        temperature={
+            "self_heating": "4 delta_degC",
+            "measurement_noise": "0.1 delta_degC",
+            "quantisation": "0.01 delta_degC",
+        },
+        start_up={
+            "start_up_duration": "2 s",
+            "warm_up_duration": "30 s",
+            "warm_up_bias_transient": "5 deg/h",
+            "start_up_output": "transient",
+            "start_up_transient": "1 deg/s",
+        },
+    )
+    p = profile(
+        [
+            {"kind": "static", "duration": "40 s"},
+            {"kind": "steps", "rates": ["5 deg/s", "-5 deg/s"], "revolutions": 1, "rest": "3 s"},
+            {
+                "kind": "sweep",
+                "amplitude": "2 deg/s",
+                "f_start": "0.1 Hz",
+                "f_stop": "2 Hz",
+                "duration": "30 s",
+            },
+        ],
+        start="switch-on",
+        role="failure",
+        thermal=[
+            {"plateau": "20 degC", "duration": "50 s"},
+            {"ramp_to": "30 degC", "rate": "10 delta_degC/min"},
+        ],
+        commands=[
+            {"at": "60 s", "command": "test"},
+            {"at": "70 s", "command": "measurement"},
+            {"at": "90 s", "command": "reset"},
+            {"at": "110 s", "command": "power_off"},
+            {"at": "113 s", "command": "power_on"},
+        ],
+        stimulation=[
+            {
+                "start": "62 s",
+                "duration": "5 s",
+                "kind": "sine",
+                "amplitude": "10 deg/h",
+                "frequency": "0.5 Hz",
+            }
+        ],
+        failures=[
+            {"at": "45 s", "failure": "frozen", "duration": "3 s"},
+            {"at": "50 s", "failure": "invalid", "duration": "1 s", "axis": "X"},
+            {"at": "75 s", "failure": "degraded", "duration": "4 s", "bias_shift": "2 deg/h"},
+            {"at": "120 s", "failure": "health", "duration": "2 s", "bits": ["MEMORY"]},
+        ],
+        environment_steps=[{"at": "80 s", "environment": "shock"}],
+    )
+    unit = draw_unit(m, 1, 4, "nominal")
+    whole = simulate(m, p, unit, 4)
+    for chunk in (29, 500):
+        cut = simulate(m, p, unit, 4, chunk=chunk)
+        for a, b in zip(whole, cut, strict=True):
+            for name in (
+                "time_tag",
+                "increment",
+                "cumulated",
+                "valid",
+                "health",
+                "mode",
+                "temperature",
+                "applied_rate",
+                "reference_time",
+            ):
+                assert np.array_equal(getattr(a, name), getattr(b, name)), (
+                    chunk,
+                    a.axis,
+                    a.path,
+                    name,
+                )
