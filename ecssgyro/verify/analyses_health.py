@@ -14,7 +14,7 @@ import numpy as np
 from ecssgyro.analysis.frequency import stimulation
 from ecssgyro.analysis.output_health import health_statistics
 from ecssgyro.data.record import Record
-from ecssgyro.data.runs import rate_and_time, valid_mask
+from ecssgyro.data.runs import rate_and_time
 from ecssgyro.errors import AnalysisError
 from ecssgyro.verify.analyses import RecordTask, raise_missing
 
@@ -73,7 +73,13 @@ def _stimulation(record: Record, task: RecordTask) -> dict[str, Any]:
     """Output against the stimulus on constant windows, one sample in from each edge."""
     rate, _ = rate_and_time(record)
     reference = _reference(record)[-len(rate) :]
-    keep = valid_mask(record, len(rate))
+    # A stimulated output is not inertial data: units flag it invalid in test mode, so the
+    # health status (not the validity flag) says which samples are sound.
+    keep = (
+        np.ones(len(rate), dtype=bool)
+        if record.health is None
+        else np.asarray(record.health[-len(rate) :] == 0, dtype=np.bool_)
+    )
     stimulus = np.zeros(len(rate))
     used = np.zeros(len(rate), dtype=bool)
     edge = 1.5 * record.sample_interval
@@ -87,7 +93,7 @@ def _stimulation(record: Record, task: RecordTask) -> dict[str, Any]:
         outside &= (reference < start - edge) | (reference > start + duration + edge)
     chosen = keep & (used | outside)
     if np.count_nonzero(used & keep) < 2:
-        raise AnalysisError(f"{record.source}: no valid sample inside a stimulation window")
+        raise AnalysisError(f"{record.source}: no sound sample inside a stimulation window")
     found = stimulation(stimulus[chosen], rate[chosen])
     return {
         "scale_factor_error": found.scale_factor_error,

@@ -153,7 +153,6 @@ def test_scale_factor_repeatability_is_the_drawn_environment_shift(
                 model, drawn, load_profile(folder / f"mount-{mount}-before.yaml"), axis, 11
             )
             # the environment shift, plus each record's own switch-on draw (the FMM powers
-            # the unit on for every profile); the kernel's error is minus the output gain's
-            gain = after[0][0][2] + after[2][0] - before[2][0]
-            changes.append(-gain)
+            # the unit on for every profile); kernel and FMM share the sign of 5.4.1
+            changes.append(after[0][0][2] + after[2][0] - before[2][0])
         assert unit.value.si == pytest.approx(max(abs(c) for c in changes), abs=1.5e-6)
