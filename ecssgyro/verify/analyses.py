@@ -177,6 +177,8 @@ def raise_missing(record: Record, column: str, why: str) -> None:
 
 
 from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES  # noqa: E402
+from ecssgyro.verify.analyses_health import ANALYSES_HEALTH  # noqa: E402
+from ecssgyro.verify.analyses_noise import ANALYSES_NOISE  # noqa: E402
 from ecssgyro.verify.analyses_thermal import ANALYSES_THERMAL  # noqa: E402
 
 ANALYSES = {
@@ -188,4 +190,6 @@ ANALYSES = {
     "quantisation": _quantisation,
     **ANALYSES_CYCLES,
     **ANALYSES_THERMAL,
+    **ANALYSES_NOISE,
+    **ANALYSES_HEALTH,
 }
