@@ -325,7 +325,7 @@ def _evaluate(
     series: list[np.ndarray[Any, np.dtype[np.float64]]] = []
     for unit in units:
         values = np.asarray(judgement.per_unit[unit], dtype=np.float64)
-        series.append(values - values.mean() if judgement.centred else values)
+        series.append(values)
     notes = [judgement.note] if judgement.note else []
     if requirement.metric_info.bound == "lower":
         worst_index = int(np.argmin([s.min() for s in series]))

@@ -84,8 +84,6 @@ class Judgement:
     """Overrides the requirement's, where the metric fixes it (a template is a maximum)."""
     inconclusive: bool = False
     """The values meet the limit but their confidence interval reaches beyond it."""
-    centred: bool = False
-    """Judge the deviations from each unit's mean (stability), not the values themselves."""
     dimensionless_limit: float | None = None
     """The limit the values compare with when they are ratios to a template (then 1)."""
     ratio_of: str = "the template"
@@ -307,14 +305,17 @@ class BiasOverT(Procedure):
         for record, values in _usable(outcomes):
             if not values["estimates"]:
                 continue
-            for estimate in values["estimates"]:
-                _collect(judgement, record, estimate)
+            estimates = np.asarray(values["estimates"], dtype=np.float64)
+            if self.stability:
+                # stability of each axis: deviations from that record's own mean bias
+                estimates = estimates - estimates.mean()
+            for estimate in estimates:
+                _collect(judgement, record, float(estimate))
             judgement.uncertainty[record.unit] = max(values["uncertainties"])
             judgement.parameters = {"T_s": values["window"]}
         if not judgement.per_unit:
             raise NotVerifiable("every static record is shorter than the observation time T")
         if self.stability:
-            judgement.centred = True
             judgement.note = (
                 "bias stability: deviations of the periodic estimates from each unit's mean"
             )
@@ -494,7 +495,8 @@ class Bandwidth(Procedure):
     kernel = "frequency.sine_response + output_bandwidth"
 
     def _sine_records(self, context: Context) -> list[CampaignRecord]:
-        return context.records("sine")
+        # only an axis along the table sees the sine motion (5.4.9.2a)
+        return context.records("sine", where=_along_table_axis)
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         plans: Plan = []
