@@ -42,6 +42,7 @@ def _psd(record: Record, task: RecordTask) -> dict[str, Any]:
         check = check_psd_template(result, template_f, template_psd)
         out.update(
             ratio=float(np.max(check.measured / check.limit)),
+            low_ratio=float(np.max(check.low / check.limit)),
             high_ratio=float(np.max(check.high / check.limit)),
             frequency=check.x.tolist(),
             psd=check.measured.tolist(),

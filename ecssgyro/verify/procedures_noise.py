@@ -73,11 +73,16 @@ class PsdTemplate(Procedure):
             "curves": [],
         }
         for record, values in _usable(outcomes):
+            # A Welch PSD has thousands of noisy bins: a point fails only when its whole band
+            # lies above the template, so the deciding value is the largest lower bound.
             add_value(
-                judgement, record.unit, values["ratio"], values["high_ratio"] - values["ratio"]
+                judgement,
+                record.unit,
+                values["low_ratio"],
+                values["high_ratio"] - values["low_ratio"],
             )
             judgement.records.setdefault(record.unit, []).append(record.file)
-            if values["high_ratio"] > 1.0 >= values["ratio"]:
+            if values["high_ratio"] > 1.0 >= values["low_ratio"]:
                 judgement.inconclusive = True
             plot["curves"].append(
                 {
@@ -90,7 +95,10 @@ class PsdTemplate(Procedure):
         top = max(p.frequency.si for p in points)
         nyquist = min(v["nyquist"] for _, v in _usable(outcomes))
         judgement.plot = plot
-        judgement.note = "largest ratio of measured to template PSD (68.3 % chi-square band)"
+        judgement.note = (
+            "largest ratio of the PSD's lower 68.3 % chi-square bound to the template; "
+            f"largest measured ratio {max(v['ratio'] for _, v in _usable(outcomes)):.3g}"
+        )
         if nyquist < top * (1 - 1e-6):
             judgement.inconclusive = True
             judgement.note += (
