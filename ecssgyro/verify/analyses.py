@@ -45,12 +45,19 @@ class Outcome:
     task: RecordTask
     values: dict[str, Any] | None
     problem: str | None = None
+    unreadable: bool = False
+    """The record file itself cannot be read (missing column, bad cell, unknown unit)."""
+    hint: str | None = None
 
 
 def run_task(task: RecordTask) -> Outcome:
     """Run one task; bad data becomes a `problem` string, never an exception in a worker."""
     try:
         record = read_record(task.path)
+    except EcssGyroError as error:
+        where = f"{error.where}: " if error.where else ""
+        return Outcome(task, None, where + error.message, unreadable=True, hint=error.hint)
+    try:
         return Outcome(task, ANALYSES[task.analysis](record, task))
     except EcssGyroError as error:
         return Outcome(task, None, str(error))

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from ecssgyro import __version__
-from ecssgyro.errors import AnalysisError, EcssGyroError, UnitError
+from ecssgyro.errors import AnalysisError, EcssGyroError, RecordError, UnitError
 from ecssgyro.sim.campaign import CampaignRecord, load_campaign
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Requirement
@@ -103,7 +103,9 @@ def verify(
             results[requirement.id] = _by_documents(requirement, context, str(reason))
             continue
         pending.append(_Pending(requirement, procedure, plan))
+    _check_files_exist(pending, campaign_path)
     outcomes = _run([task for item in pending for _, task in item.plan], jobs, executor, progress)
+    _check_readable(outcomes)
     hashes: dict[str, str] = {}
     for item in pending:
         pairs = [(record, outcomes[task]) for record, task in item.plan]
@@ -132,6 +134,38 @@ def verify(
         requirements=ordered,
         clauses=_clause_statuses(loaded, ordered),
     )
+
+
+def _check_files_exist(pending: list[_Pending], campaign_path: Path) -> None:
+    """Every record the plan needs is there, before any analysis starts."""
+    missing = sorted(
+        {
+            record.file
+            for item in pending
+            for record, task in item.plan
+            if not Path(task.path).is_file()
+        }
+    )
+    if missing:
+        more = f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""
+        raise RecordError(
+            f"{campaign_path}: record file {missing[0]} does not exist{more}",
+            hint="restore the file or remove its entry from the campaign; nothing was written",
+        )
+
+
+def _check_readable(outcomes: dict[RecordTask, Outcome]) -> None:
+    """A record that cannot be read is an input error, not a verdict."""
+    broken = sorted(
+        {(o.problem or "", o.hint) for o in outcomes.values() if o.unreadable}, key=str
+    )
+    if broken:
+        message, hint = broken[0]
+        more = f"; {len(broken) - 1} more records cannot be read" if len(broken) > 1 else ""
+        raise RecordError(
+            f"{message}{more}; no results written",
+            hint=hint or "fix the record or remove it from the campaign",
+        )
 
 
 def _run(

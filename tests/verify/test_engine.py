@@ -176,3 +176,68 @@ def test_any_concurrent_futures_executor_runs_the_record_analyses(
     with ThreadPoolExecutor(max_workers=2) as pool:
         again = verify(load_spec(spec_file), campaign, executor=pool, only=["ARW-LOOSE"])
     assert again.requirement("ARW-LOOSE") == results.requirement("ARW-LOOSE")
+
+
+def _copy_campaign(campaign: Path, tmp_path: Path) -> Path:
+    import shutil
+
+    target = tmp_path / "campaign"
+    shutil.copytree(campaign.parent, target)
+    return target / "campaign.yaml"
+
+
+def _snapshot(folder: Path) -> dict[str, bytes]:
+    return {str(p): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_a_missing_record_file_is_one_clear_error_and_nothing_is_written(
+    spec_file: Path, campaign: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    copy = _copy_campaign(campaign, tmp_path)
+    victim = sorted((copy.parent / "records").rglob("static*Z_raw.npz"))[0]
+    victim.unlink()
+    before = _snapshot(copy.parent)
+    out = tmp_path / "results.json"
+    assert main(["verify", str(spec_file), str(copy), "-o", str(out), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "does not exist" in err[0] and victim.name in err[0]
+    assert not out.exists() and _snapshot(copy.parent) == before
+
+
+def test_an_unreadable_record_is_one_clear_error_naming_the_column(
+    spec_file: Path, campaign: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import numpy as np
+
+    copy = _copy_campaign(campaign, tmp_path)
+    victim = sorted((copy.parent / "records").rglob("static*Z_raw.npz"))[0]
+    with np.load(victim) as data:
+        columns = {k: data[k] for k in data.files}
+    output = next(k for k in columns if k.startswith("increment"))
+    columns[output.replace("[arcsec]", "[furlong]")] = columns.pop(output)
+    np.savez(victim, **columns)
+    before = _snapshot(copy.parent)
+    out = tmp_path / "results.json"
+    assert main(["verify", str(spec_file), str(copy), "-o", str(out), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "furlong" in err[0] and "no results written" in err[0]
+    assert not out.exists() and _snapshot(copy.parent) == before
+
+
+def test_a_campaign_without_negative_rates_cannot_give_a_scale_factor(
+    spec_file: Path, tmp_path: Path
+) -> None:
+    profile = tmp_path / "positive-only.yaml"
+    profile.write_text(
+        "name: positive-only\nrole: motion-table\nsite: {name: Toulouse, latitude: 43.56 deg}\n"
+        "segments:\n  - {kind: static, duration: 30 s}\n"
+        "  - {kind: steps, rates: [5 deg/s, 10 deg/s], revolutions: 2, rest: 5 s}\n",
+        encoding="utf-8",
+    )
+    simulate_campaign(
+        FMM / "astrix120-fog.yaml", [profile], tmp_path / "out", units=1, seed=2, formats=("npz",)
+    )
+    found = verify(load_spec(spec_file), tmp_path / "out" / "campaign.yaml", only=["SF"])
+    (result,) = found.requirements
+    assert result.verdict == "not-verified"
+    assert "positive and at negative rates" in result.justification
