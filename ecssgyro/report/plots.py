@@ -10,6 +10,7 @@ data it cannot draw, gives no figure rather than a failed report.
 from __future__ import annotations
 
 import io
+import json
 import math
 import re
 from collections.abc import Callable, Sequence
@@ -154,7 +155,7 @@ def non_linearity_figure(plot: dict[str, Any], limit: float | None = None) -> Mp
     axes.axhline(0.0, color="#333333", lw=0.6)
     axes.set_xlabel("input rate [deg/s]")
     axes.set_ylabel("non-linearity [ppm]")
-    axes.legend(fontsize=7, loc="best")
+    axes.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     figure.tight_layout()
     return figure
 
@@ -167,8 +168,7 @@ _DRAWERS: dict[str, tuple[Callable[[dict[str, Any], float | None], MplFigure], s
     ),
     "non-linearity": (
         non_linearity_figure,
-        "Scale factor non-linearity of each unit and axis against the input rate; the red "
-        "lines are the limit.",
+        "Scale factor non-linearity of each unit and axis against the input rate.",
     ),
 }
 
@@ -189,6 +189,8 @@ def figure_from_plot(
         except (KeyError, TypeError, ValueError, AttributeError):
             return None
         data = _svg_bytes(figure)
+    if limit is not None:
+        caption += " The red lines are the limit."
     return Figure(
         requirement_id=identifier,
         title=title,
@@ -199,10 +201,14 @@ def figure_from_plot(
     )
 
 
+def _limit_of(result: RequirementResult) -> float | None:
+    """The limit a plot can draw: the non-linearity bound, the only one in the plot's units."""
+    return result.limit_si if result.metric == "scale-factor.non-linearity" else None
+
+
 def figure_of(result: RequirementResult) -> Figure | None:
     """The figure of one requirement, or None when it has no plot this module can draw."""
-    limit = result.limit_si if result.metric == "scale-factor.non-linearity" else None
-    return figure_from_plot(result.plot, result.id, result.title, limit)
+    return figure_from_plot(result.plot, result.id, result.title, _limit_of(result))
 
 
 def _file_safe(text: str) -> str:
@@ -211,21 +217,27 @@ def _file_safe(text: str) -> str:
 
 
 def figures_of(results: Results) -> tuple[Figure, ...]:
-    """The figures of every requirement that has plot data, in the results' order."""
-    figures = []
-    seen: set[str] = set()
+    """One figure per distinct plot, in the results' order.
+
+    Requirements verified from the same analysis carry the same plot data (the scale factor
+    fit gives the initial value and the non-linearity): they share one figure, named after
+    all of them, that draws the limit of the one that has a limit in its units.
+    """
+    groups: dict[str, list[RequirementResult]] = {}
     for result in results.requirements:
-        figure = figure_of(result)
+        if isinstance(result.plot, dict):
+            key = json.dumps(result.plot, sort_keys=True, default=str)
+            groups.setdefault(key, []).append(result)
+    figures: list[Figure] = []
+    for members in groups.values():
+        with_limit = next((m for m in members if _limit_of(m) is not None), members[0])
+        identifier = ", ".join(m.id for m in members)
+        figure = figure_from_plot(
+            with_limit.plot, identifier, with_limit.title, _limit_of(with_limit)
+        )
         if figure is None:
             continue
-        name = figure.image.name
-        index = 2
-        while name in seen:
-            name = f"{figure.image.name[:-4]}-{index}.svg"
-            index += 1
-        seen.add(name)
-        if name != figure.image.name:
-            image = Image(name=name, media_type=figure.image.media_type, data=figure.image.data)
-            figure = Figure(figure.requirement_id, figure.title, figure.caption, image)
-        figures.append(figure)
+        name = f"plot-{len(figures) + 1}-{_file_safe(members[0].id)}.svg"
+        image = Image(name=name, media_type=figure.image.media_type, data=figure.image.data)
+        figures.append(Figure(figure.requirement_id, figure.title, figure.caption, image))
     return tuple(figures)

@@ -6,7 +6,13 @@ from typing import Any
 
 import pytest
 
-from ecssgyro.report.plots import adev_figure, figure_of, non_linearity_figure, plain_label
+from ecssgyro.report.plots import (
+    adev_figure,
+    figure_of,
+    figures_of,
+    non_linearity_figure,
+    plain_label,
+)
 from ecssgyro.units import from_si
 from ecssgyro.verify.results import RequirementResult
 from tests.unit.matrix_helpers import SCRIPT, make_results
@@ -71,3 +77,18 @@ def test_unknown_or_broken_plot_data_give_no_figure(plot: dict[str, Any] | None)
 def test_labels_are_not_mathtext() -> None:
     assert plain_label("$x^2$") == r"\$x^2\$"
     assert plain_label("_hidden") == " _hidden"
+
+
+def test_requirements_sharing_one_analysis_share_one_figure() -> None:
+    """The SF fit gives both the initial value and the non-linearity: one figure, one limit."""
+    results = make_results()
+    non_linearity = results.requirement("R-NL")
+    initial = non_linearity.model_copy(
+        update={"id": "R-SF0", "metric": "scale-factor.compensated", "limit_si": 1e-4}
+    )
+    shared = results.model_copy(update={"requirements": [initial, *results.requirements]})
+    figures = figures_of(shared)
+    assert [f.requirement_id for f in figures] == ["R-SF0, R-NL", "R-ARW"]
+    assert "limit" in figures[0].caption
+    assert len({f.image.name for f in figures}) == len(figures)
+    assert "limit" not in (figure_of(initial) or figures[1]).caption
