@@ -270,3 +270,9 @@ def test_markdown_text_round_trip_of_plain_words() -> None:
     assert markdown_text("0.002 deg/sqrt(h)") == "0.002 deg/sqrt(h)"
     assert markdown_text("a\nb") == "a b"
     assert markdown_text("x|y") == "x\\|y"
+
+
+def test_same_results_give_the_same_html_and_pdf(view: MatrixView) -> None:
+    again = matrix_view(make_results())
+    assert render(view, "html") == render(again, "html")
+    assert render(view, "pdf") == render(again, "pdf")
