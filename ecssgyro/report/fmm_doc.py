@@ -193,19 +193,12 @@ CONSTRAINTS: tuple[str, ...] = (
 )
 
 DOCUMENTS: tuple[tuple[str, str], ...] = (
-    ("ECSS-E-ST-60-21C", "Space engineering - Gyro terminology and performance specification"),
-    ("ECSS-S-ST-00-01", "ECSS system - Glossary of terms"),
-    ("ECSS-E-ST-10-02", "Space engineering - Verification"),
-    (
-        "IEEE Std 952",
-        "IEEE standard specification format guide and test procedure for single-axis "
-        "interferometric fiber optic gyros",
-    ),
-    (
-        "IEEE Std 647",
-        "IEEE standard specification format guide and test procedure for single-axis laser gyros",
-    ),
-    ("NIST SP 1065", "Handbook of frequency stability analysis"),
+    ("ECSS-E-ST-60-21C", "Gyro terminology and performance specification (15 February 2017)"),
+    ("ECSS-S-ST-00-01", "ECSS glossary of terms"),
+    ("ECSS-E-ST-10-02", "Verification (methods, VCD)"),
+    ("IEEE Std 952", "Test procedure and specification format, single-axis fibre optic gyros"),
+    ("IEEE Std 647", "Test procedure and specification format, single-axis laser gyros"),
+    ("NIST SP 1065", "Handbook of frequency stability analysis (Allan deviation, EDF)"),
 )
 
 TOOLS = ("numpy", "scipy", "pydantic", "matplotlib", "typst", "jinja2", "pint")

@@ -33,6 +33,8 @@ VERDICT_FILLS = {
     "TBS": "E4D7F5",
 }
 HEADER_FILL = "1F4E79"
+#: Columns whose cells hold a verdict abbreviation and get its colour.
+VERDICT_COLUMNS = ("Verdict", "Clause status")
 WORKBOOK_DATE = dt.datetime(2000, 1, 1)
 
 
@@ -85,7 +87,7 @@ def _write_sheet(workbook: Workbook, table: Table) -> None:
         cell.fill = header_fill
         cell.alignment = Alignment(wrap_text=True, vertical="top")
         sheet.column_dimensions[get_column_letter(column)].width = spec.width
-    verdict_column = table.header.index("Verdict") if "Verdict" in table.header else None
+    coloured = [i for i, name in enumerate(table.header) if name in VERDICT_COLUMNS]
     for row_number, row in enumerate(table.rows, start=2):
         for column, value in enumerate(row, start=1):
             cell = sheet.cell(row=row_number, column=column)
@@ -94,11 +96,11 @@ def _write_sheet(workbook: Workbook, table: Table) -> None:
             elif value is not None:
                 cell.value = value
             cell.alignment = Alignment(wrap_text=table.columns[column - 1].wrap, vertical="top")
-        if verdict_column is not None:
-            verdict = row[verdict_column]
+        for index in coloured:
+            verdict = row[index]
             fill = VERDICT_FILLS.get(verdict) if isinstance(verdict, str) else None
             if fill is not None:
-                sheet.cell(row=row_number, column=verdict_column + 1).fill = PatternFill(
+                sheet.cell(row=row_number, column=index + 1).fill = PatternFill(
                     "solid", fgColor=fill
                 )
     sheet.freeze_panes = "A2"
