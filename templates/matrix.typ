@@ -1,26 +1,17 @@
 // The compliance matrix (MatrixView, ecssgyro/report/matrix.py), A4 landscape. The view
 // arrives as JSON in sys.inputs.data: every string in it is printed as text, never as markup.
-#import "report.typ": report
+#import "report.typ": report, verdict
 #let data = json(bytes(sys.inputs.data))
 #show: report.with(data.header)
 #set page(flipped: true, margin: (x: 12mm, top: 20mm, bottom: 16mm))
 #set text(size: 8pt)
 
-#let fills = (
-  "C": rgb("#d4edda"), "PC": rgb("#fff0c2"), "NC": rgb("#f8d0d0"),
-  "NA": rgb("#eceff1"), "NV": rgb("#dbe8f6"), "TBS": rgb("#eadff7"),
-)
-#let inks = (
-  "C": rgb("#155724"), "PC": rgb("#7a5200"), "NC": rgb("#8b0000"),
-  "NA": rgb("#4a545e"), "NV": rgb("#1b3f66"), "TBS": rgb("#4b2a7a"),
-)
-#let badge(abbreviation) = box(
-  fill: fills.at(abbreviation, default: white),
-  stroke: 0.4pt + luma(170),
-  inset: (x: 2.5pt, y: 1.5pt),
-  radius: 1.5pt,
-  text(weight: "bold", fill: inks.at(abbreviation, default: luma(110)), abbreviation),
-)
+// Verdict badges are report.typ's (the data sheet's colours); "-" marks a clause with no
+// requirement.
+#let badge(abbreviation) = if abbreviation == "-" {
+  box(stroke: 0.4pt + luma(150), inset: (x: 2.5pt, y: 1.5pt), outset: (y: 1pt), radius: 1.5pt,
+    text(size: 7pt, fill: luma(110), weight: "bold", abbreviation))
+} else { verdict(abbreviation) }
 #let muted(body) = text(fill: luma(95), body)
 #let head(..cells) = table.header(..cells.pos().map(c => text(weight: "bold", c)))
 #let evidence(row) = if row.evidence.len() == 0 { muted[none] } else {

@@ -62,9 +62,10 @@ def verdict_abbreviation(status: str) -> str:
 
 
 def verdict_css(status: str) -> str:
-    """The CSS class that colours a verdict: ``v-c``, ``v-nc``, ... ``v-none``."""
-    abbreviation = VERDICT_ABBREVIATIONS.get(status)
-    return f"v-{abbreviation.lower()}" if abbreviation else "v-none"
+    """The CSS classes of a verdict badge, shared with the data sheet (report.css):
+    ``verdict verdict-NC``; a clause with no requirement gets ``verdict verdict-none``."""
+    abbreviation = VERDICT_ABBREVIATIONS.get(status, "none")
+    return f"verdict verdict-{abbreviation}"
 
 
 def short_sha(digest: str) -> str:
