@@ -1,5 +1,6 @@
 """Plots of the results: Allan deviation against its template (5.4.3.2a), scale factor
-non-linearity against input rate (5.4.4.2.1), drawn with matplotlib's Agg-free SVG canvas.
+non-linearity against input rate (5.4.4.2.1), bias against plateau temperature (5.4.2.2.5),
+drawn with matplotlib's SVG canvas (no GUI backend).
 
 The plot data of a requirement arrive in SI (rad/s, s, fractions) and are drawn in the units
 engineers read: deg/h, deg/s, ppm. The same results give the same SVG bytes: the hash salt of
@@ -28,6 +29,7 @@ from ecssgyro.verify.results import RequirementResult, Results
 RAD_PER_S_IN_DEG_PER_H = 180.0 / math.pi * 3600.0
 RAD_PER_S_IN_DEG_PER_S = 180.0 / math.pi
 PPM = 1e6
+KELVIN_AT_0_DEGC = 273.15
 
 #: Fixed settings that make the SVG bytes depend on the data only.
 STYLE: dict[Any, Any] = {
@@ -160,11 +162,47 @@ def non_linearity_figure(plot: dict[str, Any], limit: float | None = None) -> Mp
     return figure
 
 
+def thermal_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
+    """Bias of each temperature plateau (with its uncertainty) and the fitted slope (5.4.2.2.5)."""
+    figure = MplFigure(figsize=(7.0, 3.6), dpi=100)
+    axes = figure.add_subplot()
+    for series in plot["series"]:
+        plateaus = series["plateaus"]
+        temperatures = [float(p["temperature"]) - KELVIN_AT_0_DEGC for p in plateaus]
+        biases = [float(p["bias"]) * RAD_PER_S_IN_DEG_PER_H for p in plateaus]
+        errors = [float(p.get("uncertainty") or 0.0) * RAD_PER_S_IN_DEG_PER_H for p in plateaus]
+        slope = float(series["slope"]) * RAD_PER_S_IN_DEG_PER_H
+        container = axes.errorbar(
+            temperatures,
+            biases,
+            yerr=errors,
+            fmt="o",
+            ms=4,
+            capsize=2,
+            label=plain_label(f"{series['unit']} {series['axis']}: {slope:.3g} deg/h/degC"),
+        )
+        colour = container.lines[0].get_color()
+        centre_t = sum(temperatures) / len(temperatures)
+        centre_b = sum(biases) / len(biases)
+        ends = [min(temperatures), max(temperatures)]
+        axes.plot(ends, [centre_b + slope * (t - centre_t) for t in ends], color=colour, lw=1.0)
+    axes.set_xlabel("plateau temperature [degC]")
+    axes.set_ylabel("bias [deg/h]")
+    axes.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    figure.tight_layout()
+    return figure
+
+
 _DRAWERS: dict[str, tuple[Callable[[dict[str, Any], float | None], MplFigure], str]] = {
     "adev": (
         adev_figure,
         "Allan deviation of each record (solid) with its confidence band (shaded) and fitted "
         "noise model (dashed), against the template (red).",
+    ),
+    "thermal": (
+        thermal_figure,
+        "Bias of each temperature plateau with its standard uncertainty, and the fitted "
+        "slope (the line) of each unit and axis.",
     ),
     "non-linearity": (
         non_linearity_figure,

@@ -8,10 +8,12 @@ import pytest
 
 from ecssgyro.report.plots import (
     adev_figure,
+    figure_from_plot,
     figure_of,
     figures_of,
     non_linearity_figure,
     plain_label,
+    thermal_figure,
 )
 from ecssgyro.units import from_si
 from ecssgyro.verify.results import RequirementResult
@@ -92,3 +94,22 @@ def test_requirements_sharing_one_analysis_share_one_figure() -> None:
     assert "limit" in figures[0].caption
     assert len({f.image.name for f in figures}) == len(figures)
     assert "limit" not in (figure_of(initial) or figures[1]).caption
+
+
+def test_thermal_plot_in_degc_and_deg_per_h_with_the_slope() -> None:
+    deg_h = from_si(1.0, "deg/h")  # deg/h per rad/s
+    slope = 0.01 / deg_h  # 0.01 deg/h per K, in SI
+    plateaus = [
+        {"temperature": 273.15 + t, "bias": (0.02 + 0.01 * t) / deg_h, "uncertainty": 1e-9}
+        for t in (0.0, 20.0, 40.0)
+    ]
+    plot = {
+        "kind": "thermal",
+        "series": [{"unit": "SN-1", "axis": "X", "slope": slope, "plateaus": plateaus}],
+    }
+    axes = thermal_figure(plot).axes[0]
+    fitted = next(line for line in axes.get_lines() if len(line.get_xdata()) == 2)
+    assert list(fitted.get_xdata()) == pytest.approx([0.0, 40.0])
+    assert list(fitted.get_ydata()) == pytest.approx([0.02, 0.42])
+    figure = figure_from_plot(plot, "R-T", "bias thermal")
+    assert figure is not None and "slope" in figure.caption
