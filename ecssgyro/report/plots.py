@@ -1,5 +1,6 @@
 """Plots of the results: Allan deviation against its template (5.4.3.2a), scale factor
-non-linearity against input rate (5.4.4.2.1), drawn with matplotlib's Agg-free SVG canvas.
+non-linearity against input rate (5.4.4.2.1), bias against plateau temperature (5.4.2.2.5),
+drawn with matplotlib's SVG canvas (no GUI backend).
 
 The plot data of a requirement arrive in SI (rad/s, s, fractions) and are drawn in the units
 engineers read: deg/h, deg/s, ppm. The same results give the same SVG bytes: the hash salt of
@@ -10,6 +11,7 @@ data it cannot draw, gives no figure rather than a failed report.
 from __future__ import annotations
 
 import io
+import json
 import math
 import re
 from collections.abc import Callable, Sequence
@@ -27,6 +29,7 @@ from ecssgyro.verify.results import RequirementResult, Results
 RAD_PER_S_IN_DEG_PER_H = 180.0 / math.pi * 3600.0
 RAD_PER_S_IN_DEG_PER_S = 180.0 / math.pi
 PPM = 1e6
+KELVIN_AT_0_DEGC = 273.15
 
 #: Fixed settings that make the SVG bytes depend on the data only.
 STYLE: dict[Any, Any] = {
@@ -154,7 +157,38 @@ def non_linearity_figure(plot: dict[str, Any], limit: float | None = None) -> Mp
     axes.axhline(0.0, color="#333333", lw=0.6)
     axes.set_xlabel("input rate [deg/s]")
     axes.set_ylabel("non-linearity [ppm]")
-    axes.legend(fontsize=7, loc="best")
+    axes.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    figure.tight_layout()
+    return figure
+
+
+def thermal_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
+    """Bias of each temperature plateau (with its uncertainty) and the fitted slope (5.4.2.2.5)."""
+    figure = MplFigure(figsize=(7.0, 3.6), dpi=100)
+    axes = figure.add_subplot()
+    for series in plot["series"]:
+        plateaus = series["plateaus"]
+        temperatures = [float(p["temperature"]) - KELVIN_AT_0_DEGC for p in plateaus]
+        biases = [float(p["bias"]) * RAD_PER_S_IN_DEG_PER_H for p in plateaus]
+        errors = [float(p.get("uncertainty") or 0.0) * RAD_PER_S_IN_DEG_PER_H for p in plateaus]
+        slope = float(series["slope"]) * RAD_PER_S_IN_DEG_PER_H
+        container = axes.errorbar(
+            temperatures,
+            biases,
+            yerr=errors,
+            fmt="o",
+            ms=4,
+            capsize=2,
+            label=plain_label(f"{series['unit']} {series['axis']}: {slope:.3g} deg/h/degC"),
+        )
+        colour = container.lines[0].get_color()
+        centre_t = sum(temperatures) / len(temperatures)
+        centre_b = sum(biases) / len(biases)
+        ends = [min(temperatures), max(temperatures)]
+        axes.plot(ends, [centre_b + slope * (t - centre_t) for t in ends], color=colour, lw=1.0)
+    axes.set_xlabel("plateau temperature [degC]")
+    axes.set_ylabel("bias [deg/h]")
+    axes.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     figure.tight_layout()
     return figure
 
@@ -165,10 +199,14 @@ _DRAWERS: dict[str, tuple[Callable[[dict[str, Any], float | None], MplFigure], s
         "Allan deviation of each record (solid) with its confidence band (shaded) and fitted "
         "noise model (dashed), against the template (red).",
     ),
+    "thermal": (
+        thermal_figure,
+        "Bias of each temperature plateau with its standard uncertainty, and the fitted "
+        "slope (the line) of each unit and axis.",
+    ),
     "non-linearity": (
         non_linearity_figure,
-        "Scale factor non-linearity of each unit and axis against the input rate; the red "
-        "lines are the limit.",
+        "Scale factor non-linearity of each unit and axis against the input rate.",
     ),
 }
 
@@ -189,6 +227,8 @@ def figure_from_plot(
         except (KeyError, TypeError, ValueError, AttributeError):
             return None
         data = _svg_bytes(figure)
+    if limit is not None:
+        caption += " The red lines are the limit."
     return Figure(
         requirement_id=identifier,
         title=title,
@@ -199,10 +239,14 @@ def figure_from_plot(
     )
 
 
+def _limit_of(result: RequirementResult) -> float | None:
+    """The limit a plot can draw: the non-linearity bound, the only one in the plot's units."""
+    return result.limit_si if result.metric == "scale-factor.non-linearity" else None
+
+
 def figure_of(result: RequirementResult) -> Figure | None:
     """The figure of one requirement, or None when it has no plot this module can draw."""
-    limit = result.limit_si if result.metric == "scale-factor.non-linearity" else None
-    return figure_from_plot(result.plot, result.id, result.title, limit)
+    return figure_from_plot(result.plot, result.id, result.title, _limit_of(result))
 
 
 def _file_safe(text: str) -> str:
@@ -211,21 +255,27 @@ def _file_safe(text: str) -> str:
 
 
 def figures_of(results: Results) -> tuple[Figure, ...]:
-    """The figures of every requirement that has plot data, in the results' order."""
-    figures = []
-    seen: set[str] = set()
+    """One figure per distinct plot, in the results' order.
+
+    Requirements verified from the same analysis carry the same plot data (the scale factor
+    fit gives the initial value and the non-linearity): they share one figure, named after
+    all of them, that draws the limit of the one that has a limit in its units.
+    """
+    groups: dict[str, list[RequirementResult]] = {}
     for result in results.requirements:
-        figure = figure_of(result)
+        if isinstance(result.plot, dict):
+            key = json.dumps(result.plot, sort_keys=True, default=str)
+            groups.setdefault(key, []).append(result)
+    figures: list[Figure] = []
+    for members in groups.values():
+        with_limit = next((m for m in members if _limit_of(m) is not None), members[0])
+        identifier = ", ".join(m.id for m in members)
+        figure = figure_from_plot(
+            with_limit.plot, identifier, with_limit.title, _limit_of(with_limit)
+        )
         if figure is None:
             continue
-        name = figure.image.name
-        index = 2
-        while name in seen:
-            name = f"{figure.image.name[:-4]}-{index}.svg"
-            index += 1
-        seen.add(name)
-        if name != figure.image.name:
-            image = Image(name=name, media_type=figure.image.media_type, data=figure.image.data)
-            figure = Figure(figure.requirement_id, figure.title, figure.caption, image)
-        figures.append(figure)
+        name = f"plot-{len(figures) + 1}-{_file_safe(members[0].id)}.svg"
+        image = Image(name=name, media_type=figure.image.media_type, data=figure.image.data)
+        figures.append(Figure(figure.requirement_id, figure.title, figure.caption, image))
     return tuple(figures)

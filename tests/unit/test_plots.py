@@ -6,7 +6,15 @@ from typing import Any
 
 import pytest
 
-from ecssgyro.report.plots import adev_figure, figure_of, non_linearity_figure, plain_label
+from ecssgyro.report.plots import (
+    adev_figure,
+    figure_from_plot,
+    figure_of,
+    figures_of,
+    non_linearity_figure,
+    plain_label,
+    thermal_figure,
+)
 from ecssgyro.units import from_si
 from ecssgyro.verify.results import RequirementResult
 from tests.unit.matrix_helpers import SCRIPT, make_results
@@ -71,3 +79,37 @@ def test_unknown_or_broken_plot_data_give_no_figure(plot: dict[str, Any] | None)
 def test_labels_are_not_mathtext() -> None:
     assert plain_label("$x^2$") == r"\$x^2\$"
     assert plain_label("_hidden") == " _hidden"
+
+
+def test_requirements_sharing_one_analysis_share_one_figure() -> None:
+    """The SF fit gives both the initial value and the non-linearity: one figure, one limit."""
+    results = make_results()
+    non_linearity = results.requirement("R-NL")
+    initial = non_linearity.model_copy(
+        update={"id": "R-SF0", "metric": "scale-factor.compensated", "limit_si": 1e-4}
+    )
+    shared = results.model_copy(update={"requirements": [initial, *results.requirements]})
+    figures = figures_of(shared)
+    assert [f.requirement_id for f in figures] == ["R-SF0, R-NL", "R-ARW"]
+    assert "limit" in figures[0].caption
+    assert len({f.image.name for f in figures}) == len(figures)
+    assert "limit" not in (figure_of(initial) or figures[1]).caption
+
+
+def test_thermal_plot_in_degc_and_deg_per_h_with_the_slope() -> None:
+    deg_h = from_si(1.0, "deg/h")  # deg/h per rad/s
+    slope = 0.01 / deg_h  # 0.01 deg/h per K, in SI
+    plateaus = [
+        {"temperature": 273.15 + t, "bias": (0.02 + 0.01 * t) / deg_h, "uncertainty": 1e-9}
+        for t in (0.0, 20.0, 40.0)
+    ]
+    plot = {
+        "kind": "thermal",
+        "series": [{"unit": "SN-1", "axis": "X", "slope": slope, "plateaus": plateaus}],
+    }
+    axes = thermal_figure(plot).axes[0]
+    fitted = next(line for line in axes.get_lines() if len(line.get_xdata()) == 2)
+    assert list(fitted.get_xdata()) == pytest.approx([0.0, 40.0])
+    assert list(fitted.get_ydata()) == pytest.approx([0.02, 0.42])
+    figure = figure_from_plot(plot, "R-T", "bias thermal")
+    assert figure is not None and "slope" in figure.caption
