@@ -230,7 +230,7 @@ class AdevTemplate(Procedure):
             )
             if np.max(high_ratio) > 1.0 >= np.max(ratio):
                 judgement.inconclusive = True
-            longest = max(longest, float(tau[inside][-1]))
+            longest = max(longest, float(tau[-1]))
             plot["curves"].append(
                 {
                     "unit": record.unit,
@@ -244,7 +244,7 @@ class AdevTemplate(Procedure):
             )
         if not judgement.per_unit:
             raise NotVerifiable("no measured tau of the static records lies inside the template")
-        if longest < tau_points[-1] * (1 - 1e-9):
+        if longest < tau_points[-1] * (1 - 1e-6):
             judgement.note = (
                 f"the records reach tau = {longest:g} s of the template's {tau_points[-1]:g} s: "
                 "longer static records are needed for the rest (5.4.3.3c)"
