@@ -87,7 +87,9 @@ def test_good_units_comply(spec: Path, tmp_path: Path) -> None:
 
 def test_one_noisy_unit_fails_the_allan_template(spec: Path, tmp_path: Path) -> None:
     noisy = {
-        "arw: {nominal: 0.002 deg/sqrt(h), worst_case: 0.003 deg/sqrt(h)}": "arw: {nominal: 0.006 deg/sqrt(h), worst_case: 0.006 deg/sqrt(h)}"
+        "arw: {nominal: 0.002 deg/sqrt(h), worst_case: 0.003 deg/sqrt(h)}": (
+            "arw: {nominal: 0.006 deg/sqrt(h), worst_case: 0.006 deg/sqrt(h)}"
+        )
     }
     results = _verify(spec, tmp_path, noisy)
     adev = results.requirement("ADEV")
