@@ -241,3 +241,18 @@ def test_a_campaign_without_negative_rates_cannot_give_a_scale_factor(
     (result,) = found.requirements
     assert result.verdict == "not-verified"
     assert "positive and at negative rates" in result.justification
+
+
+def test_results_json_validates_against_the_committed_schema(
+    spec_file: Path, campaign: Path, tmp_path: Path
+) -> None:
+    import jsonschema
+
+    out = tmp_path / "results.json"
+    main(["verify", str(spec_file), str(campaign), "-o", str(out), "--quiet"])
+    schema = json.loads((ROOT / "schemas" / "results.schema.json").read_text(encoding="utf-8"))
+    jsonschema.validate(json.loads(out.read_text(encoding="utf-8")), schema)
+    broken = json.loads(out.read_text(encoding="utf-8"))
+    broken["requirements"][0]["verdict"] = "probably fine"
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(broken, schema)
