@@ -107,7 +107,7 @@ def parse_yaml(raw: bytes | str, name: str = "<string>") -> YamlDocument:
     """Parse YAML text (bytes or str) into data and a source map."""
     if len(raw) > MAX_BYTES:
         raise SpecError(
-            f"{name} is {len(raw)} bytes; a spec is at most {MAX_BYTES} bytes",
+            f"{name} is {len(raw)} bytes; an input file is at most {MAX_BYTES} bytes",
             where=Location(name),
             hint="split the file or remove embedded data",
         )
@@ -155,7 +155,7 @@ def parse_yaml(raw: bytes | str, name: str = "<string>") -> YamlDocument:
         raise SpecError(
             "YAML nested too deeply",
             where=Location(name),
-            hint=f"a spec nests at most {MAX_DEPTH} levels",
+            hint=f"ecssgyro reads YAML nested at most {MAX_DEPTH} levels",
         ) from None
     source = SourceMap(name)
     if node is None:
@@ -179,7 +179,7 @@ def _check_shape(text: str, name: str) -> None:
                     where=Location(name, mark.line + 1, mark.column + 1)
                     if mark
                     else Location(name),
-                    hint="a spec does not need such nesting; check for runaway brackets",
+                    hint="no ecssgyro file needs such nesting; check for runaway brackets",
                 )
         elif isinstance(event, yaml.CollectionEndEvent):
             depth -= 1
@@ -250,9 +250,9 @@ class _Builder:
         self.source.values.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
         if node.tag not in _PLAIN_TAGS:
             raise SpecError(
-                f"YAML tag '{node.tag}' is not allowed in a spec",
+                f"YAML tag '{node.tag}' is not allowed here",
                 where=self._where(node),
-                hint="remove the tag: a spec holds plain text, numbers, lists and mappings",
+                hint="remove the tag: ecssgyro files hold plain text, numbers, lists and mappings",
             )
         if isinstance(node, yaml.ScalarNode):
             try:
