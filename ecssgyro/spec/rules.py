@@ -318,10 +318,8 @@ def _clause_fits(requirement: Requirement) -> bool:
 
 
 def _section(clause_id: str) -> str:
-    entry = catalogue().get(clause_id)
-    if entry is not None:
-        return entry.section
-    return re.sub(r"[a-z](\.\d+)?$", "", clause_id)
+    """Both sides of the comparison are catalogue clauses (checked before, and by a test)."""
+    return catalogue()[clause_id].section
 
 
 # --- wording (ECSS-E-ST-10-06) ---------------------------------------------------------------

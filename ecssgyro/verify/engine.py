@@ -156,9 +156,7 @@ def _check_files_exist(pending: list[_Pending], campaign_path: Path) -> None:
 
 def _check_readable(outcomes: dict[RecordTask, Outcome]) -> None:
     """A record that cannot be read is an input error, not a verdict."""
-    broken = sorted(
-        {(o.problem or "", o.hint) for o in outcomes.values() if o.unreadable}, key=str
-    )
+    broken = sorted({(o.problem or "", o.hint) for o in outcomes.values() if o.unreadable}, key=str)
     if broken:
         message, hint = broken[0]
         more = f"; {len(broken) - 1} more records cannot be read" if len(broken) > 1 else ""
@@ -239,10 +237,11 @@ def _limit_text(requirement: Requirement) -> str | None:
 
 def _without_records(requirement: Requirement, context: Context) -> RequirementResult | None:
     spec = context.spec
+    base = _base(requirement, context)
     tailoring = spec.tailoring_of(requirement.traced_clause)
     if tailoring is not None and tailoring.status == "not-applicable":
         return RequirementResult(
-            **_base(requirement, context),
+            **base,
             verdict="not-applicable",
             justification=f"clause {tailoring.clause} is tailored out: {tailoring.rationale}",
         )
@@ -253,7 +252,7 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
     ]
     if open_items:
         return RequirementResult(
-            **_base(requirement, context),
+            **base,
             verdict="to-be-specified",
             justification=f"the spec still has {', '.join(open_items)} to be specified",
         )
@@ -265,11 +264,9 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
             f"this version verifies {requirement.metric} in the measurement phase only, not "
             f"over the {phase} phase",
         )
-    if requirement.metric not in PROCEDURES or "test" not in _base(requirement, context)["methods"]:
+    if requirement.metric not in PROCEDURES or "test" not in base["methods"]:
         reason = (
-            "verification by "
-            + " and ".join(_base(requirement, context)["methods"])
-            + " rests on documents"
+            "verification by " + " and ".join(base["methods"]) + " rests on documents"
             if requirement.metric in PROCEDURES
             else f"this version has no test procedure for {requirement.metric}"
         )

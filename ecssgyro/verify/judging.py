@@ -8,13 +8,9 @@ from dataclasses import dataclass
 
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.units import si_value
-from ecssgyro.verify.procedures import Judgement
+from ecssgyro.verify.procedures import Judgement, add_value
 
-
-def add_value(judgement: Judgement, unit: str, value: float, uncertainty: float) -> None:
-    """One more value for a unit; the unit keeps the largest uncertainty of its values."""
-    judgement.per_unit.setdefault(unit, []).append(value)
-    judgement.uncertainty[unit] = max(judgement.uncertainty.get(unit, 0.0), uncertainty)
+__all__ = ["InjectedFailure", "Judgement", "add_value", "injected_failures", "timed_events"]
 
 
 def _time(text: str) -> float | None:

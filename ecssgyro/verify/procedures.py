@@ -122,6 +122,12 @@ def _usable(
     return good
 
 
+def add_value(judgement: Judgement, unit: str, value: float, uncertainty: float) -> None:
+    """One more value for a unit; the unit keeps the largest uncertainty of its values."""
+    judgement.per_unit.setdefault(unit, []).append(value)
+    judgement.uncertainty[unit] = max(judgement.uncertainty.get(unit, 0.0), uncertainty)
+
+
 def _collect(judgement: Judgement, record: CampaignRecord, value: float) -> None:
     judgement.per_unit.setdefault(record.unit, []).append(value)
     judgement.records.setdefault(record.unit, []).append(record.file)
@@ -167,10 +173,9 @@ class NoiseCoefficient(Procedure):
                 fs = requirement.sampling_frequency.si  # type: ignore[attr-defined]
                 scale = math.sqrt(fs * values["sample_interval"])
             value = coefficient["value"] * scale
-            _collect(judgement, record, value)
             half_width = (coefficient["high"] - coefficient["low"]) * scale / 2
-            unit_u = judgement.uncertainty.get(record.unit, 0.0)
-            judgement.uncertainty[record.unit] = max(unit_u, half_width)
+            add_value(judgement, record.unit, value, half_width)
+            judgement.records.setdefault(record.unit, []).append(record.file)
             if coefficient["observable"]:
                 observed_over = observed_over or value > limit
                 if coefficient["high"] * scale > limit >= value:
@@ -224,10 +229,10 @@ class AdevTemplate(Procedure):
                 continue
             ratio = np.array(values["adev"])[inside] / limit[inside]
             high_ratio = np.array(values["high"])[inside] / limit[inside]
-            _collect(judgement, record, float(np.max(ratio)))
-            judgement.uncertainty[record.unit] = max(
-                judgement.uncertainty.get(record.unit, 0.0), float(np.max(high_ratio - ratio))
+            add_value(
+                judgement, record.unit, float(np.max(ratio)), float(np.max(high_ratio - ratio))
             )
+            judgement.records.setdefault(record.unit, []).append(record.file)
             if np.max(high_ratio) > 1.0 >= np.max(ratio):
                 judgement.inconclusive = True
             longest = max(longest, float(tau[-1]))
@@ -451,15 +456,10 @@ class ScaleFactor(Procedure):
                     found = nonlinearity_over(fit, low if low > 0 else 0.0, high)
                 except EcssGyroError as error:
                     raise NotVerifiable(str(error)) from None
-                judgement.per_unit.setdefault(unit, []).extend(float(v) for v in found.values)
-                judgement.uncertainty[unit] = max(
-                    judgement.uncertainty.get(unit, 0.0), found.uncertainty
-                )
+                for v in found.values:
+                    add_value(judgement, unit, float(v), found.uncertainty)
             else:
-                judgement.per_unit.setdefault(unit, []).append(fit.error)
-                judgement.uncertainty[unit] = max(
-                    judgement.uncertainty.get(unit, 0.0), fit.error_uncertainty
-                )
+                add_value(judgement, unit, fit.error, fit.error_uncertainty)
             plot["series"].append(
                 {
                     "unit": unit,
