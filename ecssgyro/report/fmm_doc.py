@@ -91,7 +91,8 @@ CHAIN: tuple[tuple[str, str, str, str], ...] = (
     (
         "5.5f.12",
         "Noise",
-        "White rate noise (ARW), true 1/f rate flicker (bias instability, Kasdin generator), "
+        "White rate noise (ARW), true 1/f rate flicker (bias instability; a pole-zero cascade "
+        "with Kasdin's 1/f spectrum to 0.012 dB), "
         "rate random walk and rate ramp are added to the rate; angular white noise is added to "
         "the cumulated angle.",
         "noise",

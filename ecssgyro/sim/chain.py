@@ -71,7 +71,22 @@ def sensing_axis(nominal: FloatArray, misalignment_x: float, misalignment_y: flo
 
 def project(omega_ref: FloatArray, axis: FloatArray) -> FloatArray:
     """Rate along one sensing axis from the rate vector in the reference frame, (3, n) -> (n,)."""
-    return np.asarray(axis @ omega_ref, dtype=np.float64)
+    out: FloatArray = transform(axis[None, :], omega_ref)[0]
+    return out
+
+
+def transform(matrix: FloatArray, vectors: FloatArray) -> FloatArray:
+    """matrix (k, 3) times vectors (3, n), written out rather than through BLAS.
+
+    A BLAS product of a few rows by a long array leaves OpenBLAS's worker threads spinning
+    after each call: on a day-long record they burnt as much CPU as the whole model.
+    """
+    out = np.empty((matrix.shape[0], vectors.shape[1]), dtype=np.float64)
+    for row, coefficients in enumerate(matrix):
+        np.multiply(vectors[0], coefficients[0], out=out[row])
+        out[row] += coefficients[1] * vectors[1]
+        out[row] += coefficients[2] * vectors[2]
+    return out
 
 
 def deadband(omega: FloatArray, width: float, kind: str = "dead-zone") -> FloatArray:

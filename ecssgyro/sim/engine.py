@@ -17,9 +17,8 @@ Everything is vectorised numpy; random draws come from generators keyed by
 (seed, unit, purpose), so the same seed gives the same records. A record is generated in
 chunks of output samples (`simulate_chunks`): every stage either depends on each sample's
 time alone or carries its state (filters, running sums, delays, held values, generators)
-from one chunk to the next, so a record made in chunks equals one made whole. The flicker
-noise is the exception: it is drawn whole per axis (true 1/f down to the record's lowest
-frequency needs the whole record), one float per output sample.
+from one chunk to the next, so a record made in chunks equals one made whole; the 1/f
+flicker too, from a filter cascade designed for the record's length.
 """
 
 from __future__ import annotations
@@ -223,7 +222,7 @@ class _AxisState:
 
     arw: np.random.Generator
     rrw: np.random.Generator
-    flicker: noise.RealArray | None
+    flicker: noise.FlickerGenerator | None
     paths: dict[str, _PathState]
     rrw_last: float = 0.0
     filter_state: FloatArray | None = None
@@ -269,7 +268,7 @@ class _Runner:
             names = (profile.name, axis.name)
             flicker = None
             if params.bias_instability:
-                flicker = noise.flicker_rate(
+                flicker = noise.FlickerGenerator.for_record(
                     grid.n_out,
                     abs(params.bias_instability),
                     _stream(seed, unit, "flicker", *names),
@@ -412,7 +411,7 @@ class _Runner:
         n = t.size
         rate = noise.white_rate(n, dt, abs(params.arw), state.arw)
         if state.flicker is not None:
-            rate += np.repeat(state.flicker[chunk.first : chunk.first + n // m], m)
+            rate += np.repeat(state.flicker.next(n // m), m)
         if params.rrw:
             steps = state.rrw.standard_normal(n) * (abs(params.rrw) * math.sqrt(dt))
             walk = np.cumsum(np.concatenate(([state.rrw_last], steps)))[1:]

@@ -1,12 +1,14 @@
-"""Noise generators of the FMM (5.5f12): pure numpy, SI floats in and out.
+"""Noise generators of the FMM (5.5f12): SI floats in and out, chunk by chunk where long.
 
 Each generator gives the discrete-time process whose rate Allan deviation has the IEEE 952
 asymptote of its coefficient (DESIGN.md, "Noise facts"):
 
 * ARW N: white rate of standard deviation N sqrt(fs): ADEV N / sqrt(tau);
 * AWN Q: white angle error of standard deviation Q: ADEV sqrt(3) Q / tau;
-* rate flicker B: true 1/f rate by Kasdin's fractional-difference filter with driving
-  variance B^2, one-sided PSD B^2 / (pi f): ADEV floor sqrt(2 ln 2 / pi) B = 0.664 B;
+* rate flicker B: true 1/f rate, one-sided PSD B^2 / (pi f) from the record's lowest
+  frequency to Nyquist (the PSD of Kasdin's fractional-difference filter with driving
+  variance B^2, to 0.012 dB), streamed through a pole-zero cascade: ADEV floor
+  sqrt(2 ln 2 / pi) B = 0.664 B;
 * RRW K: random walk of the rate with steps K sqrt(dt): ADEV K sqrt(tau / 3);
 * rate ramp R: R t: ADEV R tau / sqrt(2);
 * angle quantisation: the cumulated angle is rounded to the LSB, so the error on the total
@@ -15,16 +17,14 @@ asymptote of its coefficient (DESIGN.md, "Noise facts"):
 
 from __future__ import annotations
 
-from typing import Any
+import math
+from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
-import scipy.fft
-import scipy.special
 
 FloatArray = npt.NDArray[np.float64]
-#: Double, or single precision for the long flicker series.
-RealArray = npt.NDArray[np.floating[Any]]
 
 
 def white_rate(n: int, dt: float, arw: float, rng: np.random.Generator) -> FloatArray:
@@ -41,63 +41,102 @@ def white_angle(n: int, awn: float, rng: np.random.Generator) -> FloatArray:
     return rng.standard_normal(n) * awn
 
 
-def kasdin_coefficients(n: int, alpha: float = 1.0, dtype: type = np.float64) -> RealArray:
-    """Impulse response of Kasdin's 1/f^alpha filter: h0 = 1, h_k = h_(k-1) (k-1+a/2) / k.
+#: Sections per decade of the flicker cascade: two keep its PSD within 0.012 dB of Kasdin's.
+FLICKER_SECTIONS_PER_DECADE = 2
+#: Frequency of the cascade's highest pole, as a fraction of the sampling frequency.
+FLICKER_TOP_POLE = 0.4
 
-    Up to `SINGLE_PRECISION_FLICKER` taps by the recursion itself; beyond, by its closed form
-    h_k = Gamma(k + a/2) / (Gamma(a/2) Gamma(k + 1)), block by block in `dtype`, so that a
-    long kernel needs no double-precision copy.
+
+@dataclass
+class FlickerGenerator:
+    """True 1/f rate noise of coefficient B, generated in chunks with constant memory.
+
+    A cascade of first-order pole-zero sections, two per decade from a decade and a half
+    below the record's lowest frequency up to Nyquist, driven by white noise: each section adds a
+    half-decade step of -20 dB/decade, so their product falls as f^(-1/2) in amplitude
+    (the classic rational approximation of the half-integrator, Corsini and Saletti 1988).
+    Its one-sided PSD follows Kasdin's discrete 1/f, B^2 / (2 pi f_s |sin(pi f / f_s)|)
+    ~ B^2 / (pi f), within `flicker_ripple_db` (0.012 dB) from the record's lowest frequency
+    to Nyquist, where one FFT over the whole record would need gigabytes. The filter state
+    carries from chunk to chunk, so chunked and whole generation are identical; it starts
+    from rest, as Kasdin's filter does.
     """
-    if n <= SINGLE_PRECISION_FLICKER:
-        k = np.arange(1, n, dtype=np.float64)
-        h = np.empty(n)
-        h[0] = 1.0
-        h[1:] = np.cumprod((k - 1.0 + alpha / 2.0) / k)
-        return np.asarray(h, dtype=dtype)
-    out: RealArray = np.empty(n, dtype=dtype)
-    block = 1 << 20
-    for start in range(0, n, block):
-        k = np.arange(start, min(n, start + block), dtype=np.float64)
-        log_h = (
-            scipy.special.gammaln(k + alpha / 2.0)
-            - scipy.special.gammaln(alpha / 2.0)
-            - scipy.special.gammaln(k + 1.0)
-        )
-        out[start : start + k.size] = np.exp(log_h)
-    return out
+
+    bias_instability: float
+    poles: FloatArray
+    zeros: FloatArray
+    gain: float
+    rng: np.random.Generator
+    state: FloatArray  # per section: last input, last output
+
+    @classmethod
+    def for_record(
+        cls, n: int, bias_instability: float, rng: np.random.Generator
+    ) -> FlickerGenerator:
+        poles, zeros, gain = flicker_design(n)
+        return cls(bias_instability, poles, zeros, gain, rng, np.zeros((poles.size, 2)))
+
+    def next(self, count: int) -> FloatArray:
+        """The next `count` samples of the rate noise."""
+        drive = self.rng.standard_normal(count)
+        _cascade(drive, self.poles, self.zeros, self.state)
+        drive *= self.gain * self.bias_instability
+        return drive
 
 
-#: Above this many samples the flicker FFT runs in single precision, halving its memory
-#: (a day at 1 kHz would otherwise need about 5 GB); the noise is unchanged to 1e-6.
-SINGLE_PRECISION_FLICKER = 1 << 22
+def flicker_design(n: int) -> tuple[FloatArray, FloatArray, float]:
+    """Poles, zeros (z-plane) and gain of the 1/f cascade for a record of n samples.
 
-
-def flicker_rate(n: int, bias_instability: float, rng: np.random.Generator) -> RealArray:
-    """True 1/f rate noise of coefficient B (Kasdin 1995), by FFT convolution.
-
-    The driving white noise has variance B^2 whatever the sample interval, which gives the
-    one-sided PSD B^2/(pi f) down to the record's lowest frequency. Above
-    `SINGLE_PRECISION_FLICKER` samples the work (and the result) is single precision.
+    Frequencies are in units of the sampling frequency, so one design serves every rate.
+    The gain makes the geometric mean of |H|^2 over the band equal Kasdin's.
     """
-    if bias_instability == 0.0 or n == 0:
-        return np.zeros(n)
-    size = scipy.fft.next_fast_len(2 * n, real=True)
-    single = n > SINGLE_PRECISION_FLICKER
-    dtype = np.float32 if single else np.float64
-    drive: Any = rng.standard_normal(n).astype(dtype, copy=False)
-    spectrum: Any = scipy.fft.rfft(drive, size)
-    del drive
-    kernel: Any = kasdin_coefficients(n, dtype=dtype)
-    kernel_spectrum: Any = scipy.fft.rfft(kernel, size)
-    del kernel
-    spectrum *= kernel_spectrum
-    del kernel_spectrum
-    convolved: Any = scipy.fft.irfft(spectrum, size, overwrite_x=True)
-    del spectrum
-    out: RealArray = np.array(convolved[:n], dtype=dtype)  # a copy: the 2n array is freed
-    del convolved
-    out *= bias_instability
-    return out
+    ratio = 10.0 ** (1.0 / FLICKER_SECTIONS_PER_DECADE)
+    lowest = 0.03 / max(n, 1)  # a decade and a half below the record's lowest frequency
+    count = math.floor(math.log(FLICKER_TOP_POLE / lowest, ratio)) + 1
+    pole_frequencies = FLICKER_TOP_POLE / ratio ** np.arange(count)
+    poles = np.exp(-2.0 * np.pi * pole_frequencies)
+    zeros = np.exp(-2.0 * np.pi * pole_frequencies * math.sqrt(ratio))
+    f = _band(n)
+    log_ratio = np.log(kasdin_power(f)) - np.log(cascade_power(poles, zeros, f))
+    return poles, zeros, float(np.exp(0.5 * np.mean(log_ratio)))
+
+
+def _band(n: int) -> FloatArray:
+    """Log-spaced frequencies (in units of f_s) from the record's lowest to Nyquist."""
+    return np.logspace(math.log10(1.0 / max(n, 2)), math.log10(0.5), 2000)
+
+
+def kasdin_power(f: FloatArray) -> FloatArray:
+    """|H|^2 of Kasdin's 1/f filter (1 - z^-1)^(-1/2) at frequencies in units of f_s."""
+    return 1.0 / np.abs(2.0 * np.sin(np.pi * f))
+
+
+def cascade_power(poles: FloatArray, zeros: FloatArray, f: FloatArray) -> FloatArray:
+    """|H|^2 of the cascade of sections (1 - q z^-1) / (1 - p z^-1)."""
+    z = np.exp(-2j * np.pi * f)[:, None]
+    return np.asarray(np.prod(np.abs((1.0 - zeros * z) / (1.0 - poles * z)) ** 2, axis=1))
+
+
+def flicker_ripple_db(n: int) -> float:
+    """The largest deviation, in dB, of the cascade's PSD from Kasdin's over the band."""
+    poles, zeros, gain = flicker_design(n)
+    f = _band(n)
+    error = 10.0 * np.log10(gain**2 * cascade_power(poles, zeros, f) / kasdin_power(f))
+    return float(np.max(np.abs(error)))
+
+
+@numba.njit(cache=True, nogil=True)
+def _cascade(x: FloatArray, poles: FloatArray, zeros: FloatArray, state: FloatArray) -> None:
+    """Filter x in place through the sections y[k] = x[k] - q x[k-1] + p y[k-1]."""
+    sections = poles.shape[0]
+    for k in range(x.shape[0]):
+        value = x[k]
+        for i in range(sections):
+            out = value - zeros[i] * state[i, 0] + poles[i] * state[i, 1]
+            state[i, 0] = value
+            state[i, 1] = out
+            value = out
+        x[k] = value
 
 
 def random_walk_rate(n: int, dt: float, rrw: float, rng: np.random.Generator) -> FloatArray:

@@ -23,7 +23,7 @@ import numpy.typing as npt
 import scipy.special
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from ecssgyro.sim.chain import earth_rate_enu, rotate_about
+from ecssgyro.sim.chain import earth_rate_enu, rotate_about, transform
 from ecssgyro.sim.modes import Health
 from ecssgyro.sim.quantities import (
     AccelQ,
@@ -466,7 +466,7 @@ def render(profile: Profile, dt: float, n: int, first: int = 0) -> Rendered:
                 rate = _table_rate(segment, tau)
                 angle = table_angle + _table_angle(segment, tau)
                 earth_in_table = rotate_about(axis, -angle, earth_enu)  # Earth rate on the table
-                omega_ref[:, lo:hi] = enu_to_ref @ (earth_in_table + axis[:, None] * rate)
+                omega_ref[:, lo:hi] = transform(enu_to_ref, earth_in_table + axis[:, None] * rate)
                 table_rate[lo:hi] = rate
             segment_index[lo:hi] = number
         table_angle += float(_table_angle(segment, np.array([length]))[0])

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 from _sim_helpers import oadev
+from scipy import signal
 
 from ecssgyro.sim import noise
 
@@ -28,9 +29,47 @@ def test_white_rate_psd_level() -> None:
     assert np.var(rate) * 2.0 * dt == pytest.approx(2.0 * arw**2, rel=0.02)
 
 
-def test_kasdin_coefficients_closed_form() -> None:
-    # h0 = 1, h1 = a/2, h2 = (a/2)(1 + a/2)/2 for a = 1: 1, 0.5, 0.375, 0.3125.
-    assert noise.kasdin_coefficients(4).tolist() == [1.0, 0.5, 0.375, 0.3125]
+def _flicker(n: int, b: float, seed: int) -> np.ndarray:
+    return noise.FlickerGenerator.for_record(n, b, np.random.default_rng(seed)).next(n)
+
+
+@pytest.mark.parametrize("n", [1000, 86_400, 2**17, 86_400_000])
+def test_flicker_cascade_response_is_kasdins_closed_form(n: int) -> None:
+    """|H|^2 of the cascade against Kasdin's 1/|2 sin(pi f)|, from 1/n to Nyquist."""
+    poles, zeros, gain = noise.flicker_design(n)
+    f = np.logspace(math.log10(1.0 / n), math.log10(0.5), 3000)
+    z = np.exp(-2j * np.pi * f)
+    h = np.ones_like(z)
+    for p, q in zip(poles, zeros, strict=True):
+        h *= (1.0 - q * z) / (1.0 - p * z)
+    error_db = 10.0 * np.log10(gain**2 * np.abs(h) ** 2 * np.abs(2.0 * np.sin(np.pi * f)))
+    assert np.max(np.abs(error_db)) < 0.02
+    assert noise.flicker_ripple_db(n) == pytest.approx(np.max(np.abs(error_db)), abs=2e-3)
+
+
+def test_flicker_kernel_impulse_response_matches_the_design() -> None:
+    """The compiled recursion is the designed filter: its impulse response's spectrum."""
+    n = 1000
+    poles, zeros, gain = noise.flicker_design(n)
+    impulse = np.zeros(1 << 21)
+    impulse[0] = 1.0
+    noise._cascade(impulse, poles, zeros, np.zeros((poles.size, 2)))
+    spectrum = np.abs(np.fft.rfft(impulse)) ** 2
+    f = np.fft.rfftfreq(impulse.size)
+    pick = (f >= 1.0 / n) & (f <= 0.5)
+    kasdin = 1.0 / np.abs(2.0 * np.sin(np.pi * f[pick]))
+    assert np.max(np.abs(10.0 * np.log10(gain**2 * spectrum[pick] / kasdin))) < 0.03
+
+
+def test_flicker_psd_is_b_squared_over_pi_f() -> None:
+    """Welch PSD of generated flicker against the IEEE 952 one-sided B^2 / (pi f)."""
+    b, n = 2.0, 2**20
+    psds = [signal.welch(_flicker(n, b, seed), fs=1.0, nperseg=2**14)[1] for seed in range(4)]
+    f = signal.welch(np.zeros(n), fs=1.0, nperseg=2**14)[0]
+    level = np.mean(psds, axis=0) * np.pi * f / b**2
+    for low, high in ((1e-3, 1e-2), (1e-2, 1e-1), (1e-1, 0.25)):
+        band = (f >= low) & (f < high)
+        assert np.mean(level[band]) == pytest.approx(1.0, rel=0.08)
 
 
 def test_flicker_floor_is_0664_b() -> None:
@@ -38,7 +77,7 @@ def test_flicker_floor_is_0664_b() -> None:
     dt = 1.0
     floors = []
     for seed in range(4):
-        rate = noise.flicker_rate(2**17, b, np.random.default_rng(seed))
+        rate = _flicker(2**17, b, seed)
         floors += [oadev(rate, dt, m) for m in (10, 30, 100)]
     expected = math.sqrt(2.0 * math.log(2.0) / math.pi) * b  # 0.664 B
     assert np.mean(floors) == pytest.approx(expected, rel=0.08)
@@ -50,10 +89,17 @@ def test_flicker_is_flat_over_decades() -> None:
     b = 1.0
     low, high = [], []
     for seed in range(4):
-        rate = noise.flicker_rate(2**17, b, np.random.default_rng(10 + seed))
+        rate = _flicker(2**17, b, 10 + seed)
         low.append(oadev(rate, 1.0, 10))
         high.append(oadev(rate, 1.0, 1000))
     assert np.mean(high) / np.mean(low) == pytest.approx(1.0, abs=0.2)
+
+
+def test_flicker_in_chunks_equals_whole() -> None:
+    whole = _flicker(50_000, 1.0, 7)
+    generator = noise.FlickerGenerator.for_record(50_000, 1.0, np.random.default_rng(7))
+    parts = [generator.next(count) for count in (1, 12_345, 0, 37_654)]
+    assert np.array_equal(np.concatenate(parts), whole)
 
 
 def test_rrw_level_at_three_seconds() -> None:
@@ -111,23 +157,6 @@ def test_quantisation_noise_level() -> None:
 def test_zero_coefficients_give_zero() -> None:
     rng = np.random.default_rng(0)
     assert not noise.white_rate(10, 0.1, 0.0, rng).any()
-    assert not noise.flicker_rate(10, 0.0, rng).any()
+    assert not _flicker(10, 0.0, 0).any()
     assert not noise.random_walk_rate(10, 0.1, 0.0, rng).any()
     assert noise.quantise_cumulated(np.array([0.3]), None)[0] == 0.3
-
-
-def test_long_flicker_path_closed_form_kernel_and_single_precision(
-    monkeypatch: pytest.MonkeyPatch,
-) -> None:
-    """Beyond the threshold the kernel comes from the Gamma closed form, the FFT in float32."""
-    recursion = noise.kasdin_coefficients(5000)
-    monkeypatch.setattr(noise, "SINGLE_PRECISION_FLICKER", 10)
-    closed = noise.kasdin_coefficients(5000)
-    assert closed == pytest.approx(recursion, rel=1e-12)
-    b = 0.5 * DEG_H
-    floors = []
-    for seed in range(4):
-        rate = noise.flicker_rate(2**17, b, np.random.default_rng(seed))
-        assert rate.dtype == np.float32
-        floors += [oadev(rate.astype(np.float64), 1.0, m) for m in (10, 30, 100)]
-    assert np.mean(floors) == pytest.approx(0.664 * b, rel=0.08)
