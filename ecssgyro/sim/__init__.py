@@ -7,8 +7,8 @@ writes a whole campaign (records and campaign.yaml), as ``ecssgyro simulate`` do
 
 from __future__ import annotations
 
+from ecssgyro.data.campaign import Campaign, load_campaign
 from ecssgyro.sim.builders import from_datasheet, from_spec
-from ecssgyro.sim.campaign import Campaign, load_campaign
 from ecssgyro.sim.engine import AxisOutput, simulate
 from ecssgyro.sim.ensemble import UnitParameters, draw_unit
 from ecssgyro.sim.modes import Health, Mode

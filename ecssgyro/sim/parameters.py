@@ -38,24 +38,26 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 from ecssgyro.sim.quantities import (
     AngleParam,
-    AngleQ,
     ArwParam,
-    FrequencyQ,
     RampParam,
     RateParam,
     RatePerTempParam,
     RatePerTempRateParam,
-    RateQ,
     RatioParam,
     RatioPerTempParam,
-    RatioQ,
     RrwParam,
     TempDiffParam,
+    qdef,
+    zero,
+)
+from ecssgyro.spec.quantities import (
+    AngleQ,
+    FrequencyQ,
+    RateQ,
+    RatioQ,
     TempDiffQ,
     TemperatureQ,
     TimeQ,
-    qdef,
-    zero,
 )
 
 #: The chain's variables (5.5h): name, unit, meaning. Used by the FMM description.

@@ -23,18 +23,18 @@ import numpy.typing as npt
 import scipy.special
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from ecssgyro.data.campaign import Role
 from ecssgyro.sim.chain import earth_rate_enu, rotate_about, transform
 from ecssgyro.sim.modes import Health
-from ecssgyro.sim.quantities import (
+from ecssgyro.sim.quantities import Q, qdef
+from ecssgyro.spec.quantities import (
     AccelQ,
     AngleQ,
     FrequencyQ,
-    Q,
     RateQ,
     TemperatureQ,
     TempRateQ,
     TimeQ,
-    qdef,
 )
 from ecssgyro.units import EARTH_RATE
 
@@ -50,21 +50,6 @@ _NAMED = {
 }
 
 Direction = Literal["east", "west", "north", "south", "up", "down"] | tuple[float, float, float]
-
-Role = Literal[
-    "static",
-    "motion-table",
-    "multi-position",
-    "switch-on",
-    "start-up",
-    "thermal-plateau",
-    "thermal-ramp",
-    "environment",
-    "sine",
-    "timing",
-    "stimulation",
-    "failure",
-]
 
 
 def direction_vector(direction: Direction) -> FloatArray:

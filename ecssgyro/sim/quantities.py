@@ -1,9 +1,7 @@
-"""Quantity fields for the FMM's YAML models: text with a unit in, SI float inside.
+"""Parameter fields for the FMM's YAML models, built on the spec package's `Quantity`.
 
-A field typed ``RateQ`` accepts ``"0.01 deg/h"``, checks its dimension through
-`ecssgyro.units.parse_quantity`, keeps the text for round trips and the JSON Schema, and
-offers ``.si`` (rad/s here) to the numerics: the spec package's `Quantity`, so that specs,
-models and campaigns share one quantity type.
+Plain quantity fields (``RateQ`` and the like, in `ecssgyro.spec.quantities`) take text with
+a unit and give ``.si`` to the numerics, so specs, models and campaigns share one type.
 
 `Param` is a model parameter in the sense of 5.5g: a nominal value, optionally a worst-case
 value and a 1-sigma spread over the statistical ensemble of units (5.1), from which each
@@ -133,27 +131,6 @@ else:
     RatePerTempRateParam = param_type("rate per temperature rate")
     RatioPerTempParam = param_type("ratio per temperature")
     AnglePerTempParam = param_type("angle per temperature")
-
-if TYPE_CHECKING:
-    RateQ: TypeAlias = Quantity
-    AngleQ: TypeAlias = Quantity
-    RatioQ: TypeAlias = Quantity
-    TimeQ: TypeAlias = Quantity
-    FrequencyQ: TypeAlias = Quantity
-    TemperatureQ: TypeAlias = Quantity
-    TempDiffQ: TypeAlias = Quantity
-    TempRateQ: TypeAlias = Quantity
-    AccelQ: TypeAlias = Quantity
-else:
-    RateQ = q_type("angular rate")
-    AngleQ = q_type("angle")
-    RatioQ = q_type("ratio")
-    TimeQ = q_type("time")
-    FrequencyQ = q_type("frequency")
-    TemperatureQ = q_type("temperature")
-    TempDiffQ = q_type("temperature difference")
-    TempRateQ = q_type("temperature rate")
-    AccelQ = q_type("angular acceleration")
 
 
 def zero(param: type[_ParamBase], unit: str) -> Any:

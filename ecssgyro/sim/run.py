@@ -15,9 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ecssgyro import __version__
-from ecssgyro.errors import UsageError
-from ecssgyro.sim._yaml import load_model
-from ecssgyro.sim.campaign import (
+from ecssgyro.data.campaign import (
     Campaign,
     CampaignRecord,
     CampaignSite,
@@ -29,6 +27,7 @@ from ecssgyro.sim.campaign import (
     dump_campaign,
     load_campaign,
 )
+from ecssgyro.errors import UsageError
 from ecssgyro.sim.chain import srf_basis
 from ecssgyro.sim.engine import make_grid, simulate_chunks
 from ecssgyro.sim.ensemble import UnitParameters, draw_unit
@@ -44,6 +43,7 @@ from ecssgyro.sim.profiles import (
 )
 from ecssgyro.sim.quantities import Case
 from ecssgyro.sim.records import RecordWriter, columns
+from ecssgyro.spec.loader import load_model
 
 FORMATS = ("csv", "npz")
 

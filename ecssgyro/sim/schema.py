@@ -11,7 +11,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from ecssgyro.sim.campaign import Campaign
+from ecssgyro.data.campaign import Campaign
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import Profile
 

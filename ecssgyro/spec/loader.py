@@ -15,7 +15,7 @@ import types
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
 from pydantic import BaseModel, ValidationError
@@ -553,3 +553,49 @@ def _field_description(path: PathKey, data: Any) -> str | None:
 
 def _not_text(error: Any) -> bool:
     return not isinstance(error.get("input"), str)
+
+
+_HINT = re.compile(r"^(.*) \(hint: (.*)\)$", re.S)
+ModelT = TypeVar("ModelT", bound=BaseModel)
+
+
+def load_model(path: str | Path, model: type[ModelT]) -> ModelT:
+    """Read a YAML file into `model`; every failure is a SpecError with file:line:column."""
+    document = read_yaml(path)
+    if not isinstance(document.data, dict):
+        raise SpecError(
+            f"expected a YAML mapping for {model.__name__}",
+            where=document.source.where(()),
+            hint="see the examples in specs/fmm/",
+        )
+    try:
+        return model.model_validate(document.data)
+    except ValidationError as exc:
+        detail = exc.errors(include_url=False)[0]
+        data_path = _data_path(tuple(detail["loc"]), document.data)
+        message = str(detail["msg"]).removeprefix("Value error, ")
+        hint = None
+        split = _HINT.match(message)
+        if split:
+            message, hint = split.group(1), split.group(2)
+        context = detail.get("ctx") or {}
+        if detail["type"] == "union_tag_invalid":
+            message = f"unknown {context.get('discriminator', 'kind')} '{context.get('tag')}'"
+            hint = f"write one of: {context.get('expected_tags')}"
+            where = document.source.where(data_path)
+        elif detail["type"] == "literal_error":
+            expected = re.findall(r"'([^']*)'", str(context.get("expected", "")))
+            close = difflib.get_close_matches(str(detail.get("input")), expected, n=1)
+            message = f"'{detail.get('input')}' is not one of {', '.join(expected)}"
+            hint = f"did you mean '{close[0]}'?" if close else None
+            where = document.source.where(data_path)
+        elif detail["type"] == "extra_forbidden":
+            message = f"unknown key '{data_path[-1]}'"
+            hint = "check its spelling against the JSON Schema (ecssgyro.sim.schema)"
+            where = document.source.where(data_path, key=True)
+        elif detail["type"] == "missing":
+            message = f"missing '{data_path[-1]}'"
+            where = document.source.where(data_path[:-1], key=True)
+        else:
+            where = document.source.where(data_path)
+        raise SpecError(f"{format_path(data_path)}: {message}", where=where, hint=hint) from None

@@ -17,19 +17,19 @@ from ecssgyro.spec.metrics import METRICS, Metric
 from ecssgyro.spec.product import Product
 from ecssgyro.spec.quantities import (
     Acceleration,
-    AngleValue,
+    AngleQ,
     AngularRate,
-    AngularRateValue,
     ConfidenceLevel,
     Decibels,
     Frequency,
-    FrequencyValue,
-    RatePsdValue,
+    FrequencyQ,
+    RatePsdQ,
+    RateQ,
     Ratio,
     TemperatureRange,
     TemperatureRate,
     Time,
-    TimeValue,
+    TimeQ,
     ToBeSpecified,
     quantity,
     quantity_range,
@@ -304,15 +304,15 @@ class Conditions(SpecModel):
 class AdevPoint(SpecModel):
     """One point of an Allan deviation template: the largest ADEV at an averaging time."""
 
-    tau: TimeValue = Field(description="Averaging time tau.")
-    adev: AngularRateValue = Field(description="Largest Allan deviation at tau.")
+    tau: TimeQ = Field(description="Averaging time tau.")
+    adev: RateQ = Field(description="Largest Allan deviation at tau.")
 
 
 class PsdPoint(SpecModel):
     """One point of a one-sided rate PSD template."""
 
-    frequency: FrequencyValue = Field(description="Fourier frequency.")
-    psd: RatePsdValue = Field(description="Largest rate PSD at that frequency.")
+    frequency: FrequencyQ = Field(description="Fourier frequency.")
+    psd: RatePsdQ = Field(description="Largest rate PSD at that frequency.")
 
 
 class FilterPoint(SpecModel):
@@ -323,7 +323,7 @@ class FilterPoint(SpecModel):
     )
     min_gain: Decibels | None = _text("Least gain at that frequency, e.g. '-3 dB'.")
     max_gain: Decibels | None = _text("Largest gain at that frequency, e.g. '-14 dB'.")
-    max_phase: AngleValue | None = _text("Largest phase lag, e.g. '6 deg'.")
+    max_phase: AngleQ | None = _text("Largest phase lag, e.g. '6 deg'.")
 
     @model_validator(mode="before")
     @classmethod

@@ -224,11 +224,6 @@ if TYPE_CHECKING:
     TemperatureRange: TypeAlias = Range | str
     RateRange: TypeAlias = Range | str
     FrequencyRange: TypeAlias = Range | str
-    TimeValue: TypeAlias = Quantity
-    AngleValue: TypeAlias = Quantity
-    AngularRateValue: TypeAlias = Quantity
-    FrequencyValue: TypeAlias = Quantity
-    RatePsdValue: TypeAlias = Quantity
 else:
     Angle = quantity("angle")
     AngularRate = quantity("angular rate")
@@ -242,8 +237,29 @@ else:
     TemperatureRange = quantity_range("temperature")
     RateRange = quantity_range("angular rate")
     FrequencyRange = quantity_range("frequency")
-    TimeValue = quantity("time", tbs=False)
-    AngleValue = quantity("angle", tbs=False)
-    AngularRateValue = quantity("angular rate", tbs=False)
-    FrequencyValue = quantity("frequency", tbs=False)
-    RatePsdValue = quantity("rate PSD", tbs=False)
+
+
+# Quantity fields that must be given (no 'TBS'): template points, FMM models, profiles and
+# campaigns.
+if TYPE_CHECKING:
+    RateQ: TypeAlias = Quantity
+    AngleQ: TypeAlias = Quantity
+    RatioQ: TypeAlias = Quantity
+    TimeQ: TypeAlias = Quantity
+    FrequencyQ: TypeAlias = Quantity
+    TemperatureQ: TypeAlias = Quantity
+    TempDiffQ: TypeAlias = Quantity
+    TempRateQ: TypeAlias = Quantity
+    AccelQ: TypeAlias = Quantity
+    RatePsdQ: TypeAlias = Quantity
+else:
+    RateQ = quantity("angular rate", tbs=False)
+    AngleQ = quantity("angle", tbs=False)
+    RatioQ = quantity("ratio", tbs=False)
+    TimeQ = quantity("time", tbs=False)
+    FrequencyQ = quantity("frequency", tbs=False)
+    TemperatureQ = quantity("temperature", tbs=False)
+    TempDiffQ = quantity("temperature difference", tbs=False)
+    TempRateQ = quantity("temperature rate", tbs=False)
+    AccelQ = quantity("angular acceleration", tbs=False)
+    RatePsdQ = quantity("rate PSD", tbs=False)

@@ -21,8 +21,8 @@ from typing import Any
 import numpy as np
 
 from ecssgyro import __version__
+from ecssgyro.data.campaign import CampaignRecord, load_campaign
 from ecssgyro.errors import AnalysisError, EcssGyroError, RecordError, UnitError
-from ecssgyro.sim.campaign import CampaignRecord, load_campaign
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import TBS, Quantity

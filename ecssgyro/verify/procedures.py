@@ -19,8 +19,8 @@ import numpy as np
 from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.noise_fit import loglog_interpolate
 from ecssgyro.analysis.scale_factor import fit_scale_factor, nonlinearity_over
+from ecssgyro.data.campaign import Campaign, CampaignRecord
 from ecssgyro.errors import EcssGyroError
-from ecssgyro.sim.campaign import Campaign, CampaignRecord
 from ecssgyro.spec.model import Requirement, Spec
 from ecssgyro.spec.quantities import Quantity, Range
 from ecssgyro.units import from_si

@@ -22,8 +22,8 @@ import numpy.typing as npt
 
 from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.misalignment import axis_projection
+from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.errors import EcssGyroError
-from ecssgyro.sim.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.analyses import RecordTask
 from ecssgyro.verify.judging import add_value

@@ -20,8 +20,8 @@ import numpy as np
 import numpy.typing as npt
 
 from ecssgyro.analysis.frequency import AnalogFilter, DigitalFilter, to_db
+from ecssgyro.data.campaign import CampaignRecord, DeclaredFilter
 from ecssgyro.errors import EcssGyroError
-from ecssgyro.sim.campaign import CampaignRecord, DeclaredFilter
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.judging import add_value
 from ecssgyro.verify.procedures import (

@@ -18,8 +18,8 @@ from typing import Any
 
 from scipy.stats import beta
 
+from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.errors import EcssGyroError
-from ecssgyro.sim.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
 from ecssgyro.units import si_value
 from ecssgyro.verify.analyses import RecordTask

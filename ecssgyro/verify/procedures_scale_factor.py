@@ -11,8 +11,8 @@ import math
 from typing import Any
 
 from ecssgyro.analysis.scale_factor import fit_scale_factor
+from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.errors import EcssGyroError
-from ecssgyro.sim.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.analyses import RecordTask
 from ecssgyro.verify.judging import add_value

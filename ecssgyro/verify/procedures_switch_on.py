@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ecssgyro.sim.campaign import CampaignRecord
+from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import Quantity
 from ecssgyro.verify.analyses import RecordTask

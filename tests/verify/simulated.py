@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ecssgyro.sim.campaign import Campaign, load_campaign
+from ecssgyro.data.campaign import Campaign, load_campaign
 from ecssgyro.sim.run import simulate_campaign
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.engine import verify

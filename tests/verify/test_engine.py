@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from ecssgyro.cli.app import main
-from ecssgyro.sim.campaign import load_campaign
+from ecssgyro.data.campaign import load_campaign
 from ecssgyro.sim.run import simulate_campaign
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.engine import verify

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from ecssgyro.sim.campaign import dump_campaign, load_campaign
+from ecssgyro.data.campaign import dump_campaign, load_campaign
 from tests.verify.simulated import model_variant, run, simulate
 
 STATIC = "role: static\nsegments:\n  - {kind: static, duration: 5 s}\n"

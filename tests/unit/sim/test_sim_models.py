@@ -11,9 +11,9 @@ import pytest
 from _sim_helpers import model, profile
 from pydantic import BaseModel, ValidationError
 
+from ecssgyro.data.campaign import Campaign, dump_campaign, load_campaign
 from ecssgyro.errors import SpecError
 from ecssgyro.sim.builders import FLICKER_FLOOR, from_datasheet, from_spec
-from ecssgyro.sim.campaign import Campaign, dump_campaign, load_campaign
 from ecssgyro.sim.ensemble import draw_unit
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import Orientation, Profile, render, temperature_history

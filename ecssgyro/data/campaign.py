@@ -7,8 +7,7 @@ compensated or not, and the conditions during the record. It also carries the ev
 requirements verified by analysis, review of design or inspection, and declared EOL
 allowances. Relative file paths resolve against the campaign file's folder.
 
-The simulator writes it; the verification engine reads it. This model lives in the
-simulator until the data package adopts it.
+The simulator writes it; the verification engine reads it.
 """
 
 from __future__ import annotations
@@ -19,9 +18,24 @@ from typing import Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
-from ecssgyro.sim._yaml import load_model
-from ecssgyro.sim.profiles import Role
-from ecssgyro.sim.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
+from ecssgyro.spec.loader import load_model
+from ecssgyro.spec.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
+
+#: What a record serves to verify; the FMM's profiles carry the same roles.
+Role = Literal[
+    "static",
+    "motion-table",
+    "multi-position",
+    "switch-on",
+    "start-up",
+    "thermal-plateau",
+    "thermal-ramp",
+    "environment",
+    "sine",
+    "timing",
+    "stimulation",
+    "failure",
+]
 
 
 class _Strict(BaseModel):
