@@ -1,7 +1,7 @@
 """One day at 1 kHz (8.64e7 samples, .npy in deg/h): the whole ``ecssgyro noise`` run.
 
-Writes the record once (chunk by chunk, white angle noise + ARW + rate random walk + a bias;
-the FFT-based flicker generator is left out because it needs the whole record in memory),
+Writes the record once (chunk by chunk, white angle noise + ARW + 1/f flicker from the FMM's
+streaming generator + rate random walk + a bias),
 then runs the console script under ``/usr/bin/time -v`` and reports wall time and peak
 resident memory of that process.
 
@@ -22,16 +22,21 @@ from pathlib import Path
 
 import numpy as np
 
+from ecssgyro.sim.noise import FlickerGenerator
+
 DEG_H = math.pi / 180 / 3600
+FLICKER_B = 0.02 * DEG_H
 
 
 def write_record(path: Path, samples: int, dt: float) -> None:
-    """ARW 0.005 deg/sqrt(h), white angle 0.05 arcsec, RRW 0.001 deg/h/sqrt(h), bias 10 deg/h."""
+    """ARW 0.005 deg/sqrt(h), white angle 0.05 arcsec, flicker B 0.02 deg/h,
+    RRW 0.001 deg/h/sqrt(h), bias 10 deg/h."""
     arw = 0.005 * DEG_H * 60
     angle_white = 0.05 * math.pi / 180 / 3600
     rrw = 0.001 * DEG_H / 60
     out = np.lib.format.open_memmap(path, mode="w+", dtype=np.float64, shape=(samples,))
     rng = np.random.default_rng(86400)
+    flicker = FlickerGenerator.for_record(samples, FLICKER_B, np.random.default_rng(1))
     walk, previous_angle = 0.0, rng.normal(0.0, angle_white)
     chunk = 5_000_000
     for begin in range(0, samples, chunk):
@@ -42,6 +47,7 @@ def write_record(path: Path, samples: int, dt: float) -> None:
         steps = np.cumsum(rng.normal(0.0, rrw * math.sqrt(dt), n)) + walk
         walk = steps[-1]
         rate = 10.0 * DEG_H + rng.normal(0.0, arw / math.sqrt(dt), n) + quantised + steps
+        rate += flicker.next(n)
         out[begin : begin + n] = rate / DEG_H
     out.flush()
     del out
