@@ -220,7 +220,7 @@ class Campaign(_Strict):
 
 def load_campaign(path: str | Path) -> Campaign:
     """Read a campaign YAML; errors name file:line:column."""
-    return load_model(path, Campaign)
+    return load_model(path, Campaign, "a campaign file", "campaign.schema.json")
 
 
 def dump_campaign(campaign: Campaign) -> str:

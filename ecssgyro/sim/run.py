@@ -60,12 +60,12 @@ class SimulationSummary:
 
 def load_gyro_model(path: str | Path) -> GyroModel:
     """Read an FMM model YAML; errors carry file:line:column."""
-    return load_model(path, GyroModel)
+    return load_model(path, GyroModel, "an FMM model", "fmm-model.schema.json")
 
 
 def load_profile(path: str | Path) -> Profile:
     """Read an input profile YAML; errors carry file:line:column."""
-    return load_model(path, Profile)
+    return load_model(path, Profile, "an FMM test profile", "fmm-profile.schema.json")
 
 
 def _vector(values: npt.NDArray[np.float64]) -> tuple[float, float, float]:

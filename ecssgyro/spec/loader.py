@@ -559,12 +559,16 @@ _HINT = re.compile(r"^(.*) \(hint: (.*)\)$", re.S)
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
 
-def load_model(path: str | Path, model: type[ModelT]) -> ModelT:
-    """Read a YAML file into `model`; every failure is a SpecError with file:line:column."""
+def load_model(path: str | Path, model: type[ModelT], kind: str, schema: str) -> ModelT:
+    """Read a YAML file into `model`; every failure is a SpecError with file:line:column.
+
+    `kind` names the file for the user ("an FMM model") and `schema` its JSON Schema file, both
+    for the hints: a file of the wrong kind fails at the top level, and the hint says so.
+    """
     document = read_yaml(path)
     if not isinstance(document.data, dict):
         raise SpecError(
-            f"expected a YAML mapping for {model.__name__}",
+            f"expected a YAML mapping: the keys of {kind}",
             where=document.source.where(()),
             hint="see the examples in specs/fmm/",
         )
@@ -591,10 +595,14 @@ def load_model(path: str | Path, model: type[ModelT]) -> ModelT:
             where = document.source.where(data_path)
         elif detail["type"] == "extra_forbidden":
             message = f"unknown key '{data_path[-1]}'"
-            hint = "check its spelling against the JSON Schema (ecssgyro.sim.schema)"
+            hint = f"check its spelling against schemas/{schema} (`ecssgyro schema`)"
+            if len(data_path) == 1:
+                hint = f"is {Path(path).name} {kind}? compare with schemas/{schema}"
             where = document.source.where(data_path, key=True)
         elif detail["type"] == "missing":
             message = f"missing '{data_path[-1]}'"
+            if len(data_path) == 1:
+                hint = f"is {Path(path).name} {kind}? compare with schemas/{schema}"
             where = document.source.where(data_path[:-1], key=True)
         else:
             where = document.source.where(data_path)

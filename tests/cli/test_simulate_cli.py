@@ -254,3 +254,18 @@ def test_append_needs_a_campaign_of_the_same_site(
         ]
     )
     assert code == 2 and "latitude" in capsys.readouterr().err
+
+
+def test_a_file_of_the_wrong_kind_is_named_in_the_hint(
+    inputs: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A spec given as the FMM model, or a model given as the profile, says which is which."""
+    model, profile = inputs
+    spec = ROOT / "specs" / "fog-geo-3axis.yaml"
+    assert main(["simulate", str(spec), "-p", str(profile), "-o", str(tmp_path / "a")]) == 2
+    err = capsys.readouterr().err
+    assert "is fog-geo-3axis.yaml an FMM model? compare with schemas/fmm-model.schema.json" in err
+    assert main(["simulate", str(model), "-p", str(model), "-o", str(tmp_path / "b")]) == 2
+    err = capsys.readouterr().err
+    assert f"is {model.name} an FMM test profile?" in err
+    assert len(err.strip().splitlines()) == 1
