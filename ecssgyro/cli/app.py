@@ -7,6 +7,7 @@ and the error's exit code (2 for unusable input). ``--debug`` shows the tracebac
 from __future__ import annotations
 
 import functools
+import importlib
 import sys
 from collections.abc import Callable
 from typing import Any
@@ -43,23 +44,39 @@ def _root(
     _state["debug"] = debug
 
 
-def _register() -> None:
-    """Attach each command module; a module exposes `register(app)`."""
-    from ecssgyro.cli import commands
+_registered: set[str] = set()
 
-    if app.registered_commands:
-        return
-    for module in commands.MODULES:
-        module.register(app)
-    for command in app.registered_commands:
-        if command.callback is not None:
-            command.callback = _exit_code_from_return(command.callback)
+
+def _register(argv: list[str]) -> None:
+    """Attach the module of the command in `argv`, or every module when none is named.
+
+    A module exposes `register(app)`; each is attached once per process, and the commands
+    keep the order of `commands.COMMANDS` in the help whatever order they came in.
+    """
+    from ecssgyro.cli.commands import COMMANDS
+
+    named = next((word for word in argv if not word.startswith("-")), None)
+    if named in COMMANDS:
+        wanted = [COMMANDS[named]]
+    elif named is None and "--version" in argv:
+        wanted = []  # answered by the root callback before any command is looked up
+    else:
+        wanted = list(dict.fromkeys(COMMANDS.values()))  # the help lists them all
+    for name in wanted:
+        if name in _registered:
+            continue
+        importlib.import_module(f"ecssgyro.cli.{name}").register(app)
+        _registered.add(name)
+    infos = [*app.registered_commands]
     for group in app.registered_groups:
-        sub_app = group.typer_instance
-        if sub_app is not None:
-            for command in sub_app.registered_commands:
-                if command.callback is not None:
-                    command.callback = _exit_code_from_return(command.callback)
+        if group.typer_instance is not None:
+            infos += group.typer_instance.registered_commands
+    for info in infos:
+        if info.callback is not None and not hasattr(info.callback, "exit_code_wrapped"):
+            info.callback = _exit_code_from_return(info.callback)
+    order = list(COMMANDS)
+    app.registered_commands.sort(key=lambda info: order.index(info.name or ""))
+    app.registered_groups.sort(key=lambda info: order.index(info.name or ""))
 
 
 def _exit_code_from_return(callback: Callable[..., Any]) -> Callable[..., Any]:
@@ -72,12 +89,13 @@ def _exit_code_from_return(callback: Callable[..., Any]) -> Callable[..., Any]:
             raise typer.Exit(code)
         return code
 
+    run.exit_code_wrapped = True  # type: ignore[attr-defined]
     return run
 
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script; returns the exit code."""
-    _register()
+    _register(sys.argv[1:] if argv is None else argv)
     try:
         app(args=argv, prog_name="ecssgyro")
     except SystemExit as done:

@@ -1,41 +1,28 @@
-"""The list of command modules; each adds its commands to the app in `register(app)`."""
+"""Which module holds each command, in the order of ``ecssgyro --help``.
+
+Each module adds its commands to the app in `register(app)`. Modules are imported only
+when their command runs (or for the help), so ``ecssgyro check`` does not pay for scipy,
+numba and the report engines it never uses.
+"""
 
 from __future__ import annotations
 
-from types import ModuleType
-
-from ecssgyro.cli import (
-    aa_filter,
-    bias,
-    check,
-    clauses,
-    datasheet,
-    fmm_doc,
-    init,
-    misalignment,
-    noise,
-    report,
-    reqif,
-    scale_factor,
-    schema,
-    simulate,
-    verify,
-)
-
-MODULES: list[ModuleType] = [
-    check,
-    clauses,
-    init,
-    schema,
-    simulate,
-    verify,
-    datasheet,
-    reqif,
-    noise,
-    bias,
-    scale_factor,
-    misalignment,
-    aa_filter,
-    report,
-    fmm_doc,
-]
+#: Command (or command group) name -> module of `ecssgyro.cli` that registers it.
+COMMANDS: dict[str, str] = {
+    "check": "check",
+    "clauses": "clauses",
+    "init": "init",
+    "schema": "schema",
+    "simulate": "simulate",
+    "verify": "verify",
+    "datasheet": "datasheet",
+    "export": "reqif",
+    "import": "reqif",
+    "noise": "noise",
+    "bias": "bias",
+    "scale-factor": "scale_factor",
+    "misalignment": "misalignment",
+    "aa-filter": "aa_filter",
+    "report": "report",
+    "fmm-doc": "fmm_doc",
+}

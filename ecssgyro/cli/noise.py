@@ -11,7 +11,7 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import Annotated, Any, TextIO
+from typing import Annotated, Any
 
 import numpy as np
 import typer
@@ -20,6 +20,7 @@ from ecssgyro.analysis.allan import TauGrid
 from ecssgyro.analysis.noise_analysis import NoiseAnalysis, analyse_noise
 from ecssgyro.analysis.noise_fit import TERMS, TemplateCheck, Verdict, check_adev_template
 from ecssgyro.cli._output import check_writable
+from ecssgyro.cli._progress import Progress
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 from ecssgyro.errors import UsageError
@@ -44,26 +45,6 @@ _TERM_NAMES = {
 _PRINTED_UNITS = {"N": "deg/sqrt(h)", "K": "deg/h/sqrt(h)", "R": "deg/h/h"}
 _PROGRESS_FROM = 1_000_000
 _ALL_TAUS_UP_TO = 200_000
-
-
-class _Progress:
-    """A one-line progress report on stderr for long records."""
-
-    def __init__(self, stream: TextIO) -> None:
-        self.stream = stream
-        self.tty = stream.isatty()
-        self.shown = -1
-
-    def __call__(self, done: int, total: int) -> None:
-        percent = 100 * done // total
-        if self.tty:
-            self.stream.write(f"\rAllan deviation: {done}/{total} taus ({percent} %)")
-            if done == total:
-                self.stream.write("\n")
-        elif percent // 25 > self.shown:
-            self.shown = percent // 25
-            self.stream.write(f"Allan deviation: {done}/{total} taus ({percent} %)\n")
-        self.stream.flush()
 
 
 def parse_template(
@@ -347,7 +328,9 @@ def noise(
             " times, each a pass over the whole record",
             hint="use --taus dense (add --per-decade 50 for a finer curve)",
         )
-    progress = _Progress(sys.stderr) if record.size >= _PROGRESS_FROM else None
+    progress = (
+        Progress(sys.stderr, "Allan deviation", "taus") if record.size >= _PROGRESS_FROM else None
+    )
     analysis = analyse_noise(
         record,
         grid=taus,

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import sys
+import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Literal, cast
 
@@ -35,6 +38,7 @@ def register(app: typer.Typer) -> None:
         ),
     ) -> None:
         """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
+        from ecssgyro.cli._progress import Progress
         from ecssgyro.sim.run import FORMATS, simulate_campaign
 
         if case not in ("ensemble", "nominal", "worst-case"):
@@ -53,8 +57,25 @@ def register(app: typer.Typer) -> None:
             force=force,
             append=append,
             first_unit=first_unit,
+            progress=_LongJob(Progress(sys.stderr, "simulate", "output samples")),
         )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "
             f"{summary.samples} samples; campaign: {summary.campaign_file}"
         )
+
+
+class _LongJob:
+    """Pass progress on once the job has run for a couple of seconds; short runs stay quiet."""
+
+    AFTER_SECONDS = 2.0
+
+    def __init__(self, report: Callable[[int, int], None]) -> None:
+        self.report = report
+        self.start = time.monotonic()
+        self.reporting = False
+
+    def __call__(self, done: int, total: int) -> None:
+        self.reporting = self.reporting or time.monotonic() - self.start >= self.AFTER_SECONDS
+        if self.reporting:
+            self.report(done, total)

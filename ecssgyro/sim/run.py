@@ -8,6 +8,7 @@ describes them all. The same inputs and seed give byte-identical files.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -231,6 +232,7 @@ def _write_records(
     case: Case,
     formats: tuple[str, ...],
     chunk: int,
+    advance: Callable[[int], None],
 ) -> tuple[list[CampaignRecord], list[Path], int]:
     """One unit through one profile, chunk by chunk: its record files and campaign entries."""
     folder = out_dir / "records" / unit.serial
@@ -253,6 +255,7 @@ def _write_records(
         for writer, output in zip(writers, parts, strict=True):
             out = model.output
             writer.append(columns(output, out.type, out.rate_unit, out.angle_unit))
+        advance(sum(output.time_tag.size for output in parts))
     entries: list[CampaignRecord] = []
     written: list[Path] = []
     for writer, (axis, path) in zip(writers, keys, strict=True):
@@ -297,13 +300,15 @@ def simulate_campaign(
     append: bool = False,
     first_unit: int = 1,
     chunk: int = 1 << 18,
+    progress: Callable[[int, int], None] | None = None,
 ) -> SimulationSummary:
     """Simulate `units` units through every profile; write records and campaign.yaml.
 
     With `append`, the units join the campaign already in `out_dir` (same site, new serials):
     a campaign can so mix units of several models, e.g. one out of its limits among good
     ones. `first_unit` numbers the units (and keys their draws) from that number on.
-    Records are generated and written `chunk` output samples at a time.
+    Records are generated and written `chunk` output samples at a time; `progress`, if
+    given, is called after each chunk with the output samples done and their total.
     """
     if units < 1:
         raise UsageError(f"--units {units}: at least one unit is needed")
@@ -342,8 +347,17 @@ def simulate_campaign(
             f"unit {clash[0]} is already in {campaign_file}",
             hint="use another serial_prefix in the model or --first-unit",
         )
-    for profile in profiles:
-        make_grid(model, profile)  # check every profile against the model before writing
+    # check every profile against the model before writing
+    rows = [make_grid(model, profile).n_out for profile in profiles]
+    outputs = len(model.axes) * (2 if model.anti_aliasing.enabled else 1)  # raw and filtered
+    done, total = 0, units * sum(rows) * outputs
+
+    def advance(count: int) -> None:
+        nonlocal done
+        done += count
+        if progress is not None:
+            progress(done, total)
+
     samples = 0
     for unit in drawn:
         campaign_units.append(
@@ -351,7 +365,15 @@ def simulate_campaign(
         )
         for profile in profiles:
             entries, files, count = _write_records(
-                model, profile, unit, out_dir, seed=seed, case=case, formats=formats, chunk=chunk
+                model,
+                profile,
+                unit,
+                out_dir,
+                seed=seed,
+                case=case,
+                formats=formats,
+                chunk=chunk,
+                advance=advance,
             )
             records += entries
             written += files

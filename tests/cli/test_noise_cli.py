@@ -175,10 +175,10 @@ def test_increment_record_and_progress_lines(
 def test_progress_reports_on_a_stream() -> None:
     import io
 
-    from ecssgyro.cli.noise import _Progress
+    from ecssgyro.cli._progress import Progress
 
     stream = io.StringIO()
-    progress = _Progress(stream)
+    progress = Progress(stream, "Allan deviation", "taus")
     for done in range(1, 41):
         progress(done, 40)
     lines = stream.getvalue().splitlines()
