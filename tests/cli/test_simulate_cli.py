@@ -269,3 +269,22 @@ def test_a_file_of_the_wrong_kind_is_named_in_the_hint(
     err = capsys.readouterr().err
     assert f"is {model.name} an FMM test profile?" in err
     assert len(err.strip().splitlines()) == 1
+
+
+def test_progress_counts_every_output_sample(inputs: tuple[Path, Path], tmp_path: Path) -> None:
+    from ecssgyro.sim.run import simulate_campaign
+
+    model, profile = inputs
+    calls: list[tuple[int, int]] = []
+    summary = simulate_campaign(
+        model,
+        [profile],
+        tmp_path / "out",
+        units=2,
+        formats=("npz",),
+        chunk=64,
+        progress=lambda done, total: calls.append((done, total)),
+    )
+    done = [d for d, _ in calls]
+    assert len(calls) > 2 and done == sorted(done)
+    assert calls[-1] == (summary.samples, summary.samples)
