@@ -50,7 +50,7 @@
       [Conditions], [Requirement]).map(cell => text(weight: "bold", cell)),
   ),
   ..data.groups.map(group => (
-    table.cell(colspan: if measured { 6 } else { 5 }, fill: luma(232))[*#group.name*],
+    table.header(level: 2, table.cell(colspan: if measured { 6 } else { 5 }, fill: luma(232))[*#group.name*]),
     ..group.rows.map(row => (
       row.item,
       row.detail,

@@ -5,6 +5,9 @@
 #show: report.with(data.header)
 #set heading(numbering: none)
 
+// A dotted parameter name may break after a dot or an underscore instead of running into
+// the next column.
+#let breakable(name) = name.replace(".", ".\u{200B}").replace("_", "_\u{200B}")
 #let head(..cells) = table.header(..cells.pos().map(c => text(weight: "bold", c)))
 #let entries(items) = table(
   columns: (40mm, 1fr),
@@ -41,7 +44,11 @@ The terms of ECSS-E-ST-60-21C clause 3 apply, in the glossary of ECSS-S-ST-00-01
 
 #terms(data.terms, [Clause], [Term], [Definition])
 #v(0.5em)
-#terms(data.abbreviations, [Abbreviation], [], [Meaning], widths: (22mm, 0mm, 1fr))
+#table(
+  columns: (22mm, 1fr),
+  head[Abbreviation][Meaning],
+  ..data.abbreviations.map(r => (r.key, r.definition)).flatten(),
+)
 #v(0.5em)
 *Variables of the model (naming convention, 5.5h)*
 #terms(data.variables, [Variable], [SI unit], [Meaning], widths: (32mm, 14mm, 1fr))
@@ -62,8 +69,8 @@ The terms of ECSS-E-ST-60-21C clause 3 apply, in the glossary of ECSS-S-ST-00-01
   columns: (52mm, 26mm, 24mm, 28mm, 1fr),
   head[Parameter][Nominal][Worst case][Spread (1 sigma)][Meaning],
   ..data.parameters.map(g => (
-    table.cell(colspan: 5, fill: luma(232))[*#g.name*],
-    ..g.rows.map(r => (text(8pt, r.name), r.nominal, r.worst_case, r.spread, text(8pt, r.description))).flatten(),
+    table.header(level: 2, table.cell(colspan: 5, fill: luma(232))[*#g.name*]),
+    ..g.rows.map(r => (text(8pt, breakable(r.name)), r.nominal, r.worst_case, r.spread, text(8pt, r.description))).flatten(),
   )).flatten(),
 )
 

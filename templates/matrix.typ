@@ -38,7 +38,7 @@
     #table(
       columns: data.counts.len(),
       align: center,
-      ..data.counts.map(c => [#badge(c.abbreviation) #c.verdict]),
+      ..data.counts.map(c => [#badge(c.abbreviation) #c.words]),
       ..data.counts.map(c => text(12pt, weight: "bold", str(c.count))),
     )
     *Clauses by status* (#data.clauses.len() clauses)
@@ -71,7 +71,8 @@
     let span = calc.max(clause.requirements.len(), 1)
     let group-row = if index == 0 or data.clauses.at(index - 1).group != clause.group {
       let group = data.groups.find(g => g.key == clause.group)
-      (table.cell(colspan: 10, fill: luma(232))[*#clause.group #group.heading*],)
+      // a subheader: never left alone at the foot of a page, repeated on the next one
+      (table.header(level: 2, table.cell(colspan: 10, fill: luma(232))[*#clause.group #group.heading*]),)
     } else { () }
     let clause-cell = table.cell(rowspan: span)[
       #badge(clause.abbreviation) *#clause.id* #clause.title

@@ -11,7 +11,7 @@
       set text(8pt, fill: luma(80))
       grid(
         columns: (1fr, auto),
-        [#header.document_id #h(0.4em) issue #header.issue],
+        [#header.document_id #h(0.4em) issue #header.issue#if header.date != "" [ #h(0.4em) #header.date]],
         header.report_title,
       )
       v(-0.5em)
@@ -21,7 +21,7 @@
       set text(8pt, fill: luma(80))
       grid(
         columns: (1fr, auto),
-        header.generator,
+        [#header.generator#if header.title != "" [ #h(0.3em)·#h(0.3em) #header.title]],
         [Page #counter(page).display() of #counter(page).final().first()],
       )
     },
@@ -38,9 +38,9 @@
 // A verdict's short form (C, PC, NC, NA, NV, TBS) as a coloured badge; nothing for "".
 #let verdict-colours = (
   C: rgb("#1b7f3b"),
-  PC: rgb("#b26b00"),
+  PC: rgb("#a15f00"),
   NC: rgb("#b3261e"),
-  NA: rgb("#8a939e"),
+  NA: rgb("#6e6e6e"),
   NV: rgb("#55657a"),
   TBS: rgb("#6a4c93"),
 )

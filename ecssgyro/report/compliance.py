@@ -13,9 +13,11 @@ from ecssgyro.report.matrix import MatrixView, matrix_view
 from ecssgyro.report.pdf import render_pdf
 from ecssgyro.report.spreadsheet import render_csv, render_xlsx
 from ecssgyro.report.tables import (
+    identified,
     matrix_table,
     open_items_table,
     requirements_table,
+    sources_table,
     summary_table,
     traceability_table,
     vcd_table,
@@ -61,8 +63,9 @@ def render(view: MatrixView, chosen: str) -> bytes:
             requirements_table(view),
             summary_table(view),
             open_items_table(view),
+            sources_table(view),
         )
-        return render_xlsx(tables)
+        return render_xlsx(identified(view, tables))
     if chosen == "csv":
         return render_csv(requirements_table(view)).encode("utf-8")
     if chosen == "md":

@@ -346,7 +346,7 @@ def datasheet_view(
         notes.append("The spec has no product section: product facts are not given.")
     eol = spec.ensemble.eol if spec.ensemble is not None else None
     if eol is not None and not isinstance(eol, str):
-        eol_life = f"EOL after {text_of(eol.lifetime)}"
+        eol_life = f"EOL at the end of a {text_of(eol.lifetime)} life"
         if eol.effects:
             eol_life += f", including {', '.join(eol.effects)}"
     else:

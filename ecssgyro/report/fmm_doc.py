@@ -163,8 +163,8 @@ ASSUMPTIONS: tuple[str, ...] = (
     "The sensing axes are independent apart from their misalignment: no cross-coupling and "
     "no sensitivity to specific force, magnetic field or micro-vibration is modelled.",
     "Unit-to-unit variation is a normal (or uniform) draw of each parameter around its "
-    "nominal value with the stated 1-sigma spread; the worst-case case uses the worst-case "
-    "values instead.",
+    "nominal value with the stated 1-sigma spread (case 'ensemble'); case 'worst-case' sets "
+    "every parameter to its worst-case value instead, and case 'nominal' to its nominal one.",
     "Environment steps shift bias, scale factor and misalignment by draws of their "
     "repeatability, keyed by the environment's name.",
     "The temperature is the environment history plus a self-heating that settles with the "
@@ -172,8 +172,9 @@ ASSUMPTIONS: tuple[str, ...] = (
 )
 
 LIMITATIONS: tuple[str, ...] = (
-    "A record is generated in one pass in memory: very long high-rate records need chunking, "
-    "which this version does not do.",
+    "A record is generated in chunks of output samples, each stage carrying its state to the "
+    "next chunk; the 1/f flicker filter cascade is designed for the record's length, so a "
+    "record cannot be extended afterwards with the same flicker.",
     "Rate flicker and temperature noise are drawn on the output grid and held across the "
     "internal samples; the other noises are drawn on the internal grid.",
     "The delay is rounded to the internal grid, and the time-tag clock runs on through "

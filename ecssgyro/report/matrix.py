@@ -12,9 +12,16 @@ from __future__ import annotations
 
 from collections import Counter
 from dataclasses import dataclass
+from urllib.parse import quote
 
 from ecssgyro import __version__
 from ecssgyro.report.plots import Figure, figures_of
+from ecssgyro.report.texts import (
+    performance_label,
+    plain_number,
+    value_with_uncertainty,
+    verdict_words,
+)
 from ecssgyro.report.views import Entry, Header
 from ecssgyro.standard import catalogue
 from ecssgyro.standard.model import Catalogue
@@ -135,6 +142,10 @@ class RequirementRow:
     def evidence_text(self) -> str:
         return "; ".join(item.text for item in self.evidence)
 
+    @property
+    def verdict_words(self) -> str:
+        return verdict_words(self.verdict)
+
 
 @dataclass(frozen=True)
 class ClauseRow:
@@ -152,6 +163,10 @@ class ClauseRow:
     customer_specifies: bool
     uncovered: bool
     requirements: tuple[RequirementRow, ...]
+
+    @property
+    def status_words(self) -> str:
+        return verdict_words(self.status)
 
     @property
     def verdicts(self) -> str:
@@ -174,6 +189,7 @@ class Count:
     """How many requirements (or clauses) have one verdict."""
 
     verdict: str
+    words: str
     abbreviation: str
     css: str
     count: int
@@ -200,16 +216,24 @@ class MatrixView:
     def total(self) -> int:
         return len(self.requirements)
 
+    def in_matrix(self, requirement_id: str) -> bool:
+        """Whether the requirement has a row in the matrix by clause (an orphan has not)."""
+        return all(row.id != requirement_id for row in self.orphans)
+
+    def anchor(self, requirement_id: str) -> str:
+        """The HTML id a link to a requirement goes to: its matrix row (values, justification),
+        or its VCD row when its clause is not in the catalogue."""
+        prefix = "m-" if self.in_matrix(requirement_id) else "req-"
+        return prefix + quote(requirement_id, safe="/")
+
 
 def _measured_text(result: RequirementResult) -> str:
     measured = result.measured
     if measured is None:
         return "-"
-    text = measured.text
-    if measured.uncertainty_text:
-        text += f" ± {measured.uncertainty_text}"
+    text = value_with_uncertainty(measured.text, measured.uncertainty_text)
     if result.worst_unit:
-        text += f" ({result.worst_unit})"
+        text += f" (worst unit {result.worst_unit})"
     return text
 
 
@@ -224,12 +248,16 @@ def _margin_text(result: RequirementResult) -> str:
     if result.margin is None:
         return "-"
     if result.margin_percent is None:
-        return result.margin.text
-    return f"{result.margin.text} ({result.margin_percent:+.0f} %)"
+        return plain_number(result.margin.text)
+    return f"{plain_number(result.margin.text)} ({result.margin_percent:+.0f} %)"
 
 
 def _statistics_text(result: RequirementResult) -> str:
-    parts = [result.performance_type, result.statistical_interpretation]
+    performance = result.performance_type
+    parts = [
+        performance_label(performance, result.bound) if performance else None,
+        result.statistical_interpretation,
+    ]
     if result.confidence_level is not None:
         parts.append(f"{100 * result.confidence_level:g} % confidence")
     if result.eol_allowance is not None:
@@ -315,7 +343,13 @@ def _clause_row(
 def _counts(verdicts: list[str], order: tuple[str, ...]) -> tuple[Count, ...]:
     counted = Counter(verdicts)
     return tuple(
-        Count(verdict, verdict_abbreviation(verdict), verdict_css(verdict), counted[verdict])
+        Count(
+            verdict,
+            verdict_words(verdict),
+            verdict_abbreviation(verdict),
+            verdict_css(verdict),
+            counted[verdict],
+        )
         for verdict in order
     )
 
@@ -336,7 +370,7 @@ def _header(results: Results) -> Header:
     return Header(
         document_id=results.spec.id or results.spec.path,
         issue=results.spec.issue or "-",
-        title="",
+        title=f"campaign {results.campaign.id or results.campaign.path}",
         customer="",
         date="",
         report_title="Compliance matrix",

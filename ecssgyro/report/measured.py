@@ -2,7 +2,7 @@
 
 The data sheet view takes a mapping requirement id -> `MeasuredValue`; this module makes it from
 the results JSON (format ``ecssgyro-results/1``): the value as the engine printed it in the
-limit's unit with its uncertainty (``0.0021 deg/sqrt(h) ± 0.0001 deg/sqrt(h)``) and the
+limit's unit with its uncertainty to two digits (``0.0021 ± 0.0001 deg/sqrt(h)``) and the
 verdict, short (``C``) and in words (``not verified``). Nothing here converts or judges: the
 engine did.
 """
@@ -14,6 +14,7 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from ecssgyro.errors import Location, UsageError
+from ecssgyro.report.texts import value_with_uncertainty, verdict_words
 from ecssgyro.report.views import MeasuredValue
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, Results
 
@@ -24,13 +25,11 @@ def measured_value(result: RequirementResult) -> MeasuredValue:
     """One requirement's measured value and verdict as a report prints them."""
     text = ""
     if result.measured is not None:
-        text = result.measured.text
-        if result.measured.uncertainty_text:
-            text += f" ± {result.measured.uncertainty_text}"
+        text = value_with_uncertainty(result.measured.text, result.measured.uncertainty_text)
     return MeasuredValue(
         text=text,
         verdict=VERDICT_ABBREVIATIONS[result.verdict],
-        verdict_name=result.verdict.replace("-", " "),
+        verdict_name=verdict_words(result.verdict),
     )
 
 

@@ -60,6 +60,16 @@ class Figure:
     image: Image
 
     @property
+    def requirement_ids(self) -> tuple[str, ...]:
+        """The requirements the figure belongs to (one plot can serve several)."""
+        return tuple(self.requirement_id.split(", "))
+
+    @property
+    def anchor(self) -> str:
+        """The HTML id of the figure: its image name without the suffix."""
+        return self.image.name.rsplit(".", 1)[0]
+
+    @property
     def svg(self) -> str:
         """The SVG element alone, ready to sit inline in HTML (no XML prologue, no comments)."""
         text = self.image.data.decode("utf-8")
@@ -70,6 +80,15 @@ def plain_label(text: str) -> str:
     """Text drawn as is: no mathtext from ``$``, no legend entry hidden by a leading ``_``."""
     text = text.replace("$", r"\$")
     return f" {text}" if text.startswith("_") else text
+
+
+def common_decimals(values: Sequence[float], significant: int = 3) -> int:
+    """Decimals that give the largest value `significant` digits, for printing a column of
+    values alike (0.000237, -0.000002) instead of each in its own e-notation (-2.33e-06)."""
+    largest = max((abs(v) for v in values if math.isfinite(v)), default=0.0)
+    if largest == 0.0:
+        return 0
+    return max(0, significant - 1 - math.floor(math.log10(largest)))
 
 
 def _svg_bytes(figure: MplFigure) -> bytes:
@@ -166,6 +185,8 @@ def thermal_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigur
     """Bias of each temperature plateau (with its uncertainty) and the fitted slope (5.4.2.2.5)."""
     figure = MplFigure(figsize=(7.0, 3.6), dpi=100)
     axes = figure.add_subplot()
+    slopes = [float(series["slope"]) * RAD_PER_S_IN_DEG_PER_H for series in plot["series"]]
+    decimals = common_decimals(slopes)
     for series in plot["series"]:
         plateaus = series["plateaus"]
         temperatures = [float(p["temperature"]) - KELVIN_AT_0_DEGC for p in plateaus]
@@ -179,7 +200,9 @@ def thermal_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigur
             fmt="o",
             ms=4,
             capsize=2,
-            label=plain_label(f"{series['unit']} {series['axis']}: {slope:.3g} deg/h/degC"),
+            label=plain_label(
+                f"{series['unit']} {series['axis']}: {slope:+.{decimals}f} deg/h/degC"
+            ),
         )
         colour = container.lines[0].get_color()
         centre_t = sum(temperatures) / len(temperatures)

@@ -95,6 +95,9 @@ def _write_sheet(workbook: Workbook, table: Table) -> None:
                 _set_text(cell, value)
             elif value is not None:
                 cell.value = value
+                number_format = table.columns[column - 1].number_format
+                if number_format is not None:
+                    cell.number_format = number_format
             cell.alignment = Alignment(wrap_text=table.columns[column - 1].wrap, vertical="top")
         for index in coloured:
             verdict = row[index]
@@ -106,6 +109,23 @@ def _write_sheet(workbook: Workbook, table: Table) -> None:
     sheet.freeze_panes = "A2"
     last = get_column_letter(len(table.columns))
     sheet.auto_filter.ref = f"A1:{last}{max(1, len(table.rows) + 1)}"
+    _set_printing(sheet, table)
+
+
+def _set_printing(sheet: Any, table: Table) -> None:
+    """Printed, a sheet is A4 landscape, one page wide, with its header row on every page,
+    the document in the page header and 'Page n of N' in the footer."""
+    sheet.page_setup.orientation = "landscape"
+    sheet.page_setup.paperSize = sheet.PAPERSIZE_A4
+    sheet.page_setup.fitToWidth = 1
+    sheet.page_setup.fitToHeight = 0
+    sheet.sheet_properties.pageSetUpPr.fitToPage = True
+    sheet.print_title_rows = "1:1"
+    # "&" starts a field code in a header or footer: a literal one is written "&&"
+    if table.identification:
+        sheet.oddHeader.left.text = table.identification.replace("&", "&&")
+    sheet.oddHeader.right.text = table.title.replace("&", "&&")
+    sheet.oddFooter.right.text = "Page &P of &N"
 
 
 def _set_text(cell: Any, text: str) -> None:

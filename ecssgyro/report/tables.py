@@ -9,6 +9,7 @@ that no requirement covers flagged).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 from ecssgyro.report.matrix import ClauseRow, MatrixView, RequirementRow
@@ -27,6 +28,7 @@ class Column:
     name: str
     width: int = 14
     wrap: bool = False
+    number_format: str | None = None
 
 
 @dataclass(frozen=True)
@@ -37,6 +39,8 @@ class Table:
     title: str
     columns: tuple[Column, ...]
     rows: tuple[tuple[Cell, ...], ...]
+    #: What printed pages of the sheet carry in their header: the document and the report.
+    identification: str = ""
 
     @property
     def header(self) -> tuple[str, ...]:
@@ -52,7 +56,7 @@ _VALUE_COLUMNS = (
     Column("Measured", 24, wrap=True),
     Column("Limit", 18, wrap=True),
     Column("Margin", 20, wrap=True),
-    Column("Margin [%]", 10),
+    Column("Margin [%]", 10, number_format="+0.0;-0.0;0.0"),
 )
 _VERDICT_COLUMNS = (
     Column("Verdict", 8),
@@ -212,7 +216,7 @@ def summary_table(view: MatrixView) -> Table:
     """Number of requirements and of clauses per verdict."""
     by_clause = {count.verdict: count.count for count in view.clause_counts}
     rows = tuple(
-        (count.abbreviation, count.verdict, count.count, by_clause[count.verdict])
+        (count.abbreviation, count.words, count.count, by_clause[count.verdict])
         for count in view.counts
     )
     no_requirement = next(c for c in view.clause_counts if c.verdict == "no-requirement")
@@ -240,3 +244,19 @@ def open_items_table(view: MatrixView) -> Table:
         Column("Why", 80, wrap=True),
     )
     return Table("Open items", "Open items", columns, rows)
+
+
+def sources_table(view: MatrixView) -> Table:
+    """What the workbook was made from: the standard, the spec, the campaign and the tools."""
+    rows: tuple[tuple[Cell, ...], ...] = tuple(
+        (entry.label, "\n".join(entry.lines)) for entry in view.sources
+    )
+    rows += (("Report written by", view.header.generator),)
+    columns = (Column("Source", 18), Column("Identification", 80, wrap=True))
+    return Table("Sources", "Sources", columns, rows)
+
+
+def identified(view: MatrixView, tables: tuple[Table, ...]) -> tuple[Table, ...]:
+    """The tables with the document identification their printed pages carry."""
+    text = f"{view.header.document_id} issue {view.header.issue}: {view.header.report_title}"
+    return tuple(dataclasses.replace(table, identification=text) for table in tables)

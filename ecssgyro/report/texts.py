@@ -6,6 +6,9 @@ same everywhere: ``≤ 0.003 deg/sqrt(h) (max)``.
 
 from __future__ import annotations
 
+import re
+from decimal import Decimal, InvalidOperation
+
 from ecssgyro.spec.model import Requirement, Spec
 from ecssgyro.spec.quantities import TBS, Quantity, Range, is_given
 
@@ -29,6 +32,73 @@ CONDITION_LABELS: dict[str, str] = {
 }
 
 
+#: A number in a report text: sign, digits, decimals and an optional exponent.
+_NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
+_VALUE_AND_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
+
+#: Exponents of ten that read better written out (0.000015) than in e-notation (1.5e-05).
+POSITIONAL_EXPONENTS = range(-6, 7)
+
+
+def plain_number(text: str) -> str:
+    """Every e-notation number of `text` written out, keeping its significant digits:
+    ``1.521e-05 deg/sqrt(h)`` -> ``0.00001521 deg/sqrt(h)``. Numbers far from one (below
+    1e-6, from 1e7) keep their exponent."""
+
+    def written_out(match: re.Match[str]) -> str:
+        token = match.group(0)
+        if "e" not in token.lower():
+            return token
+        try:
+            number = Decimal(token)
+        except InvalidOperation:
+            return token
+        if number == 0:
+            return "0"
+        if number.adjusted() not in POSITIONAL_EXPONENTS:
+            return token
+        return format(number, "f")
+
+    return _NUMBER.sub(written_out, text)
+
+
+def two_significant(value: float) -> str:
+    """An uncertainty to two significant digits, written out: 1.521e-05 -> ``0.000015``."""
+    return plain_number(f"{value:.2g}")
+
+
+def value_with_uncertainty(text: str, uncertainty: str | None) -> str:
+    """``0.002022 ± 0.000015 deg/sqrt(h)``: the value as the engine printed it, the standard
+    uncertainty to two significant digits, the unit once. Texts in different units (or that
+    are not a number and a unit) are joined as they are."""
+    if not uncertainty:
+        return plain_number(text)
+    value_match = _VALUE_AND_UNIT.match(text)
+    uncertainty_match = _VALUE_AND_UNIT.match(uncertainty)
+    if value_match is None or uncertainty_match is None:
+        return f"{plain_number(text)} ± {plain_number(uncertainty)}"
+    value, unit = value_match.groups()
+    spread, spread_unit = uncertainty_match.groups()
+    if unit != spread_unit:
+        return f"{plain_number(text)} ± {plain_number(uncertainty)}"
+    if float(spread) == 0.0:
+        return plain_number(text)
+    joined = f"{plain_number(value)} ± {two_significant(abs(float(spread)))}"
+    return f"{joined} {unit}" if unit else joined
+
+
+def performance_label(performance: str, bound: str) -> str:
+    """The performance type as it reads beside a limit: the worst case of a lower limit
+    (a bandwidth, a detection coverage) is its minimum, so ``max`` reads ``min`` there."""
+    return "min" if bound == "lower" and performance == "max" else performance
+
+
+def verdict_words(status: str) -> str:
+    """A verdict as a reader says it: ``not-verified`` -> ``not verified``; ``non-compliant``
+    keeps its hyphen, as in ECSS-E-ST-10-02."""
+    return status if status == "non-compliant" else status.replace("-", " ")
+
+
 def text_of(value: object) -> str:
     """A spec value as the user wrote it: quantities keep their text, ranges read 'a to b'."""
     if value is None:
@@ -49,9 +119,10 @@ def specified_text(spec: Spec, requirement: Requirement) -> str:
         return "TBS"
     if limit is None:
         return getattr(requirement, "text", None) or NOT_SPECIFIED
-    sign = "≥" if requirement.metric_info.bound == "lower" else "≤"
+    bound = requirement.metric_info.bound
+    sign = "≥" if bound == "lower" else "≤"
     performance = spec.resolved(requirement, "performance_type")
-    suffix = f" ({performance})" if is_given(performance) else ""
+    suffix = f" ({performance_label(str(performance), bound)})" if is_given(performance) else ""
     return f"{sign} {text_of(limit)}{suffix}"
 
 

@@ -72,7 +72,8 @@ def test_results_put_measured_values_on_the_sheet(tmp_path: Path) -> None:
     target = tmp_path / "sheet.html"
     assert main(["datasheet", FOG, "--results", str(results), "-o", str(target)]) == 0
     html = target.read_text(encoding="utf-8")
-    assert '0.00213 deg/sqrt(h) ± 2e-05 deg/sqrt(h) <span class="verdict verdict-C"' in html
+    # the unit once, the uncertainty written out (not 2e-05)
+    assert '0.00213 ± 0.00002 deg/sqrt(h) <span class="verdict verdict-C"' in html
     assert '<span class="verdict verdict-NV" title="not verified">NV</span>' in html
 
 

@@ -3,6 +3,7 @@ that agree with the closed form of the noise terms, and model text printed as te
 
 from __future__ import annotations
 
+import itertools
 import math
 from pathlib import Path
 
@@ -72,6 +73,37 @@ def test_closed_form_of_white_rate_noise() -> None:
     model = GyroModel.model_validate(data)
     (value,) = adev_model(model, np.array([3600.0]))
     assert value == pytest.approx(0.002 * math.pi / 180 / 3600, rel=1e-9)
+
+
+def test_abbreviations_print_once_each(view: FmmDocView) -> None:
+    html = render_html("fmm.html.j2", view)
+    table = html[html.index("<h3>Abbreviations</h3>") : html.index("<h3>Variables")]
+    assert "<th scope=\"col\"></th>" not in table, "no empty column heading"
+    first = view.abbreviations[0]
+    assert f"<tr><td>{first.key}</td><td>{first.definition}</td></tr>" in table
+
+
+def test_prose_has_no_doubled_words_or_stale_limits(view: FmmDocView) -> None:
+    prose = " ".join((*view.assumptions, *view.limitations, *view.constraints))
+    words = prose.lower().replace("-", " ").split()
+    doubled = [a for a, b in itertools.pairwise(words) if a == b]
+    assert doubled == [], doubled
+    assert "chunk" in prose, "records are made in chunks (ecssgyro.sim.engine)"
+    assert "one pass in memory" not in prose
+
+
+def test_long_parameter_names_may_break_in_the_pdf(view: FmmDocView, tmp_path: Path) -> None:
+    """A dotted name wider than its column breaks at a dot or an underscore instead of
+    running over the nominal value."""
+    pdf = tmp_path / "fmm.pdf"
+    pdf.write_bytes(render_pdf("fmm.typ", view))
+    text = pdf_text(pdf)
+    if text is None:
+        pytest.skip("pdftotext missing: apt-get install poppler-utils")
+    longest = max((row.name for group in view.parameters for row in group.rows), key=len)
+    assert len(longest) > 40
+    lines = [line for line in text.splitlines() if longest.split(".")[0] + "." in line]
+    assert all(len(line.split()[0]) <= 40 for line in lines)
 
 
 def test_html_sections_and_hostile_model_text(tmp_path: Path) -> None:
