@@ -17,6 +17,7 @@ from PIL import Image
 
 from ecssgyro.cli.app import main
 from tests.conftest import SPECS
+from tests.e2e.narrow import overflow
 
 EXAMPLES = {
     "fog-geo-3axis.yaml": ("Astrix 120-class three-axis FOG", "GEO-AOCS-GYR-SPEC-0001", "2.1"),
@@ -82,6 +83,9 @@ def test_html_sheet_renders_in_chromium(spec: str, tmp_path: Path) -> None:
     assert ink_fraction(screenshot) > 0.03
     accent = int(np.all(np.asarray(image) == ACCENT, axis=-1).sum())
     assert accent > 1000  # the header rule and the table head are drawn
+    narrow = [*common, "--window-size=420,900", "--dump-dom"]
+    page, window, offenders = overflow(html, tmp_path, lambda uri: run(*narrow, uri))
+    assert page <= window, f"{page} px wide in a {window} px window: {offenders}"
 
 
 @pytest.mark.parametrize("spec", sorted(EXAMPLES))

@@ -23,6 +23,7 @@ from ecssgyro.sim.run import simulate_campaign
 from ecssgyro.standard import catalogue
 from ecssgyro.verify.results import Results
 from tests.conftest import SPECS
+from tests.e2e.narrow import overflow
 
 FMM = SPECS / "fmm"
 STATIC = """\
@@ -97,11 +98,10 @@ def reports(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     for suffix in ("html", "pdf", "xlsx", "csv", "md"):
         out[suffix] = folder / f"matrix.{suffix}"
         assert main(["report", str(results), "-o", str(out[suffix])]) == 0
-    out["fmm"] = folder / "fmm.pdf"
-    assert (
-        main(["fmm-doc", str(FMM / "astrix120-fog.yaml"), "-p", str(static), "-o", str(out["fmm"])])
-        == 0
-    )
+    for name, suffix in (("fmm", "pdf"), ("fmm-html", "html")):
+        out[name] = folder / f"fmm.{suffix}"
+        model = str(FMM / "astrix120-fog.yaml")
+        assert main(["fmm-doc", model, "-p", str(static), "-o", str(out[name])]) == 0
     return out
 
 
@@ -124,6 +124,20 @@ def test_screenshot_shows_the_matrix(reports: dict[str, Path], tmp_path: Path) -
     _browser(f"--screenshot={shot}", "--window-size=1400,2000", reports["html"].as_uri())
     assert shot.is_file()
     assert _ink(shot) > 0.03, "the screenshot is blank"
+
+
+@pytest.mark.parametrize("name", ["html", "fmm-html"])
+def test_narrow_window_scrolls_tables_not_the_page(
+    reports: dict[str, Path], tmp_path: Path, name: str
+) -> None:
+    """On a phone-wide window the wide tables scroll inside their box; nothing else sticks
+    out of the page (no overlapping columns, no page that scrolls sideways)."""
+    page, window, offenders = overflow(
+        reports[name],
+        tmp_path,
+        lambda uri: _browser("--window-size=420,900", "--dump-dom", uri).stdout,
+    )
+    assert page <= window, f"{page} px wide in a {window} px window: {offenders}"
 
 
 def test_filter_script_runs_and_filters(reports: dict[str, Path]) -> None:
