@@ -92,6 +92,15 @@ PERFORMANCE_LINES: tuple[tuple[str, str, tuple[str, ...]], ...] = (
 )
 
 
+#: What the Measured column and its badges mean (the sheet's legend when results are given).
+MEASURED_NOTE = (
+    "Measured values are the worst unit's value ± its standard uncertainty, from the results "
+    "of ecssgyro verify; the badge is the requirement's verdict: C compliant, PC partially "
+    "compliant, NC non-compliant, NV not verified (no evidence yet), NA not applicable, "
+    "TBS to be specified."
+)
+
+
 @dataclass(frozen=True)
 class PerformanceRow:
     """One line of the EOL performance table."""
@@ -363,6 +372,8 @@ def datasheet_view(
         "Specified values are the limits of the spec's requirements as written; "
         "'not specified' marks a line of Figure B-1 the spec has no requirement for."
     )
+    if measured:
+        notes.append(MEASURED_NOTE)
     return DatasheetView(
         header=Header.of(spec.document, "Gyro data sheet (ECSS-E-ST-60-21C Annex B)"),
         name=product.name,

@@ -11,7 +11,7 @@ import openpyxl
 import pytest
 
 from ecssgyro.report.compliance import render
-from ecssgyro.report.datasheet import datasheet_view
+from ecssgyro.report.datasheet import MEASURED_NOTE, datasheet_view
 from ecssgyro.report.matrix import MatrixView, matrix_view
 from ecssgyro.report.plots import common_decimals, thermal_figure
 from ecssgyro.report.texts import (
@@ -73,6 +73,24 @@ def test_verdict_words() -> None:
     assert verdict_words("to-be-specified") == "to be specified"
     assert verdict_words("non-compliant") == "non-compliant"
     assert verdict_words("no-requirement") == "no requirement"
+
+
+def test_datasheet_with_results_explains_its_badges() -> None:
+    from ecssgyro.report.views import MeasuredValue
+
+    loaded = load_spec(SPECS / "fog-geo-3axis.yaml")
+    assert MEASURED_NOTE not in datasheet_view(loaded).notes
+    measured = {"GYR-NOISE-050": MeasuredValue("0.002 deg/sqrt(h)", "C", "compliant")}
+    notes = datasheet_view(loaded, measured).notes
+    assert MEASURED_NOTE in notes
+    for words in ("C compliant", "NC non-compliant", "NV not verified", "± its standard"):
+        assert words in MEASURED_NOTE
+
+
+def test_plots_have_a_text_alternative(view: MatrixView) -> None:
+    html = render(view, "html").decode("utf-8")
+    for figure in view.figures:
+        assert f'<div role="img" aria-label="{figure.title}"><svg' in html
 
 
 def test_datasheet_lower_limits_read_min() -> None:
