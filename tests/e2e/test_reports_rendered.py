@@ -151,6 +151,32 @@ def test_filter_script_runs_and_filters(reports: dict[str, Path]) -> None:
     assert f"{non_compliant} of {total} clauses shown" in filtered
 
 
+JUMP = """<script>
+setTimeout(function () {
+  var row = document.getElementById("TARGET");
+  var before = row.closest(".filtered-out") ? "hidden" : "shown";
+  window.location.hash = "#TARGET";
+  setTimeout(function () {
+    var after = row.closest(".filtered-out") ? "hidden" : "shown";
+    document.body.setAttribute("data-jump", before + " " + after);
+  }, 200);
+}, 200);
+</script>"""
+
+
+def test_a_link_to_a_filtered_out_row_clears_the_filters(
+    reports: dict[str, Path], tmp_path: Path
+) -> None:
+    """Following a link (an open item, a plot caption) to a row the verdict filter hides
+    shows it: the filters are cleared."""
+    target = next(r for r in _results(reports).requirements if r.verdict != "non-compliant")
+    page = tmp_path / "jump.html"
+    html = reports["html"].read_text(encoding="utf-8")
+    page.write_text(html.replace("</body>", JUMP.replace("TARGET", f"m-{target.id}") + "</body>"))
+    dom = _browser("--virtual-time-budget=3000", "--dump-dom", page.as_uri() + "#verdict=NC")
+    assert 'data-jump="hidden shown"' in dom.stdout
+
+
 def test_printed_html_keeps_every_row(reports: dict[str, Path], tmp_path: Path) -> None:
     """Printing shows the whole matrix even with a filter set."""
     _need("pdftotext")
