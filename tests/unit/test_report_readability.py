@@ -185,6 +185,14 @@ def test_open_items_link_to_the_matrix_row_and_plots_back(view: MatrixView) -> N
     assert '<figure class="plot" id="plot-2-R-NL">' in html
 
 
+def test_the_matrix_has_an_index_of_its_clause_groups(view: MatrixView) -> None:
+    html = render(view, "html").decode("utf-8")
+    index = html[html.index('<nav class="groups"') : html.index("</nav>", html.index('"groups"'))]
+    for group in view.groups:
+        assert f'href="#group-{group.key}"' in index, group.key
+        assert f'id="group-{group.key}"' in html
+
+
 def test_wide_tables_scroll_instead_of_overlapping(view: MatrixView) -> None:
     html = render(view, "html").decode("utf-8")
     tables = html.count('<table class="matrix"')
