@@ -23,6 +23,7 @@ from ecssgyro.sim.run import simulate_campaign
 from ecssgyro.standard import catalogue
 from ecssgyro.verify.results import Results
 from tests.conftest import SPECS
+from tests.e2e.narrow import overflow
 
 FMM = SPECS / "fmm"
 STATIC = """\
@@ -97,11 +98,10 @@ def reports(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     for suffix in ("html", "pdf", "xlsx", "csv", "md"):
         out[suffix] = folder / f"matrix.{suffix}"
         assert main(["report", str(results), "-o", str(out[suffix])]) == 0
-    out["fmm"] = folder / "fmm.pdf"
-    assert (
-        main(["fmm-doc", str(FMM / "astrix120-fog.yaml"), "-p", str(static), "-o", str(out["fmm"])])
-        == 0
-    )
+    for name, suffix in (("fmm", "pdf"), ("fmm-html", "html")):
+        out[name] = folder / f"fmm.{suffix}"
+        model = str(FMM / "astrix120-fog.yaml")
+        assert main(["fmm-doc", model, "-p", str(static), "-o", str(out[name])]) == 0
     return out
 
 
@@ -126,6 +126,20 @@ def test_screenshot_shows_the_matrix(reports: dict[str, Path], tmp_path: Path) -
     assert _ink(shot) > 0.03, "the screenshot is blank"
 
 
+@pytest.mark.parametrize("name", ["html", "fmm-html"])
+def test_narrow_window_scrolls_tables_not_the_page(
+    reports: dict[str, Path], tmp_path: Path, name: str
+) -> None:
+    """On a phone-wide window the wide tables scroll inside their box; nothing else sticks
+    out of the page (no overlapping columns, no page that scrolls sideways)."""
+    page, window, offenders = overflow(
+        reports[name],
+        tmp_path,
+        lambda uri: _browser("--window-size=420,900", "--dump-dom", uri).stdout,
+    )
+    assert page <= window, f"{page} px wide in a {window} px window: {offenders}"
+
+
 def test_filter_script_runs_and_filters(reports: dict[str, Path]) -> None:
     total = len(catalogue())
     dom = _browser("--dump-dom", reports["html"].as_uri()).stdout
@@ -135,6 +149,32 @@ def test_filter_script_runs_and_filters(reports: dict[str, Path]) -> None:
     non_compliant = sum(1 for c in results.clauses if c.status == "non-compliant")
     filtered = _browser("--dump-dom", reports["html"].as_uri() + "#verdict=NC").stdout
     assert f"{non_compliant} of {total} clauses shown" in filtered
+
+
+JUMP = """<script>
+setTimeout(function () {
+  var row = document.getElementById("TARGET");
+  var before = row.closest(".filtered-out") ? "hidden" : "shown";
+  window.location.hash = "#TARGET";
+  setTimeout(function () {
+    var after = row.closest(".filtered-out") ? "hidden" : "shown";
+    document.body.setAttribute("data-jump", before + " " + after);
+  }, 200);
+}, 200);
+</script>"""
+
+
+def test_a_link_to_a_filtered_out_row_clears_the_filters(
+    reports: dict[str, Path], tmp_path: Path
+) -> None:
+    """Following a link (an open item, a plot caption) to a row the verdict filter hides
+    shows it: the filters are cleared."""
+    target = next(r for r in _results(reports).requirements if r.verdict != "non-compliant")
+    page = tmp_path / "jump.html"
+    html = reports["html"].read_text(encoding="utf-8")
+    page.write_text(html.replace("</body>", JUMP.replace("TARGET", f"m-{target.id}") + "</body>"))
+    dom = _browser("--virtual-time-budget=3000", "--dump-dom", page.as_uri() + "#verdict=NC")
+    assert 'data-jump="hidden shown"' in dom.stdout
 
 
 def test_printed_html_keeps_every_row(reports: dict[str, Path], tmp_path: Path) -> None:
