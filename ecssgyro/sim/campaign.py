@@ -107,6 +107,11 @@ class Conditions(_Strict):
     events: list[str] = Field(
         default_factory=list, description="Timed commands, failures and steps, as text."
     )
+    elapsed: TimeQ | None = Field(
+        None,
+        description="Record start counted from the campaign start (e.g. '30 day'): dates "
+        "the estimates of a stability over a period (5.4.4.3l, 5.4.5.3d).",
+    )
 
 
 class CampaignRecord(_Strict):

@@ -507,6 +507,7 @@ def _sensed_rate(run: _Runner, chunk: _Chunk, index: int, params: AxisParameters
         axis = chain.sensing_axis(nominal, mx, my)
         omega_true[first:end] = chain.project(bench.omega_ref[:, first:end], axis)
 
+    omega_true = omega_true + _thermal_misalignment(nominal, params, bench.omega_ref, chunk)
     omega = chain.deadband(omega_true, model.deadband.width.si, model.deadband.kind)
     eps = chain.scale_factor_error(
         omega,
@@ -533,6 +534,19 @@ def _sensed_rate(run: _Runner, chunk: _Chunk, index: int, params: AxisParameters
     for failure, inside in _windows(t, profile.failures, model.axes[index].name, "degraded"):
         bias = bias + inside * failure.bias_shift.si
     return np.asarray(np.where(chunk.on, omega + bias, 0.0), dtype=np.float64)
+
+
+def _thermal_misalignment(
+    nominal: FloatArray, params: AxisParameters, omega_ref: FloatArray, chunk: _Chunk
+) -> FloatArray | float:
+    """Rate the thermal tilt of the sensing axis adds (5.4.5.2.5), to first order: the
+    projections grow by k (T - Tref), which adds k_x (x . omega) + k_y (y . omega)."""
+    kx, ky = params.misalignment_temperature_x, params.misalignment_temperature_y
+    if not (kx or ky):
+        return 0.0
+    x, y = chain.srf_basis(nominal)
+    tilt = kx * x + ky * y
+    return chain.project(omega_ref, tilt) * chunk.temp_offset
 
 
 def _per_cycle(values: FloatArray, cycle: IntArray) -> FloatArray | float:

@@ -8,7 +8,7 @@ and the uncompensated thermal sensitivities act on the temperature measurement e
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
@@ -37,6 +37,9 @@ class AxisParameters:
     rrw: float
     rate_ramp: float
     warm_up_bias: float
+    # drawn after every other parameter, so that adding them changed no earlier draw
+    misalignment_temperature_x: float = 0.0  # rad/K
+    misalignment_temperature_y: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -109,10 +112,21 @@ def draw_unit(model: GyroModel, number: int, seed: int, case: Case) -> UnitParam
                 warm_up_bias=su.warm_up_bias_transient.draw(case, rng),
             )
         )
+    time_tag_scale_factor_error = model.timing.time_tag_scale_factor_error.draw(case, rng)
+    temperature_measurement_bias = model.temperature.measurement_bias.draw(case, rng)
+    thermal = model.alignment.temperature_sensitivity_x, model.alignment.temperature_sensitivity_y
+    axes = [
+        replace(
+            axis,
+            misalignment_temperature_x=thermal[0].draw(case, rng),
+            misalignment_temperature_y=thermal[1].draw(case, rng),
+        )
+        for axis in axes
+    ]
     return UnitParameters(
         serial=f"{model.serial_prefix}-{number:03d}",
         number=number,
         axes=tuple(axes),
-        time_tag_scale_factor_error=model.timing.time_tag_scale_factor_error.draw(case, rng),
-        temperature_measurement_bias=model.temperature.measurement_bias.draw(case, rng),
+        time_tag_scale_factor_error=time_tag_scale_factor_error,
+        temperature_measurement_bias=temperature_measurement_bias,
     )

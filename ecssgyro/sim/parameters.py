@@ -38,6 +38,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 from ecssgyro.sim.quantities import (
     AngleParam,
+    AnglePerTempParam,
     AngleQ,
     ArwParam,
     FrequencyQ,
@@ -121,6 +122,15 @@ class Alignment(_Strict):
     environment_repeatability: AngleQ = Field(
         default_factory=qdef("angle", "0 arcsec"),
         description="1-sigma change of each projection at an environment step (5.4.5.2.3).",
+    )
+    temperature_sensitivity_x: AnglePerTempParam = Field(
+        default_factory=zero(AnglePerTempParam, "arcsec/delta_degC"),
+        description="Change of the X projection per kelvin away from the reference "
+        "temperature (5.4.5.2.5), to first order in the projection.",
+    )
+    temperature_sensitivity_y: AnglePerTempParam = Field(
+        default_factory=zero(AnglePerTempParam, "arcsec/delta_degC"),
+        description="Change of the Y projection per kelvin away from the reference temperature.",
     )
 
 

@@ -308,6 +308,11 @@ class Profile(_Strict):
     stimulation: list[Stimulation] = Field(
         default_factory=list, description="Stimulation windows (active in test mode only)."
     )
+    elapsed: TimeQ | None = Field(
+        None,
+        description="When the record starts, counted from the campaign start (e.g. '30 day'): "
+        "dates the estimates of a stability over a period (5.4.2.3.2f, 5.4.4.3l, 5.4.5.3d).",
+    )
 
     def duration(self) -> float:
         """Total length of the motion segments, s."""

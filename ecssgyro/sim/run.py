@@ -181,6 +181,7 @@ def _record_entry(
                     "phase": profile.environment.phase if profile.environment else None,
                     "start": profile.start,
                     "events": _events(profile),
+                    "elapsed": profile.elapsed.text if profile.elapsed else None,
                 }
             ),
         }

@@ -186,6 +186,7 @@ def raise_missing(record: Record, column: str, why: str) -> None:
 from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES  # noqa: E402
 from ecssgyro.verify.analyses_health import ANALYSES_HEALTH  # noqa: E402
 from ecssgyro.verify.analyses_noise import ANALYSES_NOISE  # noqa: E402
+from ecssgyro.verify.analyses_stability import ANALYSES_STABILITY  # noqa: E402
 from ecssgyro.verify.analyses_thermal import ANALYSES_THERMAL  # noqa: E402
 
 ANALYSES = {
@@ -199,4 +200,5 @@ ANALYSES = {
     **ANALYSES_THERMAL,
     **ANALYSES_NOISE,
     **ANALYSES_HEALTH,
+    **ANALYSES_STABILITY,
 }

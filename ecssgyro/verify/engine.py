@@ -14,7 +14,6 @@ import re
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
-from fnmatch import fnmatchcase
 from pathlib import Path
 from typing import Any
 
@@ -29,7 +28,14 @@ from ecssgyro.spec.quantities import TBS, Quantity
 from ecssgyro.standard import catalogue
 from ecssgyro.units import from_si, parse_quantity, to_si
 from ecssgyro.verify.analyses import Outcome, RecordTask, run_task, sha256_of
-from ecssgyro.verify.procedures import PROCEDURES, Context, Judgement, NotVerifiable, Procedure
+from ecssgyro.verify.procedures import (
+    PROCEDURES,
+    Context,
+    Judgement,
+    NotVerifiable,
+    Procedure,
+    allowances_for,
+)
 from ecssgyro.verify.results import (
     VERDICT_ORDER,
     ClauseStatus,
@@ -525,13 +531,7 @@ def _eol_allowance(requirement: Requirement, context: Context, notes: list[str])
     total = 0.0
     if not isinstance(requirement.limit, Quantity):
         return 0.0
-    for allowance in context.campaign.eol_allowances:
-        if not (
-            fnmatchcase(requirement.metric, allowance.metric)
-            or requirement.metric.startswith(allowance.metric + ".")
-            or requirement.metric == allowance.metric
-        ):
-            continue
+    for allowance in allowances_for(requirement.metric, context.campaign.eol_allowances):
         try:
             total += to_si(parse_quantity(allowance.value, requirement.limit.dimension))
         except UnitError:

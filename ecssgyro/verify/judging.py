@@ -8,9 +8,16 @@ from dataclasses import dataclass
 
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.units import si_value
-from ecssgyro.verify.procedures import Judgement, add_value
+from ecssgyro.verify.procedures import Judgement, add_value, allowances_for
 
-__all__ = ["InjectedFailure", "Judgement", "add_value", "injected_failures", "timed_events"]
+__all__ = [
+    "InjectedFailure",
+    "Judgement",
+    "add_value",
+    "allowances_for",
+    "injected_failures",
+    "timed_events",
+]
 
 
 def _time(text: str) -> float | None:

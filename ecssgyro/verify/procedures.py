@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from fnmatch import fnmatchcase
 from pathlib import Path
 from typing import Any
 
@@ -20,7 +21,7 @@ from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.noise_fit import loglog_interpolate
 from ecssgyro.analysis.scale_factor import fit_scale_factor, nonlinearity_over
 from ecssgyro.errors import EcssGyroError
-from ecssgyro.sim.campaign import Campaign, CampaignRecord
+from ecssgyro.sim.campaign import Campaign, CampaignRecord, EolAllowance
 from ecssgyro.spec.model import Requirement, Spec
 from ecssgyro.spec.quantities import Quantity, Range
 from ecssgyro.units import from_si
@@ -126,6 +127,43 @@ def add_value(judgement: Judgement, unit: str, value: float, uncertainty: float)
     """One more value for a unit; the unit keeps the largest uncertainty of its values."""
     judgement.per_unit.setdefault(unit, []).append(value)
     judgement.uncertainty[unit] = max(judgement.uncertainty.get(unit, 0.0), uncertainty)
+
+
+def allowances_for(metric: str, allowances: Sequence[EolAllowance]) -> list[EolAllowance]:
+    """The declared EOL allowances that add to a metric: its name, a glob or its family."""
+    return [
+        a
+        for a in allowances
+        if fnmatchcase(metric, a.metric) or metric == a.metric or metric.startswith(a.metric + ".")
+    ]
+
+
+def bias_tasks(records: list[CampaignRecord], context: Context, window: float) -> Plan:
+    """One bias-per-window task for each static record, the Earth rate on its axis removed."""
+    return [
+        (
+            r,
+            RecordTask(
+                "bias",
+                context.path_of(r),
+                (("earth_rate", context.earth_rate(r)), ("window", window)),
+            ),
+        )
+        for r in records
+    ]
+
+
+def run_tasks(records: list[CampaignRecord], context: Context, analysis: str = "runs") -> Plan:
+    """One motion-table runs task per record, with the Earth rate along the table axis."""
+    return [
+        (
+            r,
+            RecordTask(
+                analysis, context.path_of(r), (("earth_rate", _table_earth_rate(r, context)),)
+            ),
+        )
+        for r in records
+    ]
 
 
 def _collect(judgement: Judgement, record: CampaignRecord, value: float) -> None:
@@ -293,17 +331,7 @@ class BiasOverT(Procedure):
                     f"the static records last {covered:g} s, shorter than the {period} over "
                     "which the stability is asked (5.4.2.3.2f)"
                 )
-        return [
-            (
-                r,
-                RecordTask(
-                    "bias",
-                    context.path_of(r),
-                    (("earth_rate", context.earth_rate(r)), ("window", window)),
-                ),
-            )
-            for r in records
-        ]
+        return bias_tasks(records, context, window)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
@@ -356,17 +384,7 @@ class BiasRepeatabilityEnvironment(Procedure):
                 "after the environment (5.4.2.3.2e)"
             )
         window = BiasOverT(None)._window(requirement)
-        return [
-            (
-                r,
-                RecordTask(
-                    "bias",
-                    context.path_of(r),
-                    (("earth_rate", context.earth_rate(r)), ("window", window)),
-                ),
-            )
-            for r in records
-        ]
+        return bias_tasks(records, context, window)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         means: dict[tuple[str, str, str], list[float]] = {}
@@ -417,15 +435,7 @@ class ScaleFactor(Procedure):
                 "table axis (5.4.4.3a, note 2)"
             )
         # Over whole revolutions only the Earth rate along the table axis remains (note 2).
-        return [
-            (
-                r,
-                RecordTask(
-                    "runs", context.path_of(r), (("earth_rate", _table_earth_rate(r, context)),)
-                ),
-            )
-            for r in records
-        ]
+        return run_tasks(records, context)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         nominal = getattr(requirement, "nominal", None)
@@ -607,6 +617,7 @@ from ecssgyro.verify.procedures_filter import FILTER_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_health import HEALTH_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_noise import NOISE_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_scale_factor import SCALE_FACTOR_PROCEDURES  # noqa: E402
+from ecssgyro.verify.procedures_stability import STABILITY_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_switch_on import SWITCH_ON_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_thermal import THERMAL_PROCEDURES  # noqa: E402
 from ecssgyro.verify.procedures_timing import TIMING_PROCEDURES  # noqa: E402
@@ -635,4 +646,5 @@ PROCEDURES: dict[str, Callable[[], Procedure]] = {
     **NOISE_PROCEDURES,
     **HEALTH_PROCEDURES,
     **SCALE_FACTOR_PROCEDURES,
+    **STABILITY_PROCEDURES,
 }

@@ -14,7 +14,6 @@ from ecssgyro.analysis.scale_factor import fit_scale_factor
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.sim.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
-from ecssgyro.verify.analyses import RecordTask
 from ecssgyro.verify.judging import add_value
 from ecssgyro.verify.procedures import (
     _ENVIRONMENT_WORDS,
@@ -25,8 +24,8 @@ from ecssgyro.verify.procedures import (
     Plan,
     Procedure,
     _along_table_axis,
-    _table_earth_rate,
     _usable,
+    run_tasks,
 )
 
 
@@ -59,15 +58,7 @@ class ScaleFactorRepeatability(Procedure):
                 f"no motion-table runs with the sensing axis along the table axis both before "
                 f"and after a {self.environment} environment (5.4.4.3k)"
             )
-        return [
-            (
-                r,
-                RecordTask(
-                    "runs", context.path_of(r), (("earth_rate", _table_earth_rate(r, context)),)
-                ),
-            )
-            for r in records
-        ]
+        return run_tasks(records, context)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         runs: dict[tuple[str, str, str], list[Any]] = {}
