@@ -230,6 +230,18 @@ class _AlignmentOverLevels(_AlignmentProcedure):
         return pairs
 
 
+def epochs(starts: list[float], tolerance: float) -> dict[float, str]:
+    """Sorted start times grouped into epochs: a gap over `tolerance` opens a new one."""
+    labels: dict[float, str] = {}
+    first = previous = -math.inf
+    for start in starts:
+        if start - previous > tolerance:
+            first = start
+        labels[start] = f"epoch from {first:g} s"
+        previous = start
+    return labels
+
+
 class AlignmentStability(_AlignmentOverLevels):
     """Spread of the alignment estimated at dated epochs over the period (5.4.5.3d)."""
 
@@ -242,12 +254,23 @@ class AlignmentStability(_AlignmentOverLevels):
     def _missing(self) -> str:
         return " dated by the campaign (records[].conditions.elapsed)"
 
+    #: Records starting closer than this fraction of the period form one epoch (the two
+    #: mountings of one alignment measurement are taken hours apart, not at once).
+    EPOCH_FRACTION = 0.1
+
+    def __init__(self, relative: bool):
+        super().__init__(relative)
+        self.epoch_of: dict[float, str] = {}
+
     def _level(self, record: CampaignRecord) -> str:
-        return repr(_start(record))
+        start = _start(record) or 0.0
+        return self.epoch_of.get(start, repr(start))
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        plan = super().plan(requirement, context)
         period = _period(requirement)
+        starts = sorted({s for r in context.campaign.records if (s := _start(r)) is not None})
+        self.epoch_of = epochs(starts, self.EPOCH_FRACTION * period)
+        plan = super().plan(requirement, context)
         per_unit: dict[str, list[CampaignRecord]] = {}
         for record, _ in plan:
             per_unit.setdefault(record.unit, []).append(record)

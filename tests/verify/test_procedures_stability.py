@@ -146,22 +146,27 @@ STEPS = "  - {kind: steps, rates: [10 deg/s, -10 deg/s], revolutions: 2}\n"
 MOUNTS = {"z": "{x: east, z: up}", "y": "{x: east, z: north}", "x": "{x: up, z: east}"}
 
 
-def _mounts(extra: str, suffix: str) -> dict[str, str]:
+def _mounts(extra: str, suffix: str, day: float | None = None) -> dict[str, str]:
+    """The three mountings; dated `day` plus 0, 2 and 4 hours when a day is given."""
     return {
-        f"mount-{name}-{suffix}": f"role: motion-table\norientation: {o}\n{extra}segments:\n{STEPS}"
-        for name, o in MOUNTS.items()
+        f"mount-{name}-{suffix}": f"role: motion-table\norientation: {o}\n{extra}"
+        + ("" if day is None else f"elapsed: {day * 24 + 2 * hour} h\n")
+        + f"segments:\n{STEPS}"
+        for hour, (name, o) in enumerate(MOUNTS.items())
     }
 
 
 EPOCHS = {
-    **_mounts("elapsed: 0 day\n", "day0"),
-    **_mounts("elapsed: 180 day\nenvironment: {label: storage 1, phase: after}\n", "day180"),
-    **_mounts("elapsed: 1 year\nenvironment: {label: storage 2, phase: after}\n", "year1"),
+    **_mounts("", "day0", 0),
+    **_mounts("environment: {label: storage 1, phase: after}\n", "day180", 180),
+    **_mounts("environment: {label: storage 2, phase: after}\n", "year1", 365.25),
 }
 ALIGNMENT_SPEC = """\
 requirements:
   - {id: MS, metric: misalignment.stability.absolute, limit: 10 arcsec, period: 1 year}
   - {id: MS-REL, metric: misalignment.stability.relative, limit: 10 arcsec, period: 1 year}
+  - {id: MS-P2P, metric: misalignment.stability.absolute, limit: 10 arcsec, period: 1 year,
+     performance_type: peak-to-peak}
 """
 ALIGNMENT_UNSTABLE = {"environment_repeatability: 2 arcsec": "environment_repeatability: 40 arcsec"}
 
@@ -175,18 +180,26 @@ def alignment_results(tmp_path_factory: pytest.TempPathFactory) -> Results:
 def test_alignment_stability_finds_the_unit_whose_axes_move_in_storage(
     alignment_results: Results,
 ) -> None:
-    assert _verdicts(alignment_results) == {"MS": "non-compliant", "MS-REL": "non-compliant"}
+    assert _verdicts(alignment_results) == {
+        "MS": "non-compliant",
+        "MS-REL": "non-compliant",
+        "MS-P2P": "non-compliant",
+    }
     found = alignment_results.requirement("MS")
     assert found.worst_unit == BAD
     values = {u.unit: u.value.si for u in found.per_unit}
     # good units move by the 2 arcsec (1 sigma per projection) storage draws only
     assert values["A120-001"] < 8 * ARCSEC and values["A120-002"] < 8 * ARCSEC
     assert values[BAD] > 15 * ARCSEC
+    # of three epochs, the farthest from their mean lies within 2/3 of the widest pair
+    widest = {u.unit: u.value.si for u in alignment_results.requirement("MS-P2P").per_unit}
+    for unit, departure in values.items():
+        assert widest[unit] >= 1.5 * departure * (1 - 1e-9)
 
 
 def test_alignment_stability_of_good_units_complies(tmp_path: Path) -> None:
     results = run(tmp_path, ALIGNMENT_SPEC, _campaign(tmp_path, EPOCHS, None, seed=11))
-    assert _verdicts(results) == {"MS": "compliant", "MS-REL": "compliant"}
+    assert _verdicts(results) == {"MS": "compliant", "MS-REL": "compliant", "MS-P2P": "compliant"}
 
 
 def test_alignment_stability_over_a_shorter_span_is_not_verified(tmp_path: Path) -> None:
@@ -292,10 +305,18 @@ def test_bias_over_life_of_good_units_complies(tmp_path: Path) -> None:
 
 
 def test_bias_over_life_without_allowance_is_not_verified_on_bol_units(tmp_path: Path) -> None:
-    found = run(tmp_path, LIFE_SPEC, _campaign(tmp_path, LIFE_PROFILES, None)).requirement("LIFE")
+    campaign = _campaign(tmp_path, LIFE_PROFILES, None)
+    found = run(tmp_path, LIFE_SPEC, campaign).requirement("LIFE")
     assert found.verdict == "not-verified"
     assert "declares no ageing or radiation allowance" in found.justification
     assert "deg/h" in found.justification
+    # units measured at their end of life need no allowance
+    loaded = load_campaign(campaign)
+    old = [u.model_copy(update={"life": "EOL"}) for u in loaded.units]
+    campaign.write_text(dump_campaign(loaded.model_copy(update={"units": old})), "utf-8")
+    found = run(tmp_path, LIFE_SPEC, campaign).requirement("LIFE")
+    assert found.verdict == "compliant"
+    assert found.eol_allowance is None
 
 
 # --- degraded envelope -----------------------------------------------------------------------

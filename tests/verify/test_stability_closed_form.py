@@ -15,7 +15,7 @@ from ecssgyro.verify.engine import PROCEDURES
 from ecssgyro.verify.judging import allowances_for
 from ecssgyro.verify.procedures_alignment import AxisEstimate
 from ecssgyro.verify.procedures_envelope import envelope_bounds, merged_runs, read_deadband
-from ecssgyro.verify.procedures_stability import _vector_slope, periodic_groups
+from ecssgyro.verify.procedures_stability import _vector_slope, epochs, periodic_groups
 
 DEG_H = math.pi / 180 / 3600
 ARCSEC = math.pi / 180 / 3600
@@ -152,3 +152,10 @@ def test_allowances_match_the_metric_its_family_or_a_glob() -> None:
     ]
     found = allowances_for("bias.max-over-life", allowances)
     assert [a.metric for a in found] == ["bias", "bias.*", "bias.max-over-life"]
+
+
+def test_records_hours_apart_form_one_epoch_of_a_yearly_stability() -> None:
+    day = 86400.0
+    found = epochs([0.0, 7200.0, 180 * day, 180 * day + 3600.0, 365 * day], 36.5 * day)
+    assert len(set(found.values())) == 3
+    assert found[7200.0] == found[0.0] != found[180 * day] == found[180 * day + 3600.0]
