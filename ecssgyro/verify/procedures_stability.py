@@ -16,8 +16,9 @@
   regressed on the gyro's measured temperature; its slope times the width of the required
   range is the value (the relative one from each pair's angle error).
 - Maximum bias over life (5.4.2.2.4a): every bias estimated over the stabilised static
-  records of the campaign (static, before and after environments, thermal plateaus) at
-  T = 100 s (5.4.2.3.2f lists 5.4.2.2.4 among the periods the periodic estimates cover);
+  records of the campaign (static, before and after environments, thermal plateaus) over
+  the T of the spec's bias value requirement, 100 s without one (5.4.2.3.2f lists 5.4.2.2.4
+  among the periods the periodic estimates cover);
   the largest magnitude, plus the EOL allowances the campaign declares for ageing and
   radiation with their analyses (5.1.2c), which the engine adds. Without a declared
   allowance, and on BOL units, the ground measurement says nothing of the life: not
@@ -460,8 +461,16 @@ class BiasMaxOverLife(Procedure):
                 "no stabilised static record (static, environment or thermal-plateau role, "
                 "started in measurement mode) to take the bias from (5.4.2.3.2f)"
             )
-        window = BiasOverT(None)._window(requirement)
-        return bias_tasks(records, context, window)
+        return bias_tasks(records, context, self._window(context))
+
+    @staticmethod
+    def _window(context: Context) -> float:
+        """T of the spec's bias value requirement (5.4.2.2.2c), the bias the life bounds;
+        100 s when the spec has none."""
+        for other in context.spec.requirements:
+            if other.metric in ("bias.compensated", "bias.uncompensated"):
+                return BiasOverT(None)._window(other)
+        return 100.0  # the default T of the bias procedures
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")

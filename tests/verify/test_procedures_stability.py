@@ -302,6 +302,13 @@ def test_bias_over_life_of_good_units_complies(tmp_path: Path) -> None:
     found = run(tmp_path, LIFE_SPEC, campaign).requirement("LIFE")
     assert found.verdict == "compliant"
     assert found.measured is not None and found.measured.si < 0.07 * DEG_PER_H
+    assert {round(r.parameters["T_s"], 6) for r in found.records} == {100.0}
+    # the windows take the T of the spec's bias value requirement
+    with_value = LIFE_SPEC + (
+        "  - {id: BIAS, metric: bias.compensated, limit: 0.01 deg/h, observation_time: 300 s}\n"
+    )
+    found = run(tmp_path, with_value, campaign).requirement("LIFE")
+    assert {round(r.parameters["T_s"], 6) for r in found.records} == {300.0}
 
 
 def test_bias_over_life_without_allowance_is_not_verified_on_bol_units(tmp_path: Path) -> None:
