@@ -131,6 +131,21 @@ def test_scale_factor_stability_of_good_units_complies(tmp_path: Path) -> None:
     assert _verdicts(results) == {"SFS": "compliant", "SFS-P2P": "compliant"}
 
 
+def test_one_long_record_gives_periodic_estimates_over_a_short_period(tmp_path: Path) -> None:
+    """Six pairs of runs at +-10 deg/s, two turns each, in one record of 864 s: six estimates,
+    one switch-on draw, so the departures are the fit noise only (about 0.5 ppm a fit)."""
+    steps = "[" + ", ".join(["10 deg/s, -10 deg/s"] * 6) + "]"
+    body = f"role: motion-table\nsegments:\n  - {{kind: steps, rates: {steps}, revolutions: 2}}\n"
+    spec = (
+        "requirements:\n"
+        "  - {id: SFS, metric: scale-factor.stability, limit: 3 ppm, period: 800 s}\n"
+    )
+    found = run(tmp_path, spec, _campaign(tmp_path, {"sf-long": body}, None)).requirement("SFS")
+    assert found.verdict == "compliant"
+    assert "6 to 6 estimates per axis" in found.justification
+    assert found.measured is not None and found.measured.si < 2 * PPM
+
+
 def test_undated_records_do_not_verify_a_stability_over_a_month(tmp_path: Path) -> None:
     body = f"role: motion-table\nsegments:\n{SF_STEPS}"
     results = run(tmp_path, SF_SPEC, _campaign(tmp_path, {"sf": body}, None))
