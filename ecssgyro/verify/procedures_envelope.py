@@ -14,7 +14,9 @@
   stays below 0.01 deg/sqrt(h) and the bias below 0.1 deg/h") is read for its bounds by
   dimension; inside each degrading failure injected in a static failure record (the
   campaign's events: '200 s: degraded failure for 60 s on X') the bias and the ARW are
-  measured on the axes it hits. The values are the ratios to the bounds, 1 the limit.
+  measured on the axes it hits, or, when the text bounds the remaining (other, healthy)
+  axes or channels, on the axes it spares. The values are the ratios to the bounds, 1 the
+  limit.
 """
 
 from __future__ import annotations
@@ -187,11 +189,25 @@ def envelope_bounds(text: str) -> dict[str, float]:
     return bounds
 
 
-def _degraded_windows(record: CampaignRecord) -> list[tuple[float, float, float]]:
+_REMAINING = re.compile(r"\b(remaining|other|healthy)\s+(axis|axes|channels?)\b", re.IGNORECASE)
+
+
+def about_remaining_axes(text: str) -> bool:
+    """Whether the envelope bounds the axes a failure spares ('the remaining channels')."""
+    return _REMAINING.search(text) is not None
+
+
+def _degraded_windows(record: CampaignRecord, remaining: bool) -> list[tuple[float, float, float]]:
+    """The degrading failures that hit the record's axis, or that spare it (`remaining`)."""
     return [
         (f.start, f.duration if math.isfinite(f.duration) else 1e12, 0.0)
         for f in injected_failures(record.conditions.events)
-        if f.kind == "degraded" and f.axis in (None, record.axis)
+        if f.kind == "degraded"
+        and (
+            (f.axis is not None and f.axis != record.axis)
+            if remaining
+            else f.axis in (None, record.axis)
+        )
     ]
 
 
@@ -202,7 +218,9 @@ class DegradedEnvelope(Procedure):
     kernel = "mean and overlapping ADEV at 1 s inside each degraded window"
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        bounds = envelope_bounds(getattr(requirement, "text", "") or "")
+        text = getattr(requirement, "text", "") or ""
+        bounds = envelope_bounds(text)
+        remaining = about_remaining_axes(text)
         if not bounds:
             raise NotVerifiable(
                 "the envelope text states no bound this version measures: write the ARW and "
@@ -211,13 +229,19 @@ class DegradedEnvelope(Procedure):
             )
         plans: Plan = []
         for record in context.records("failure"):
-            windows = _degraded_windows(record)
+            windows = _degraded_windows(record, remaining)
             if windows and record.segments and all(s.kind == "static" for s in record.segments):
                 parameters = (
                     ("earth_rate", context.earth_rate(record)),
                     *window_parameters("", windows),
                 )
                 plans.append((record, RecordTask("degraded", context.path_of(record), parameters)))
+        if not plans and remaining:
+            raise NotVerifiable(
+                "the envelope bounds the remaining channels, but no static failure record is "
+                "of an axis spared by a degrading failure of another: inject it on one axis "
+                "('200 s: degraded failure for 60 s on X') (5.4.12.1b)"
+            )
         if not plans:
             raise NotVerifiable(
                 "no static failure record with a degrading failure dated in the campaign's "
@@ -226,7 +250,8 @@ class DegradedEnvelope(Procedure):
         return plans
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        bounds = envelope_bounds(getattr(requirement, "text", "") or "")
+        text = getattr(requirement, "text", "") or ""
+        bounds = envelope_bounds(text)
         judgement = Judgement(
             {},
             kernel=self.kernel,
@@ -243,8 +268,12 @@ class DegradedEnvelope(Procedure):
                     add_value(judgement, record.unit, ratio, window[f"{name}_uncertainty"] / bound)
                     worst[name] = max(worst.get(name, 0.0), ratio)
         judgement.parameters = {f"{name}_bound_si": bound for name, bound in bounds.items()}
-        judgement.note = "measured over the bound inside each degraded window: " + ", ".join(
-            f"{name} up to {ratio:.3g} x its bound" for name, ratio in sorted(worst.items())
+        judgement.note = (
+            ("axes the failure spares" if about_remaining_axes(text) else "axes the failure hits")
+            + ", measured over the bound inside each degraded window: "
+            + ", ".join(
+                f"{name} up to {ratio:.3g} x its bound" for name, ratio in sorted(worst.items())
+            )
         )
         return judgement
 

@@ -372,12 +372,17 @@ def test_degraded_envelope_holds_a_small_degradation(tmp_path: Path) -> None:
 
 
 def test_degraded_envelope_is_broken_by_a_bias_jump(tmp_path: Path) -> None:
-    found = run(
-        tmp_path, ENVELOPE_SPEC, _campaign(tmp_path, _failure("2 deg/h"), None)
-    ).requirement("ENV")
+    campaign = _campaign(tmp_path, _failure("2 deg/h"), None)
+    found = run(tmp_path, ENVELOPE_SPEC, campaign).requirement("ENV")
     assert found.verdict == "non-compliant"
     assert found.measured is not None
     assert found.measured.si == pytest.approx(4.0, abs=0.3)  # 2 deg/h over 0.5 deg/h
+    # the same envelope stated for the remaining channels: Y and Z, untouched, comply
+    spared = ENVELOPE_SPEC.replace("0.5 deg/h.", "0.5 deg/h on the remaining channels.")
+    found = run(tmp_path, spared, campaign).requirement("ENV")
+    assert found.verdict == "compliant"
+    assert "axes the failure spares" in found.justification
+    assert found.measured is not None and found.measured.si < 0.2
 
 
 def test_degraded_envelope_without_bounds_or_failures_is_not_verified(tmp_path: Path) -> None:

@@ -14,7 +14,12 @@ from ecssgyro.verify.analyses_stability import arw_from_window
 from ecssgyro.verify.engine import PROCEDURES
 from ecssgyro.verify.judging import allowances_for
 from ecssgyro.verify.procedures_alignment import AxisEstimate
-from ecssgyro.verify.procedures_envelope import envelope_bounds, merged_runs, read_deadband
+from ecssgyro.verify.procedures_envelope import (
+    about_remaining_axes,
+    envelope_bounds,
+    merged_runs,
+    read_deadband,
+)
 from ecssgyro.verify.procedures_stability import _vector_slope, epochs, periodic_groups
 
 DEG_H = math.pi / 180 / 3600
@@ -159,3 +164,10 @@ def test_records_hours_apart_form_one_epoch_of_a_yearly_stability() -> None:
     found = epochs([0.0, 7200.0, 180 * day, 180 * day + 3600.0, 365 * day], 36.5 * day)
     assert len(set(found.values())) == 3
     assert found[7200.0] == found[0.0] != found[180 * day] == found[180 * day + 3600.0]
+
+
+def test_an_envelope_for_the_remaining_channels_is_told_apart() -> None:
+    assert about_remaining_axes("the bias below 0.1 deg/h on the remaining channels")
+    assert about_remaining_axes("each remaining axis keeps its ARW below 0.5 deg/sqrt(h)")
+    assert about_remaining_axes("the other axes stay within 1 deg/h")
+    assert not about_remaining_axes("the failed axis keeps its bias below 5 deg/h")
