@@ -86,10 +86,17 @@ def covered_span(records: list[CampaignRecord]) -> float:
     return max((_length(r) for r in records), default=0.0)
 
 
-def _by_axis(records: list[CampaignRecord]) -> dict[tuple[str, str], list[CampaignRecord]]:
-    groups: dict[tuple[str, str], list[CampaignRecord]] = {}
+def _output_key(record: CampaignRecord) -> tuple[str, str, bool]:
+    return (record.unit, record.axis, record.compensated)
+
+
+def _by_output(
+    records: list[CampaignRecord],
+) -> dict[tuple[str, str, bool], list[CampaignRecord]]:
+    """Records of each unit axis and output (compensated or not)."""
+    groups: dict[tuple[str, str, bool], list[CampaignRecord]] = {}
     for record in records:
-        groups.setdefault((record.unit, record.axis), []).append(record)
+        groups.setdefault(_output_key(record), []).append(record)
     return groups
 
 
@@ -130,7 +137,8 @@ class ScaleFactorStability(Procedure):
                 "no motion-table record with the sensing axis along the table axis (5.4.4.3l)"
             )
         period = _period(requirement)
-        spans = {key: covered_span(group) for key, group in _by_axis(records).items()}
+        # a compensated and an uncompensated output of one axis are two scale factors
+        spans = {key: covered_span(group) for key, group in _by_output(records).items()}
         if max(spans.values()) < period:
             dated = all(r.conditions.elapsed is not None for r in records)
             raise NotVerifiable(
@@ -144,20 +152,18 @@ class ScaleFactorStability(Procedure):
                 )
                 + " (5.4.4.3l)"
             )
-        chosen = [r for r in records if spans[(r.unit, r.axis)] >= period]
+        chosen = [r for r in records if spans[_output_key(r)] >= period]
         return run_tasks(chosen, context)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        runs: dict[tuple[str, str], list[tuple[float, list[RunMean]]]] = {}
+        runs: dict[tuple[str, str, bool], list[tuple[float, list[RunMean]]]] = {}
         files: dict[str, list[str]] = {}
         for record, values in _usable(outcomes):
-            runs.setdefault((record.unit, record.axis), []).append(
-                (_start(record) or 0.0, values["runs"])
-            )
+            runs.setdefault(_output_key(record), []).append((_start(record) or 0.0, values["runs"]))
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         counts = []
-        for (unit, axis), dated in sorted(runs.items()):
+        for (unit, axis, _), dated in sorted(runs.items()):
             estimates, sigmas = [], []
             for _, record_runs in sorted(dated, key=lambda item: item[0]):
                 for group in periodic_groups(record_runs):
