@@ -78,7 +78,7 @@ def test_closed_form_of_white_rate_noise() -> None:
 def test_abbreviations_print_once_each(view: FmmDocView) -> None:
     html = render_html("fmm.html.j2", view)
     table = html[html.index("<h3>Abbreviations</h3>") : html.index("<h3>Variables")]
-    assert "<th scope=\"col\"></th>" not in table, "no empty column heading"
+    assert '<th scope="col"></th>' not in table, "no empty column heading"
     first = view.abbreviations[0]
     assert f"<tr><td>{first.key}</td><td>{first.definition}</td></tr>" in table
 
