@@ -109,6 +109,16 @@ class RunMean:
     temperature: float | None
 
 
+#: Samples a run of whole revolutions may lack and still count as whole (table transitions).
+_SHORT_SAMPLES = 2
+
+
+def _samples_short(revolutions: float, rate: float, intervals: FloatArray) -> str:
+    """', N samples short of a whole turn' for a run that stops short of one."""
+    missing = (1.0 - revolutions) * 2 * math.pi / rate / float(np.median(intervals))
+    return f", {max(1, round(missing))} samples short of a whole turn" if missing > 0 else ""
+
+
 def run_mean(run: RateRun, *, whole_revolutions: bool = True) -> RunMean:
     """Time-weighted mean output over whole table revolutions (5.4.4.3d, note 2)."""
     t = as_array(run.reference_time, "reference_time")
@@ -126,13 +136,18 @@ def run_mean(run: RateRun, *, whole_revolutions: bool = True) -> RunMean:
     rate = abs(run.table_rate)
     revolutions = rate * float(elapsed[-1]) / (2 * math.pi)
     if whole_revolutions:
-        if rate == 0.0 or revolutions < 1.0 - 1e-9:
+        # A step of exactly n turns loses a sample or two to the table's start and stop (and
+        # the first sample's interval is not timed): that shortfall still counts as n turns.
+        shortfall = _SHORT_SAMPLES * float(np.median(intervals)) * rate / (2 * math.pi)
+        if rate == 0.0 or revolutions + shortfall < 1.0 - 1e-9:
+            missing = "" if rate == 0.0 else _samples_short(revolutions, rate, intervals)
             raise AnalysisError(
-                f"the run at {run.table_rate:.6g} rad/s covers {revolutions:.3g} revolutions",
+                f"the run at {math.degrees(run.table_rate):.6g} deg/s covers "
+                f"{revolutions:.4g} revolutions{missing}",
                 hint="the test must contain at least one whole table revolution per rate,"
                 " or pass whole_revolutions=False for low-rate runs",
             )
-        whole = math.floor(revolutions + 1e-9)
+        whole = math.floor(revolutions + shortfall + 1e-9)
         keep = elapsed <= whole * 2 * math.pi / rate + 0.5 * float(np.median(intervals))
         t, output, elapsed = t[keep], output[keep], elapsed[keep]
         intervals = np.diff(t)

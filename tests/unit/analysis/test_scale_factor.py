@@ -143,6 +143,16 @@ def test_needs_both_directions() -> None:
         fit_scale_factor([make_run(10.0), make_run(10.0, seed=1)])
 
 
+def test_a_turn_short_by_its_transition_samples_counts_as_whole() -> None:
+    """Exactly one turn, less the one or two samples the table's start and stop take."""
+    for short in (0, 1, 2):  # 10 deg/s at 100 Hz: one turn is 36 s, 3600 intervals
+        mean = run_mean(make_run(10.0, error_ppm=0.0, seconds=36.0 - short / 100.0))
+        assert mean.revolutions == 1.0
+        assert mean.measured_rate == pytest.approx(10 * DEG + EARTH, rel=1e-12)
+    with pytest.raises(AnalysisError, match=r"covers 0\.9992 revolutions, 3 samples short"):
+        run_mean(make_run(10.0, seconds=36.0 - 3 / 100.0))
+
+
 def test_needs_a_whole_revolution() -> None:
     with pytest.raises(AnalysisError, match="whole table revolution"):
         run_mean(make_run(1.0, seconds=100.0))
