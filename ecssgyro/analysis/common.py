@@ -217,9 +217,15 @@ def approximate_quantum(values: FloatArray, *, relative_tolerance: float = 1e-12
             "the quantum cannot be seen in a constant output",
             hint="the test must contain an output that changes by at least one step",
         )
-    gaps = np.diff(distinct)
     scale = float(np.max(np.abs(distinct)))
     tolerance = max(relative_tolerance * scale, float(np.finfo(np.float64).eps) * 16 * scale)
+    # Values one count apart that differ by float round-off only (a difference of two
+    # quantised counters, converted to the file's unit) are one level, not a tiny step.
+    gaps = np.diff(distinct)
+    distinct = distinct[np.concatenate(([True], gaps > tolerance))]
+    if len(distinct) < 2:
+        return 0.0
+    gaps = np.diff(distinct)
     quantum = float(np.min(gaps))
     if quantum <= tolerance:
         return 0.0

@@ -31,6 +31,19 @@ def test_lsb_survives_unit_conversion_from_csv() -> None:
     )
 
 
+def test_lsb_of_increments_differenced_from_a_quantised_counter() -> None:
+    # The FMM's increments: a counter quantised in rad, differenced, written in arcsec.
+    # Equal counts then differ by round-off (0.03 and 0.03 + 3e-16), which hid the LSB.
+    rng = np.random.default_rng(3)
+    lsb = 0.01 * ARCSEC
+    angle = np.cumsum(1e-7 + 1e-7 * rng.standard_normal(5000))
+    counter = np.floor(angle / lsb + 0.5) * lsb
+    increments_arcsec = np.diff(counter) / ARCSEC
+    assert len(np.unique(increments_arcsec)) > len(np.unique(np.round(increments_arcsec, 6)))
+    found = data_quantisation(increments_arcsec * ARCSEC)
+    assert found.estimate == pytest.approx(lsb, rel=1e-6)
+
+
 def test_unquantised_output_is_refused() -> None:
     with pytest.raises(AnalysisError, match="no quantisation step"):
         data_quantisation(np.random.default_rng(2).standard_normal(1000))
