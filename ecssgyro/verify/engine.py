@@ -351,7 +351,7 @@ def _evaluate(
     requirement = item.requirement
     base = _base(requirement, context)
     kind = judgement.performance_type or base["performance_type"] or "max"
-    interpretation = base["statistical_interpretation"] or "temporal"
+    interpretation = judgement.interpretation or base["statistical_interpretation"] or "temporal"
     units = sorted(judgement.per_unit)
     series: list[np.ndarray[Any, np.dtype[np.float64]]] = []
     for unit in units:

@@ -82,6 +82,9 @@ class Judgement:
     plot: dict[str, Any] | None = None
     performance_type: str | None = None
     """Overrides the requirement's, where the metric fixes it (a template is a maximum)."""
+    interpretation: str | None = None
+    """Overrides the requirement's statistical interpretation where the metric fixes it: a
+    stability is the variation over time of each unit (temporal), the worst unit deciding."""
     inconclusive: bool = False
     """The values meet the limit but their confidence interval reaches beyond it."""
     dimensionless_limit: float | None = None
@@ -321,6 +324,9 @@ class BiasOverT(Procedure):
         if not judgement.per_unit:
             raise NotVerifiable("every static record is shorter than the observation time T")
         if self.stability:
+            # the performance type applies over each unit's time series (5.4.2.3.2f), not
+            # across the units at one window (one unit would give a peak to peak of 0)
+            judgement.interpretation = "temporal"
             judgement.note = (
                 "bias stability: deviations of the periodic estimates from each unit's mean"
             )
@@ -488,19 +494,52 @@ def _table_earth_rate(record: CampaignRecord, context: Context) -> float:
 # --- bandwidth, health, quantisation --------------------------------------------------------------
 
 
+def named_output_records(
+    requirement: Requirement,
+    context: Context,
+    role: str,
+    where: Callable[[CampaignRecord], bool] | None = None,
+) -> list[CampaignRecord]:
+    """The records of a role that hold the output the requirement names (its kind and its
+    raw or filtered processing, 4.9.1); without a named output, the raw records."""
+    outputs = context.spec.outputs if isinstance(context.spec.outputs, list) else []
+    named = {o.name: o for o in outputs}.get(getattr(requirement, "output", None) or "")
+    if named is None:
+        records = context.records(role, where=where)
+        if not records:
+            raise NotVerifiable(f"no {role} record in the campaign")
+        return records
+    kind = named.kind.replace("-", "_")
+    records = context.records(
+        role,
+        prefer_raw=False,
+        where=lambda r: (
+            r.output == kind
+            and (named.processing not in ("raw", "filtered") or r.processing == named.processing)
+            and (where is None or where(r))
+        ),
+    )
+    if not records:
+        raise NotVerifiable(
+            f"no {role} record of the {named.kind} {named.processing} output "
+            f"'{named.name}' the requirement names"
+        )
+    return records
+
+
 class Bandwidth(Procedure):
     """The -3 dB frequency from sine tests, output against applied motion (5.4.9.2)."""
 
     clause = "5.4.9.2a"
     kernel = "frequency.sine_response + output_bandwidth"
 
-    def _sine_records(self, context: Context) -> list[CampaignRecord]:
+    def _sine_records(self, requirement: Requirement, context: Context) -> list[CampaignRecord]:
         # only an axis along the table sees the sine motion (5.4.9.2a)
-        return context.records("sine", where=_along_table_axis)
+        return named_output_records(requirement, context, "sine", _along_table_axis)
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         plans: Plan = []
-        for record in self._sine_records(context):
+        for record in self._sine_records(requirement, context):
             sines = [s for s in record.segments if s.kind == "sine" and s.frequency]
             if not sines:
                 continue
@@ -567,16 +606,7 @@ class DataQuantisation(Procedure):
     kernel = "output_health.data_quantisation"
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        outputs = context.spec.outputs if isinstance(context.spec.outputs, list) else []
-        named = {o.name: o for o in outputs}.get(getattr(requirement, "output", ""))
-        kind = None if named is None else named.kind.replace("-", "_")
-        records = [
-            r
-            for r in context.campaign.records
-            if r.role == "static" and (kind is None or r.output == kind)
-        ]
-        if not records:
-            raise NotVerifiable(f"no static record of a {kind or 'any'} output")
+        records = named_output_records(requirement, context, "static")
         return [(r, RecordTask("quantisation", context.path_of(r))) for r in records]
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:

@@ -105,7 +105,7 @@ class AntiAliasingTemplate(Bandwidth):
     clause = "5.4.10.2a"
     kernel = "frequency response at the template points (declared filter or sine fits)"
 
-    def _sine_records(self, context: Context) -> list[CampaignRecord]:
+    def _sine_records(self, requirement: Requirement, context: Context) -> list[CampaignRecord]:
         """The filtered output's sine records with the sensing axis along the table axis."""
         records = context.records("sine", prefer_raw=False, where=_along_table_axis)
         return [r for r in records if r.processing == "filtered"] or records
