@@ -33,6 +33,7 @@ def register(app: typer.Typer) -> None:
         first_unit: int = typer.Option(
             1, "--first-unit", help="Number of the first unit (keys its draws and serial)."
         ),
+        jobs: int = typer.Option(1, "--jobs", help="Units simulated in parallel processes."),
     ) -> None:
         """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
         from ecssgyro.sim.run import FORMATS, simulate_campaign
@@ -53,6 +54,7 @@ def register(app: typer.Typer) -> None:
             force=force,
             append=append,
             first_unit=first_unit,
+            jobs=jobs,
         )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "

@@ -49,9 +49,11 @@ def columns(output: AxisOutput, output_type: str, rate_unit: str, angle_unit: st
         "time[s]": output.time_tag,
         measurement_column(output_type, rate_unit, angle_unit): values,
         "temperature[degC]": output.temperature - _KELVIN_AT_0_DEGC,
-        "valid": output.valid.astype(np.int64),
-        "health": output.health.astype(np.int64),
-        "mode": output.mode.astype(np.int64),
+        # the integer columns in the narrowest type that holds them: a day of records at
+        # 50 Hz is a few GB, and the readers take any integer type
+        "valid": output.valid.astype(np.int8),
+        "health": output.health.astype(np.int32),
+        "mode": output.mode.astype(np.int8),
         "applied_rate[deg/s]": output.applied_rate * from_si(1.0, "deg/s"),
         "reference_time[s]": output.reference_time,
     }

@@ -8,7 +8,9 @@ describes them all. The same inputs and seed give byte-identical files.
 
 from __future__ import annotations
 
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -267,6 +269,42 @@ def _write_records(
     return entries, written, rows * len(writers)
 
 
+_Options = tuple[int, Case, tuple[str, ...], int]  # seed, case, formats, chunk
+
+
+def _write_unit_from_files(
+    model_path: Path, profile_paths: list[Path], number: int, out_dir: Path, options: _Options
+) -> tuple[list[CampaignRecord], list[Path], int]:
+    """`_write_unit` in a worker process: the model's parameter types do not pickle, so the
+    worker reads the files again and draws its unit itself (the same draw)."""
+    model = load_gyro_model(model_path)
+    profiles = [load_profile(path) for path in profile_paths]
+    unit = draw_unit(model, number, options[0], options[1])
+    return _write_unit(model, profiles, unit, out_dir, options)
+
+
+def _write_unit(
+    model: GyroModel,
+    profiles: list[Profile],
+    unit: UnitParameters,
+    out_dir: Path,
+    options: _Options,
+) -> tuple[list[CampaignRecord], list[Path], int]:
+    """One unit through every profile."""
+    seed, case, formats, chunk = options
+    records: list[CampaignRecord] = []
+    written: list[Path] = []
+    samples = 0
+    for profile in profiles:
+        entries, files, count = _write_records(
+            model, profile, unit, out_dir, seed=seed, case=case, formats=formats, chunk=chunk
+        )
+        records += entries
+        written += files
+        samples += count
+    return records, written, samples
+
+
 def _previous_campaign(campaign_file: Path, latitude: float) -> Campaign:
     """The campaign to append to; its site must be the profiles' site."""
     if not campaign_file.is_file():
@@ -297,16 +335,21 @@ def simulate_campaign(
     append: bool = False,
     first_unit: int = 1,
     chunk: int = 1 << 18,
+    jobs: int = 1,
 ) -> SimulationSummary:
     """Simulate `units` units through every profile; write records and campaign.yaml.
 
     With `append`, the units join the campaign already in `out_dir` (same site, new serials):
     a campaign can so mix units of several models, e.g. one out of its limits among good
     ones. `first_unit` numbers the units (and keys their draws) from that number on.
-    Records are generated and written `chunk` output samples at a time.
+    Records are generated and written `chunk` output samples at a time; with `jobs` > 1
+    the units are simulated in that many processes (each unit draws from its own streams,
+    so the files are the same).
     """
     if units < 1:
         raise UsageError(f"--units {units}: at least one unit is needed")
+    if jobs < 1:
+        raise UsageError(f"--jobs {jobs}: at least one process is needed")
     if first_unit < 1:
         raise UsageError(f"--first-unit {first_unit}: units are numbered from 1")
     if seed < 0:
@@ -345,17 +388,21 @@ def simulate_campaign(
     for profile in profiles:
         make_grid(model, profile)  # check every profile against the model before writing
     samples = 0
-    for unit in drawn:
+    options: _Options = (seed, case, formats, chunk)
+    if jobs > 1 and len(drawn) > 1:
+        work = partial(_write_unit_from_files, model_path, profile_paths)
+        numbers = [unit.number for unit in drawn]
+        with ProcessPoolExecutor(max_workers=min(jobs, len(drawn))) as pool:
+            results = list(pool.map(work, numbers, [out_dir] * len(drawn), [options] * len(drawn)))
+    else:
+        results = [_write_unit(model, profiles, unit, out_dir, options) for unit in drawn]
+    for unit, (entries, files, count) in zip(drawn, results, strict=True):
         campaign_units.append(
             CampaignUnit(serial=unit.serial, model=model.name, simulated=True, truth=unit.truth())
         )
-        for profile in profiles:
-            entries, files, count = _write_records(
-                model, profile, unit, out_dir, seed=seed, case=case, formats=formats, chunk=chunk
-            )
-            records += entries
-            written += files
-            samples += count
+        records += entries
+        written += files
+        samples += count
     generator = f"ecssgyro {__version__} simulate {model_path.name} --units {units} " + (
         f"--first-unit {first_unit} --seed {seed} --case {case}"
     )

@@ -65,3 +65,13 @@ def test_campaign_files_do_not_depend_on_the_chunk_size(tmp_path: Path) -> None:
         simulate_campaign(model, [profile], out, seed=3, chunk=chunk)
         digests.append({p.name: _sha(p) for p in sorted(out.rglob("*")) if p.is_file()})
     assert digests[0] == digests[1]
+    # units simulated in parallel processes give the same files and campaign
+    digests = []
+    for jobs in (1, 2):
+        out = tmp_path / f"jobs{jobs}"
+        simulate_campaign(model, [profile], out, units=3, seed=3, jobs=jobs)
+        digests.append(
+            {p.relative_to(out).as_posix(): _sha(p) for p in sorted(out.rglob("*")) if p.is_file()}
+        )
+    assert len(digests[0]) == 13  # 3 units x (raw, filtered) x (CSV, NPZ), the campaign
+    assert digests[0] == digests[1]
