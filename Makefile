@@ -13,20 +13,21 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-# The main job on the bundled example: check the spec, simulate a small campaign of two
-# units with the FMM, verify it, and write the reports into out/.
+# The main job on the bundled example: check the spec, simulate the qualification campaign
+# the GEO spec asks for (two units of the FMM of the procured FOG through every profile of
+# specs/fmm/geo-qualification/), verify it, and write the reports into out/.
 DEMO_SPEC := specs/fog-geo-3axis.yaml
-DEMO_MODEL := specs/fmm/astrix120-fog.yaml
-DEMO_PROFILES := static-1h scale-factor-steps vibration-before vibration-after sine-and-sweep \
-	switch-on-cycles multi-position thermal-ramp failures-and-modes
+DEMO_MODEL := specs/fmm/geo-fog-qualification.yaml
+DEMO_PROFILES := $(sort $(wildcard specs/fmm/geo-qualification/*.yaml))
 
 demo: $(STAMP)
 	$(BIN)/ecssgyro check $(DEMO_SPEC)
 	$(BIN)/ecssgyro check specs/mems-leo-smallsat.yaml
 	$(BIN)/ecssgyro clauses --summary
 	mkdir -p out
-	$(BIN)/ecssgyro simulate $(DEMO_MODEL) $(foreach p,$(DEMO_PROFILES),-p specs/fmm/$(p).yaml) \
-		--units 2 --seed 1 --format npz -o out/campaign --force
+	rm -rf out/campaign
+	$(BIN)/ecssgyro simulate $(DEMO_MODEL) $(foreach p,$(DEMO_PROFILES),-p $(p)) \
+		--units 2 --seed 1 --format npz -o out/campaign --jobs 2
 	$(BIN)/ecssgyro verify $(DEMO_SPEC) out/campaign/campaign.yaml -o out/results.json \
 		--jobs 2 --force --quiet || test $$? -eq 1
 	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --results out/results.json -o out/datasheet.html --force

@@ -166,6 +166,32 @@ def test_examples_load() -> None:
     }
 
 
+def test_demo_qualification_campaign_matches_the_geo_spec() -> None:
+    """`make demo`'s model samples and filters as the spec asks, and its profiles hold the
+    records the spec's test procedures need (the demo would show 'not verified' otherwise)."""
+    from ecssgyro.sim.engine import make_grid
+
+    spec = load_spec(ROOT / "specs" / "fog-geo-3axis.yaml").spec
+    fmm = load_gyro_model(FMM / "geo-fog-qualification.yaml")
+    assert spec.timing is not None and spec.anti_aliasing is not None
+    assert fmm.output.sample_rate.si == spec.timing.measurement_frequency.si
+    assert fmm.filter_frequency == spec.anti_aliasing.filter_frequency.si
+    profiles = [load_profile(p) for p in sorted((FMM / "geo-qualification").glob("*.yaml"))]
+    assert len({p.site.latitude.si for p in profiles}) == 1
+    for p in profiles:
+        make_grid(fmm, p)
+    roles = {p.role for p in profiles}
+    assert roles >= {"static", "motion-table", "switch-on", "thermal-plateau", "environment"}
+    assert roles >= {"sine", "failure"}
+    static = max(p.duration() for p in profiles if p.role == "static")
+    assert static >= 100000.0  # the ADEV template's test duration, and the 24 h stability
+    environments = {
+        (p.environment.label, p.environment.phase) for p in profiles if p.environment is not None
+    }
+    for label in ("vibration", "thermal vacuum", "irradiation"):
+        assert {(label, "before"), (label, "after")} <= environments
+
+
 def test_yaml_error_has_file_line_column(tmp_path: Path) -> None:
     bad = tmp_path / "p.yaml"
     bad.write_text(

@@ -1,0 +1,9 @@
+# GEO qualification: 1 h static after the random vibration and shock, X east, Z up:
+# the bias after the environment.
+# The FMM applies its environment repeatabilities to 'after' records.
+name: vibration-after-static
+role: environment
+site: {name: Toulouse, latitude: 43.56 deg}
+environment: {label: vibration, phase: after}
+segments:
+  - {kind: static, duration: 3600 s}

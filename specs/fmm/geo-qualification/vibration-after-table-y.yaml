@@ -1,0 +1,10 @@
+# GEO qualification: motion table after the random vibration and shock, Y axis up
+# (X west, Z north): scale factor of Y, one misalignment orientation of the two others.
+name: vibration-after-table-y
+role: motion-table
+site: {name: Toulouse, latitude: 43.56 deg}
+environment: {label: vibration, phase: after}
+orientation: {x: west, z: north}
+segments:
+  - {kind: static, duration: 30 s}
+  - {kind: steps, rates: [5 deg/s, -5 deg/s, 10 deg/s, -10 deg/s], revolutions: 1.02, rest: 10 s}
