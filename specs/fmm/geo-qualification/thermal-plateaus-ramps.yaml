@@ -19,10 +19,9 @@ segments:
   - &runs
     kind: steps
     rates: [1 deg/s, -1 deg/s, 5 deg/s, -5 deg/s, 10 deg/s, -10 deg/s]
-    revolutions: 1.02
-    rest: 10 s
-  - {kind: static, duration: 5485.28 s}      # plateau end, ramp to -20 degC, 3000 s static
+    revolutions: 1.02      # no rest: the table stops only where it started
+  - {kind: static, duration: 5545.28 s}      # plateau end, ramp to -20 degC, 3000 s static
   - *runs
-  - {kind: static, duration: 7885.28 s}      # plateau end, ramp to 60 degC, 3000 s static
+  - {kind: static, duration: 7945.28 s}      # plateau end, ramp to 60 degC, 3000 s static
   - *runs
-  - {kind: static, duration: 2485.28 s}      # plateau end, ramp back to 20 degC
+  - {kind: static, duration: 2545.28 s}      # plateau end, ramp back to 20 degC
