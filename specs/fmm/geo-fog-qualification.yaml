@@ -1,9 +1,11 @@
 # FMM of the unit the GEO spec (specs/fog-geo-3axis.yaml) procures: an Astrix-120-class
 # three-axis fibre optic gyro with compensated increment output at the spec's 50 Hz and its
 # 12 Hz anti-aliasing filter. Noise, bias and scale factor follow the data-sheet figures of
-# DESIGN.md (ARW 0.002 deg/sqrt(h), bias 0.01 deg/h, scale factor 100 ppm); figures
-# without a public source (thermal, timing, start-up, repeatabilities) are plausible
-# assumptions, marked "assumed". The values are the supplier's, not the spec's limits.
+# DESIGN.md (ARW 0.002 deg/sqrt(h), here the worst unit of the lot, 0.0013 typical; bias
+# 0.01 deg/h; scale factor 100 ppm); figures without a public source (thermal, timing,
+# start-up, repeatabilities, RRW) are plausible assumptions, marked "assumed". The values
+# are the supplier's, not the spec's limits: where the spec is tighter than this class of
+# unit (bias stability, first-sample rate error) the demo shows it.
 name: Astrix-120-class FOG, GEO qualification model
 description: >
   Three orthogonal fibre optic gyro axes sharing one light source; compensated increment
@@ -21,8 +23,8 @@ input_range: 20 deg/s
 output:
   type: increment
   sample_rate: 50 Hz
-  oversampling: 2
-  angle_lsb: 0.01 arcsec
+  oversampling: 2          # internal grid 100 Hz: enough for the 20 Hz sines; 4 doubles the cost
+  angle_lsb: 0.01 arcsec    # a 0.05 arcsec LSB would alone fill 70 % of the PSD template at 10 Hz
   rate_unit: deg/h
   angle_unit: arcsec
 anti_aliasing:
@@ -63,7 +65,7 @@ noise:
   arw: {nominal: 0.0013 deg/sqrt(h), spread: 0.0001 deg/sqrt(h), worst_case: 0.002 deg/sqrt(h)}
   awn: 0.005 arcsec
   bias_instability: {nominal: 0.0015 deg/h, worst_case: 0.003 deg/h}   # ADEV floor 0.001 deg/h
-  rrw: 0.0001 deg/h/sqrt(h)
+  rrw: 0.0001 deg/h/sqrt(h)                                                # assumed
 temperature:
   reference: 25 degC                     # internal temperature in the lab: 20 degC + self-heating
   self_heating: 5 delta_degC
