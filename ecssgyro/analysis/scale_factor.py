@@ -126,13 +126,17 @@ def run_mean(run: RateRun, *, whole_revolutions: bool = True) -> RunMean:
     rate = abs(run.table_rate)
     revolutions = rate * float(elapsed[-1]) / (2 * math.pi)
     if whole_revolutions:
-        if rate == 0.0 or revolutions < 1.0 - 1e-9:
+        # The samples of a run span its motion less the interval of the first one (its
+        # increment ends at its time) and the partial samples cut at its edges: a table
+        # turned over exactly N revolutions shows N less up to two sample intervals.
+        slack = 2.0 * rate * float(np.median(intervals)) / (2 * math.pi)
+        if rate == 0.0 or revolutions + slack < 1.0 - 1e-9:
             raise AnalysisError(
-                f"the run at {run.table_rate:.6g} rad/s covers {revolutions:.3g} revolutions",
+                f"the run at {run.table_rate:.6g} rad/s covers {revolutions:.4g} revolutions",
                 hint="the test must contain at least one whole table revolution per rate,"
                 " or pass whole_revolutions=False for low-rate runs",
             )
-        whole = math.floor(revolutions + 1e-9)
+        whole = math.floor(revolutions + slack + 1e-9)
         keep = elapsed <= whole * 2 * math.pi / rate + 0.5 * float(np.median(intervals))
         t, output, elapsed = t[keep], output[keep], elapsed[keep]
         intervals = np.diff(t)

@@ -149,6 +149,20 @@ def test_needs_a_whole_revolution() -> None:
     assert run_mean(make_run(1.0, seconds=100.0), whole_revolutions=False).samples == 10_000
 
 
+def test_a_run_over_exactly_one_revolution_is_one_whole_revolution() -> None:
+    # A table turned over exactly one revolution at 1 deg/s, read at 100 Hz: the samples
+    # wholly inside the run span 360 s less one or two intervals. That run used to be
+    # refused ('covers 1 revolutions'), so a profile had to ask for more than one.
+    for short in (1, 2):
+        run = make_run(1.0, seconds=360.0 - short / 100.0, wobble=1e-3)
+        mean = run_mean(run)
+        assert mean.revolutions == 1.0
+        # the once-per-revolution term still cancels: only the scale factor error remains
+        assert mean.measured_rate == pytest.approx((DEG + EARTH) / (1 + 100e-6), rel=5e-6)
+    with pytest.raises(AnalysisError, match=r"covers 0\.9999 revolutions"):
+        run_mean(make_run(1.0, seconds=360.0 - 3 / 100.0))
+
+
 def test_deadband_staircase() -> None:
     limit = 0.01 * DEG
     runs = []
