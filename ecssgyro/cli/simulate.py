@@ -36,6 +36,7 @@ def register(app: typer.Typer) -> None:
         first_unit: int = typer.Option(
             1, "--first-unit", help="Number of the first unit (keys its draws and serial)."
         ),
+        jobs: int = typer.Option(1, "--jobs", help="Units simulated in parallel processes."),
     ) -> None:
         """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
         from ecssgyro.cli._progress import Progress
@@ -57,6 +58,7 @@ def register(app: typer.Typer) -> None:
             force=force,
             append=append,
             first_unit=first_unit,
+            jobs=jobs,
             progress=_LongJob(Progress(sys.stderr, "simulate", "output samples")),
         )
         typer.echo(

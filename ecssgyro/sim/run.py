@@ -9,7 +9,9 @@ describes them all. The same inputs and seed give byte-identical files.
 from __future__ import annotations
 
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -271,6 +273,51 @@ def _write_records(
     return entries, written, rows * len(writers)
 
 
+_Options = tuple[int, Case, tuple[str, ...], int]  # seed, case, formats, chunk
+
+
+def _write_unit_from_files(
+    model_path: Path, profile_paths: list[Path], number: int, out_dir: Path, options: _Options
+) -> tuple[list[CampaignRecord], list[Path], int]:
+    """`_write_unit` in a worker process: the model's parameter types do not pickle, so the
+    worker reads the files again and draws its unit itself (the same draw)."""
+    model = load_gyro_model(model_path)
+    profiles = [load_profile(path) for path in profile_paths]
+    unit = draw_unit(model, number, options[0], options[1])
+    return _write_unit(model, profiles, unit, out_dir, options)
+
+
+def _write_unit(
+    model: GyroModel,
+    profiles: list[Profile],
+    unit: UnitParameters,
+    out_dir: Path,
+    options: _Options,
+    advance: Callable[[int], None] = lambda count: None,
+) -> tuple[list[CampaignRecord], list[Path], int]:
+    """One unit through every profile; `advance` hears of every chunk written."""
+    seed, case, formats, chunk = options
+    records: list[CampaignRecord] = []
+    written: list[Path] = []
+    samples = 0
+    for profile in profiles:
+        entries, files, count = _write_records(
+            model,
+            profile,
+            unit,
+            out_dir,
+            seed=seed,
+            case=case,
+            formats=formats,
+            chunk=chunk,
+            advance=advance,
+        )
+        records += entries
+        written += files
+        samples += count
+    return records, written, samples
+
+
 def _previous_campaign(campaign_file: Path, latitude: float) -> Campaign:
     """The campaign to append to; its site must be the profiles' site."""
     if not campaign_file.is_file():
@@ -301,6 +348,7 @@ def simulate_campaign(
     append: bool = False,
     first_unit: int = 1,
     chunk: int = 1 << 18,
+    jobs: int = 1,
     progress: Callable[[int, int], None] | None = None,
 ) -> SimulationSummary:
     """Simulate `units` units through every profile; write records and campaign.yaml.
@@ -308,11 +356,15 @@ def simulate_campaign(
     With `append`, the units join the campaign already in `out_dir` (same site, new serials):
     a campaign can so mix units of several models, e.g. one out of its limits among good
     ones. `first_unit` numbers the units (and keys their draws) from that number on.
-    Records are generated and written `chunk` output samples at a time; `progress`, if
-    given, is called after each chunk with the output samples done and their total.
+    Records are generated and written `chunk` output samples at a time; with `jobs` > 1
+    the units are simulated in that many processes (each unit draws from its own streams,
+    so the files are the same). `progress`, if given, is called with the output samples
+    done and their total: after each chunk, or after each unit with `jobs` > 1.
     """
     if units < 1:
         raise UsageError(f"--units {units}: at least one unit is needed")
+    if jobs < 1:
+        raise UsageError(f"--jobs {jobs}: at least one process is needed")
     if first_unit < 1:
         raise UsageError(f"--first-unit {first_unit}: units are numbered from 1")
     if seed < 0:
@@ -360,25 +412,25 @@ def simulate_campaign(
             progress(done, total)
 
     samples = 0
-    for unit in drawn:
+    options: _Options = (seed, case, formats, chunk)
+    if jobs > 1 and len(drawn) > 1:
+        work = partial(_write_unit_from_files, model_path, profile_paths)
+        numbers = [unit.number for unit in drawn]
+        with ProcessPoolExecutor(max_workers=min(jobs, len(drawn))) as pool:
+            runs = pool.map(work, numbers, [out_dir] * len(drawn), [options] * len(drawn))
+            results = []
+            for result in runs:
+                results.append(result)
+                advance(result[2])
+    else:
+        results = [_write_unit(model, profiles, unit, out_dir, options, advance) for unit in drawn]
+    for unit, (entries, files, count) in zip(drawn, results, strict=True):
         campaign_units.append(
             CampaignUnit(serial=unit.serial, model=model.name, simulated=True, truth=unit.truth())
         )
-        for profile in profiles:
-            entries, files, count = _write_records(
-                model,
-                profile,
-                unit,
-                out_dir,
-                seed=seed,
-                case=case,
-                formats=formats,
-                chunk=chunk,
-                advance=advance,
-            )
-            records += entries
-            written += files
-            samples += count
+        records += entries
+        written += files
+        samples += count
     generator = f"ecssgyro {__version__} simulate {model_path.name} --units {units} " + (
         f"--first-unit {first_unit} --seed {seed} --case {case}"
     )
