@@ -310,7 +310,8 @@ def nonlinearity_over(fit: ScaleFactorFit, low: float, high: float) -> NonLinear
     inside = (np.abs(rates) >= low) & (np.abs(rates) <= high)
     if not np.any(inside):
         raise AnalysisError(
-            f"no run has a rate magnitude between {low:.6g} and {high:.6g} rad/s",
+            f"no run has a rate magnitude between {math.degrees(low):.4g} and "
+            f"{math.degrees(high):.4g} deg/s",
             hint="the test must contain runs across the whole input range (5.4.4.3h)",
         )
     sigma = np.array([r.uncertainty for r in fit.runs]) * abs(fit.scale_factor) / np.abs(rates)

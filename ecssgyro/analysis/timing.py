@@ -276,7 +276,8 @@ def warm_up(
     final = max(1, int(windows * final_fraction))
     if windows < final + 2:
         raise AnalysisError(
-            f"the warm-up record holds {windows} windows of {window:g} s",
+            f"the warm-up record holds {windows} window{'' if windows == 1 else 's'} of "
+            f"{window:g} s, fewer than the {final + 2} needed to see the bias settle",
             hint="the test must run long enough after warm-up to show a stabilised bias",
         )
     means = error[: windows * per_window].reshape(windows, per_window).mean(axis=1)

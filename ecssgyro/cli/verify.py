@@ -24,6 +24,24 @@ def _progress(index: int, total: int, task: RecordTask, outcome: Outcome) -> Non
     sys.stderr.flush()
 
 
+def _limit_cell(limit: str | None, bound: str | None) -> str:
+    """'<= 0.01 deg/h' or '>= 10 Hz': which side of the limit complies."""
+    if not limit:
+        return "-"
+    return f"{'>=' if bound == 'lower' else '<='} {limit}"
+
+
+def _margin_cell(percent: float | None) -> str:
+    """Whole percent, except that a margin short of 100 % or above 0 never rounds onto them."""
+    if percent is None:
+        return "-"
+    if 99.5 <= percent < 100.0:
+        return f"+{min(percent, 99.99):.2f} %"
+    if 0.0 < abs(percent) < 0.5:
+        return f"{percent:+.2g} %"
+    return f"{percent:+.0f} %"
+
+
 def summary_table(results: Results) -> str:
     """One line per requirement: id, verdict, measured, limit, margin."""
     rows = [("requirement", "verdict", "measured", "limit", "margin")]
@@ -33,8 +51,8 @@ def summary_table(results: Results) -> str:
                 result.id,
                 VERDICT_ABBREVIATIONS[result.verdict],
                 result.measured.text if result.measured else "-",
-                result.limit or "-",
-                f"{result.margin_percent:+.0f} %" if result.margin_percent is not None else "-",
+                _limit_cell(result.limit, result.bound),
+                _margin_cell(result.margin_percent),
             )
         )
     widths = [max(len(row[i]) for row in rows) for i in range(5)]

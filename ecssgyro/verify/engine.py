@@ -272,9 +272,10 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
         )
     if requirement.metric not in PROCEDURES or "test" not in base["methods"]:
         reason = (
-            "verification by " + " and ".join(base["methods"]) + " rests on documents"
+            "verified by " + " and ".join(base["methods"]) + ", which needs a report"
             if requirement.metric in PROCEDURES
-            else f"this version has no test procedure for {requirement.metric}"
+            else "no test procedure in this version for "
+            f"{_lower_first(requirement.metric_info.title)} ({requirement.metric})"
         )
         return _by_documents(requirement, context, reason)
     return None
@@ -288,7 +289,7 @@ def _by_documents(requirement: Requirement, context: Context, reason: str) -> Re
         return RequirementResult(
             **base,
             verdict="not-verified",
-            justification=f"{reason}; the campaign gives no evidence for {requirement.id}",
+            justification=f"{reason}, and the campaign declares no document for it",
         )
     documents = [
         DocumentEvidence(
@@ -380,7 +381,7 @@ def _evaluate(
             else int(np.argmax([np.max(np.abs(s)) for s in series]))
         )
         value = assessment.value
-        notes.append(f"{kind}, {interpretation}: {assessment.method}")
+        notes.append(_statistics_note(kind, interpretation, assessment.method))
     worst_unit = units[worst_index]
     uncertainty = judgement.uncertainty.get(worst_unit)
     allowance = (
@@ -459,8 +460,10 @@ def _verdict_result(
     }[verdict]
     who = f"worst unit {worst_unit}: " if worst_unit else ""
     justification = f"{who}{measured.text} {relation} {'at least ' if lower else ''}{limit_text}"
-    if verdict == "partially-compliant":
-        justification += "; the confidence interval reaches past the limit: a longer test decides"
+    if verdict == "partially-compliant" and margin < u:
+        justification += "; its confidence interval reaches past the limit: more data decides"
+    elif verdict == "partially-compliant":
+        justification += ", but the test does not cover the requirement fully"
     if note:
         justification += f" ({note})"
     return RequirementResult(
@@ -519,6 +522,23 @@ def _measured(
         uncertainty_si=uncertainty,
         uncertainty_text=None if uncertainty is None else show(uncertainty),
     )
+
+
+def _lower_first(title: str) -> str:
+    """A title inside a sentence: 'Bias magnetic sensitivity' -> 'bias magnetic ...' (not ARW)."""
+    return title[:1].lower() + title[1:] if title[1:2].islower() else title
+
+
+_KIND_WORDS = {"max": "largest value", "peak-to-peak": "peak to peak", "1-sigma": "1-sigma"}
+_OVER = {"ensemble": "over the units", "temporal": "over time", "mixed": "over units and time"}
+_PLAIN_METHODS = ("sample maximum", "sample peak to peak", "sample standard deviation")
+
+
+def _statistics_note(kind: str, interpretation: str, method: str) -> str:
+    """'largest value over the units', with the estimator only when it says more."""
+    words = _KIND_WORDS.get(kind, f"{kind} bound")
+    note = f"{words} {_OVER.get(interpretation, interpretation)}"
+    return note if method in _PLAIN_METHODS else f"{note}, {method}"
 
 
 def _eol_allowance(requirement: Requirement, context: Context, notes: list[str]) -> float:

@@ -292,8 +292,8 @@ class AdevTemplate(Procedure):
             raise NotVerifiable("no measured tau of the static records lies inside the template")
         if longest < tau_points[-1] * (1 - 1e-6):
             judgement.note = (
-                f"the records reach tau = {longest:g} s of the template's {tau_points[-1]:g} s: "
-                "longer static records are needed for the rest (5.4.3.3c)"
+                f"the records reach tau = {longest:.4g} s of the template's "
+                f"{tau_points[-1]:.4g} s: longer static records are needed for the rest (5.4.3.3c)"
             )
             judgement.inconclusive = True
         judgement.plot = plot
@@ -624,6 +624,11 @@ class DataQuantisation(Procedure):
         for record, values in _usable(outcomes):
             _collect(judgement, record, values["lsb"])
         return judgement
+
+
+def _article(word: str) -> str:
+    """'a' or 'an' before a word (environment names: 'an irradiation', 'a mechanical')."""
+    return "an" if word[:1].lower() in "aeiou" else "a"
 
 
 def _show(requirement: Requirement, value: float) -> str:

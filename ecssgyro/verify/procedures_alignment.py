@@ -35,6 +35,7 @@ from ecssgyro.verify.procedures import (
     Outcomes,
     Plan,
     Procedure,
+    _article,
     _usable,
 )
 
@@ -312,7 +313,7 @@ class MisalignmentRepeatability(_AlignmentProcedure):
         )
 
     def _missing(self) -> str:
-        return f" before and after a {self.environment} environment"
+        return f" before and after {_article(self.environment)} {self.environment} environment"
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         estimates, files = self.estimates(outcomes)

@@ -102,7 +102,7 @@ class PsdTemplate(Procedure):
         if nyquist < top * (1 - 1e-6):
             judgement.inconclusive = True
             judgement.note += (
-                f"; the records reach {nyquist:g} Hz (Nyquist) of the template's {top:g} Hz"
+                f"; the records reach {nyquist:.4g} Hz (Nyquist) of the template's {top:.4g} Hz"
             )
         return judgement
 

@@ -24,6 +24,7 @@ from ecssgyro.verify.procedures import (
     Plan,
     Procedure,
     _along_table_axis,
+    _article,
     _usable,
     run_tasks,
 )
@@ -56,7 +57,7 @@ class ScaleFactorRepeatability(Procedure):
         if not {r.conditions.phase for r in records} >= {"before", "after"}:
             raise NotVerifiable(
                 f"no motion-table runs with the sensing axis along the table axis both before "
-                f"and after a {self.environment} environment (5.4.4.3k)"
+                f"and after {_article(self.environment)} {self.environment} environment (5.4.4.3k)"
             )
         return run_tasks(records, context)
 

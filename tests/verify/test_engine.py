@@ -101,7 +101,7 @@ def test_requirements_without_usable_records_say_what_the_test_lacks(results: Re
     reasons = {r.id: r.justification for r in results.requirements if r.verdict == "not-verified"}
     assert "two perpendicular orientations" in reasons["MIS"]
     assert "no sine record" in reasons["BW"]
-    assert "gives no evidence" in reasons["DOC"]
+    assert "declares no document" in reasons["DOC"]
 
 
 def test_every_verdict_has_a_justification_and_evidence_has_hashes(results: Results) -> None:

@@ -79,7 +79,7 @@ def test_deadband_good_units_comply_and_the_wide_one_does_not(deadband_results: 
         1.0 * DEG_PER_H
     )
     # 1.2 deg/h lies inside [1, 2): the staircase is too coarse to decide
-    assert "a longer test decides" in deadband_results.requirement("DB-LOOSE").justification
+    assert "reaches past the limit" in deadband_results.requirement("DB-LOOSE").justification
 
 
 def test_deadband_of_good_units_alone_complies(tmp_path: Path) -> None:

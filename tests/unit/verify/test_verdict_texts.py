@@ -1,0 +1,41 @@
+"""The small wording rules of the verdict justifications."""
+
+from __future__ import annotations
+
+from ecssgyro.verify.engine import _lower_first, _statistics_note
+from ecssgyro.verify.procedures import _article
+
+
+def test_statistics_note_in_words() -> None:
+    assert _statistics_note("max", "ensemble", "sample maximum") == "largest value over the units"
+    assert _statistics_note("peak-to-peak", "temporal", "sample peak to peak") == (
+        "peak to peak over time"
+    )
+    assert _statistics_note("95%", "mixed", "distribution-free (order statistic)") == (
+        "95% bound over units and time, distribution-free (order statistic)"
+    )
+
+
+def test_articles_and_titles_inside_sentences() -> None:
+    assert [_article(w) for w in ("irradiation", "mechanical", "thermal-vacuum")] == [
+        "an",
+        "a",
+        "a",
+    ]
+    assert _lower_first("Bias magnetic sensitivity") == "bias magnetic sensitivity"
+    assert _lower_first("ARW") == "ARW"
+
+
+def test_verify_table_cells_show_the_limit_side_and_honest_margins() -> None:
+    from ecssgyro.cli.verify import _limit_cell, _margin_cell
+
+    assert _limit_cell("10 Hz", "lower") == ">= 10 Hz"
+    assert _limit_cell("0.01 deg/h", "upper") == "<= 0.01 deg/h"
+    assert [_margin_cell(p) for p in (99.97, 99.9999, 100.0, 41.2, 0.04, -27.0)] == [
+        "+99.97 %",
+        "+99.99 %",
+        "+100 %",
+        "+41 %",
+        "+0.04 %",
+        "-27 %",
+    ]
