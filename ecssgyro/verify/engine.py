@@ -106,7 +106,7 @@ def verify(
         try:
             plan = procedure.plan(requirement, context)
         except NotVerifiable as reason:
-            results[requirement.id] = _by_documents(requirement, context, str(reason))
+            results[requirement.id] = _by_documents(requirement, context, str(reason), tested=True)
             continue
         pending.append(_Pending(requirement, procedure, plan))
     _check_files_exist(pending, campaign_path)
@@ -118,7 +118,9 @@ def verify(
         try:
             judgement = item.procedure.judge(item.requirement, context, pairs)
         except NotVerifiable as reason:
-            results[item.requirement.id] = _by_documents(item.requirement, context, str(reason))
+            results[item.requirement.id] = _by_documents(
+                item.requirement, context, str(reason), tested=True
+            )
             continue
         results[item.requirement.id] = _evaluate(item, judgement, context, pairs, hashes)
     ordered = [results[r.id] for r in chosen]
@@ -281,15 +283,23 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
     return None
 
 
-def _by_documents(requirement: Requirement, context: Context, reason: str) -> RequirementResult:
-    """The campaign's declared evidence decides; without any, the requirement is not verified."""
+def _by_documents(
+    requirement: Requirement, context: Context, reason: str, *, tested: bool = False
+) -> RequirementResult:
+    """The campaign's declared evidence decides; without any, the requirement is not verified.
+
+    `tested`: the reason is what the test records lack, which says all; otherwise it adds
+    that no document was declared either.
+    """
     base = _base(requirement, context)
     entries = [e for e in context.campaign.evidence if e.requirement == requirement.id]
     if not entries:
         return RequirementResult(
             **base,
             verdict="not-verified",
-            justification=f"{reason}, and the campaign declares no document for it",
+            justification=reason
+            if tested
+            else f"{reason}, and the campaign declares no document for it",
         )
     documents = [
         DocumentEvidence(
