@@ -26,6 +26,7 @@ from reqif.reqif_bundle import ReqIFBundle
 from ecssgyro.errors import Location, SpecError
 from ecssgyro.report import reqif_model as names
 from ecssgyro.spec.metrics import METRICS_BY_NAME
+from ecssgyro.spec.model import default_clause
 from ecssgyro.spec.quantities import TBS
 
 _ID = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
@@ -130,9 +131,6 @@ def _requirement(
         if metric_name:
             requirement["note"] = f"imported with unknown metric '{metric_name}'"
         return requirement
-    clause = values.get(names.CLAUSE)
-    if clause and clause != metric.clause:
-        requirement["clause"] = clause
     title = values.get(names.NAME)
     if title and title != metric.title:
         requirement["title"] = title
@@ -156,6 +154,11 @@ def _requirement(
                 hint="export the spec again with ecssgyro export reqif",
             )
         requirement.update({k: v for k, v in parameters.items() if k not in requirement})
+    clause = values.get(names.CLAUSE)
+    phase = requirement.get("phase")
+    default = default_clause(metric.name, metric.clause, phase if isinstance(phase, str) else None)
+    if clause and clause != default:
+        requirement["clause"] = clause
     return requirement
 
 

@@ -419,7 +419,30 @@ class Requirement(SpecModel):
 
     @property
     def traced_clause(self) -> str:
-        return self.clause or self.metric_info.clause
+        """The clause written, else the warm-up family's (5.4.8.2b) or the metric's own."""
+        return self.clause or default_clause(
+            self.metric_info.name, self.metric_info.clause, self.phase
+        )
+
+
+def default_clause(metric: str, metric_clause: str, phase: str | None) -> str:
+    """The clause a requirement traces to when it names none: its warm-up family's clause
+    of 5.4.8.2b for a warm-up requirement on bias, noise, scale factor or misalignment,
+    otherwise the metric's own."""
+    if phase == "warm-up":
+        family = metric.split(".", 1)[0]
+        if family in _WARM_UP_CLAUSES:
+            return _WARM_UP_CLAUSES[family]
+    return metric_clause
+
+
+#: Requirements on the warm-up phase trace to the family clauses of 5.4.8.2b.
+_WARM_UP_CLAUSES = {
+    "bias": "5.4.8.2b.1",
+    "noise": "5.4.8.2b.2",
+    "scale-factor": "5.4.8.2b.3",
+    "misalignment": "5.4.8.2b.4",
+}
 
 
 class AntiAliasingExtras(SpecModel):
