@@ -91,12 +91,60 @@ class ResponsePoint:
         return float(to_db(self.gain))
 
 
+def applied_rate_at_sample_instants(mean_fit: SineFit, sample_interval: float) -> SineFit:
+    """The sine of the table rate at the sample instants, from the fit of its interval means.
+
+    The `applied_rate` column holds the table rate averaged over each output interval, the
+    sample dated at the interval's end (the record contract, as the FMM writes it). The mean
+    of a sine over an interval dt ending at t is the sine at t scaled by
+    sinc(pi f dt) = sin(pi f dt) / (pi f dt) and delayed by dt / 2. An output read at one
+    instant per sample (a filtered output) compares with the table rate at that instant, so
+    the reference of its gain and phase (5.4.9.2a) undoes both: amplitude over the sinc,
+    phase plus pi f dt. Only below Fs/2, where the sampled sine is not an alias.
+    """
+    x = math.pi * mean_fit.frequency * sample_interval
+    if not (sample_interval > 0 and x < math.pi / 2):
+        raise AnalysisError(
+            f"a {mean_fit.frequency:g} Hz sine sampled every {sample_interval:g} s is at or "
+            "above half the sampling frequency: its interval means cannot give the applied "
+            "rate at the sample instants",
+            hint="the sine frequencies must stay below half the output sampling frequency",
+        )
+    gain = math.sin(x) / x
+    return SineFit(
+        frequency=mean_fit.frequency,
+        amplitude=mean_fit.amplitude / gain,
+        phase=mean_fit.phase + x,
+        offset=mean_fit.offset,
+        amplitude_uncertainty=mean_fit.amplitude_uncertainty / gain,
+        phase_uncertainty=mean_fit.phase_uncertainty,
+        residual_rms=mean_fit.residual_rms / gain,
+    )
+
+
 def sine_response(
-    time: npt.ArrayLike, applied_rate: npt.ArrayLike, output_rate: npt.ArrayLike, frequency: float
+    time: npt.ArrayLike,
+    applied_rate: npt.ArrayLike,
+    output_rate: npt.ArrayLike,
+    frequency: float,
+    *,
+    instantaneous_output: bool = False,
+    sample_interval: float | None = None,
 ) -> ResponsePoint:
-    """One sine test: fit the applied and the measured rate and compare (5.4.9.2a)."""
+    """One sine test: fit the applied and the measured rate and compare (5.4.9.2a).
+
+    `applied_rate` is the table rate averaged over each sample interval. An integrated
+    (raw increment) output is a mean over the same interval and compares with it as is; an
+    `instantaneous_output` (a filtered output read once per sample) compares with the table
+    rate at the sample instants (`applied_rate_at_sample_instants`), the interval being
+    `sample_interval` or else the median spacing of `time`.
+    """
     applied = fit_sine(time, applied_rate, frequency)
     measured = fit_sine(time, output_rate, frequency)
+    if instantaneous_output:
+        if sample_interval is None:
+            sample_interval = float(np.median(np.diff(as_array(time, "time"))))
+        applied = applied_rate_at_sample_instants(applied, sample_interval)
     gain = measured.amplitude / applied.amplitude
     phase = (measured.phase - applied.phase + math.pi) % (2 * math.pi) - math.pi
     return ResponsePoint(

@@ -130,7 +130,12 @@ def _runs(record: Record, task: RecordTask) -> dict[str, Any]:
 
 
 def _sine(record: Record, task: RecordTask) -> dict[str, Any]:
-    """Gain and phase at the sine frequency of each segment (5.4.9.2)."""
+    """Gain and phase at the sine frequency of each segment (5.4.9.2).
+
+    Parameter `instantaneous` (1.0) marks an output read once per sample (the filtered
+    path): its reference is the table rate at the sample instants, not the interval means
+    the applied_rate column holds (`frequency.applied_rate_at_sample_instants`)."""
+    instantaneous = bool(dict(task.parameters).get("instantaneous", 0.0))
     if record.applied_rate is None:
         raise_missing(record, "applied_rate", "a sine test records the applied rate")
     rate, time = rate_and_time(record)
@@ -139,13 +144,25 @@ def _sine(record: Record, task: RecordTask) -> dict[str, Any]:
     for start, duration, frequency in _segments(task):
         inside = (time >= start) & (time < start + duration)
         if np.count_nonzero(inside) >= 16:
-            points.append(sine_response(time[inside], applied[inside], rate[inside], frequency))
+            points.append(
+                sine_response(
+                    time[inside],
+                    applied[inside],
+                    rate[inside],
+                    frequency,
+                    instantaneous_output=instantaneous,
+                    sample_interval=record.sample_interval,
+                )
+            )
     bandwidth = output_bandwidth(points)
     return {
         "points": [(p.frequency, p.gain, p.phase) for p in points],
         "bandwidth": bandwidth.estimate,
         "uncertainty": bandwidth.uncertainty,
         "beyond_tested_range": bandwidth.beyond_tested_range,
+        "reference": "applied rate at the sample instants"
+        if instantaneous
+        else "applied rate averaged over each sample",
     }
 
 

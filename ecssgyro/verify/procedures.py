@@ -553,7 +553,12 @@ class Bandwidth(Procedure):
             sines = [s for s in record.segments if s.kind == "sine" and s.frequency]
             if not sines:
                 continue
-            parameters: list[tuple[str, float]] = [("segments", float(len(sines)))]
+            # a filtered output is read at one instant per sample, a raw one integrates
+            # over the sample like the applied_rate column (record contract)
+            parameters: list[tuple[str, float]] = [
+                ("segments", float(len(sines))),
+                ("instantaneous", 1.0 if record.processing == "filtered" else 0.0),
+            ]
             for i, segment in enumerate(sines):
                 parameters += [
                     (f"start{i}", segment.start.si),

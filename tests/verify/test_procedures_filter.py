@@ -7,7 +7,6 @@ misses -3 dB by 0.01 dB; a 3rd-order one lags 7.0 deg at Fr/16.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import pytest
@@ -62,12 +61,18 @@ def test_sine_response_checks_what_it_reaches_and_says_what_it_does_not(tmp_path
     found = run(tmp_path, SPEC, campaign).requirement("AA")
     assert found.plot is not None
     checks = {c[0]: c[2] for c in found.plot["checks"][0]["checks"]}
-    # The measured gain at Fr is the Butterworth's -2.84 dB over the FMM's applied-rate
-    # column, a mean over each 0.1 s sample, which attenuates a 2 Hz sine by sinc(0.2).
-    averaging = math.sin(math.pi * 0.2) / (math.pi * 0.2)
-    gain = 10 ** (-2.84 / 20) / averaging
+    # The measured gain at Fr is the Butterworth's -2.84 dB: the filtered output, read once
+    # per sample, is compared with the table rate at the sample instants, not with the
+    # applied-rate column's 0.1 s means (which attenuate a 2 Hz sine by sinc(0.2) = 0.935)
+    gain = 10 ** (-2.84 / 20)
     # within 0.2 dB: the FMM runs a digital filter at 4 Fs and reads it once per sample
     assert checks["gain at 1 Fr"] == pytest.approx(10 ** (-3 / 20) / gain, rel=0.025)
+    # The lag at Fr/16 (0.125 Hz), against the table rate at the sample instants: the
+    # digital filter's 4.93 deg (4.97 for the analog one) plus 0.56 deg because the FMM reads
+    # it at the last internal sample, half an internal sample (12.5 ms) before the time tag;
+    # the 2 ms delay rounds to no internal sample. Against the interval means it read
+    # pi f dt = 2.25 deg less. The check's ratio is the lag over 6 deg.
+    assert checks["phase at 0.0625 Fr"] == pytest.approx((4.93 + 0.56) / 6.0, abs=0.01)
     assert "not tested: 6.25 Fr (12.5 Hz)" in found.justification
     assert found.verdict in ("partially-compliant", "non-compliant")
 
