@@ -224,10 +224,17 @@ def start_up(
 class WarmUp:
     """Warm-up: from the first (valid) sample of the record until the bias settles (5.4.8).
 
-    The stabilised bias is the mean error of the last `final_fraction` of the record; the
-    warm-up ends at the start of the first window after which every window mean stays within
-    `tolerance` of it. `integrated_drift` is the integral of the rate error over the warm-up
-    (angle), and `excess_drift` the same minus the stabilised bias times the duration.
+    The stabilised bias is the mean error of the last `final_fraction` of the record. Window
+    means of T resolve the end of the warm-up to one window: it lies in the last window
+    whose mean is off the stabilised bias by more than `tolerance` (the first window when
+    none is: a warm-up too short for the window, at most T, never a measured zero).
+    `duration` is the middle of that window and `duration_uncertainty` half a window, the
+    resolution limit (a finer window, not a longer record, narrows it). `integrated_drift`
+    is the integral of the rate error from the start to `duration` (angle), `excess_drift`
+    the same minus the stabilised bias times the duration; `drift_uncertainty` combines
+    the white noise of that integral with its largest change over the window of the end
+    (`drift_resolution`). `settled_in_first_window` flags the unresolved case, where
+    duration and drift are read as upper bounds.
     """
 
     duration: float
@@ -238,6 +245,8 @@ class WarmUp:
     stabilised_bias: float
     tolerance: float
     window: float
+    drift_resolution: float = 0.0
+    settled_in_first_window: bool = False
 
     @property
     def estimate(self) -> float:
@@ -288,20 +297,31 @@ def warm_up(
             "the bias does not settle within the tolerance before the end of the record",
             hint="the test must last beyond the warm-up, or the tolerance is too tight",
         )
-    end = settled_window * per_window
-    duration = end * period
+    # the end lies in samples [first, last] of one window: its middle, half a window either way
+    last = max(settled_window, 1) * per_window
+    first = last - per_window
+    middle = first + per_window // 2
+    duration = middle * period
+    angle = np.concatenate([[0.0], np.cumsum(error[:last]) * period])
+    drift = float(angle[middle])
+    excess = angle - stabilised * period * np.arange(last + 1)
+    drift_resolution = max(
+        float(np.max(np.abs(angle[first : last + 1] - drift))),
+        float(np.max(np.abs(excess[first : last + 1] - excess[middle]))),
+    )
     stable_part = error[-final * per_window :]
-    drift = float(np.sum(error[:end]) * period)
     # White-noise integral over the warm-up: N sqrt(D), N from the stabilised part.
     arw = mean_uncertainty(stable_part, period) * math.sqrt(len(stable_part) * period)
     sigma = arw * math.sqrt(duration)
     return WarmUp(
         duration=duration,
-        duration_uncertainty=per_window * period,
+        duration_uncertainty=per_window * period / 2,
         integrated_drift=drift,
-        excess_drift=drift - stabilised * duration,
-        drift_uncertainty=sigma,
+        excess_drift=float(excess[middle]),
+        drift_uncertainty=math.hypot(sigma, drift_resolution),
         stabilised_bias=stabilised,
         tolerance=tolerance,
         window=per_window * period,
+        drift_resolution=drift_resolution,
+        settled_in_first_window=settled_window == 0,
     )

@@ -116,6 +116,9 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
                     "excess_drift": found.excess_drift,
                     "drift_uncertainty": found.drift_uncertainty,
                     "stabilised_bias": found.stabilised_bias,
+                    "window": found.window,
+                    "drift_resolution": found.drift_resolution,
+                    "settled_in_first_window": found.settled_in_first_window,
                 }
             except EcssGyroError as error:
                 entry["warm_up_problem"] = str(error)

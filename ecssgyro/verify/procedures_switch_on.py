@@ -214,8 +214,33 @@ class WarmUp(Procedure):
             "drift integrated from switch-on to the end of the warm-up, bias included"
             if self.drift
             else "switch-on to the first window after which the bias stays within the limit"
-        )
+        ) + _resolution_note(plot["cycles"], self.drift)
         return judgement
+
+
+def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
+    """What the window of T resolves (5.4.8.3a): the warm-up ends somewhere in one window,
+    reported as its middle with half a window (and the drift's change over that window) as
+    uncertainty; a finer window, not a longer test, narrows it. A warm-up that ends in the
+    first window is not measured as zero: the values are then upper bounds."""
+    window = max(float(c.get("window", 0.0)) for c in cycles)
+    if window <= 0:
+        return ""
+    note = (
+        f"; T = {window:g} s resolves the end of the warm-up to one window (value: its middle;"
+        " uncertainty: half a window"
+        + (", with the drift's change over it" if drift else "")
+        + "): a finer window, not a longer test, decides"
+    )
+    unresolved = sum(1 for c in cycles if c.get("settled_in_first_window"))
+    if unresolved:
+        note += (
+            f"; {unresolved} of {len(cycles)} switch-ons are within the limit from the first "
+            f"window on: a warm-up of at most {window:g} s"
+            + (", a drift of at most the value plus its uncertainty" if drift else "")
+            + " (an upper bound, not a zero)"
+        )
+    return note
 
 
 class SwitchOnRepeatability(Procedure):

@@ -142,11 +142,14 @@ def test_warm_up_ends_when_the_transient_is_within_the_bias_limit(
         crossing = tau * math.log(abs(transient) / tolerance)
         # the end is read to a window of T = 50 s, and the noise moves it by one more window
         assert crossing - 50.0 <= cycle["duration"] <= crossing + 100.0
+        assert cycle["uncertainty"] == pytest.approx(25.0)  # half the window: its resolution
+        assert not cycle["settled_in_first_window"]
         # drift in excess of the stabilised bias: the transient integrated from first output
         start = 5.1
         excess = transient * tau * (math.exp(-start / tau) - math.exp(-cycle["duration"] / tau))
         sigma = cycle["drift_uncertainty"]
         assert cycle["excess_drift"] == pytest.approx(excess, abs=3 * sigma + 0.1 * abs(excess))
+    assert "a finer window, not a longer test, decides" in found.justification
     drift = results.requirement("WUD")
     assert drift.verdict in ("compliant", "partially-compliant")  # phase: warm-up is read
 

@@ -92,3 +92,27 @@ def test_warm_up_never_settles() -> None:
     t = np.arange(0.0, 1000.0, 1.0)
     with pytest.raises(AnalysisError, match="does not settle"):
         warm_up(t, 1e-6 * t, tolerance=1e-7, window=10.0)
+
+
+@pytest.mark.parametrize("true_end", [0.0, 3.0, 130.0, 250.0, 470.0])
+def test_warm_up_is_resolved_to_one_window(true_end: float) -> None:
+    """A bias step 2 deg/h above the stabilised 0.5 deg/h until `true_end`, windows of
+    100 s: the end and the drift integrated to it lie within the value and its uncertainty,
+    the resolution limit of the window, and a warm-up shorter than the resolution is
+    reported as a bound of one window, not as zero. (A step shorter than tolerance/step of a
+    window, 5 s here, moves no window mean past the tolerance: it is not seen.)"""
+    t = np.arange(0.0, 5000.0, 1.0)
+    final = 0.5 * DEG_PER_H
+    rate = final + np.where(t < true_end, 2.0 * DEG_PER_H, 0.0)
+    result = warm_up(t, rate, tolerance=0.1 * DEG_PER_H, window=100.0)
+    assert result.duration_uncertainty == pytest.approx(50.0)
+    assert abs(result.duration - true_end) <= result.duration_uncertainty
+    true_drift = final * true_end + 2.0 * DEG_PER_H * true_end
+    assert abs(result.integrated_drift - true_drift) <= result.drift_uncertainty * (1 + 1e-9)
+    assert result.settled_in_first_window == (true_end <= 100.0 * 0.05)
+    if result.settled_in_first_window:
+        # the first window is already within the tolerance: a warm-up of at most 100 s,
+        # whose drift is at most the bias over that window
+        assert result.duration == pytest.approx(50.0)
+        assert result.integrated_drift > 0.0
+        assert result.integrated_drift + result.drift_uncertainty >= final * 100.0 * (1 - 1e-9)
