@@ -573,10 +573,12 @@ class Bandwidth(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")
         beyond = False
+        references: set[str] = set()
         for record, values in _usable(outcomes):
             _collect(judgement, record, values["bandwidth"])
             judgement.uncertainty[record.unit] = values["uncertainty"]
             beyond = beyond or values["beyond_tested_range"]
+            references.add(values.get("reference", ""))
         if beyond:
             tested = max(v for values in judgement.per_unit.values() for v in values)
             if tested < _limit(requirement):
@@ -586,6 +588,18 @@ class Bandwidth(Procedure):
                     "that frequency (5.4.9.2a)"
                 )
             judgement.note = "the gain stays above -3 dB up to the highest frequency tested"
+        if "applied rate at the sample instants" in references:
+            # 5.4.9.2a: a filtered output is read at one instant per sample
+            judgement.note = "; ".join(
+                n
+                for n in (
+                    judgement.note,
+                    "filtered output against the table rate at the sample instants: the "
+                    "applied-rate column's interval means corrected by sinc(pi f dt) and half "
+                    "a sample",
+                )
+                if n
+            )
         return judgement
 
 

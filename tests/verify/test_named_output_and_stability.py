@@ -58,7 +58,10 @@ def test_bandwidth_of_the_filtered_output_is_the_filter_cut_off(results: Results
     assert _files(results, "BW-FILTERED")
     assert all(f.endswith("_filtered.npz") for f in _files(results, "BW-FILTERED"))
     assert filtered.measured is not None
-    assert filtered.measured.si == pytest.approx(2.04, rel=0.1)
+    # against the table rate at the sample instants; read against the applied-rate column's
+    # interval means, the gain read high by 1/sinc(pi f dt) and so did the cut-off
+    assert filtered.measured.si == pytest.approx(2.04, rel=0.02)
+    assert "table rate at the sample instants" in filtered.justification
     # the raw output's gain stays above -3 dB over every tested frequency
     raw = results.requirement("BW-RAW")
     assert all(f.endswith("_raw.npz") for f in _files(results, "BW-RAW"))
