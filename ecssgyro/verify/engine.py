@@ -471,7 +471,7 @@ def _verdict_result(
     who = f"worst unit {worst_unit}: " if worst_unit else ""
     justification = f"{who}{measured.text} {relation} {'at least ' if lower else ''}{limit_text}"
     if verdict == "partially-compliant" and margin < u:
-        justification += "; its confidence interval reaches past the limit: more data decides"
+        justification += "; its confidence interval reaches past the limit"
     elif verdict == "partially-compliant":
         justification += ", but the test does not cover the requirement fully"
     if note:
