@@ -15,8 +15,9 @@ observable in this record and is reported as an upper bound (5.4.3.2b lists the 
 contributors a spec may limit).
 
 The slope method of IEEE 952 (read each term where the curve has its slope) is given as a
-cross-check. Templates of ADEV (5.4.3.2a.2) and PSD (5.4.3.2a.1) are checked point by point
-with the confidence interval the spec's confidence level asks for (5.4.3.1a).
+cross-check. Templates of ADEV (5.4.3.2a.2) are checked point by point with the confidence
+interval the spec's confidence level asks for (5.4.3.1a); PSD templates (5.4.3.2a.1) in
+log-spaced bands of averaged bins, with intervals that hold jointly at that level.
 
 SI in and out: Q rad, N rad/s**0.5, B rad/s, K rad/s**1.5, R rad/s**2, tau s.
 """
@@ -37,7 +38,7 @@ from ecssgyro.analysis.allan import (
     ConfidenceBand,
     edf_of,
 )
-from ecssgyro.analysis.psd import RatePsd
+from ecssgyro.analysis.psd import RatePsd, band_edf, chi_square_interval, log_bands
 from ecssgyro.errors import AnalysisError
 
 FloatArray = npt.NDArray[np.float64]
@@ -331,6 +332,10 @@ class TemplateCheck:
     high: FloatArray
     verdicts: list[Verdict]
     level: float
+    edf: FloatArray | None = None
+    """Degrees of freedom of each point's chi-square interval, where the check knows them."""
+    point_level: float | None = None
+    """Level of each point's interval when `level` is the joint level of all of them."""
 
     @property
     def verdict(self) -> Verdict:
@@ -391,9 +396,25 @@ def check_adev_template(
 
 
 def check_psd_template(
-    result: RatePsd, template_f: FloatArray, template_psd: FloatArray, level: float = 0.683
+    result: RatePsd,
+    template_f: FloatArray,
+    template_psd: FloatArray,
+    level: float = 0.683,
+    *,
+    bands_per_decade: int | None = 10,
+    joint: bool = True,
 ) -> TemplateCheck:
-    """Check every PSD frequency inside the template's range (one-sided densities)."""
+    """Check a one-sided PSD against a template (5.4.3.2a.1) in log-spaced bands, jointly.
+
+    A Welch PSD has thousands of bins; the largest of their lower bounds reads noise peaks,
+    not the PSD. So the bins inside the template are averaged into `bands_per_decade` bands
+    per decade (`None`: every bin on its own), the band's EDF counting the correlation of
+    neighbouring Hann bins (`psd.band_edf`), and the band mean is compared with the mean of
+    the template over the same bins. With `joint` the chi-square intervals are widened by
+    Sidak, level**(1 / bands) each, so that all of them hold together with `level`
+    (5.4.3.1a): a FAIL then means the PSD exceeds the template somewhere with that
+    confidence for the whole curve, a PASS that it lies under it everywhere.
+    """
     if result.two_sided:
         raise AnalysisError(
             "the PSD template of 5.4.3.2a.1 is one-sided", hint="use a one-sided PSD"
@@ -404,16 +425,28 @@ def check_psd_template(
     inside = np.isfinite(limit)
     if not np.any(inside):
         raise AnalysisError("no PSD frequency lies inside the template")
-    low, high = result.confidence(level)
-    low, high = low[positive][inside], high[positive][inside]
+    f, psd, limit = f[inside], result.psd[positive][inside], limit[inside]
+    if bands_per_decade is None:
+        edges = np.arange(f.size + 1, dtype=np.int64)
+    else:
+        edges = log_bands(f, bands_per_decade)
+    starts, counts = edges[:-1], np.diff(edges)
+    centre = np.exp(np.add.reduceat(np.log(f), starts) / counts)
+    measured = np.add.reduceat(psd, starts) / counts
+    band_limit = np.add.reduceat(limit, starts) / counts
+    edf = band_edf(result, counts)
+    point_level = level ** (1.0 / counts.size) if joint else level
+    low, high = chi_square_interval(measured, edf, point_level)
     return TemplateCheck(
-        f[inside],
-        result.psd[positive][inside],
-        limit[inside],
+        centre,
+        measured,
+        band_limit,
         low,
         high,
-        _verdicts(low, high, limit[inside]),
+        _verdicts(low, high, band_limit),
         level,
+        edf=edf,
+        point_level=point_level,
     )
 
 

@@ -22,6 +22,7 @@ from scipy import integrate, signal, stats
 from ecssgyro.errors import AnalysisError
 
 FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
 
 _SEGMENTS_PER_BATCH = 64
 _MAX_DEFAULT_SEGMENT = 1 << 18
@@ -44,10 +45,17 @@ class RatePsd:
 
     def confidence(self, level: float = 0.683) -> tuple[FloatArray, FloatArray]:
         """Two-sided chi-square interval of each PSD value at the given level."""
-        tail = (1.0 - level) / 2.0
-        low = self.psd * self.edf / stats.chi2.ppf(1.0 - tail, self.edf)
-        high = self.psd * self.edf / stats.chi2.ppf(tail, self.edf)
-        return np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
+        return chi_square_interval(self.psd, np.full_like(self.psd, self.edf), level)
+
+
+def chi_square_interval(
+    estimate: FloatArray, edf: FloatArray, level: float
+) -> tuple[FloatArray, FloatArray]:
+    """Two-sided interval of a power estimate distributed as chi-square with `edf` degrees."""
+    tail = (1.0 - level) / 2.0
+    low = estimate * edf / stats.chi2.ppf(1.0 - tail, edf)
+    high = estimate * edf / stats.chi2.ppf(tail, edf)
+    return np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
 
 
 def default_segment_length(n: int) -> int:
@@ -72,6 +80,59 @@ def welch_edf(window: FloatArray, step: int, segments: int) -> float:
         shift += step
         k += 1
     return 2.0 * segments / (1.0 + 2.0 * correction)
+
+
+def log_bands(frequency: FloatArray, bands_per_decade: int) -> IntArray:
+    """Start index of each log-spaced band of increasing positive frequencies, and the end.
+
+    The band edges are 10**(k / bands_per_decade) Hz; a band holds the bins between two edges,
+    so where the bins are sparser than the bands (low frequencies) each bin is its own band.
+    """
+    if bands_per_decade < 1:
+        raise AnalysisError(
+            f"{bands_per_decade} bands per decade", hint="give at least one band per decade"
+        )
+    f = np.asarray(frequency, dtype=np.float64)
+    if f.size == 0 or f[0] <= 0 or np.any(np.diff(f) <= 0):
+        raise AnalysisError("band averaging needs increasing positive frequencies")
+    index = np.floor(bands_per_decade * np.log10(f) + 1e-9).astype(np.int64)
+    starts = np.flatnonzero(np.diff(index)) + 1
+    return np.concatenate([[0], starts, [f.size]]).astype(np.int64)
+
+
+def band_edf(result: RatePsd, counts: IntArray) -> FloatArray:
+    """Degrees of freedom of the mean of `counts` adjacent bins of a Welch PSD (white noise).
+
+    Adjacent bins of a tapered window are correlated (Hann: the periodograms of neighbours
+    correlate 4/9), and so are the same bins of overlapping segments. For Gaussian noise the
+    covariance of two periodogram values is |sum_n w[n] w[n + s D] exp(-2 pi i j n / L)|**2
+    (normalised), s the segment lag, D the step and j the bin lag, so the mean of M bins over
+    K segments has nu = 2 (M K)**2 / sum_{s, j} (K - |s|) (M - |j|) c(s, j). With M = 1 this is
+    `welch_edf`. Exact for white noise; for a PSD smooth across the band it stays close.
+    """
+    length = result.segment_length
+    step = length - result.overlap
+    segments = result.averages
+    window = signal.get_window(result.window, length)
+    energy = float(np.dot(window, window))
+    widest = int(np.max(counts))
+    lags = min(widest, length // 2)
+    weighted = np.zeros(lags)
+    shift, lag = 0, 0
+    while shift < length and lag < segments:
+        product = window[: length - shift] * window[shift:]
+        spectrum = np.abs(np.fft.fft(product, n=length)[:lags]) ** 2 / energy**2
+        weighted += (segments - lag) * (1.0 if lag == 0 else 2.0) * spectrum
+        shift += step
+        lag += 1
+    # sum_{|j| < M} (M - |j|) c_j = M c_0 + 2 sum_{j=1}^{M-1} (M - j) c_j, for every M at once
+    j = np.arange(lags, dtype=np.float64)
+    cumulative = np.concatenate([[0.0], np.cumsum(weighted[1:])])
+    moment = np.concatenate([[0.0], np.cumsum(j[1:] * weighted[1:])])
+    m = np.asarray(counts, dtype=np.int64)
+    top = np.minimum(m, lags) - 1
+    total = m * weighted[0] + 2.0 * (m * cumulative[top] - moment[top])
+    return np.asarray(2.0 * (m * segments) ** 2 / total, dtype=np.float64)
 
 
 def rate_psd(

@@ -1,7 +1,8 @@
 """Record analyses for the spectral and integrated noise requirements (5.4.3.2a.1, 5.4.3.2b).
 
 `psd`: the one-sided Welch rate PSD of a static record, bias removed, with its chi-square
-band, checked against a template passed as parameters, and its power over a band;
+band, checked in log-spaced bands against a template passed as parameters, and its power
+over a band;
 `integrated`: the spread of the angle accumulated over consecutive periods.
 """
 
@@ -18,6 +19,9 @@ from ecssgyro.data.record import Record
 from ecssgyro.data.runs import rate_and_time, valid_mask
 from ecssgyro.verify.analyses import RecordTask
 
+#: Log-spaced bands the PSD is averaged into before the template check (about third-octave).
+BANDS_PER_DECADE = 10
+
 
 def _static_rate(record: Record) -> np.ndarray[Any, np.dtype[np.float64]]:
     rate, _ = rate_and_time(record)
@@ -26,7 +30,8 @@ def _static_rate(record: Record) -> np.ndarray[Any, np.dtype[np.float64]]:
 
 
 def _psd(record: Record, task: RecordTask) -> dict[str, Any]:
-    """PSD with the template ratios (largest measured / template, and its upper bound)."""
+    """PSD in log-spaced bands with the template ratios (largest band mean / template, and the
+    largest lower and upper bounds of the bands' joint interval, `check_psd_template`)."""
     values = dict(task.parameters)
     result = rate_psd(_static_rate(record), record.sample_interval)
     out: dict[str, Any] = {
@@ -39,11 +44,19 @@ def _psd(record: Record, task: RecordTask) -> dict[str, Any]:
     if points:
         template_f = np.array([values[f"f{i}"] for i in range(points)])
         template_psd = np.array([values[f"psd{i}"] for i in range(points)])
-        check = check_psd_template(result, template_f, template_psd)
+        check = check_psd_template(
+            result, template_f, template_psd, bands_per_decade=BANDS_PER_DECADE
+        )
+        worst = int(np.argmax(check.margin))
         out.update(
-            ratio=float(np.max(check.measured / check.limit)),
+            ratio=float(check.margin[worst]),
+            ratio_frequency=float(check.x[worst]),
             low_ratio=float(np.max(check.low / check.limit)),
             high_ratio=float(np.max(check.high / check.limit)),
+            bands=int(check.x.size),
+            bands_per_decade=BANDS_PER_DECADE,
+            level=check.level,
+            point_level=check.point_level,
             frequency=check.x.tolist(),
             psd=check.measured.tolist(),
             low=check.low.tolist(),

@@ -1,9 +1,10 @@
 """Spectral and integrated noise procedures (5.4.3.2a.1, 5.4.3.2b notes, 5.4.3.3d).
 
-On the static records: the one-sided Welch rate PSD against the spec's template (each
-frequency inside it; the largest ratio decides, its chi-square band says whether the test
-is long enough), the rate RMS over a band from the integrated PSD, and the spread of the
-angle accumulated over a period.
+On the static records: the one-sided Welch rate PSD against the spec's template (bins
+averaged into log-spaced bands, their chi-square intervals holding jointly at the level: the
+largest lower bound decides, the largest upper bound says whether the test is long enough),
+the rate RMS over a band from the integrated PSD, and the spread of the angle accumulated
+over a period.
 """
 
 from __future__ import annotations
@@ -44,10 +45,11 @@ def _per_record(kernel: str, outcomes: Outcomes, value: str, uncertainty: str) -
 
 
 class PsdTemplate(Procedure):
-    """The measured one-sided rate PSD under the template at every frequency (5.4.3.2a.1)."""
+    """The measured one-sided rate PSD under the template at every frequency (5.4.3.2a.1),
+    judged in log-spaced bands with a joint confidence level over the bands."""
 
     clause = "5.4.3.3d"
-    kernel = "psd.rate_psd (Welch, Hann, 50 %) + noise_fit.check_psd_template"
+    kernel = "psd.rate_psd (Welch, Hann, 50 %) + noise_fit.check_psd_template (bands, Sidak)"
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         if context.spec.psd_sidedness == "double-sided":
@@ -73,8 +75,9 @@ class PsdTemplate(Procedure):
             "curves": [],
         }
         for record, values in _usable(outcomes):
-            # A Welch PSD has thousands of noisy bins: a point fails only when its whole band
-            # lies above the template, so the deciding value is the largest lower bound.
+            # The bins are averaged into log-spaced bands whose intervals hold jointly: the
+            # deciding value is the largest lower bound, so "non-compliant" means the PSD is
+            # above the template somewhere with the joint confidence (check_psd_template).
             add_value(
                 judgement,
                 record.unit,
@@ -95,9 +98,15 @@ class PsdTemplate(Procedure):
         top = max(p.frequency.si for p in points)
         nyquist = min(v["nyquist"] for _, v in _usable(outcomes))
         judgement.plot = plot
+        usable = [v for _, v in _usable(outcomes)]
+        largest = max(usable, key=lambda v: v["ratio"])
         judgement.note = (
-            "largest ratio of the PSD's lower 68.3 % chi-square bound to the template; "
-            f"largest measured ratio {max(v['ratio'] for _, v in _usable(outcomes)):.3g}"
+            f"largest ratio to the template of the PSD's lower chi-square bound in "
+            f"{largest['bands_per_decade']} bands per decade, the bands' intervals holding "
+            f"jointly at {100 * largest['level']:.1f} % ({100 * largest['point_level']:.2f} % "
+            f"each over "
+            f"{largest['bands']}); largest band-mean ratio {largest['ratio']:.3g} at "
+            f"{largest['ratio_frequency']:.3g} Hz"
         )
         if nyquist < top * (1 - 1e-6):
             judgement.inconclusive = True

@@ -53,11 +53,13 @@ def test_psd_template_verdicts_follow_the_arw(results: Results, campaign: Path) 
     tight = results.requirement("PSD-TIGHT")
     assert tight.verdict == "non-compliant"
     assert tight.measured is not None and tight.worst_unit is not None
-    # the flat part sits at 2 N^2; the largest of ~100 chi-square values (85 degrees of
-    # freedom) lies up to about 1.8 x higher
+    # the flat part sits at 2 N^2; the deciding value is the largest lower bound of the
+    # bands' joint interval, which lies under the true PSD (with 68 % for all bands at once)
+    # and, in the wide high-frequency bands, within a few per cent of it. The largest lower
+    # bound of ~100 single bins read up to 1.8 x the level.
     deg_per_h = math.pi / 180 / 3600
     white = 2 * _arw(campaign, tight.worst_unit) ** 2 / (0.005 * deg_per_h**2)
-    assert white < tight.measured.si < 1.8 * white
+    assert 0.85 * white < tight.measured.si < 1.15 * white
 
 
 def test_integrated_psd_and_angle_noise_match_the_closed_forms(
