@@ -109,6 +109,28 @@ def test_psd_template() -> None:
     assert check_psd_template(psd, f, np.full(2, arw**2)).verdict is Verdict.FAIL
 
 
+def test_psd_template_bands_and_joint_level() -> None:
+    arw, dt = 1e-4, 0.01
+    rate = synthetic_rate(2**16, dt, arw=arw, rng=np.random.default_rng(4))
+    psd = rate_psd(rate, dt, segment_length=1024)
+    f, template = np.array([0.5, 50.0]), np.array([1e-6, 1e-8])  # sloped: f**-1
+    # every bin on its own at the plain level is the Welch interval of each bin
+    single = check_psd_template(psd, f, template, 0.9, bands_per_decade=None, joint=False)
+    low, high = psd.confidence(0.9)
+    inside = (psd.frequency >= 0.5) & (psd.frequency <= 50.0)
+    np.testing.assert_allclose(single.low, low[inside], rtol=1e-12)
+    np.testing.assert_allclose(single.high, high[inside], rtol=1e-12)
+    banded = check_psd_template(psd, f, template, 0.9)
+    # 10 bands per decade over 2 decades (the lowest bins each their own band)
+    assert 19 <= banded.x.size <= 25
+    assert banded.point_level == pytest.approx(0.9 ** (1 / banded.x.size))
+    # the band limit is the template averaged over the band's bins, which for f**-1 lies
+    # above the template at the band's geometric centre
+    centre_limit = 1e-6 * (banded.x / 0.5) ** -1.0
+    assert np.all(banded.limit >= centre_limit * (1 - 1e-9))
+    assert np.all(banded.limit < centre_limit * 1.01)
+
+
 def test_loglog_interpolation() -> None:
     values = loglog_interpolate(
         np.array([1.0, 100.0]), np.array([1.0, 0.01]), np.array([10.0, 1e3])

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from ecssgyro.analysis.psd import integrated_psd, rate_psd, welch_edf
+from ecssgyro.analysis.psd import band_edf, integrated_psd, log_bands, rate_psd, welch_edf
 from ecssgyro.errors import AnalysisError
 
 
@@ -68,3 +68,26 @@ def test_integrated_psd_of_white_noise_is_level_times_band() -> None:
 def test_segment_must_fit() -> None:
     with pytest.raises(AnalysisError, match="segment length"):
         rate_psd(np.zeros(100), 1.0, segment_length=1000)
+
+
+def test_log_bands_follow_decade_edges() -> None:
+    # edges at 10**(k/2): 1, 3.16, 10, 31.6 Hz; a bin on an edge opens the next band
+    f = np.array([1.0, 2.0, 3.0, 3.2, 9.0, 10.0, 20.0, 40.0])
+    assert log_bands(f, 2).tolist() == [0, 3, 5, 7, 8]
+    # bins sparser than the bands: each is its own band
+    assert log_bands(np.array([0.01, 0.02, 0.03]), 10).tolist() == [0, 1, 2, 3]
+
+
+def test_log_bands_refuse_bad_input() -> None:
+    with pytest.raises(AnalysisError):
+        log_bands(np.array([1.0, 2.0]), 0)
+    with pytest.raises(AnalysisError):
+        log_bands(np.array([0.0, 1.0]), 10)
+
+
+def test_band_edf_of_hann_neighbours() -> None:
+    """Two adjacent Hann bins of one segment correlate |(-1/4) / (3/8)|**2 = 4/9, so their
+    mean has 2 * 4 / (2 + 2 * 4/9) = 2.77 degrees of freedom instead of 4."""
+    psd = rate_psd(np.random.default_rng(0).standard_normal(1024), 1.0, segment_length=1024)
+    assert psd.averages == 1
+    assert band_edf(psd, np.array([2]))[0] == pytest.approx(8.0 / (2.0 + 8.0 / 9.0), rel=1e-3)
