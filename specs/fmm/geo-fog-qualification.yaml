@@ -43,6 +43,10 @@ alignment:
   compensated_misalignment_x: {nominal: 0 arcsec, spread: 4 arcsec, worst_case: 12 arcsec}
   compensated_misalignment_y: {nominal: 0 arcsec, spread: 4 arcsec, worst_case: 12 arcsec}
   environment_repeatability: 1 arcsec                                      # assumed
+  # assumed: a thermal tilt of the sensing axes of about 0.8 arcsec (1 sigma) per projection
+  # over the spec's 80 K range
+  temperature_sensitivity_x: {nominal: 0 arcsec/delta_degC, spread: 0.01 arcsec/delta_degC}
+  temperature_sensitivity_y: {nominal: 0 arcsec/delta_degC, spread: 0.01 arcsec/delta_degC}
 scale_factor:
   error: {nominal: 0 ppm, spread: 300 ppm, worst_case: 1000 ppm}
   compensated_error: {nominal: 0 ppm, spread: 25 ppm, worst_case: 75 ppm}

@@ -5,6 +5,7 @@ role: motion-table
 site: {name: Toulouse, latitude: 43.56 deg}
 environment: {label: irradiation, phase: before}
 orientation: {x: east, z: up}
+elapsed: 458 h
 segments:
   - {kind: static, duration: 30 s}
   - {kind: steps, rates: [5 deg/s, -5 deg/s, 10 deg/s, -10 deg/s], revolutions: 1.02, rest: 10 s}

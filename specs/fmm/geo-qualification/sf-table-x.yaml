@@ -7,6 +7,7 @@ name: sf-table-x
 role: motion-table
 site: {name: Toulouse, latitude: 43.56 deg}
 orientation: {x: up, z: east}
+elapsed: 4 h
 segments:
   - {kind: static, duration: 60 s}
   - {kind: steps, rates: [0.09 deg/s, -0.09 deg/s], revolutions: 1.02, rest: 10 s}

@@ -7,6 +7,7 @@ name: sf-table-z
 role: motion-table
 site: {name: Toulouse, latitude: 43.56 deg}
 orientation: {x: east, z: up}
+elapsed: 0 h
 segments:
   - {kind: static, duration: 60 s}
   - {kind: steps, rates: [0.09 deg/s, -0.09 deg/s], revolutions: 1.02, rest: 10 s}

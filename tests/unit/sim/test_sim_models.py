@@ -190,6 +190,13 @@ def test_demo_qualification_campaign_matches_the_geo_spec() -> None:
     }
     for label in ("vibration", "thermal vacuum", "irradiation"):
         assert {(label, "before"), (label, "after")} <= environments
+    tables = [p for p in profiles if p.role == "motion-table"]
+    # the deadband staircase of constant rates, and mountings at three temperature levels
+    assert any(s.kind == "rate" for p in tables for s in p.segments)
+    assert len({p.temperature.si for p in tables if not p.thermal}) >= 3
+    # the scale factor stability over 30 days needs every motion-table record dated
+    starts = [p.elapsed.si for p in tables if p.elapsed is not None]
+    assert len(starts) == len(tables) and max(starts) - min(starts) >= 30 * 86400.0
 
 
 def test_yaml_error_has_file_line_column(tmp_path: Path) -> None:
