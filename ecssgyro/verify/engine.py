@@ -473,7 +473,7 @@ def _verdict_result(
     if verdict == "partially-compliant" and margin < u:
         justification += "; its confidence interval reaches past the limit"
     elif verdict == "partially-compliant":
-        justification += ", but the test does not cover the requirement fully"
+        justification += ", but the test does not settle it"
     if note:
         justification += f" ({note})"
     return RequirementResult(
