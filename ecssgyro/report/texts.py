@@ -83,7 +83,11 @@ def value_with_uncertainty(text: str, uncertainty: str | None) -> str:
         return f"{plain_number(text)} ± {plain_number(uncertainty)}"
     if float(spread) == 0.0:
         return plain_number(text)
-    joined = f"{plain_number(value)} ± {two_significant(abs(float(spread)))}"
+    shown = plain_number(value)
+    spread_text = two_significant(abs(float(spread)))
+    if "e" not in shown.lower():  # a value written out takes its uncertainty written out
+        spread_text = format(Decimal(f"{abs(float(spread)):.2g}"), "f")
+    joined = f"{shown} ± {spread_text}"
     return f"{joined} {unit}" if unit else joined
 
 

@@ -49,6 +49,9 @@ def view() -> MatrixView:
         ("24.5 x template", "0 x template", "24.5 x template"),
         ("5.1 s", None, "5.1 s"),
         ("3 arcsec", "1e-05 deg", "3 arcsec ± 0.00001 deg"),
+        # a value written out keeps its uncertainty written out, however small (28 h ARW)
+        ("0.001383 deg/sqrt(h)", "9.8e-07 deg/sqrt(h)", "0.001383 ± 0.00000098 deg/sqrt(h)"),
+        ("3e-09 rad", "1.2e-10 rad", "3e-09 ± 1.2e-10 rad"),
     ],
 )
 def test_value_with_uncertainty(value: str, uncertainty: str | None, expected: str) -> None:
