@@ -9,7 +9,9 @@ SI floats, lists and the estimators' frozen dataclasses, all picklable.
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -58,7 +60,7 @@ def run_task(task: RecordTask) -> Outcome:
         where = f"{error.where}: " if error.where else ""
         return Outcome(task, None, where + error.message, unreadable=True, hint=error.hint)
     try:
-        return Outcome(task, ANALYSES[task.analysis](record, task))
+        return Outcome(task, _analyses()[task.analysis](record, task))
     except EcssGyroError as error:
         return Outcome(task, None, str(error))
 
@@ -200,22 +202,26 @@ def raise_missing(record: Record, column: str, why: str) -> None:
     raise RecordError(f"{record.source}: no {column} column", hint=why)
 
 
-from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES  # noqa: E402
-from ecssgyro.verify.analyses_health import ANALYSES_HEALTH  # noqa: E402
-from ecssgyro.verify.analyses_noise import ANALYSES_NOISE  # noqa: E402
-from ecssgyro.verify.analyses_stability import ANALYSES_STABILITY  # noqa: E402
-from ecssgyro.verify.analyses_thermal import ANALYSES_THERMAL  # noqa: E402
+@cache
+def _analyses() -> dict[str, Callable[[Record, RecordTask], dict[str, Any]]]:
+    """Every analysis by name. Built on first use, so that the family modules, which import
+    this one, can themselves be imported first."""
+    from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES
+    from ecssgyro.verify.analyses_health import ANALYSES_HEALTH
+    from ecssgyro.verify.analyses_noise import ANALYSES_NOISE
+    from ecssgyro.verify.analyses_stability import ANALYSES_STABILITY
+    from ecssgyro.verify.analyses_thermal import ANALYSES_THERMAL
 
-ANALYSES = {
-    "noise": _noise,
-    "bias": _bias,
-    "runs": _runs,
-    "sine": _sine,
-    "health": _health,
-    "quantisation": _quantisation,
-    **ANALYSES_CYCLES,
-    **ANALYSES_THERMAL,
-    **ANALYSES_NOISE,
-    **ANALYSES_HEALTH,
-    **ANALYSES_STABILITY,
-}
+    return {
+        "noise": _noise,
+        "bias": _bias,
+        "runs": _runs,
+        "sine": _sine,
+        "health": _health,
+        "quantisation": _quantisation,
+        **ANALYSES_CYCLES,
+        **ANALYSES_THERMAL,
+        **ANALYSES_NOISE,
+        **ANALYSES_HEALTH,
+        **ANALYSES_STABILITY,
+    }

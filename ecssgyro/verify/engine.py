@@ -28,14 +28,9 @@ from ecssgyro.spec.quantities import TBS, Quantity
 from ecssgyro.standard import catalogue
 from ecssgyro.units import from_si, parse_quantity, to_si
 from ecssgyro.verify.analyses import Outcome, RecordTask, run_task, sha256_of
-from ecssgyro.verify.procedures import (
-    PROCEDURES,
-    Context,
-    Judgement,
-    NotVerifiable,
-    Procedure,
-    allowances_for,
-)
+from ecssgyro.verify.judging import Judgement, allowances_for
+from ecssgyro.verify.procedures import Context, NotVerifiable, Procedure
+from ecssgyro.verify.registry import PROCEDURES
 from ecssgyro.verify.results import (
     VERDICT_ORDER,
     ClauseStatus,

@@ -1,14 +1,19 @@
-"""Small helpers the procedures share: filling a `Judgement`, reading campaign events."""
+"""What a procedure hands the engine (`Judgement`) and the small helpers procedures share:
+filling it, matching EOL allowances, reading campaign events. It imports no procedure, so
+any procedure module can import it first."""
 
 from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from fnmatch import fnmatchcase
+from typing import Any
 
+from ecssgyro.data.campaign import EolAllowance
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.units import si_value
-from ecssgyro.verify.procedures import Judgement, add_value, allowances_for
 
 __all__ = [
     "InjectedFailure",
@@ -18,6 +23,45 @@ __all__ = [
     "injected_failures",
     "timed_events",
 ]
+
+
+@dataclass
+class Judgement:
+    """Values per unit and what they rest on; the engine turns it into a verdict."""
+
+    per_unit: dict[str, list[float]]
+    uncertainty: dict[str, float] = field(default_factory=dict)
+    records: dict[str, list[str]] = field(default_factory=dict)
+    kernel: str = ""
+    parameters: dict[str, Any] = field(default_factory=dict)
+    note: str = ""
+    plot: dict[str, Any] | None = None
+    performance_type: str | None = None
+    """Overrides the requirement's, where the metric fixes it (a template is a maximum)."""
+    interpretation: str | None = None
+    """Overrides the requirement's statistical interpretation where the metric fixes it: a
+    stability is the variation over time of each unit (temporal), the worst unit deciding."""
+    inconclusive: bool = False
+    """The values meet the limit but their confidence interval reaches beyond it."""
+    dimensionless_limit: float | None = None
+    """The limit the values compare with when they are ratios to a template (then 1)."""
+    ratio_of: str = "the template"
+    """What the ratios are ratios of, for the report: 'the template', 'the allowed error'."""
+
+
+def add_value(judgement: Judgement, unit: str, value: float, uncertainty: float) -> None:
+    """One more value for a unit; the unit keeps the largest uncertainty of its values."""
+    judgement.per_unit.setdefault(unit, []).append(value)
+    judgement.uncertainty[unit] = max(judgement.uncertainty.get(unit, 0.0), uncertainty)
+
+
+def allowances_for(metric: str, allowances: Sequence[EolAllowance]) -> list[EolAllowance]:
+    """The declared EOL allowances that add to a metric: its name, a glob or its family."""
+    return [
+        a
+        for a in allowances
+        if fnmatchcase(metric, a.metric) or metric == a.metric or metric.startswith(a.metric + ".")
+    ]
 
 
 def _time(text: str) -> float | None:

@@ -10,8 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
-from fnmatch import fnmatchcase
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -20,12 +19,13 @@ import numpy as np
 from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.noise_fit import loglog_interpolate
 from ecssgyro.analysis.scale_factor import fit_scale_factor, nonlinearity_over
-from ecssgyro.data.campaign import Campaign, CampaignRecord, EolAllowance
+from ecssgyro.data.campaign import Campaign, CampaignRecord
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.model import Requirement, Spec
 from ecssgyro.spec.quantities import Quantity, Range
 from ecssgyro.units import from_si
 from ecssgyro.verify.analyses import Outcome, RecordTask
+from ecssgyro.verify.judging import Judgement, add_value
 
 
 class NotVerifiable(Exception):
@@ -70,30 +70,6 @@ class Context:
         return earth_rate_on_axis(record.orientation.input_axis, self.latitude).estimate
 
 
-@dataclass
-class Judgement:
-    """Values per unit and what they rest on; the engine turns it into a verdict."""
-
-    per_unit: dict[str, list[float]]
-    uncertainty: dict[str, float] = field(default_factory=dict)
-    records: dict[str, list[str]] = field(default_factory=dict)
-    kernel: str = ""
-    parameters: dict[str, Any] = field(default_factory=dict)
-    note: str = ""
-    plot: dict[str, Any] | None = None
-    performance_type: str | None = None
-    """Overrides the requirement's, where the metric fixes it (a template is a maximum)."""
-    interpretation: str | None = None
-    """Overrides the requirement's statistical interpretation where the metric fixes it: a
-    stability is the variation over time of each unit (temporal), the worst unit deciding."""
-    inconclusive: bool = False
-    """The values meet the limit but their confidence interval reaches beyond it."""
-    dimensionless_limit: float | None = None
-    """The limit the values compare with when they are ratios to a template (then 1)."""
-    ratio_of: str = "the template"
-    """What the ratios are ratios of, for the report: 'the template', 'the allowed error'."""
-
-
 Plan = list[tuple[CampaignRecord, RecordTask]]
 Outcomes = Sequence[tuple[CampaignRecord, Outcome]]
 
@@ -124,21 +100,6 @@ def _usable(
         problems = "; ".join(sorted({o.problem or "" for _, o in outcomes}))
         raise NotVerifiable(f"no record could be analysed: {problems}")
     return good
-
-
-def add_value(judgement: Judgement, unit: str, value: float, uncertainty: float) -> None:
-    """One more value for a unit; the unit keeps the largest uncertainty of its values."""
-    judgement.per_unit.setdefault(unit, []).append(value)
-    judgement.uncertainty[unit] = max(judgement.uncertainty.get(unit, 0.0), uncertainty)
-
-
-def allowances_for(metric: str, allowances: Sequence[EolAllowance]) -> list[EolAllowance]:
-    """The declared EOL allowances that add to a metric: its name, a glob or its family."""
-    return [
-        a
-        for a in allowances
-        if fnmatchcase(metric, a.metric) or metric == a.metric or metric.startswith(a.metric + ".")
-    ]
 
 
 def bias_tasks(records: list[CampaignRecord], context: Context, window: float) -> Plan:
@@ -664,41 +625,3 @@ def _show(requirement: Requirement, value: float) -> str:
 def _limit(requirement: Requirement) -> float:
     limit = requirement.limit
     return limit.si if isinstance(limit, Quantity) else math.inf
-
-
-from ecssgyro.verify.procedures_alignment import alignment_procedures  # noqa: E402
-from ecssgyro.verify.procedures_filter import FILTER_PROCEDURES  # noqa: E402
-from ecssgyro.verify.procedures_health import HEALTH_PROCEDURES  # noqa: E402
-from ecssgyro.verify.procedures_noise import NOISE_PROCEDURES  # noqa: E402
-from ecssgyro.verify.procedures_scale_factor import SCALE_FACTOR_PROCEDURES  # noqa: E402
-from ecssgyro.verify.procedures_stability import STABILITY_PROCEDURES  # noqa: E402
-from ecssgyro.verify.procedures_switch_on import SWITCH_ON_PROCEDURES  # noqa: E402
-from ecssgyro.verify.procedures_thermal import THERMAL_PROCEDURES  # noqa: E402
-from ecssgyro.verify.procedures_timing import TIMING_PROCEDURES  # noqa: E402
-
-PROCEDURES: dict[str, Callable[[], Procedure]] = {
-    **{metric: NoiseCoefficient for metric in _TERM_OF_METRIC},
-    "noise.adev-template": AdevTemplate,
-    "bias.compensated": lambda: BiasOverT(True),
-    "bias.uncompensated": lambda: BiasOverT(False),
-    "bias.stability": lambda: BiasOverT(None, stability=True),
-    "bias.repeatability.mechanical": lambda: BiasRepeatabilityEnvironment("mechanical"),
-    "bias.repeatability.thermal-vacuum": lambda: BiasRepeatabilityEnvironment("thermal-vacuum"),
-    "bias.repeatability.irradiation": lambda: BiasRepeatabilityEnvironment("irradiation"),
-    "scale-factor.compensated": lambda: ScaleFactor(True),
-    "scale-factor.uncompensated": lambda: ScaleFactor(False),
-    "scale-factor.non-linearity": lambda: ScaleFactor(None, non_linearity=True),
-    "scale-factor.low-rate-non-linearity": lambda: ScaleFactor(None, non_linearity=True),
-    "output.bandwidth": Bandwidth,
-    "failure-detection.false-alarm": FalseAlarms,
-    "output.quantisation": DataQuantisation,
-    **alignment_procedures(),
-    **SWITCH_ON_PROCEDURES,
-    **THERMAL_PROCEDURES,
-    **TIMING_PROCEDURES,
-    **FILTER_PROCEDURES,
-    **NOISE_PROCEDURES,
-    **HEALTH_PROCEDURES,
-    **SCALE_FACTOR_PROCEDURES,
-    **STABILITY_PROCEDURES,
-}

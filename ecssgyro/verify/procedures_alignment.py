@@ -26,11 +26,10 @@ from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.analyses import RecordTask
-from ecssgyro.verify.judging import add_value
+from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures import (
     _ENVIRONMENT_WORDS,
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

@@ -35,10 +35,9 @@ from ecssgyro.spec.quantities import Quantity
 from ecssgyro.units import si_value
 from ecssgyro.verify.analyses import RecordTask
 from ecssgyro.verify.analyses_health import window_parameters
-from ecssgyro.verify.judging import add_value, injected_failures
+from ecssgyro.verify.judging import Judgement, add_value, injected_failures
 from ecssgyro.verify.procedures import (
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

@@ -23,11 +23,10 @@ from ecssgyro.analysis.frequency import AnalogFilter, DigitalFilter, to_db
 from ecssgyro.data.campaign import CampaignRecord, DeclaredFilter
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.model import Requirement
-from ecssgyro.verify.judging import add_value
+from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures import (
     Bandwidth,
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

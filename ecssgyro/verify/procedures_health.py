@@ -24,10 +24,9 @@ from ecssgyro.spec.model import Requirement
 from ecssgyro.units import si_value
 from ecssgyro.verify.analyses import RecordTask
 from ecssgyro.verify.analyses_health import window_parameters
-from ecssgyro.verify.judging import add_value, injected_failures, timed_events
+from ecssgyro.verify.judging import Judgement, add_value, injected_failures, timed_events
 from ecssgyro.verify.procedures import (
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

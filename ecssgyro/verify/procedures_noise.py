@@ -14,10 +14,9 @@ from typing import Any
 from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import Quantity, Range
 from ecssgyro.verify.analyses import RecordTask
-from ecssgyro.verify.judging import add_value
+from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures import (
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

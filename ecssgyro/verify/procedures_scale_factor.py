@@ -14,11 +14,10 @@ from ecssgyro.analysis.scale_factor import fit_scale_factor
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.model import Requirement
-from ecssgyro.verify.judging import add_value
+from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures import (
     _ENVIRONMENT_WORDS,
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

@@ -38,11 +38,10 @@ from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import Quantity
-from ecssgyro.verify.judging import add_value, allowances_for
+from ecssgyro.verify.judging import Judgement, add_value, allowances_for
 from ecssgyro.verify.procedures import (
     BiasOverT,
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

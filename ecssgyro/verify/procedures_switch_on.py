@@ -19,11 +19,10 @@ from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import Quantity
 from ecssgyro.verify.analyses import RecordTask
 from ecssgyro.verify.analyses_cycles import cycle_parameters
-from ecssgyro.verify.judging import add_value, timed_events
+from ecssgyro.verify.judging import Judgement, add_value, timed_events
 from ecssgyro.verify.procedures import (
     BiasOverT,
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

@@ -26,10 +26,9 @@ from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import Range
 from ecssgyro.verify.analyses import RecordTask
-from ecssgyro.verify.judging import add_value
+from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures import (
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

@@ -15,10 +15,9 @@ from typing import Any
 
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.analyses import RecordTask
-from ecssgyro.verify.judging import add_value
+from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures import (
     Context,
-    Judgement,
     NotVerifiable,
     Outcomes,
     Plan,

@@ -9,9 +9,8 @@ import pytest
 
 from ecssgyro.analysis.scale_factor import RunMean
 from ecssgyro.data.campaign import EolAllowance
-from ecssgyro.verify.analyses import ANALYSES
+from ecssgyro.verify.analyses import _analyses
 from ecssgyro.verify.analyses_stability import arw_from_window
-from ecssgyro.verify.engine import PROCEDURES
 from ecssgyro.verify.judging import allowances_for
 from ecssgyro.verify.procedures_alignment import AxisEstimate
 from ecssgyro.verify.procedures_envelope import (
@@ -21,6 +20,7 @@ from ecssgyro.verify.procedures_envelope import (
     read_deadband,
 )
 from ecssgyro.verify.procedures_stability import _vector_slope, epochs, periodic_groups
+from ecssgyro.verify.registry import PROCEDURES
 
 DEG_H = math.pi / 180 / 3600
 ARCSEC = math.pi / 180 / 3600
@@ -111,7 +111,7 @@ def test_arw_from_the_adev_at_one_second_of_white_rate_noise() -> None:
 
 
 def test_the_procedures_and_analyses_are_registered() -> None:
-    assert {"low_rate_runs", "degraded"} <= set(ANALYSES)
+    assert {"low_rate_runs", "degraded"} <= set(_analyses())
     assert {
         "scale-factor.deadband",
         "scale-factor.stability",
