@@ -62,9 +62,11 @@ def plain_number(text: str) -> str:
     return _NUMBER.sub(written_out, text)
 
 
-def two_significant(value: float) -> str:
-    """An uncertainty to two significant digits, written out: 1.521e-05 -> ``0.000015``."""
-    return plain_number(f"{value:.2g}")
+def two_significant(value: float, *, always_written_out: bool = False) -> str:
+    """An uncertainty to two significant digits, written out: 1.521e-05 -> ``0.000015``
+    (beside a value written out, however small: 9.8e-07 -> ``0.00000098``)."""
+    text = f"{value:.2g}"
+    return format(Decimal(text), "f") if always_written_out else plain_number(text)
 
 
 def value_with_uncertainty(text: str, uncertainty: str | None) -> str:
@@ -84,9 +86,7 @@ def value_with_uncertainty(text: str, uncertainty: str | None) -> str:
     if float(spread) == 0.0:
         return plain_number(text)
     shown = plain_number(value)
-    spread_text = two_significant(abs(float(spread)))
-    if "e" not in shown.lower():  # a value written out takes its uncertainty written out
-        spread_text = format(Decimal(f"{abs(float(spread)):.2g}"), "f")
+    spread_text = two_significant(abs(float(spread)), always_written_out="e" not in shown.lower())
     joined = f"{shown} ± {spread_text}"
     return f"{joined} {unit}" if unit else joined
 

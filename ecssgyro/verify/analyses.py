@@ -60,7 +60,7 @@ def run_task(task: RecordTask) -> Outcome:
         where = f"{error.where}: " if error.where else ""
         return Outcome(task, None, where + error.message, unreadable=True, hint=error.hint)
     try:
-        return Outcome(task, _analyses()[task.analysis](record, task))
+        return Outcome(task, analyses_by_name()[task.analysis](record, task))
     except EcssGyroError as error:
         return Outcome(task, None, str(error))
 
@@ -203,7 +203,7 @@ def raise_missing(record: Record, column: str, why: str) -> None:
 
 
 @cache
-def _analyses() -> dict[str, Callable[[Record, RecordTask], dict[str, Any]]]:
+def analyses_by_name() -> dict[str, Callable[[Record, RecordTask], dict[str, Any]]]:
     """Every analysis by name. Built on first use, so that the family modules, which import
     this one, can themselves be imported first."""
     from ecssgyro.verify.analyses_cycles import ANALYSES_CYCLES

@@ -9,7 +9,7 @@ import pytest
 
 from ecssgyro.analysis.scale_factor import RunMean
 from ecssgyro.data.campaign import EolAllowance
-from ecssgyro.verify.analyses import _analyses
+from ecssgyro.verify.analyses import analyses_by_name
 from ecssgyro.verify.analyses_stability import arw_from_window
 from ecssgyro.verify.judging import allowances_for
 from ecssgyro.verify.procedures_alignment import AxisEstimate
@@ -111,7 +111,7 @@ def test_arw_from_the_adev_at_one_second_of_white_rate_noise() -> None:
 
 
 def test_the_procedures_and_analyses_are_registered() -> None:
-    assert {"low_rate_runs", "degraded"} <= set(_analyses())
+    assert {"low_rate_runs", "degraded"} <= set(analyses_by_name())
     assert {
         "scale-factor.deadband",
         "scale-factor.stability",
