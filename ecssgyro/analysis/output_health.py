@@ -163,14 +163,14 @@ def _episodes(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
     return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
-def _binomial_upper(successes: int, trials: int, confidence: float = 0.95) -> float:
+def binomial_upper(successes: int, trials: int, confidence: float = 0.95) -> float:
     """One-sided Clopper-Pearson upper bound of a proportion."""
     if successes >= trials:
         return 1.0
     return float(beta.ppf(confidence, successes + 1, trials - successes))
 
 
-def _binomial_lower(successes: int, trials: int, confidence: float = 0.95) -> float:
+def binomial_lower(successes: int, trials: int, confidence: float = 0.95) -> float:
     """One-sided Clopper-Pearson lower bound of a proportion."""
     if successes == 0:
         return 0.0
@@ -224,11 +224,11 @@ def health_statistics(
         false_alarm_samples=false_count,
         false_alarm_episodes=len(_episodes(false_alarm)),
         false_alarm_rate=false_count / clean if clean else math.nan,
-        false_alarm_upper_95=_binomial_upper(false_count, clean) if clean else math.nan,
+        false_alarm_upper_95=binomial_upper(false_count, clean) if clean else math.nan,
         injected_failures=injected_count,
         detected_failures=detected,
         coverage=detected / injected_count if injected_count else None,
-        coverage_lower_95=_binomial_lower(detected, injected_count) if injected_count else None,
+        coverage_lower_95=binomial_lower(detected, injected_count) if injected_count else None,
         detection_latencies=np.array(latencies, dtype=np.float64),
         bit_counts=bits,
     )

@@ -25,6 +25,13 @@ from ecssgyro.spec.loader import LoadedSpec, PathKey, format_path
 from ecssgyro.spec.model import Requirement, Spec
 from ecssgyro.spec.quantities import TBS, Quantity, is_given
 from ecssgyro.standard import Reference, catalogue
+from ecssgyro.verify.statistics import (
+    COVERAGE,
+    LOWEST_CONFIDENCE,
+    bound_inflation,
+    distribution_free_size,
+    percent,
+)
 
 
 @dataclass(frozen=True)
@@ -470,6 +477,91 @@ def confidence_against_type(review: Review) -> Iterator[Finding]:
                 )
 
 
+#: A bound that typically exceeds the ensemble's own value this many times makes the verdict
+#: impossible in practice: no ensemble near its limit can be found compliant.
+IMPOSSIBLE_INFLATION = 10.0
+
+
+def confidence_reachable(review: Review) -> Iterator[Finding]:
+    """A confidence level the verdict can reach with the agreed ensemble (5.1.1, 5.1.2b,
+    docs/statistics.md): at least 50 %; over the ensemble of sensors, a sample that supports
+    a distribution-free bound, or at least a normal one that is not impossibly wide."""
+    spec = review.spec
+    default = spec.defaults.confidence_level
+    if isinstance(default, float) and default <= LOWEST_CONFIDENCE:
+        yield _low_confidence(review, default, ("defaults", "confidence_level"), "defaults")
+    sensors = spec.ensemble.sensors if spec.ensemble is not None else None
+    for index, requirement in review.requirements():
+        level = spec.resolved(requirement, "confidence_level")
+        if not isinstance(level, float):
+            continue
+        base = ("requirements", index)
+        own = requirement.confidence_level
+        if isinstance(own, float) and own <= LOWEST_CONFIDENCE:
+            yield _low_confidence(review, own, (*base, "confidence_level"), requirement.id)
+        kind = spec.resolved(requirement, "performance_type")
+        if (
+            spec.resolved(requirement, "statistical_interpretation") != "ensemble"
+            or not isinstance(sensors, int)
+            or kind not in {"1-sigma", *COVERAGE}
+            or level <= LOWEST_CONFIDENCE
+        ):
+            continue
+        yield from _ensemble_size(review, requirement, base, kind, level, sensors)
+
+
+def _low_confidence(review: Review, level: float, path: PathKey, who: str) -> Finding:
+    return review.finding(
+        "warning",
+        "CONS-CONFIDENCE-LOW",
+        f"{who}: a {percent(level)} confidence level bounds nothing (a bound at 50 % is the "
+        "estimate itself)" + ("; verdicts use 50 %" if level < LOWEST_CONFIDENCE else ""),
+        path=path,
+        clause="5.1.1",
+        hint="give the confidence the customer needs, e.g. 95 % or 99.7 %",
+    )
+
+
+def _ensemble_size(
+    review: Review, requirement: Requirement, base: PathKey, kind: str, level: float, sensors: int
+) -> Iterator[Finding]:
+    """The sensors of the agreed ensemble against what a bound over them needs."""
+    what = f"{requirement.id}: a {kind} value over the ensemble at {percent(level)} confidence"
+    inflation = bound_inflation(sensors, kind, level)
+    if inflation is None or inflation >= IMPOSSIBLE_INFLATION:
+        why = (
+            "one sensor shows no spread"
+            if inflation is None
+            else f"the bound from {sensors} sensors typically exceeds the ensemble's own value "
+            f"{inflation:.3g} times, so no ensemble near the limit can be found compliant"
+        )
+        yield review.finding(
+            "error",
+            "CONS-ENSEMBLE-SIZE",
+            f"{what} cannot be verified in practice: {why}",
+            path=base,
+            clause="5.1.2b",
+            hint="agree a larger ensemble, a lower confidence level, or a temporal or mixed "
+            "interpretation whose sample is each sensor's observations",
+        )
+        return
+    if kind not in COVERAGE:
+        return
+    needed = distribution_free_size(COVERAGE[kind], level)
+    if sensors < needed:
+        yield review.finding(
+            "warning",
+            "CONS-DISTRIBUTION-FREE",
+            f"{what} needs {needed} sensors for a distribution-free bound; with {sensors} the "
+            f"verdict rests on a normal assumption, its bound typically {inflation:.3g} times the "
+            "ensemble's own value",
+            path=base,
+            clause="5.1.2b",
+            hint=f"agree an ensemble of {needed} sensors, or accept the normal assumption the "
+            "verdict will state",
+        )
+
+
 def anti_aliasing(review: Review) -> Iterator[Finding]:
     """Fr below half the sampling frequency and above the output bandwidth (5.4.10.1)."""
     spec = review.spec
@@ -669,6 +761,7 @@ RULES: tuple[Rule, ...] = (
     requirement_identity,
     wording,
     confidence_against_type,
+    confidence_reachable,
     anti_aliasing,
     allan_test_duration,
     bias_time_within_allan,
@@ -693,6 +786,9 @@ FINDING_CODES: tuple[str, ...] = (
     "REQ-NO-TOLERANCE",
     "REQ-NO-PERFORMANCE-TYPE",
     "CONS-CONFIDENCE-TYPE",
+    "CONS-CONFIDENCE-LOW",
+    "CONS-ENSEMBLE-SIZE",
+    "CONS-DISTRIBUTION-FREE",
     "CONS-AA-FREQUENCY",
     "CONS-AA-NYQUIST",
     "CONS-AA-BANDWIDTH",

@@ -9,6 +9,7 @@ SI floats, lists and the estimators' frozen dataclasses, all picklable.
 from __future__ import annotations
 
 import hashlib
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
@@ -20,6 +21,7 @@ import numpy as np
 from ecssgyro.analysis.bias import bias_per_window
 from ecssgyro.analysis.frequency import output_bandwidth, sine_response
 from ecssgyro.analysis.noise_analysis import analyse_noise
+from ecssgyro.analysis.noise_fit import TERMS
 from ecssgyro.analysis.output_health import data_quantisation, health_statistics
 from ecssgyro.analysis.scale_factor import RunMean, run_mean
 from ecssgyro.data.readers import read_record
@@ -74,9 +76,12 @@ def sha256_of(path: Path) -> str:
 
 
 def _noise(record: Record, task: RecordTask) -> dict[str, Any]:
-    """IEEE 952 coefficients and the ADEV with its 68.3 % band (5.4.3.3b)."""
+    """IEEE 952 coefficients and the ADEV with its band (5.4.3.3b), at the central `level`
+    the procedure asks for (68.3 % without one); `sigma` is each observable coefficient's
+    standard uncertainty (from the fit's covariance of the squared coefficient)."""
     level = task.parameter("level") if task.parameters else 0.683
     result = analyse_noise(record, level=level)
+    variances = dict(zip(TERMS, np.diag(result.model.covariance), strict=True))
     return {
         "coefficients": {
             name: {
@@ -84,6 +89,9 @@ def _noise(record: Record, task: RecordTask) -> dict[str, Any]:
                 "low": c.low,
                 "high": c.high,
                 "observable": c.observable,
+                "sigma": math.sqrt(max(float(variances[name]), 0.0)) / (2.0 * c.value)
+                if c.observable and c.value > 0
+                else None,
             }
             for name, c in result.model.coefficients.items()
         },

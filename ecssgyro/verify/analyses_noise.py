@@ -45,7 +45,11 @@ def _psd(record: Record, task: RecordTask) -> dict[str, Any]:
         template_f = np.array([values[f"f{i}"] for i in range(points)])
         template_psd = np.array([values[f"psd{i}"] for i in range(points)])
         check = check_psd_template(
-            result, template_f, template_psd, bands_per_decade=BANDS_PER_DECADE
+            result,
+            template_f,
+            template_psd,
+            bands_per_decade=BANDS_PER_DECADE,
+            level=values.get("level", 0.683),
         )
         worst = int(np.argmax(check.margin))
         out.update(

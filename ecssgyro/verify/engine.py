@@ -41,8 +41,10 @@ from ecssgyro.verify.results import (
     Results,
     Source,
     UnitValue,
+    VerdictStatistics,
 )
-from ecssgyro.verify.statistics import assess
+from ecssgyro.verify.statistics import Bound, Confidence, assess, confidence_of
+from ecssgyro.verify.statistics import verdict as decide_verdict
 
 Progress = Callable[[int, int, RecordTask, Outcome], None]
 
@@ -229,6 +231,11 @@ def _text_or_none(value: Any) -> str | None:
     return value if isinstance(value, str) and value != TBS else None
 
 
+def _has_limit(requirement: Requirement) -> bool:
+    """A limit the values are compared with: a quantity or a template of points."""
+    return requirement.metric_info.dimension is not None or _limit_text(requirement) is not None
+
+
 def _limit_text(requirement: Requirement) -> str | None:
     if isinstance(requirement.limit, Quantity):
         return requirement.limit.text
@@ -253,6 +260,8 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
         for name in ("limit", *requirement.metric_info.required)
         if getattr(requirement, name, None) == TBS
     ]
+    if confidence_of(spec, requirement) is None and _has_limit(requirement):
+        open_items.append("confidence_level")
     if open_items:
         return RequirementResult(
             **base,
@@ -370,39 +379,49 @@ def _evaluate(
         values = np.asarray(judgement.per_unit[unit], dtype=np.float64)
         series.append(values)
     notes = [judgement.note] if judgement.note else []
-    if requirement.metric_info.bound == "lower":
-        worst_index = int(np.argmin([s.min() for s in series]))
-        value = float(series[worst_index].min())
-    else:
-        try:
-            assessment = assess([s.tolist() for s in series], 1.0, kind, interpretation)
-        except AnalysisError as error:
-            notes.append(f"{error}; the largest value decides")
-            assessment = assess([s.tolist() for s in series], 1.0, "max", "temporal")
-            kind = "max"
-        worst_index = (
-            assessment.worst_group
-            if interpretation == "temporal"
-            else int(np.argmax([np.max(np.abs(s)) for s in series]))
-        )
-        value = assessment.value
-        notes.append(_statistics_note(kind, interpretation, assessment.method))
-    worst_unit = units[worst_index]
-    uncertainty = judgement.uncertainty.get(worst_unit)
+    confidence = confidence_of(context.spec, requirement)
+    assert confidence is not None  # a TBS level is decided in _without_records
+    lower = requirement.metric_info.bound == "lower"
+    spread: dict[str, Any] = {
+        "confidence": confidence.level,
+        "uncertainty": [judgement.uncertainty.get(u, 0.0) for u in units],
+        "bounds": [judgement.bounds.get(u) for u in units],
+        "lower": lower,
+    }
+    try:
+        assessment = assess(series, kind, interpretation, **spread)
+    except AnalysisError as error:
+        notes.append(f"{error}; the largest value decides")
+        assessment = assess(series, "max", "temporal", **spread)
+        kind, interpretation = "max", "temporal"
+    if not lower:
+        notes.append(_statistics_note(kind, interpretation))
     allowance = (
         0.0
         if judgement.dimensionless_limit is not None
         else _eol_allowance(requirement, context, notes)
     )
+    limit = (
+        judgement.dimensionless_limit
+        if judgement.dimensionless_limit is not None
+        else base["limit_si"]
+    )
+    group, _ = assessment.decide(limit, offset=allowance, settled=not judgement.inconclusive)
+    deciding = assessment.groups[group]
+    worst_unit = units[_unit_of_group(series, group, assessment.interpretation, lower)]
+    uncertainty = judgement.uncertainty.get(worst_unit)
     evidence = _record_evidence(item, pairs, judgement, context, hashes)
     result = _verdict_result(
         requirement,
         context,
         {**base, "performance_type": kind},
-        value + allowance,
+        deciding.value + allowance,
         uncertainty,
         judgement.inconclusive,
         "; ".join(notes),
+        bounded=deciding,
+        confidence=confidence,
+        offset=allowance,
         worst_unit=worst_unit,
         records=evidence,
         plot=judgement.plot,
@@ -427,6 +446,24 @@ def _evaluate(
     return result
 
 
+def _unit_of_group(
+    series: Sequence[np.ndarray[Any, np.dtype[np.float64]]],
+    group: int,
+    interpretation: str,
+    lower: bool,
+) -> int:
+    """The unit a deciding group points at: the group's own unit over time; otherwise the
+    unit holding its worst value (at that observation, or of all)."""
+    if interpretation == "temporal":
+        return group
+    if interpretation == "ensemble":
+        column = [float(s[group]) for s in series]
+    else:
+        column = [float(np.min(s)) if lower else float(np.max(np.abs(s))) for s in series]
+    pick = np.argmin if lower else np.argmax
+    return int(pick(column if lower else np.abs(column)))
+
+
 def _verdict_result(
     requirement: Requirement,
     context: Context,
@@ -436,6 +473,9 @@ def _verdict_result(
     inconclusive: bool,
     note: str,
     *,
+    bounded: Bound | None = None,
+    confidence: Confidence | None = None,
+    offset: float = 0.0,
     worst_unit: str | None = None,
     records: list[RecordEvidence] | None = None,
     documents: list[DocumentEvidence] | None = None,
@@ -445,30 +485,43 @@ def _verdict_result(
     ratio_of: str = "the template",
     per_unit: list[UnitValue] | None = None,
 ) -> RequirementResult:
+    """The verdict of docs/statistics.md: `bounded` is the deciding group's value and bound
+    at the `confidence` level (`offset` added, the EOL allowances). Without it (a declared
+    value) the value is taken as stated and compared with the limit alone."""
     limit = dimensionless if dimensionless is not None else base["limit_si"]
     assert limit is not None
     lower = base["bound"] == "lower"
     margin = value - limit if lower else limit - value
-    u = uncertainty or 0.0
-    if margin < 0:
-        verdict = "non-compliant"
-    elif inconclusive or margin < u:
-        verdict = "partially-compliant"
+    if bounded is None:
+        bound: float | None = value
     else:
-        verdict = "compliant"
+        bound = None if bounded.bound is None else bounded.bound + offset
+    verdict = decide_verdict(value, bound, limit, lower=lower, settled=not inconclusive)
     measured = _measured(value, uncertainty, requirement, dimensionless, ratio_of)
     limit_text = ratio_of if dimensionless is not None else base["limit"]
-    relation = {
-        "compliant": "meets",
-        "partially-compliant": "meets, within its uncertainty,",
-        "non-compliant": "does not meet",
-    }[verdict]
+    limit_text = f"{'at least ' if lower else ''}{limit_text}"
     who = f"worst unit {worst_unit}: " if worst_unit else ""
-    justification = f"{who}{measured.text} {relation} {'at least ' if lower else ''}{limit_text}"
-    if verdict == "partially-compliant" and margin < u:
-        justification += "; its confidence interval reaches past the limit"
-    elif verdict == "partially-compliant":
-        justification += ", but the test does not settle it"
+    statistics = None
+    if bounded is None or confidence is None:
+        relation = "does not meet" if verdict == "non-compliant" else "meets"
+        justification = f"{who}{measured.text} {relation} {limit_text}"
+    else:
+        shown = (
+            None if bound is None else _measured(bound, None, requirement, dimensionless, ratio_of)
+        )
+        bound_meets = bound is not None and (bound >= limit if lower else bound <= limit)
+        justification, how = _bound_sentence(
+            verdict, f"{who}{measured.text}", limit_text, shown, bound_meets, bounded, confidence
+        )
+        note = f"{note}; bound: {how}" if note else f"bound: {how}"
+        statistics = VerdictStatistics(
+            confidence_level=confidence.level,
+            level_source=confidence.source,
+            bound=shown,
+            method=bounded.method,
+            assumption=bounded.assumption or None,
+            samples=bounded.samples,
+        )
     if note:
         justification += f" ({note})"
     return RequirementResult(
@@ -478,6 +531,7 @@ def _verdict_result(
         measured=measured,
         margin=_measured(margin, None, requirement, dimensionless, ratio_of),
         margin_percent=100.0 * margin / limit if limit else None,
+        statistics=statistics,
         eol_allowance=None
         if eol is None
         else _measured(eol, None, requirement, dimensionless, ratio_of),
@@ -487,6 +541,47 @@ def _verdict_result(
         documents=documents or [],
         plot=plot,
     )
+
+
+def _bound_sentence(
+    verdict: str,
+    found: str,
+    limit: str,
+    bound: Measured | None,
+    bound_meets: bool,
+    bounded: Bound,
+    confidence: Confidence,
+) -> tuple[str, str]:
+    """The verdict in words (the value against the limit, the bound at the level), and how
+    the bound was formed with what it assumes (docs/statistics.md)."""
+    level = confidence.words
+    how = bounded.method
+    if bounded.assumption:
+        how += f", assuming {bounded.assumption}"
+    if confidence.note:
+        how += f"; {confidence.note}"
+    if bound is None:
+        head = (
+            f"{found} does not meet {limit}"
+            if verdict == "non-compliant"
+            else f"{found} meets {limit}, but no bound at {level} can be formed"
+        )
+        return f"{head}: {bounded.reason}", how
+    if verdict == "non-compliant":
+        text = f"{found} does not meet {limit}; its bound at {level} is {bound.text}"
+    elif verdict == "compliant":
+        text = f"{found} meets {limit} with {level}: its bound at that level is {bound.text}"
+    elif not bound_meets:
+        text = (
+            f"{found} meets {limit}, but not with {level}: its bound at that level, "
+            f"{bound.text}, reaches past the limit"
+        )
+    else:
+        text = (
+            f"{found} meets {limit} with {level} (bound {bound.text}), but the test does not "
+            "settle it"
+        )
+    return text, how
 
 
 _UNIT_OF_TEXT = re.compile(r"^\s*[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\s*(.*)$")
@@ -536,14 +631,12 @@ def _lower_first(title: str) -> str:
 
 _KIND_WORDS = {"max": "largest value", "peak-to-peak": "peak to peak", "1-sigma": "1-sigma"}
 _OVER = {"ensemble": "over the units", "temporal": "over time", "mixed": "over units and time"}
-_PLAIN_METHODS = ("sample maximum", "sample peak to peak", "sample standard deviation")
 
 
-def _statistics_note(kind: str, interpretation: str, method: str) -> str:
-    """'largest value over the units', with the estimator only when it says more."""
+def _statistics_note(kind: str, interpretation: str) -> str:
+    """'largest value over the units', '95% bound over time'."""
     words = _KIND_WORDS.get(kind, f"{kind} bound")
-    note = f"{words} {_OVER.get(interpretation, interpretation)}"
-    return note if method in _PLAIN_METHODS else f"{note}, {method}"
+    return f"{words} {_OVER.get(interpretation, interpretation)}"
 
 
 def _eol_allowance(requirement: Requirement, context: Context, notes: list[str]) -> float:

@@ -31,6 +31,11 @@ class Judgement:
 
     per_unit: dict[str, list[float]]
     uncertainty: dict[str, float] = field(default_factory=dict)
+    """Standard measurement uncertainty of each unit's values (the largest of them)."""
+    bounds: dict[str, float] = field(default_factory=dict)
+    """Where the analysis itself computed it at the requirement's confidence level (chi-square
+    intervals, Clopper-Pearson counts): the one-sided bound of each unit's worst value. The
+    engine forms value + z uncertainty otherwise (docs/statistics.md)."""
     records: dict[str, list[str]] = field(default_factory=dict)
     kernel: str = ""
     parameters: dict[str, Any] = field(default_factory=dict)
@@ -49,10 +54,15 @@ class Judgement:
     """What the ratios are ratios of, for the report: 'the template', 'the allowed error'."""
 
 
-def add_value(judgement: Judgement, unit: str, value: float, uncertainty: float) -> None:
-    """One more value for a unit; the unit keeps the largest uncertainty of its values."""
+def add_value(
+    judgement: Judgement, unit: str, value: float, uncertainty: float, bound: float | None = None
+) -> None:
+    """One more value for a unit; the unit keeps the largest uncertainty of its values, and
+    the largest of the upper bounds at the confidence level its analyses computed."""
     judgement.per_unit.setdefault(unit, []).append(value)
     judgement.uncertainty[unit] = max(judgement.uncertainty.get(unit, 0.0), uncertainty)
+    if bound is not None:
+        judgement.bounds[unit] = max(judgement.bounds.get(unit, -math.inf), bound)
 
 
 def allowances_for(metric: str, allowances: Sequence[EolAllowance]) -> list[EolAllowance]:

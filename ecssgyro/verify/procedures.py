@@ -18,6 +18,7 @@ import numpy as np
 
 from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.noise_fit import loglog_interpolate
+from ecssgyro.analysis.output_health import binomial_upper
 from ecssgyro.analysis.scale_factor import fit_scale_factor, nonlinearity_over
 from ecssgyro.data.campaign import Campaign, CampaignRecord
 from ecssgyro.errors import EcssGyroError
@@ -26,6 +27,12 @@ from ecssgyro.spec.quantities import Quantity, Range
 from ecssgyro.units import from_si
 from ecssgyro.verify.analyses import Outcome, RecordTask
 from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.statistics import (
+    DEFAULT_CONFIDENCE,
+    ONE_SIGMA,
+    central_level,
+    confidence_of,
+)
 
 
 class NotVerifiable(Exception):
@@ -130,6 +137,12 @@ def run_tasks(records: list[CampaignRecord], context: Context, analysis: str = "
     ]
 
 
+def _confidence(requirement: Requirement, context: Context) -> float:
+    """The confidence level the requirement's verdict uses, for the analyses' intervals."""
+    found = confidence_of(context.spec, requirement)
+    return DEFAULT_CONFIDENCE if found is None else found.level
+
+
 def _collect(judgement: Judgement, record: CampaignRecord, value: float) -> None:
     judgement.per_unit.setdefault(record.unit, []).append(value)
     judgement.records.setdefault(record.unit, []).append(record.file)
@@ -159,7 +172,8 @@ class NoiseCoefficient(Procedure):
             raise NotVerifiable(
                 "no static record in the campaign for the Allan variance (5.4.3.3a)"
             )
-        return [(r, RecordTask("noise", context.path_of(r))) for r in records]
+        level = central_level(_confidence(requirement, context))
+        return [(r, RecordTask("noise", context.path_of(r), (("level", level),))) for r in records]
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         term = _TERM_OF_METRIC[requirement.metric]
@@ -175,8 +189,16 @@ class NoiseCoefficient(Procedure):
                 fs = requirement.sampling_frequency.si  # type: ignore[attr-defined]
                 scale = math.sqrt(fs * values["sample_interval"])
             value = coefficient["value"] * scale
-            half_width = (coefficient["high"] - coefficient["low"]) * scale / 2
-            add_value(judgement, record.unit, value, half_width)
+            # the interval's upper end is the bound at the confidence level (central 2 gamma - 1)
+            sigma = coefficient["sigma"]
+            half_width = (coefficient["high"] - coefficient["low"]) / 2
+            add_value(
+                judgement,
+                record.unit,
+                value,
+                (half_width if sigma is None else sigma) * scale,
+                coefficient["high"] * scale,
+            )
             judgement.records.setdefault(record.unit, []).append(record.file)
             if coefficient["observable"]:
                 observed_over = observed_over or value > limit
@@ -232,7 +254,11 @@ class AdevTemplate(Procedure):
             ratio = np.array(values["adev"])[inside] / limit[inside]
             high_ratio = np.array(values["high"])[inside] / limit[inside]
             add_value(
-                judgement, record.unit, float(np.max(ratio)), float(np.max(high_ratio - ratio))
+                judgement,
+                record.unit,
+                float(np.max(ratio)),
+                float(np.max(high_ratio - ratio)),
+                float(np.max(high_ratio)),
             )
             judgement.records.setdefault(record.unit, []).append(record.file)
             if np.max(high_ratio) > 1.0 >= np.max(ratio):
@@ -578,13 +604,21 @@ class FalseAlarms(Procedure):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")
+        level = _confidence(requirement, context)
         for record, values in _usable(outcomes):
-            _collect(judgement, record, values["false_alarm_rate"])
-            judgement.uncertainty[record.unit] = (
-                values["false_alarm_upper_95"] - values["false_alarm_rate"]
+            alarms, samples = values["false_alarm_samples"], values["samples"]
+            rate = values["false_alarm_rate"]
+            add_value(
+                judgement,
+                record.unit,
+                rate,
+                binomial_upper(alarms, samples, ONE_SIGMA) - rate,
+                binomial_upper(alarms, samples, level),
             )
+            judgement.records.setdefault(record.unit, []).append(record.file)
         judgement.note = (
-            "false-alarm fraction of the monitored samples (upper 95 % bound as uncertainty)"
+            "false-alarm fraction of the monitored samples, with its one-sided Clopper-Pearson "
+            "bound at the confidence level"
         )
         return judgement
 

@@ -43,11 +43,13 @@ from ecssgyro.verify.procedures import (
     Plan,
     Procedure,
     _along_table_axis,
+    _confidence,
     _limit,
     _show,
     _usable,
     run_tasks,
 )
+from ecssgyro.verify.statistics import normal_quantile
 
 # --- deadband -----------------------------------------------------------------------------
 
@@ -78,19 +80,20 @@ def merged_runs(runs: list[RunMean]) -> list[RunMean]:
 DeadbandReading = tuple[float, float, bool, bool]
 
 
-def read_deadband(runs: list[RunMean], threshold: float) -> DeadbandReading:
+def read_deadband(runs: list[RunMean], threshold: float, z: float = 2.0) -> DeadbandReading:
     """(inner limit, uncertainty, open, near threshold) of the deadband of a staircase.
 
     The inner limit is the largest |rate| shown inside; the uncertainty the step to the
     next rate outside; `open` when the deadband reaches the first or last rate tested;
-    `near` when a response ratio lies within 2 sigma of the threshold.
+    `near` when a response ratio lies within z sigma of the threshold (z at the confidence
+    level: a step whose side of the threshold that level does not settle).
     """
     found = deadband(runs, threshold=threshold)
     rates = found.rates
     order = np.argsort([r.applied_rate for r in runs])
     sigmas = np.array([runs[i].uncertainty for i in order])
     ratio_sigma = np.hypot(sigmas[1:], sigmas[:-1]) / np.diff(rates)
-    near = bool(np.any(np.abs(found.response_ratios - threshold) < 2.0 * ratio_sigma))
+    near = bool(np.any(np.abs(found.response_ratios - threshold) < z * ratio_sigma))
     below = np.flatnonzero(found.response_ratios < threshold)
     if len(below) == 0:
         negative, positive = rates[rates < 0], rates[rates > 0]
@@ -138,16 +141,19 @@ class Deadband(Procedure):
         judgement = Judgement({}, kernel=self.kernel, records=files, performance_type="max")
         limit = _limit(requirement)
         opened, problems = [], []
+        z = normal_quantile(_confidence(requirement, context))
         for (unit, axis), found in sorted(runs.items()):
             try:
-                inner, step, is_open, near = read_deadband(merged_runs(found), threshold)
+                inner, step, is_open, near = read_deadband(merged_runs(found), threshold, z)
             except EcssGyroError as error:
                 # an axis turned only one way, or above the Earth rate, shows no deadband
                 problems.append(f"{unit} axis {axis}: {error}")
                 continue
             if is_open and inner <= limit:
                 opened.append(f"{unit} {axis}")
-            add_value(judgement, unit, inner, step)
+            # the staircase places the deadband's edge within one step: its bound is the
+            # next rate outside, whatever the level
+            add_value(judgement, unit, inner, step, inner + step)
             judgement.inconclusive = judgement.inconclusive or near
         if not judgement.per_unit:
             raise NotVerifiable("; ".join(problems))

@@ -16,8 +16,7 @@ import math
 import re
 from typing import Any
 
-from scipy.stats import beta
-
+from ecssgyro.analysis.output_health import binomial_lower
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.model import Requirement
@@ -31,8 +30,10 @@ from ecssgyro.verify.procedures import (
     Outcomes,
     Plan,
     Procedure,
+    _confidence,
     _usable,
 )
+from ecssgyro.verify.statistics import ONE_SIGMA
 
 
 class Coverage(Procedure):
@@ -68,14 +69,15 @@ class Coverage(Procedure):
             total[1] += values["injected"]
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files, performance_type="max")
+        level = _confidence(requirement, context)
         for unit, (detected, injected) in counts.items():
             if not injected:
                 continue
             coverage = detected / injected
-            lower = (
-                0.0 if detected == 0 else float(beta.ppf(0.05, detected, injected - detected + 1))
-            )
-            add_value(judgement, unit, coverage, coverage - lower)
+            # Clopper-Pearson lower bounds: one sigma as the uncertainty, the level's decides
+            sigma = coverage - binomial_lower(detected, injected, ONE_SIGMA)
+            add_value(judgement, unit, coverage, sigma)
+            judgement.bounds[unit] = binomial_lower(detected, injected, level)
             judgement.parameters[f"{unit} detected/injected"] = f"{detected}/{injected}"
         if not judgement.per_unit:
             raise NotVerifiable("no injected failure falls inside the records")

@@ -21,6 +21,7 @@ from ecssgyro.verify.procedures import (
     Outcomes,
     Plan,
     Procedure,
+    _confidence,
     _usable,
 )
 
@@ -57,7 +58,11 @@ class PsdTemplate(Procedure):
                 "5.4.3.2a.1 is one-sided: restate the template"
             )
         points = requirement.points  # type: ignore[attr-defined]
-        parameters: list[tuple[str, float]] = [("points", float(len(points)))]
+        # the bands' intervals hold jointly at the level, so each end bounds at it or better
+        parameters: list[tuple[str, float]] = [
+            ("points", float(len(points))),
+            ("level", _confidence(requirement, context)),
+        ]
         for i, point in enumerate(points):
             parameters += [(f"f{i}", point.frequency.si), (f"psd{i}", point.psd.si)]
         return _static_tasks(context, "psd", tuple(parameters))
@@ -82,6 +87,7 @@ class PsdTemplate(Procedure):
                 record.unit,
                 values["low_ratio"],
                 values["high_ratio"] - values["low_ratio"],
+                values["high_ratio"],
             )
             judgement.records.setdefault(record.unit, []).append(record.file)
             if values["high_ratio"] > 1.0 >= values["low_ratio"]:

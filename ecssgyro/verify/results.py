@@ -86,6 +86,23 @@ class DocumentEvidence(ResultModel):
     declared: str | None = Field(None, description="Declared value or verdict.")
 
 
+class VerdictStatistics(ResultModel):
+    """How a measured verdict's bound was formed (docs/statistics.md)."""
+
+    confidence_level: float = Field(description="Confidence level the verdict used, a fraction.")
+    level_source: Literal["requirement", "defaults", "assumed"] = Field(
+        description="Where the level comes from: the requirement, the spec defaults, or assumed."
+    )
+    bound: Measured | None = Field(
+        None,
+        description="One-sided bound at that level compared with the limit (EOL allowances "
+        "included); none when the sample cannot give one.",
+    )
+    method: str = Field(description="How the bound was formed, in words.")
+    assumption: str | None = Field(None, description="What the bound assumes, if anything.")
+    samples: int = Field(description="Number of values in the deciding group.")
+
+
 class RequirementResult(ResultModel):
     """The verdict on one requirement, with the values and evidence behind it."""
 
@@ -107,6 +124,9 @@ class RequirementResult(ResultModel):
     performance_type: str | None = Field(None, description="max, 1-sigma, 95%, ...")
     statistical_interpretation: str | None = Field(None, description="temporal, ensemble, mixed.")
     confidence_level: float | None = Field(None, description="Confidence level, as a fraction.")
+    statistics: VerdictStatistics | None = Field(
+        None, description="Level, bound and bound method of a verdict on values."
+    )
     eol_allowance: Measured | None = Field(None, description="EOL allowances added, if any.")
     worst_unit: str | None = Field(None, description="Serial of the worst-case unit (5.1.2a).")
     per_unit: list[UnitValue] = Field(default_factory=list, description="Value of each unit.")

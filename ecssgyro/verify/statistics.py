@@ -1,16 +1,29 @@
-"""A set of measured values against a limit, the way clause 5.1 and the requirement texts
-put it: by performance type, by statistical interpretation, and with the worst-case sensor.
+"""The statistical contract of a verdict (docs/statistics.md), implemented once.
 
-Performance types (5.4.2.2.2 and the like): `max` is the largest magnitude, `1-sigma` the
-sample standard deviation, `peak-to-peak` the full excursion, and `68%`, `95%`, `99.7%` a
-bound that the magnitude stays under with that probability. For those the Gaussian bound
-is |mean| + k s with k = 1, 2, 3, the equivalence the notes of 5.1.1 give; the
-distribution-free bound is an order statistic of the magnitudes. With few samples the
-empirical quantile is not supported, and the result says which bound was used and why.
+A requirement names a performance type (5.4.2.2.2 and the like: `max`, `1-sigma`, `68%`,
+`95%`, `99.7%`, `peak-to-peak`), a statistical interpretation (`temporal`, `ensemble`,
+`mixed`) and a confidence level gamma (5.1.1). From the values a procedure found per unit,
+each with its standard measurement uncertainty, this module forms, for every group the
+interpretation defines, one **value** (the estimate) and one **bound**: a one-sided
+confidence bound at gamma on the population's value, so that a population which exactly
+meets the limit is found compliant in at most 1 - gamma of the campaigns that could have
+been run. The verdict follows from both (`verdict`): non-compliant when the value does not
+meet the limit, compliant when the bound meets it, partially compliant in between, and not
+verified when no bound at gamma can be formed from the sample.
 
-Statistical interpretations (ESA pointing handbook, as DESIGN.md sets out): `temporal`
-evaluates each sensor over its own time series, `ensemble` each time point across the
-sensors, `mixed` pools everything. The worst group decides (5.1.2a: worst-case sensor).
+Bounds per performance type (n values in a group):
+- `max`: the largest magnitude of the values tested, each widened by z_gamma standard
+  uncertainties (or bounded by the interval its analysis computed at gamma);
+- `peak-to-peak`: the largest upper bound minus the smallest lower bound;
+- `1-sigma`: the chi-square upper bound on the standard deviation, s sqrt((n-1)/chi2);
+- `68%`, `95%`, `99.7%` (coverage p of the magnitude): distribution-free when the order
+  statistics reach gamma (the largest of n values bounds the p quantile with confidence
+  1 - p^n), otherwise the one-sided normal tolerance bound |mean| + k s with
+  k = k(n, (1 + p)/2, gamma) from the noncentral t, and the assumption said in words.
+
+Interpretations (ESA pointing handbook): `temporal` evaluates each unit over its own values,
+the worst unit deciding (5.1.2a); `ensemble` each observation index across the units;
+`mixed` pools everything.
 """
 
 from __future__ import annotations
@@ -18,35 +31,198 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal, get_args
+from functools import cache
+from statistics import NormalDist
+from typing import TYPE_CHECKING, Literal, get_args
 
 import numpy as np
 import numpy.typing as npt
-from scipy import stats
 
 from ecssgyro.errors import AnalysisError
+
+if TYPE_CHECKING:
+    from ecssgyro.spec.model import Requirement, Spec
 
 PerformanceType = Literal["max", "1-sigma", "68%", "95%", "99.7%", "peak-to-peak"]
 Interpretation = Literal["temporal", "ensemble", "mixed"]
 BoundMethod = Literal["auto", "gaussian", "distribution-free"]
+Verdict = Literal["compliant", "partially-compliant", "non-compliant", "not-verified"]
+FloatArray = npt.NDArray[np.float64]
 
-#: Probability and Gaussian k of the confidence-level performance types (5.1.1 notes).
-LEVELS: dict[str, tuple[float, float]] = {
-    "68%": (0.68, 1.0),
-    "95%": (0.95, 2.0),
-    "99.7%": (0.997, 3.0),
-}
+#: Coverage of the magnitude that the percentile performance types ask for.
+COVERAGE: dict[str, float] = {"68%": 0.68, "95%": 0.95, "99.7%": 0.997}
+
+#: The level a verdict uses when the spec states none (one sigma); the verdict says so.
+DEFAULT_CONFIDENCE = 0.6827
+
+#: Below this a "bound" lies under the estimate: the verdict uses this level instead.
+LOWEST_CONFIDENCE = 0.5
+
+#: One-sided level of a one-standard-deviation bound, for uncertainties shown as +- 1 sigma.
+ONE_SIGMA = NormalDist().cdf(1.0)
+
+
+# --- the factors ---------------------------------------------------------------------------
+
+
+def _check_level(name: str, value: float) -> None:
+    if not 0.0 < value < 1.0:
+        raise AnalysisError(f"{name} {value} is not between 0 and 1")
+
+
+@cache
+def normal_quantile(confidence: float) -> float:
+    """z such that a Gaussian error stays below z sigma with probability `confidence`."""
+    _check_level("confidence", confidence)
+    return NormalDist().inv_cdf(confidence)
+
+
+@cache
+def tolerance_factor(n: int, p: float, confidence: float) -> float:
+    """One-sided normal tolerance factor k(n, p, gamma): mean + k s of n normal values lies
+    at or above the population's p quantile with probability gamma (ISO 16269-6; NIST
+    e-Handbook 7.2.6.3). Exact, from the noncentral t: k = t'_gamma(n - 1, z_p sqrt(n)) / sqrt(n).
+    """
+    if n < 2:
+        raise AnalysisError("a tolerance factor needs two values at least")
+    _check_level("coverage", p)
+    _check_level("confidence", confidence)
+    root = math.sqrt(n)
+    from scipy import stats  # here, so that `check` on most specs needs no scipy.stats
+
+    return float(stats.nct.ppf(confidence, n - 1, normal_quantile(p) * root) / root)
+
+
+@cache
+def sigma_factor(n: int, confidence: float) -> float:
+    """s times this bounds the population standard deviation with `confidence` (chi-square,
+    n - 1 degrees of freedom, normal values)."""
+    if n < 2:
+        raise AnalysisError("a standard deviation needs two values at least")
+    _check_level("confidence", confidence)
+    from scipy import stats
+
+    return math.sqrt((n - 1) / float(stats.chi2.ppf(1.0 - confidence, n - 1)))
+
+
+@cache
+def distribution_free_size(p: float, confidence: float) -> int:
+    """Smallest n whose largest value bounds the p quantile with `confidence`: 1 - p^n >= gamma
+    (59 for 0.95 and 0.95, 998 for 0.997 and 0.95), for any continuous distribution."""
+    _check_level("coverage", p)
+    _check_level("confidence", confidence)
+    n = max(1, math.ceil(math.log(1.0 - confidence) / math.log(p) - 1e-9))
+    while 1.0 - p**n < confidence:
+        n += 1
+    return n
+
+
+@cache
+def order_statistic(n: int, p: float, confidence: float) -> int | None:
+    """Smallest rank r (1 = smallest) whose value bounds the p quantile with `confidence`:
+    P(Binomial(n, p) <= r - 1) >= gamma; None when even the largest of n cannot."""
+    ranks = np.arange(1, n + 1)
+    from scipy import stats
+
+    reached = stats.binom.cdf(ranks - 1, n, p) >= confidence
+    return int(ranks[reached][0]) if np.any(reached) else None
+
+
+def bound_inflation(n: int, performance_type: str, confidence: float) -> float | None:
+    """How many times the bound of n normal values typically (median) exceeds the
+    population's own value, for a centred population: k m(n) / z for the percentile types,
+    the chi-square factor times m(n) for `1-sigma`, where m(n) = median(s) / sigma. None for
+    the types the spread does not bound (`max`, `peak-to-peak`) or when n < 2 (no bound)."""
+    if n < 2 or performance_type not in {"1-sigma", *COVERAGE}:
+        return None
+    from scipy import stats
+
+    typical = math.sqrt(float(stats.chi2.median(n - 1)) / (n - 1))
+    if performance_type == "1-sigma":
+        return sigma_factor(n, confidence) * typical
+    tail = 0.5 * (1.0 + COVERAGE[performance_type])
+    return tolerance_factor(n, tail, confidence) * typical / normal_quantile(tail)
+
+
+def _binomial_cdf(events: int, trials: int, p: float) -> float:
+    from scipy import stats
+
+    return float(stats.binom.cdf(events, trials, p))
+
+
+def central_level(confidence: float) -> float:
+    """The level of a central two-sided interval whose ends are one-sided bounds at
+    `confidence` (2 gamma - 1): what an analysis that reports intervals is asked for."""
+    return max(2.0 * confidence - 1.0, 1e-6)
+
+
+def percent(level: float) -> str:
+    """0.997 -> '99.7 %', 0.6827 -> '68.27 %'."""
+    return f"{100 * level:.4g} %"
+
+
+# --- the confidence level of a requirement -------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Confidence:
+    """The confidence level a verdict uses, and where it comes from."""
+
+    level: float
+    source: Literal["requirement", "defaults", "assumed"]
+    note: str = ""
+    """Said in the verdict when the level is not the spec's own (assumed, or raised to 50 %)."""
+
+    @property
+    def words(self) -> str:
+        return f"{percent(self.level)} confidence"
+
+
+def confidence_of(spec: Spec, requirement: Requirement) -> Confidence | None:
+    """The requirement's confidence level, else the spec default, else the assumed one
+    (said so); None while it is TBS."""
+    own = requirement.confidence_level
+    asked = own if own is not None else spec.defaults.confidence_level
+    if asked == "TBS":
+        return None
+    if not isinstance(asked, float):
+        return Confidence(
+            DEFAULT_CONFIDENCE,
+            "assumed",
+            f"the spec states no confidence level (5.1.1): {percent(DEFAULT_CONFIDENCE)} "
+            "(1 sigma) assumed",
+        )
+    source: Literal["requirement", "defaults"] = "requirement" if own is not None else "defaults"
+    if asked < LOWEST_CONFIDENCE:
+        return Confidence(
+            LOWEST_CONFIDENCE,
+            source,
+            f"a {percent(asked)} level would put the bound below the estimate: "
+            f"{percent(LOWEST_CONFIDENCE)} used",
+        )
+    return Confidence(asked, source)
+
+
+# --- one group of values -------------------------------------------------------------------
 
 
 @dataclass(frozen=True)
 class Bound:
-    """One performance value and how it was obtained."""
+    """One group's value and its bound at the confidence level, and how they were formed."""
 
     value: float
+    """The estimate: what the values say, with no confidence added."""
+    bound: float | None
+    """One-sided bound at `confidence` (upper for an upper limit); None when none exists."""
     performance_type: str
     method: str
+    """How the bound was formed, in words."""
     samples: int
+    confidence: float
+    assumption: str = ""
+    """What the bound assumes, in words ('' when nothing beyond independent values)."""
     reason: str = ""
+    """Why no bound could be formed, or why not distribution-free."""
 
 
 def _check_choice(value: str, allowed: object, what: str) -> None:
@@ -55,149 +231,329 @@ def _check_choice(value: str, allowed: object, what: str) -> None:
         raise AnalysisError(f"unknown {what} '{value}'", hint="use one of " + ", ".join(options))
 
 
-def gaussian_bound(
-    values: npt.NDArray[np.float64], level: float, confidence: float | None
-) -> tuple[float, float]:
-    """|mean| + k s, returned with k. Without a confidence k is 1, 2 or 3 for the named
-    levels (5.1.1 notes); with one it is Howe's two-sided tolerance factor on the exact
-    normal quantile, which covers the sampling error of mean and s for small n."""
-    n = len(values)
-    if n < 2:
-        raise AnalysisError("a Gaussian bound needs two values at least")
-    if confidence is None:
-        named = {p: k for p, k in LEVELS.values()}
-        k = named.get(level, float(stats.norm.ppf(0.5 + level / 2)))
-    else:
-        chi2 = float(stats.chi2.ppf(1 - confidence, n - 1))
-        k = float(stats.norm.ppf(0.5 + level / 2)) * math.sqrt((n - 1) * (1 + 1 / n) / chi2)
-    mean, sigma = float(np.mean(values)), float(np.std(values, ddof=1))
-    return abs(mean) + k * sigma, k
-
-
-def distribution_free_bound(
-    values: npt.NDArray[np.float64], level: float, confidence: float | None
-) -> tuple[float | None, str]:
-    """The magnitude quantile at `level` from order statistics, or None when the sample is
-    too small to support it (with the reason)."""
-    magnitudes = np.sort(np.abs(values))
-    n = len(magnitudes)
-    if confidence is None:
-        needed = math.ceil(1 / (1 - level))
-        if n < needed:
-            return None, f"{n} values cannot show a {level:.1%} quantile (needs {needed})"
-        return float(np.quantile(magnitudes, level, method="higher")), "empirical quantile"
-    # Smallest order r with P(Binomial(n, level) <= r - 1) >= confidence.
-    ranks = np.arange(1, n + 1)
-    ok = stats.binom.cdf(ranks - 1, n, level) >= confidence
-    if not np.any(ok):
-        needed = math.ceil(math.log(1 - confidence) / math.log(level))
-        return None, (
-            f"{n} values cannot bound the {level:.1%} quantile with {confidence:.0%} confidence"
-            f" (needs {needed})"
-        )
-    r = int(ranks[ok][0])
-    return float(magnitudes[r - 1]), f"order statistic {r} of {n}"
+def _as_array(
+    values: Sequence[float] | FloatArray | float | None, n: int, fill: float
+) -> FloatArray:
+    if values is None:
+        return np.full(n, fill)
+    data = np.asarray(values, dtype=np.float64)
+    return np.full(n, float(data)) if data.ndim == 0 else data
 
 
 def performance_value(
-    values: Sequence[float] | npt.NDArray[np.float64],
+    values: Sequence[float] | FloatArray,
     performance_type: str,
     *,
+    confidence: float = DEFAULT_CONFIDENCE,
+    uncertainty: Sequence[float] | FloatArray | float | None = None,
+    bounds: Sequence[float] | FloatArray | None = None,
     method: str = "auto",
-    confidence: float | None = None,
+    lower: bool = False,
 ) -> Bound:
-    """The performance value of one set of values (5.1, 5.4.2.2.2 performance types)."""
+    """The value and the bound at `confidence` of one group of values.
+
+    `uncertainty`: the standard measurement uncertainty of each value (Gaussian); `bounds`:
+    where finite, the one-sided bound at `confidence` that a value's own analysis computed
+    (it replaces value + z u). `lower`: the limit is a lower one (bandwidth, coverage), so
+    the smallest value and lower bounds decide.
+    """
     _check_choice(performance_type, PerformanceType, "performance type")
     _check_choice(method, BoundMethod, "bound method")
     data = np.asarray(values, dtype=np.float64)
     if data.ndim != 1 or len(data) == 0 or not np.all(np.isfinite(data)):
         raise AnalysisError("the values must be a non-empty list of finite numbers")
+    _check_level("confidence", confidence)
     n = len(data)
+    sigma = _as_array(uncertainty, n, 0.0)
+    own = _as_array(bounds, n, math.nan)
+    if lower:
+        return _smallest(data, sigma, own, confidence, performance_type)
     if performance_type == "max":
-        return Bound(float(np.max(np.abs(data))), performance_type, "sample maximum", n)
+        return _largest(data, sigma, own, confidence)
     if performance_type == "peak-to-peak":
-        return Bound(float(np.ptp(data)), performance_type, "sample peak to peak", n)
+        z = normal_quantile(confidence)
+        bound = float(np.max(data + z * sigma) - np.min(data - z * sigma))
+        widened = bool(np.any(sigma > 0))
+        return Bound(
+            float(np.ptp(data)),
+            bound,
+            performance_type,
+            f"peak to peak, each end widened by {z:.3g} standard uncertainties"
+            if widened
+            else "peak to peak (no measurement uncertainty given: the bound is the value)",
+            n,
+            confidence,
+            "Gaussian measurement errors" if widened else "",
+        )
     if performance_type == "1-sigma":
         if n < 2:
-            raise AnalysisError("a 1-sigma value needs two values at least")
-        return Bound(float(np.std(data, ddof=1)), performance_type, "sample standard deviation", n)
-    level, _ = LEVELS[performance_type]
-    if method in ("auto", "distribution-free"):
-        value, how = distribution_free_bound(data, level, confidence)
-        if value is not None:
-            return Bound(value, performance_type, f"distribution-free ({how})", n)
-        if method == "distribution-free":
-            raise AnalysisError(how, hint="add samples or use the Gaussian bound")
-        reason = how
+            return Bound(
+                0.0,
+                None,
+                performance_type,
+                "sample standard deviation",
+                n,
+                confidence,
+                reason="one value shows no spread",
+            )
+        s = float(np.std(data, ddof=1))
+        factor = sigma_factor(n, confidence)
+        return Bound(
+            s,
+            s * factor,
+            performance_type,
+            f"sample standard deviation x {factor:.3g} (chi-square upper bound, {n - 1} "
+            "degrees of freedom)",
+            n,
+            confidence,
+            "normally distributed values",
+        )
+    return _quantile(data, COVERAGE[performance_type], performance_type, confidence, method)
+
+
+def _largest(data: FloatArray, sigma: FloatArray, own: FloatArray, confidence: float) -> Bound:
+    magnitudes = np.abs(data)
+    z = normal_quantile(confidence)
+    computed = np.isfinite(own)
+    upper = np.where(computed, own, magnitudes + z * sigma)
+    if np.any(computed):
+        how = f"largest value; bounds from the analyses' intervals at {percent(confidence)}"
+        assumption = ""
+    elif np.any(sigma > 0) and z > 0:
+        how = f"largest value plus {z:.3g} standard uncertainties"
+        assumption = "Gaussian measurement errors"
+    elif np.any(sigma > 0):
+        how = f"largest value (at {percent(confidence)} the bound is the value itself)"
+        assumption = ""
     else:
-        reason = "Gaussian bound requested"
-    bound, k = gaussian_bound(data, level, confidence)
-    label = f"Gaussian |mean| + {k:.3g} sigma"
-    if confidence is not None:
-        label += f" (tolerance factor, {confidence:.0%} confidence)"
-    return Bound(bound, performance_type, label, n, reason)
+        how = "largest value (no measurement uncertainty given: the bound is the value)"
+        assumption = ""
+    return Bound(
+        float(np.max(magnitudes)),
+        float(np.max(upper)),
+        "max",
+        how,
+        len(data),
+        confidence,
+        assumption,
+    )
+
+
+def _smallest(
+    data: FloatArray, sigma: FloatArray, own: FloatArray, confidence: float, kind: str
+) -> Bound:
+    z = normal_quantile(confidence)
+    computed = np.isfinite(own)
+    lowest = np.where(computed, own, data - z * sigma)
+    widened = bool(np.any(sigma > 0) or np.any(computed))
+    return Bound(
+        float(np.min(data)),
+        float(np.min(lowest)),
+        kind,
+        ("smallest value less its uncertainty at " + percent(confidence))
+        if widened
+        else "smallest value (no measurement uncertainty given: the bound is the value)",
+        len(data),
+        confidence,
+        "Gaussian measurement errors" if np.any(sigma > 0) and not np.all(computed) else "",
+    )
+
+
+def _quantile(data: FloatArray, p: float, kind: str, confidence: float, method: str) -> Bound:
+    """The p quantile of the magnitude: order statistics, else the normal tolerance bound."""
+    n = len(data)
+    magnitudes = np.sort(np.abs(data))
+    needed = distribution_free_size(p, confidence)
+    rank = order_statistic(n, p, confidence) if method != "gaussian" else None
+    if rank is not None:
+        middle = order_statistic(n, p, 0.5) or rank
+        reached = _binomial_cdf(rank - 1, n, p)
+        return Bound(
+            float(magnitudes[middle - 1]),
+            float(magnitudes[rank - 1]),
+            kind,
+            f"distribution-free: magnitude {rank} of {n} in increasing order bounds the "
+            f"{percent(p)} quantile with {percent(reached)} confidence",
+            n,
+            confidence,
+        )
+    short = (
+        f"{n} values cannot bound the {percent(p)} quantile distribution-free at "
+        f"{percent(confidence)} (that needs {needed})"
+    )
+    if method == "distribution-free":
+        raise AnalysisError(short, hint="add values, or use the normal tolerance bound")
+    if n < 2:
+        return Bound(
+            float(magnitudes[0]),
+            None,
+            kind,
+            "normal tolerance bound",
+            n,
+            confidence,
+            reason=f"{short}, and one value shows no spread for a normal bound",
+        )
+    tail = 0.5 * (1.0 + p)
+    mean, s = abs(float(np.mean(data))), float(np.std(data, ddof=1))
+    k = tolerance_factor(n, tail, confidence)
+    return Bound(
+        mean + normal_quantile(tail) * s,
+        mean + k * s,
+        kind,
+        f"normal tolerance bound |mean| + k s, k({n}, {percent(tail)}, "
+        f"{percent(confidence)}) = {k:.4g}",
+        n,
+        confidence,
+        f"normally distributed values (a distribution-free bound needs {needed})",
+        short if method == "auto" else "normal bound requested",
+    )
+
+
+# --- the groups of an interpretation, and the verdict --------------------------------------
 
 
 @dataclass(frozen=True)
 class Assessment:
-    """Values against a limit: the deciding value, the verdict and every group's value."""
+    """Every group's value and bound; the worst group decides (5.1.2a)."""
 
-    value: float
-    limit: float
-    compliant: bool
-    margin: float
     performance_type: str
     interpretation: str
-    worst_group: int
+    confidence: float
     groups: tuple[Bound, ...]
+    lower: bool = False
+
+    def _badness(self, bound: Bound, failing: bool) -> float:
+        """How far on the wrong side a group is: its value when it fails, else its bound."""
+        if failing:
+            reach = bound.value
+        else:
+            reach = (-math.inf if self.lower else math.inf) if bound.bound is None else bound.bound
+        return -reach if self.lower else reach
 
     @property
-    def method(self) -> str:
-        return self.groups[self.worst_group].method
+    def worst_group(self) -> int:
+        """The group whose bound is furthest on the wrong side of any limit."""
+        keys = [self._badness(g, False) for g in self.groups]
+        return max(range(len(keys)), key=keys.__getitem__)
+
+    @property
+    def value(self) -> float:
+        """The worst value of all groups."""
+        values = [g.value for g in self.groups]
+        return min(values) if self.lower else max(values)
+
+    @property
+    def bound(self) -> float | None:
+        """The worst bound of all groups; None when some group has none."""
+        return self.groups[self.worst_group].bound
+
+    def decide(
+        self, limit: float, *, offset: float = 0.0, settled: bool = True
+    ) -> tuple[int, Verdict]:
+        """The deciding group and its verdict: the worst verdict of all groups (5.1.2a), and
+        among equals the group furthest on the wrong side. `offset` is added to every value
+        and bound (declared EOL allowances)."""
+        verdicts = [
+            verdict(
+                g.value + offset,
+                None if g.bound is None else g.bound + offset,
+                limit,
+                lower=self.lower,
+                settled=settled,
+            )
+            for g in self.groups
+        ]
+        keys = [
+            (-_RANK[v], self._badness(g, v == "non-compliant"))
+            for v, g in zip(verdicts, self.groups, strict=True)
+        ]
+        index = max(range(len(keys)), key=keys.__getitem__)
+        return index, verdicts[index]
+
+
+#: Worst first, as the results order them (VERDICT_ORDER).
+_RANK: dict[str, int] = {
+    "non-compliant": 0,
+    "not-verified": 1,
+    "partially-compliant": 2,
+    "compliant": 3,
+}
 
 
 def assess(
-    values: Sequence[Sequence[float]] | npt.NDArray[np.float64],
-    limit: float,
+    values: Sequence[Sequence[float] | FloatArray] | FloatArray,
     performance_type: str,
     interpretation: str = "temporal",
     *,
+    confidence: float = DEFAULT_CONFIDENCE,
+    uncertainty: Sequence[float] | None = None,
+    bounds: Sequence[float | None] | None = None,
     method: str = "auto",
-    confidence: float | None = None,
+    lower: bool = False,
 ) -> Assessment:
-    """Compare measured values with a limit; `values[s]` is the series of sensor s.
+    """Group the values of each unit (`values[s]` is the series of unit s, `uncertainty[s]`
+    the standard uncertainty of its values, `bounds[s]` a bound at `confidence` its analysis
+    computed for its worst value) as the interpretation says, and bound every group.
 
-    `temporal`: one value per sensor over its series, the worst sensor decides (5.1.2a).
-    `ensemble`: one value per time index across sensors (equal lengths), the worst time
-    decides. `mixed`: all values pooled.
+    `temporal`: one group per unit over its series, the worst unit decides (5.1.2a).
+    `ensemble`: one group per observation index across the units (equal lengths), the worst
+    index decides. `mixed`: all values pooled.
     """
     _check_choice(interpretation, Interpretation, "statistical interpretation")
     series = [np.asarray(v, dtype=np.float64).ravel() for v in values]
     if not series or any(len(s) == 0 for s in series):
-        raise AnalysisError("every sensor needs at least one value")
+        raise AnalysisError("every unit needs at least one value")
+    sigmas = [
+        np.full(len(s), 0.0 if uncertainty is None else uncertainty[i])
+        for i, s in enumerate(series)
+    ]
+    owns = [
+        np.full(len(s), _or_nan(None if bounds is None else bounds[i]))
+        for i, s in enumerate(series)
+    ]
     if interpretation == "temporal":
-        groups = series
+        groups = list(zip(series, sigmas, owns, strict=True))
     elif interpretation == "ensemble":
         if len({len(s) for s in series}) > 1:
             raise AnalysisError(
-                "an ensemble interpretation needs the same time points for every sensor",
-                hint="give each sensor one value per common time point",
+                "an ensemble interpretation needs the same observations for every unit",
+                hint="give each unit one value per common observation",
             )
-        groups = list(np.column_stack(series))
+        groups = [
+            (np.column_stack(series)[i], np.column_stack(sigmas)[i], np.column_stack(owns)[i])
+            for i in range(len(series[0]))
+        ]
     else:
-        groups = [np.concatenate(series)]
-    bounds = tuple(
-        performance_value(g, performance_type, method=method, confidence=confidence) for g in groups
+        groups = [(np.concatenate(series), np.concatenate(sigmas), np.concatenate(owns))]
+    found = tuple(
+        performance_value(
+            data,
+            performance_type,
+            confidence=confidence,
+            uncertainty=sigma,
+            bounds=own,
+            method=method,
+            lower=lower,
+        )
+        for data, sigma, own in groups
     )
-    worst = int(np.argmax([b.value for b in bounds]))
-    value = bounds[worst].value
-    return Assessment(
-        value=value,
-        limit=limit,
-        compliant=value <= limit,
-        margin=limit - value,
-        performance_type=performance_type,
-        interpretation=interpretation,
-        worst_group=worst,
-        groups=bounds,
-    )
+    return Assessment(performance_type, interpretation, confidence, found, lower)
+
+
+def _or_nan(value: float | None) -> float:
+    return math.nan if value is None else float(value)
+
+
+def verdict(
+    value: float, bound: float | None, limit: float, *, lower: bool = False, settled: bool = True
+) -> Verdict:
+    """Non-compliant when the value does not meet the limit; compliant when its bound at the
+    confidence level meets it too (and the procedure says the test settles it); partially
+    compliant when the bound does not; not verified when there is no bound at the level."""
+    meets = value >= limit if lower else value <= limit
+    if not meets:
+        return "non-compliant"
+    if bound is None:
+        return "not-verified"
+    bound_meets = bound >= limit if lower else bound <= limit
+    return "compliant" if bound_meets and settled else "partially-compliant"

@@ -28,7 +28,7 @@ def expectations(path: Path) -> dict[int, set[str]]:
     return found
 
 
-@pytest.mark.parametrize("name", ["broken.yaml", "broken-schema.yaml"])
+@pytest.mark.parametrize("name", ["broken.yaml", "broken-schema.yaml", "broken-statistics.yaml"])
 def test_each_expected_finding_is_reported_at_its_line(name: str) -> None:
     path = CASES / name
     result = check_file(path)
@@ -50,7 +50,7 @@ def test_the_broken_specs_cover_every_finding_code() -> None:
     codes = set().union(
         *(
             set().union(*expectations(CASES / n).values())
-            for n in ("broken.yaml", "broken-schema.yaml")
+            for n in ("broken.yaml", "broken-schema.yaml", "broken-statistics.yaml")
         )
     )
     assert codes == set(FINDING_CODES)

@@ -7,13 +7,9 @@ from ecssgyro.verify.procedures import _article
 
 
 def test_statistics_note_in_words() -> None:
-    assert _statistics_note("max", "ensemble", "sample maximum") == "largest value over the units"
-    assert _statistics_note("peak-to-peak", "temporal", "sample peak to peak") == (
-        "peak to peak over time"
-    )
-    assert _statistics_note("95%", "mixed", "distribution-free (order statistic)") == (
-        "95% bound over units and time, distribution-free (order statistic)"
-    )
+    assert _statistics_note("max", "ensemble") == "largest value over the units"
+    assert _statistics_note("peak-to-peak", "temporal") == "peak to peak over time"
+    assert _statistics_note("95%", "mixed") == "95% bound over units and time"
 
 
 def test_articles_and_titles_inside_sentences() -> None:
