@@ -391,7 +391,7 @@ def _evaluate(
     try:
         assessment = assess(series, kind, interpretation, **spread)
     except AnalysisError as error:
-        notes.append(f"{error}; the largest value decides")
+        notes.append(f"{error}; the {'smallest' if lower else 'largest'} value decides")
         assessment = assess(series, "max", "temporal", **spread)
         kind, interpretation = "max", "temporal"
     if not lower:
@@ -502,10 +502,20 @@ def _verdict_result(
     limit_text = f"{'at least ' if lower else ''}{limit_text}"
     who = f"worst unit {worst_unit}: " if worst_unit else ""
     statistics = None
-    if bounded is None or confidence is None:
+    if bounded is None:
         relation = "does not meet" if verdict == "non-compliant" else "meets"
         justification = f"{who}{measured.text} {relation} {limit_text}"
+        level = confidence or confidence_of(context.spec, requirement)
+        if level is not None:
+            statistics = VerdictStatistics(
+                confidence_level=level.level,
+                level_source=level.source,
+                bound=measured,
+                method="declared value, taken as stated (no uncertainty declared)",
+                samples=1,
+            )
     else:
+        assert confidence is not None
         shown = (
             None if bound is None else _measured(bound, None, requirement, dimensionless, ratio_of)
         )

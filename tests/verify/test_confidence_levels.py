@@ -106,3 +106,21 @@ def test_a_level_still_to_be_specified_leaves_the_verdict_open(
     assert results.requirement("OPEN").verdict == "to-be-specified"
     assert "confidence_level" in results.requirement("OPEN").justification
     assert results.requirement("OWN").verdict == "compliant"
+
+
+def test_a_declared_value_is_taken_as_stated_and_says_so(campaign: Path, tmp_path: Path) -> None:
+    declared = campaign.with_name("campaign-declared.yaml")
+    declared.write_text(
+        campaign.read_text(encoding="utf-8").replace(
+            "evidence: []\n",
+            "evidence:\n  - {requirement: DOC, method: analysis, document: AN-7, issue: '1',"
+            " value: 0.004 deg/sqrt(h), responsible: supplier}\n",
+        ),
+        encoding="utf-8",
+    )
+    spec = "requirements:\n  - {id: DOC, metric: noise.arw, limit: 0.005 deg/sqrt(h),"
+    spec += " verification: [analysis], confidence_level: 99.7 %}\n"
+    found = run(tmp_path, spec, declared).requirement("DOC")
+    assert found.verdict == "compliant"
+    assert found.statistics is not None and found.statistics.confidence_level == 0.997
+    assert found.statistics.method.startswith("declared value, taken as stated")

@@ -22,9 +22,9 @@ from ecssgyro.verify.statistics import (
     verdict,
 )
 
-#: One-sided normal tolerance factors k(n, p, gamma), as the tables print them (three
-#: decimals): ISO 16269-6 Table C / NIST/SEMATECH e-Handbook 7.2.6.3 (Odeh and Owen), and the
-#: values DESIGN.md checked (n = 3, 4, 2 rows).
+#: One-sided normal tolerance factors k(n, p, gamma) as the published tables of the exact
+#: factors print them (Odeh and Owen; ISO 16269-6; the method of NIST/SEMATECH e-Handbook
+#: 7.2.6.3), and the values DESIGN.md checked (the n = 3, 4, 2 rows).
 PUBLISHED_K = [
     (5, 0.90, 0.95, 3.407),
     (5, 0.95, 0.95, 4.203),
