@@ -218,7 +218,6 @@ class Bound:
     method: str
     """How the bound was formed, in words."""
     samples: int
-    confidence: float
     assumption: str = ""
     """What the bound assumes, in words ('' when nothing beyond independent values)."""
     reason: str = ""
@@ -282,7 +281,6 @@ def performance_value(
             if widened
             else "peak to peak (no measurement uncertainty given: the bound is the value)",
             n,
-            confidence,
             "Gaussian measurement errors" if widened else "",
         )
     if performance_type == "1-sigma":
@@ -293,7 +291,6 @@ def performance_value(
                 performance_type,
                 "sample standard deviation",
                 n,
-                confidence,
                 reason="one value shows no spread",
             )
         s = float(np.std(data, ddof=1))
@@ -305,7 +302,6 @@ def performance_value(
             f"sample standard deviation x {factor:.3g} (chi-square upper bound, {n - 1} "
             "degrees of freedom)",
             n,
-            confidence,
             "normally distributed values",
         )
     return _quantile(data, COVERAGE[performance_type], performance_type, confidence, method)
@@ -334,7 +330,6 @@ def _largest(data: FloatArray, sigma: FloatArray, own: FloatArray, confidence: f
         "max",
         how,
         len(data),
-        confidence,
         assumption,
     )
 
@@ -354,7 +349,6 @@ def _smallest(
         if widened
         else "smallest value (no measurement uncertainty given: the bound is the value)",
         len(data),
-        confidence,
         "Gaussian measurement errors" if np.any(sigma > 0) and not np.all(computed) else "",
     )
 
@@ -375,7 +369,6 @@ def _quantile(data: FloatArray, p: float, kind: str, confidence: float, method: 
             f"distribution-free: magnitude {rank} of {n} in increasing order bounds the "
             f"{percent(p)} quantile with {percent(reached)} confidence",
             n,
-            confidence,
         )
     short = (
         f"{n} values cannot bound the {percent(p)} quantile distribution-free at "
@@ -390,7 +383,6 @@ def _quantile(data: FloatArray, p: float, kind: str, confidence: float, method: 
             kind,
             "normal tolerance bound",
             n,
-            confidence,
             reason=f"{short}, and one value shows no spread for a normal bound",
         )
     tail = 0.5 * (1.0 + p)
@@ -403,7 +395,6 @@ def _quantile(data: FloatArray, p: float, kind: str, confidence: float, method: 
         f"normal tolerance bound |mean| + k s, k({n}, {percent(tail)}, "
         f"{percent(confidence)}) = {k:.4g}",
         n,
-        confidence,
         f"normally distributed values (a distribution-free bound needs {needed})",
         short if method == "auto" else "normal bound requested",
     )
@@ -441,11 +432,6 @@ class Assessment:
         """The worst value of all groups."""
         values = [g.value for g in self.groups]
         return min(values) if self.lower else max(values)
-
-    @property
-    def bound(self) -> float | None:
-        """The worst bound of all groups; None when some group has none."""
-        return self.groups[self.worst_group].bound
 
     def decide(
         self, limit: float, *, offset: float = 0.0, settled: bool = True
