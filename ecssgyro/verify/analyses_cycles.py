@@ -5,7 +5,8 @@ A switch-on record holds one or more power cycles; the campaign dates them (its 
 (or the record start) to the next switch-off (or the record end). Per cycle this gives
 the start-up duration and rate error (5.4.7, 4.3), the warm-up duration and integrated
 drift (5.4.8, 4.4), and the stabilised bias and scale factor after warm-up, the inputs of
-the switch-on repeatabilities (5.4.2.3.2d, 5.4.4.3j). Pure function of (record, parameters).
+the switch-on repeatabilities (5.4.2.3.2d, 5.4.4.3j): the bias both just after the warm-up
+and just before the switch-off. Pure function of (record, parameters).
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ def cycle_parameters(
     return tuple(parameters)
 
 
-def _cycles(task: RecordTask, end_of_record: float) -> list[tuple[float, float, bool]]:
+def cycle_spans(task: RecordTask, end_of_record: float) -> list[tuple[float, float, bool]]:
     """(start, end, starts at a switch-on) of every cycle of the record."""
     values = dict(task.parameters)
     ons = [values[f"on{i}"] for i in range(int(values["ons"]))]
@@ -82,7 +83,7 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
         except EcssGyroError:
             runs = []
     cycles = []
-    for start, end, switch_on in _cycles(task, float(t[-1]) + period):
+    for start, end, switch_on in cycle_spans(task, float(t[-1]) + period):
         inside = (t >= start) & (t < end)
         entry: dict[str, Any] = {"start": start, "end": end, "switch_on": switch_on}
         after = np.flatnonzero(inside & valid)
@@ -136,14 +137,20 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
                 }
             except EcssGyroError as error:
                 entry["warm_up_bias_problem"] = str(error)
-        stabilised = inside & valid & (t >= start + settle) & (applied == 0.0)
-        chosen = np.flatnonzero(stabilised)
-        if window > 0:
-            chosen = chosen[-max(1, round(window / period)) :]
-        if len(chosen) >= 16:
+        # the stabilised bias twice (5.4.2.3.2d): the first window of T once the warm-up is
+        # over (the estimate after a switch-on) and the last one before the switch-off (the
+        # estimate before it); without T, both are the whole stabilised stretch
+        stabilised = np.flatnonzero(inside & valid & (t >= start + settle) & (applied == 0.0))
+        per_window = max(1, round(window / period)) if window > 0 else len(stabilised)
+        for key, chosen in (
+            ("bias", stabilised[-per_window:]),
+            ("bias_after_on", stabilised[:per_window]),
+        ):
+            if len(chosen) < 16:
+                continue
             try:
                 bias = estimate_bias(tags[chosen], rate[chosen], earth_rate=earth)
-                entry["bias"] = {"estimate": bias.estimate, "uncertainty": bias.uncertainty}
+                entry[key] = {"estimate": bias.estimate, "uncertainty": bias.uncertainty}
             except EcssGyroError as error:
                 entry["bias_problem"] = str(error)
         mine = [

@@ -10,15 +10,15 @@ stabilised estimates of a cycle are taken after the spec's warm-up duration.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from itertools import pairwise
 from typing import Any
-
-import numpy as np
 
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import Quantity
 from ecssgyro.verify.analyses import RecordTask
-from ecssgyro.verify.analyses_cycles import cycle_parameters
+from ecssgyro.verify.analyses_cycles import cycle_parameters, cycle_spans
 from ecssgyro.verify.judging import Judgement, add_value, timed_events
 from ecssgyro.verify.procedures import (
     BiasOverT,
@@ -242,18 +242,75 @@ def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
     return note
 
 
-class SwitchOnRepeatability(Procedure):
-    """Spread of the stabilised estimates from one switch-on to the next (5.4.2.3.2d, 5.4.4.3j).
+@dataclass(frozen=True)
+class SwitchOff:
+    """One switch-off followed by a switch-on: the pair of cycles the repeatability compares."""
 
-    Each axis's estimates are centred on that axis's mean, so pooling the axes of a unit
-    compares like with like; a peak-to-peak over the pooled deviations is conservative.
+    before: int
+    """Index of the cycle that ends at the switch-off."""
+    on_time: float
+    """How long that cycle was on, s (from the record start when it began switched on)."""
+    off_time: float
+    """From the switch-off to the next switch-on, s."""
+
+
+def switch_offs(cycles: list[tuple[float, float, bool]]) -> list[SwitchOff]:
+    """The switch-offs of a record's cycles (start, end, starts at a switch-on), each one
+    followed by the next cycle's switch-on."""
+    found = []
+    for index, ((start, end, _), (following, _, switched_on)) in enumerate(
+        pairwise(cycles)
+    ):
+        if switched_on and following > end:
+            found.append(SwitchOff(index, end - start, following - end))
+    return found
+
+
+def _durations_text(offs: list[SwitchOff]) -> str:
+    on = sorted({round(o.on_time) for o in offs})
+    off = sorted({round(o.off_time) for o in offs})
+    return (
+        f"on {', '.join(f'{v:g}' for v in on)} s and off {', '.join(f'{v:g}' for v in off)} s"
+    )
+
+
+#: A cycle matches the asked on or off duration from this fraction of it on (a table's or a
+#: power supply's timing is not exact to the second).
+_DURATION_TOLERANCE = 0.01
+
+
+class SwitchOnRepeatability(Procedure):
+    """Change of the stabilised estimate from before a switch-off to after the next switch-on
+    (5.4.2.3.2d, 5.4.4.3j): the bias of the last window of T before the switch-off against
+    that of the first window of T after the warm-up; the scale factor of the two cycles.
+
+    Only switch-offs whose on and off durations reach the requirement's are compared; the
+    note says what the records held when they differ.
     """
 
     clause = "5.4.2.3.2d"
-    kernel = "stabilised estimate per switch-on cycle, after the warm-up"
+    kernel = "stabilised estimate before each switch-off and after the next switch-on"
 
     def __init__(self, kind: str):
         self.kind = kind  # "bias" or "scale_factor"
+
+    def _asked(self, requirement: Requirement) -> tuple[float, float]:
+        on = getattr(requirement, "on_duration", None)
+        off = getattr(requirement, "off_duration", None)
+        return (
+            on.si if isinstance(on, Quantity) else 0.0,
+            off.si if isinstance(off, Quantity) else 0.0,
+        )
+
+    def _asked_text(self, requirement: Requirement) -> str:
+        on = getattr(requirement, "on_duration", None)
+        off = getattr(requirement, "off_duration", None)
+        return f"on {on or 'not given'} and off {off or 'not given'}"
+
+    def _matches(self, requirement: Requirement, off: SwitchOff) -> bool:
+        on_asked, off_asked = self._asked(requirement)
+        keep = 1.0 - _DURATION_TOLERANCE
+        return off.on_time >= keep * on_asked and off.off_time >= keep * off_asked
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         settle_limit = _limit_of(context, "warm-up.duration")
@@ -262,60 +319,91 @@ class SwitchOnRepeatability(Procedure):
         window = observation.si if isinstance(observation, Quantity) else 0.0
         plans = plan_cycles(
             context,
-            minimum_switch_ons=2 if self.kind == "bias" else 1,
+            minimum_switch_ons=1,
             window=window,
             settle=settle,
             scale_factor=self.kind == "scale_factor",
-            what="the repeatability compares estimates from two switch-ons at least",
+            what="the repeatability compares the estimates before a switch-off and after the "
+            "next switch-on",
         )
-        off = getattr(requirement, "off_duration", None)
-        if isinstance(off, Quantity):
-            longest = 0.0
-            for record, _ in plans:
-                ons, offs, _, _ = _switch_ons(record)
-                gaps = [min((t for t in ons if t > o), default=math.inf) - o for o in offs]
-                longest = max([longest, *[g for g in gaps if math.isfinite(g)]])
-            if longest < off.si:
-                raise NotVerifiable(
-                    f"the records switch the unit off for {longest:g} s at most, shorter than "
-                    f"the {off} off duration the requirement asks (5.4.2.3.2d.2)"
-                )
+        offs = [
+            o
+            for _, task in plans
+            for o in switch_offs(cycle_spans(task, math.inf))  # the events alone date them
+        ]
+        if not offs:
+            raise NotVerifiable(
+                "no record switches the unit off and on again: the repeatability compares the "
+                "estimate before a switch-off with the one after the next switch-on (5.4.2.3.2d)"
+            )
+        if not any(self._matches(requirement, o) for o in offs):
+            raise NotVerifiable(
+                f"the records' switch-off cycles are {_durations_text(offs)}, shorter than the "
+                f"{self._asked_text(requirement)} the requirement asks (5.4.2.3.2d.2): repeat "
+                "the cycles with those durations"
+            )
         return plans
 
+    def _estimate(self, cycle: dict[str, Any], key: str) -> tuple[float, float] | None:
+        found = cycle.get(key)
+        if found is None:
+            return None
+        value = found["estimate"] if self.kind == "bias" else found["error"]
+        return float(value), float(found["uncertainty"])
+
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        estimates: dict[tuple[str, str], list[tuple[float, float]]] = {}
-        files: dict[str, list[str]] = {}
-        for record, cycle in _cycles_of(outcomes):
-            found = cycle.get(self.kind)
-            if found is None:
-                continue
-            value = found["estimate"] if self.kind == "bias" else found["error"]
-            estimates.setdefault((record.unit, record.axis), []).append(
-                (value, found["uncertainty"])
-            )
-            files.setdefault(record.unit, []).append(record.file)
-        judgement = Judgement({}, kernel=self.kernel, records=files)
+        after_key = "bias_after_on" if self.kind == "bias" else self.kind
+        judgement = Judgement({}, kernel=self.kernel)
         plot: dict[str, Any] = {"kind": "switch-on", "series": []}
-        for (unit, axis), pairs in sorted(estimates.items()):
-            if len(pairs) < 2:
-                continue
-            values = np.array([v for v, _ in pairs])
-            sigmas = np.array([s for _, s in pairs])
-            for deviation, sigma in zip(values - values.mean(), sigmas, strict=True):
-                add_value(judgement, unit, float(deviation), float(sigma))
-            plot["series"].append({"unit": unit, "axis": axis, "estimates": values.tolist()})
+        compared: list[SwitchOff] = []
+        skipped: list[SwitchOff] = []
+        for record, values in _usable(outcomes):
+            cycles = values["cycles"]
+            spans = [(c["start"], c["end"], c["switch_on"]) for c in cycles]
+            changes = []
+            for off in switch_offs(spans):
+                if not self._matches(requirement, off):
+                    skipped.append(off)
+                    continue
+                before = self._estimate(cycles[off.before], self.kind)
+                after = self._estimate(cycles[off.before + 1], after_key)
+                if before is None or after is None:
+                    continue
+                change = after[0] - before[0]
+                add_value(judgement, record.unit, change, math.hypot(before[1], after[1]))
+                changes.append(change)
+                compared.append(off)
+            if changes:
+                judgement.records.setdefault(record.unit, []).append(record.file)
+                plot["series"].append(
+                    {"unit": record.unit, "axis": record.axis, "changes": changes}
+                )
         if not judgement.per_unit:
             what = "bias" if self.kind == "bias" else "scale factor (runs at opposite rates)"
             raise NotVerifiable(
-                f"no unit axis has a stabilised {what} estimate after two switch-ons: the "
-                "cycles are too short after the warm-up, or hold no such runs (5.4.2.3.2d)"
+                f"no switch-off has a stabilised {what} estimate before it and after the next "
+                "switch-on: the cycles are too short after the warm-up, or hold no such runs "
+                "(5.4.2.3.2d)"
             )
         judgement.plot = plot
         settle = dict(outcomes[0][1].task.parameters)["settle"]
-        judgement.note = (
-            f"deviation of each switch-on's estimate from the axis mean, {settle:g} s after "
-            "switch-on" + ("" if settle else " (the spec gives no warm-up duration to skip)")
+        what = (
+            "bias of the last window before each switch-off against the first window after "
+            "the next switch-on's warm-up"
+            if self.kind == "bias"
+            else "scale factor of the cycle before each switch-off against that of the next"
         )
+        judgement.note = (
+            f"change of the {what} ({settle:g} s after switch-on"
+            + ("" if settle else ", the spec gives no warm-up duration to skip")
+            + f"), {len(compared)} switch-off(s) of {_durations_text(compared)}"
+            + f" (asked: {self._asked_text(requirement)})"
+        )
+        if skipped:
+            judgement.note += (
+                f"; {len(skipped)} switch-off(s) of {_durations_text(skipped)} are shorter "
+                "than asked and left out"
+            )
         return judgement
 
 

@@ -97,25 +97,24 @@ def test_start_up_lasts_the_model_s_start_up_time(results: Results) -> None:
     assert error.measured.si * 3 == pytest.approx(1.0, abs=4 * 3 * error.measured.uncertainty_si)
 
 
-def test_bias_switch_on_deviations_are_the_drawn_ones(results: Results, campaign: Path) -> None:
+def test_bias_switch_on_changes_are_the_drawn_ones(results: Results, campaign: Path) -> None:
+    """The FMM draws one bias per switch-on: each change across a switch-off is the
+    difference of two consecutive draws (5.4.2.3.2d)."""
     found = results.requirement("BREP")
     assert found.verdict == "compliant"
     plot = found.plot
     assert plot is not None
     for series, (bias, _) in zip(plot["series"], _draws(campaign), strict=True):
-        measured = np.array(series["estimates"])
-        assert len(measured) == 3
-        deviation = measured - measured.mean()
-        # noise of ~300 s of static data: about 0.01 deg/h; draws of 0.05 deg/h
-        assert deviation == pytest.approx(bias - bias.mean(), abs=0.025 * DEG_PER_H)
+        # noise of ~300 s of static data: about 0.01 deg/h on each estimate; draws of 0.05
+        assert series["changes"] == pytest.approx(np.diff(bias), abs=0.025 * DEG_PER_H)
     assert found.measured is not None
     assert found.measured.si == pytest.approx(
-        max(float(np.max(np.abs(b - b.mean()))) for b, _ in _draws(campaign)),
+        max(float(np.max(np.abs(np.diff(b)))) for b, _ in _draws(campaign)),
         abs=0.025 * DEG_PER_H,
     )
 
 
-def test_scale_factor_switch_on_deviations_are_the_drawn_ones(
+def test_scale_factor_switch_on_changes_are_the_drawn_ones(
     results: Results, campaign: Path
 ) -> None:
     found = results.requirement("SREP")
@@ -124,9 +123,8 @@ def test_scale_factor_switch_on_deviations_are_the_drawn_ones(
     assert [s["axis"] for s in found.plot["series"]] == ["Z"]  # the one along the table
     for series in found.plot["series"]:
         sf = _draws(campaign)[2][1]
-        measured = np.array(series["estimates"])
         # kernel and FMM both follow 5.4.1 (SF x measurement = rate, SF = 1 + eps)
-        assert measured - measured.mean() == pytest.approx(sf - sf.mean(), abs=3e-6)
+        assert series["changes"] == pytest.approx(np.diff(sf), abs=4e-6)
 
 
 def test_warm_up_ends_when_the_transient_is_within_the_bias_limit(
@@ -182,7 +180,7 @@ def test_off_shorter_than_asked_and_missing_records_are_not_verified(
 ) -> None:
     long_off = results.requirement("BREP-LONG-OFF")
     assert long_off.verdict == "not-verified"
-    assert "shorter than the 1 h off duration" in long_off.justification
+    assert "cycles are on 590 s and off 10 s, shorter than the on 590 s and off 1 h" in long_off.justification
     static = simulate(
         tmp_path, {"static": "role: static\nsegments:\n  - {kind: static, duration: 60 s}\n"}
     )
