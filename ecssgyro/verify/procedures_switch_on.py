@@ -258,9 +258,7 @@ def switch_offs(cycles: list[tuple[float, float, bool]]) -> list[SwitchOff]:
     """The switch-offs of a record's cycles (start, end, starts at a switch-on), each one
     followed by the next cycle's switch-on."""
     found = []
-    for index, ((start, end, _), (following, _, switched_on)) in enumerate(
-        pairwise(cycles)
-    ):
+    for index, ((start, end, _), (following, _, switched_on)) in enumerate(pairwise(cycles)):
         if switched_on and following > end:
             found.append(SwitchOff(index, end - start, following - end))
     return found
@@ -269,9 +267,7 @@ def switch_offs(cycles: list[tuple[float, float, bool]]) -> list[SwitchOff]:
 def _durations_text(offs: list[SwitchOff]) -> str:
     on = sorted({round(o.on_time) for o in offs})
     off = sorted({round(o.off_time) for o in offs})
-    return (
-        f"on {', '.join(f'{v:g}' for v in on)} s and off {', '.join(f'{v:g}' for v in off)} s"
-    )
+    return f"on {', '.join(f'{v:g}' for v in on)} s and off {', '.join(f'{v:g}' for v in off)} s"
 
 
 #: A cycle matches the asked on or off duration from this fraction of it on (a table's or a

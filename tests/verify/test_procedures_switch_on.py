@@ -180,7 +180,10 @@ def test_off_shorter_than_asked_and_missing_records_are_not_verified(
 ) -> None:
     long_off = results.requirement("BREP-LONG-OFF")
     assert long_off.verdict == "not-verified"
-    assert "cycles are on 590 s and off 10 s, shorter than the on 590 s and off 1 h" in long_off.justification
+    assert (
+        "cycles are on 590 s and off 10 s, shorter than the on 590 s and off 1 h"
+        in long_off.justification
+    )
     static = simulate(
         tmp_path, {"static": "role: static\nsegments:\n  - {kind: static, duration: 60 s}\n"}
     )

@@ -3,8 +3,6 @@ is the change from the estimate before each switch-off to the one after the next
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -83,7 +81,7 @@ def test_the_value_is_the_largest_change_across_a_switch_off(results: Results) -
     assert found.measured.si == pytest.approx(largest * DEG_PER_H, abs=2e-3 * DEG_PER_H)
     assert "2 switch-off(s) of on 600 s and off 100 s" in found.justification
     # the old reading, each cycle's estimate less the mean of the three, is far smaller
-    last_windows = [_bias_at(c, (OFF + [END])[c] - ON[c] - T / 2) for c in range(3)]
+    last_windows = [_bias_at(c, ([*OFF, END])[c] - ON[c] - T / 2) for c in range(3)]
     deviations = np.abs(np.array(last_windows) - np.mean(last_windows))
     assert max(map(abs, changes)) > 1.5 * deviations.max()
 
