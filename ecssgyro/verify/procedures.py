@@ -271,9 +271,8 @@ class BiasOverT(Procedure):
     clause = "5.4.2.3.1"
     kernel = "bias.bias_per_window"
 
-    def __init__(self, compensated: bool | None, stability: bool = False):
+    def __init__(self, compensated: bool | None):
         self.compensated = compensated
-        self.stability = stability
 
     def _window(self, requirement: Requirement) -> float:
         observation = getattr(requirement, "observation_time", None)
@@ -286,39 +285,19 @@ class BiasOverT(Procedure):
         if not records:
             which = {True: "compensated", False: "uncompensated", None: "any"}[self.compensated]
             raise NotVerifiable(f"no static record with {which} output in the campaign")
-        window = self._window(requirement)
-        if self.stability:
-            period = getattr(requirement, "period", None)
-            covered = max((r.segments[0].duration.si for r in records if r.segments), default=0.0)
-            if isinstance(period, Quantity) and covered < period.si:
-                raise NotVerifiable(
-                    f"the static records last {covered:g} s, shorter than the {period} over "
-                    "which the stability is asked (5.4.2.3.2f)"
-                )
-        return bias_tasks(records, context, window)
+        return bias_tasks(records, context, self._window(requirement))
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
         for record, values in _usable(outcomes):
             if not values["estimates"]:
                 continue
-            estimates = np.asarray(values["estimates"], dtype=np.float64)
-            if self.stability:
-                # stability of each axis: deviations from that record's own mean bias
-                estimates = estimates - estimates.mean()
-            for estimate in estimates:
+            for estimate in values["estimates"]:
                 _collect(judgement, record, float(estimate))
             judgement.uncertainty[record.unit] = max(values["uncertainties"])
             judgement.parameters = {"T_s": values["window"]}
         if not judgement.per_unit:
             raise NotVerifiable("every static record is shorter than the observation time T")
-        if self.stability:
-            # the performance type applies over each unit's time series (5.4.2.3.2f), not
-            # across the units at one window (one unit would give a peak to peak of 0)
-            judgement.interpretation = "temporal"
-            judgement.note = (
-                "bias stability: deviations of the periodic estimates from each unit's mean"
-            )
         return judgement
 
 

@@ -103,6 +103,103 @@ def _span_text(seconds: float) -> str:
     return f"{seconds / 86400:.3g} day" if seconds >= 86400 else f"{seconds:.4g} s"
 
 
+# --- bias stability (5.4.2.2.4b, 5.4.2.3.2f) ---------------------------------------------
+
+
+def periodic_series(records: list[CampaignRecord]) -> list[list[CampaignRecord]]:
+    """The records whose estimates form one series over time, per unit axis and output: the
+    dated records together (they can be placed against each other, days apart), each undated
+    record on its own."""
+    series: list[list[CampaignRecord]] = []
+    for group in _by_output(records).values():
+        dated = [r for r in group if r.conditions.elapsed is not None]
+        if dated:
+            series.append(dated)
+        series.extend([r] for r in group if r.conditions.elapsed is None)
+    return series
+
+
+class BiasStability(Procedure):
+    """Periodic bias estimates over the whole period, across records and days (5.4.2.3.2f).
+
+    The bias is estimated over every window of T of the stabilised static records; the
+    estimates of one unit axis, over all its dated records, are centred on their common
+    mean, so a drift from one record to the next stays in the values and the engine applies
+    the performance type to them as to any series over time.
+    """
+
+    clause = "5.4.2.3.2f"
+    kernel = "bias.bias_per_window over every stabilised static record of the period"
+
+    def __init__(self) -> None:
+        self.series: list[list[CampaignRecord]] = []
+        """The records of each series over time, chosen by `plan`."""
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        records = [r for r in context.records("static") if r.conditions.start == "measurement"]
+        if not records:
+            raise NotVerifiable(
+                "no static record started in measurement mode (a stabilised unit) to estimate "
+                "the bias periodically from (5.4.2.3.2f)"
+            )
+        period = _period(requirement)
+        series = periodic_series(records)
+        spans = [covered_span(s) for s in series]
+        if max(spans) < period:
+            dated = all(r.conditions.elapsed is not None for r in records)
+            raise NotVerifiable(
+                f"the static records span {_span_text(max(spans))}, less than the "
+                f"{_span_text(period)} period of the stability"
+                + (
+                    ""
+                    if dated
+                    else "; date the records repeated over the period in the campaign "
+                    "(records[].conditions.elapsed)"
+                )
+                + " (5.4.2.3.2f)"
+            )
+        chosen = [r for s, span in zip(series, spans, strict=True) if span >= period for r in s]
+        self.series = [s for s, span in zip(series, spans, strict=True) if span >= period]
+        return bias_tasks(chosen, context, BiasOverT(None)._window(requirement))
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        found = {record.file: values for record, values in _usable(outcomes)}
+        judgement = Judgement({}, kernel=self.kernel, interpretation="temporal")
+        counts, spans, window = [], [], 0.0
+        for series in self.series:
+            estimates: list[float] = []
+            sigmas: list[float] = []
+            for record in series:
+                values = found.get(record.file)
+                if values is None or not values["estimates"]:
+                    continue
+                estimates.extend(values["estimates"])
+                sigmas.extend(values["uncertainties"])
+                window = values["window"]
+                judgement.records.setdefault(record.unit, []).append(record.file)
+            if len(estimates) < 2:
+                continue
+            mean = float(np.mean(estimates))
+            for estimate, sigma in zip(estimates, sigmas, strict=True):
+                add_value(judgement, series[0].unit, float(estimate) - mean, float(sigma))
+            counts.append(len(estimates))
+            spans.append(covered_span(series))
+        if not judgement.per_unit:
+            raise NotVerifiable(
+                "no unit axis has two bias estimates over the period: the static records are "
+                "shorter than two observation times T (5.4.2.3.2f)"
+            )
+        judgement.parameters = {"T_s": window, "period_s": _period(requirement)}
+        # the performance type applies over each unit's time series (5.4.2.3.2f), not
+        # across the units at one window (one unit would give a peak to peak of 0)
+        judgement.note = (
+            f"departures of the bias over each window of T = {window:g} s from the mean of "
+            f"all of one axis's estimates, {min(counts)} to {max(counts)} estimates per axis "
+            f"over {_span_text(min(spans))} to {_span_text(max(spans))}"
+        )
+        return judgement
+
+
 # --- scale factor stability (5.4.4.2.4a, 5.4.4.3l) ---------------------------------------
 
 
@@ -507,6 +604,7 @@ class BiasMaxOverLife(Procedure):
 
 
 STABILITY_PROCEDURES: dict[str, Any] = {
+    "bias.stability": BiasStability,
     "scale-factor.stability": ScaleFactorStability,
     "misalignment.stability.absolute": lambda: AlignmentStability(relative=False),
     "misalignment.stability.relative": lambda: AlignmentStability(relative=True),

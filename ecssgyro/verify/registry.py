@@ -35,7 +35,6 @@ PROCEDURES: dict[str, Callable[[], Procedure]] = {
     "noise.adev-template": AdevTemplate,
     "bias.compensated": lambda: BiasOverT(True),
     "bias.uncompensated": lambda: BiasOverT(False),
-    "bias.stability": lambda: BiasOverT(None, stability=True),
     "bias.repeatability.mechanical": lambda: BiasRepeatabilityEnvironment("mechanical"),
     "bias.repeatability.thermal-vacuum": lambda: BiasRepeatabilityEnvironment("thermal-vacuum"),
     "bias.repeatability.irradiation": lambda: BiasRepeatabilityEnvironment("irradiation"),
