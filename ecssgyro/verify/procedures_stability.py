@@ -32,7 +32,6 @@ from typing import Any
 
 import numpy as np
 
-from ecssgyro.analysis.common import regress_sensitivity
 from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.errors import EcssGyroError
@@ -59,7 +58,13 @@ from ecssgyro.verify.procedures_alignment import (
     relative_errors,
 )
 from ecssgyro.verify.procedures_envelope import ENVELOPE_PROCEDURES
-from ecssgyro.verify.procedures_thermal import _range_width
+from ecssgyro.verify.procedures_thermal import (
+    coverage_note,
+    levels_in_range,
+    scalar_change,
+    short_of_range,
+    temperature_range,
+)
 
 
 def _period(requirement: Requirement) -> float:
@@ -443,7 +448,7 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
         return " at constant temperature"
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        _range_width(requirement)
+        temperature_range(requirement)
         plan = super().plan(requirement, context)
         levels = {(r.unit, r.axis, r.conditions.temperature.si) for r, _ in plan}
         per_axis: dict[tuple[str, str], int] = {}
@@ -466,76 +471,66 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
         return {key: float(np.mean(v)) for key, v in found.items()}
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        width = _range_width(requirement)
+        band = temperature_range(requirement)
         levels, files = self.by_level(outcomes)
         temperatures = self._temperatures(outcomes)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        spans = []
-        try:
-            if self.relative:
-                for (unit, a, b), found in sorted(self.relative_by_level(levels).items()):
-                    if len(found) < 2:
-                        continue
-                    temps = [
-                        float(np.mean([temperatures[(unit, a, lv)], temperatures[(unit, b, lv)]]))
-                        for lv in found
-                    ]
-                    fit = regress_sensitivity(
-                        temps,
-                        [e for e, _ in found.values()],
-                        [s for _, s in found.values()],
-                        quantity="temperature",
-                        must_contain="the test must measure the alignment at two temperatures",
-                    )
-                    add_value(judgement, unit, fit.estimate * width, fit.uncertainty * width)
-                    spans.append(float(np.ptp(temps)))
-            else:
-                for (unit, axis), axis_levels in sorted(levels.items()):
-                    if len(axis_levels) < 2:
-                        continue
-                    temps = [temperatures[(unit, axis, lv)] for lv in axis_levels]
-                    slope, sigma = _vector_slope(temps, list(axis_levels.values()))
-                    add_value(judgement, unit, slope * width, sigma * width)
-                    spans.append(float(np.ptp(temps)))
-        except EcssGyroError as error:
-            raise NotVerifiable(str(error)) from None
+        short, spans = [], []
+        if self.relative:
+            for (unit, a, b), found in sorted(self.relative_by_level(levels).items()):
+                if len(found) < 2:
+                    continue
+                names = list(found)
+                temps = [
+                    float(np.mean([temperatures[(unit, a, lv)], temperatures[(unit, b, lv)]]))
+                    for lv in names
+                ]
+                inside = levels_in_range(temps, band, f"{unit} axes {a}-{b} are measured")
+                change, sigma = scalar_change(
+                    [found[names[i]][0] for i in inside], [found[names[i]][1] for i in inside]
+                )
+                add_value(judgement, unit, change, sigma)
+                used = [temps[i] for i in inside]
+                spans.append((min(used), max(used)))
+                if short_of_range(used, band):
+                    short.append(f"{unit} {a}-{b}")
+        else:
+            for (unit, axis), axis_levels in sorted(levels.items()):
+                if len(axis_levels) < 2:
+                    continue
+                names = list(axis_levels)
+                temps = [temperatures[(unit, axis, lv)] for lv in names]
+                inside = levels_in_range(temps, band, f"{unit} axis {axis} is measured")
+                chosen = [axis_levels[names[i]] for i in inside]
+                sigma = max(e.half_cone_uncertainty for e in chosen) * math.sqrt(2.0)
+                widest = max(
+                    _angle(first.axis, second.axis)
+                    for i, first in enumerate(chosen)
+                    for second in chosen[i + 1 :]
+                )
+                add_value(judgement, unit, widest, sigma)
+                used = [temps[i] for i in inside]
+                spans.append((min(used), max(used)))
+                if short_of_range(used, band):
+                    short.append(f"{unit} {axis}")
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no unit axis has alignment estimates at two temperature levels (5.4.5.3e)"
             )
-        judgement.parameters = {"temperature_range_K": width}
+        judgement.parameters = {"temperature_range_K": band[1] - band[0]}
         judgement.note = (
-            "slope of each axis pair's angle error over temperature times the range width"
+            "largest change of each axis pair's angle error between two temperature levels "
+            "inside the range"
             if self.relative
-            else "slope of the misalignment vector over temperature times the range width"
+            else "largest angle between the axis estimated at two temperature levels inside "
+            "the range"
         )
-        if min(spans) < 0.5 * width:
+        if short:
             judgement.inconclusive = True
-            judgement.note += "; the levels span less than half the range: extrapolated"
+            judgement.note += coverage_note(short, spans, band)
         if not self.relative:
             judgement.performance_type = "max"
         return judgement
-
-
-def _vector_slope(temperatures: list[float], estimates: list[AxisEstimate]) -> tuple[float, float]:
-    """|d m / d T| (rad/K) with its 1-sigma: each component of m regressed on temperature."""
-    slopes, variances = [], []
-    for component in range(3):
-        fit = regress_sensitivity(
-            temperatures,
-            [float(e.vector[component]) for e in estimates],
-            [math.sqrt(max(float(e.covariance[component, component]), 1e-30)) for e in estimates],
-            quantity="temperature",
-            must_contain="the test must measure the alignment at two temperatures",
-        )
-        slopes.append(fit.estimate)
-        variances.append(fit.uncertainty**2)
-    slope = np.array(slopes)
-    norm = float(np.linalg.norm(slope))
-    if norm == 0.0:
-        return 0.0, math.sqrt(sum(variances))
-    direction = slope / norm
-    return norm, math.sqrt(float(np.sum(direction**2 * np.array(variances))))
 
 
 # --- maximum bias over life (5.4.2.2.4a) -------------------------------------------------

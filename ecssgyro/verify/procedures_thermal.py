@@ -3,13 +3,17 @@
 
 Thermal records are cut into plateaus and ramps by the slope of the gyro's own temperature
 measurement, in windows of 60 s: under 0.1 K/min is a plateau (its first 120 s dropped, so
-that the unit is stabilised inside), over 0.3 K/min a ramp. The bias of each plateau,
-regressed on its mean temperature, gives the thermal sensitivity; the requirement's value
-is that slope across the required temperature range (signed, so that the engine applies
-the performance type to the ensemble of axes and units). The bias of each ramp, with the
+that the unit is stabilised inside), over 0.3 K/min a ramp. The bias of each plateau at its
+mean temperature gives the thermal variation; its slope over temperature is drawn in the
+report. The bias of each ramp, with the
 plateau slope removed, regressed on the ramp's temperature slope, gives the gradient
 sensitivity, from rising and falling ramps both. Motion-table runs on several plateaus give
-one scale factor per temperature and their slope.
+one scale factor per temperature.
+
+A variation over a temperature range (5.4.2.2.5a, 5.4.4.2.5a, 5.4.5.2.5) is the largest
+change between two levels measured inside the range, not a slope times the range width: a
+curve that rises and falls back over the range has a small slope and a large change. Levels
+that stop short of the range's ends leave the change beyond them unmeasured, and say so.
 """
 
 from __future__ import annotations
@@ -21,7 +25,6 @@ import numpy as np
 
 from ecssgyro.analysis.common import regress_sensitivity
 from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
-from ecssgyro.analysis.scale_factor import thermal_sensitivity as sf_thermal_sensitivity
 from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import Range
@@ -49,11 +52,62 @@ _PARAMETERS = (
 _SAME_PLATEAU = 2.0
 
 
-def _range_width(requirement: Requirement) -> float:
+def temperature_range(requirement: Requirement) -> tuple[float, float]:
+    """(lowest, highest) temperature of the requirement's range, K."""
     band = getattr(requirement, "temperature_range", None)
     if not isinstance(band, Range):
         raise NotVerifiable("the requirement gives no temperature range")
-    return abs(band.high.si - band.low.si)
+    low, high = sorted((band.low.si, band.high.si))
+    return low, high
+
+
+def levels_in_range(temperatures: list[float], band: tuple[float, float], what: str) -> list[int]:
+    """Indices of the levels measured inside the range (within the plateau tolerance)."""
+    low, high = band
+    inside = [
+        i for i, t in enumerate(temperatures) if low - _SAME_PLATEAU <= t <= high + _SAME_PLATEAU
+    ]
+    if len(inside) < 2:
+        raise NotVerifiable(
+            f"{what} at {len(inside)} temperature(s) inside the range {_celsius(low)} to "
+            f"{_celsius(high)}: the variation over the range needs two at least"
+        )
+    return inside
+
+
+def scalar_change(values: list[float], sigmas: list[float]) -> tuple[float, float]:
+    """Largest change between two levels (highest less lowest) and its 1-sigma."""
+    high, low = int(np.argmax(values)), int(np.argmin(values))
+    return values[high] - values[low], math.hypot(sigmas[high], sigmas[low])
+
+
+#: Levels that stop short of a range end by more than this fraction of the width leave the
+#: change beyond them unmeasured.
+_COVERAGE = 0.1
+
+
+def short_of_range(temperatures: list[float], band: tuple[float, float]) -> bool:
+    low, high = band
+    margin = _COVERAGE * (high - low)
+    return min(temperatures) > low + margin or max(temperatures) < high - margin
+
+
+def coverage_note(
+    short: list[str], spans: list[tuple[float, float]], band: tuple[float, float]
+) -> str:
+    """The words for levels that do not reach the ends of the range."""
+    low, high = band
+    tested_low = min(s[0] for s in spans)
+    tested_high = max(s[1] for s in spans)
+    return (
+        f"; the levels of {', '.join(short)} stop short of the range {_celsius(low)} to "
+        f"{_celsius(high)} (tested {_celsius(tested_low)} to {_celsius(tested_high)}): the "
+        "change beyond them is not measured"
+    )
+
+
+def _celsius(kelvin: float) -> str:
+    return f"{kelvin - 273.15:g} degC"
 
 
 class _Thermal(Procedure):
@@ -113,34 +167,38 @@ def _plateau_slope(plateaus: list[dict[str, float]]) -> tuple[float, float, floa
 
 
 class BiasThermalSensitivity(_Thermal):
-    """Bias change across the required temperature range, from plateaus (5.4.2.2.5a)."""
+    """Largest bias change between plateaus inside the required range (5.4.2.2.5a)."""
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        width = _range_width(requirement)
+        band = temperature_range(requirement)
         data, files = self._gather(outcomes, "plateaus")
         judgement = Judgement({}, kernel=self.kernel, records=files)
         plot: dict[str, Any] = {"kind": "thermal", "series": []}
-        narrow = []
+        short, spans = [], []
         for (unit, axis), plateaus in sorted(data.items()):
-            try:
-                slope, sigma, span = _plateau_slope(plateaus)
-            except EcssGyroError as error:
-                raise NotVerifiable(f"{unit} axis {axis}: {error}") from None
-            add_value(judgement, unit, slope * width, sigma * width)
+            temperatures = [p["temperature"] for p in plateaus]
+            inside = levels_in_range(temperatures, band, f"{unit} axis {axis} has plateaus")
+            change, sigma = scalar_change(
+                [plateaus[i]["bias"] for i in inside], [plateaus[i]["uncertainty"] for i in inside]
+            )
+            add_value(judgement, unit, change, sigma)
+            slope, _, _ = _plateau_slope(plateaus)
             plot["series"].append(
                 {"unit": unit, "axis": axis, "slope": slope, "plateaus": plateaus}
             )
-            if span < 0.5 * width:
-                narrow.append(f"{unit} {axis}")
+            used = [temperatures[i] for i in inside]
+            spans.append((min(used), max(used)))
+            if short_of_range(used, band):
+                short.append(f"{unit} {axis}")
         judgement.plot = plot
-        judgement.parameters = dict(_PARAMETERS) | {"temperature_range_K": width}
-        judgement.note = "plateau bias slope times the width of the required range"
-        if narrow:
+        judgement.parameters = dict(_PARAMETERS) | {"temperature_range_K": band[1] - band[0]}
+        judgement.note = (
+            "largest change of the plateau bias between two plateaus inside the range "
+            "(highest less lowest)"
+        )
+        if short:
             judgement.inconclusive = True
-            judgement.note += (
-                f"; the plateaus of {', '.join(narrow)} span less than half the range: "
-                "the slope is extrapolated"
-            )
+            judgement.note += coverage_note(short, spans, band)
         return judgement
 
 
@@ -188,20 +246,20 @@ class BiasGradientSensitivity(_Thermal):
 
 
 class ScaleFactorThermalSensitivity(_Thermal):
-    """Scale factor change across the required range, from runs on plateaus (5.4.4.2.5a)."""
+    """Largest scale factor change between plateaus inside the required range (5.4.4.2.5a)."""
 
     clause = "5.4.4.2.5a"
-    kernel = "scale_factor.fit_scale_factor per plateau, thermal_sensitivity"
+    kernel = "scale_factor.fit_scale_factor per plateau, largest change"
     scale_factor = True
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        width = _range_width(requirement)
+        band = temperature_range(requirement)
         data, files = self._gather(outcomes, "runs")
         judgement = Judgement({}, kernel=self.kernel, records=files)
+        short, spans = [], []
         for (unit, axis), runs in sorted(data.items()):
-            levels = _by_temperature(runs)
             fits, temperatures = [], []
-            for level in levels:
+            for level in _by_temperature(runs):
                 try:
                     fits.append(fit_scale_factor(level))
                 except EcssGyroError:
@@ -209,17 +267,26 @@ class ScaleFactorThermalSensitivity(_Thermal):
                 temperatures.append(float(np.mean([r.temperature for r in level])))
             if len(fits) < 2:
                 continue
-            try:
-                found = sf_thermal_sensitivity(temperatures, fits)
-            except EcssGyroError as error:
-                raise NotVerifiable(f"{unit} axis {axis}: {error}") from None
-            add_value(judgement, unit, found.estimate * width, found.uncertainty * width)
+            inside = levels_in_range(temperatures, band, f"{unit} axis {axis} has scale factors")
+            change, sigma = scalar_change(
+                [fits[i].error for i in inside], [fits[i].error_uncertainty for i in inside]
+            )
+            add_value(judgement, unit, change, sigma)
+            used = [temperatures[i] for i in inside]
+            spans.append((min(used), max(used)))
+            if short_of_range(used, band):
+                short.append(f"{unit} {axis}")
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no unit axis has motion-table runs at opposite rates on two temperature "
                 "plateaus at least (5.4.4.2.5)"
             )
-        judgement.note = "slope of the scale factor error over temperature times the range width"
+        judgement.note = (
+            "largest change of the scale factor error between two plateaus inside the range"
+        )
+        if short:
+            judgement.inconclusive = True
+            judgement.note += coverage_note(short, spans, band)
         return judgement
 
 

@@ -233,11 +233,12 @@ LEVELS = {
 THERMAL_SPEC = """\
 requirements:
   - {id: MT, metric: misalignment.thermal-sensitivity.absolute, limit: 5 arcsec,
-     temperature_range: [-20 degC, 60 degC]}
+     temperature_range: [-5 degC, 55 degC]}
   - {id: MT-REL, metric: misalignment.thermal-sensitivity.relative, limit: 5 arcsec,
-     temperature_range: [-20 degC, 60 degC]}
+     temperature_range: [-5 degC, 55 degC]}
 """
-# 0.2 arcsec/K on every axis's X projection: 16 arcsec over the 80 K range
+# 0.2 arcsec/K on every axis's X projection: 12 arcsec between the levels at -10 and 50 degC,
+# -5 and 55 degC inside the unit (5 K of self-heating), the ends of the 60 K range
 THERMAL_TILT = {
     "  environment_repeatability: 2 arcsec\n": (
         "  environment_repeatability: 2 arcsec\n"
@@ -258,10 +259,10 @@ def test_alignment_thermal_sensitivity_reads_the_drawn_tilt(thermal_results: Res
     assert found.worst_unit == BAD
     values = {u.unit: u.value.si for u in found.per_unit}
     assert values["A120-001"] < 1 * ARCSEC and values["A120-002"] < 1 * ARCSEC
-    # 0.2 arcsec/K x 80 K, within the stated uncertainty and 0.3 arcsec of second order
+    # 0.2 arcsec/K x 60 K, within the stated uncertainty and 0.3 arcsec of second order
     assert found.measured is not None and found.measured.uncertainty_si is not None
     tolerance = 3 * found.measured.uncertainty_si + 0.3 * ARCSEC
-    assert values[BAD] == pytest.approx(16 * ARCSEC, abs=tolerance)
+    assert values[BAD] == pytest.approx(12 * ARCSEC, abs=tolerance)
 
 
 def test_alignment_thermal_sensitivity_of_good_units_complies(tmp_path: Path) -> None:

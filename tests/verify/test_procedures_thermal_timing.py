@@ -43,16 +43,18 @@ thermal:
   - {ramp_to: 40 degC, rate: 5 delta_degC/min}
   - {plateau: 40 degC, duration: 600 s}
 """
+# The ranges are the unit's own temperature (5.4.2.2.5c): the model's 5 K of self-heating
+# put the 20 and 40 degC plateaus at 25 and 45 degC inside the gyro.
 SPEC = """\
 requirements:
   - {id: BT, metric: bias.thermal-sensitivity, limit: 2 deg/h,
-     temperature_range: [10 degC, 40 degC]}
+     temperature_range: [25 degC, 45 degC]}
   - {id: BT-WIDE, metric: bias.thermal-sensitivity, limit: 20 deg/h,
      temperature_range: [-40 degC, 60 degC]}
   - {id: BG, metric: bias.thermal-gradient-sensitivity, limit: 1 deg/h/(degC/min),
      temperature_range: [0 degC, 40 degC], temperature_slope: 2 delta_degC/min}
   - {id: ST, metric: scale-factor.thermal-sensitivity, limit: 1000 ppm,
-     temperature_range: [0 degC, 40 degC]}
+     temperature_range: [25 degC, 45 degC]}
   - {id: DQ, metric: datation.quantisation, limit: 2 us}
   - {id: DQ-TIGHT, metric: datation.quantisation, limit: 0.5 us}
   - {id: DS, metric: datation.scale-factor-error, limit: 30 ppm}
@@ -90,10 +92,14 @@ def test_bias_thermal_slope_is_the_drawn_sensitivity(results: Results, campaign:
         assert series["slope"] == pytest.approx(
             drawn["bias_temperature_sensitivity"], abs=0.001 * DEG_PER_H
         )
+    # the value: the largest change between the two plateaus, 20 K apart
+    for unit in found.per_unit:
+        drawn = max(abs(a["bias_temperature_sensitivity"]) for a in _axes(campaign, unit.unit))
+        assert unit.value.si == pytest.approx(20 * drawn, abs=0.02 * DEG_PER_H)
     assert found.verdict == "compliant"
     wide = results.requirement("BT-WIDE")
     assert wide.verdict == "partially-compliant"
-    assert "extrapolated" in wide.justification
+    assert "the change beyond them is not measured" in wide.justification
 
 
 def test_gradient_sensitivity_is_the_drawn_one(results: Results, campaign: Path) -> None:
@@ -109,8 +115,9 @@ def test_scale_factor_thermal_slope_is_the_drawn_one(results: Results, campaign:
     found = results.requirement("ST")
     for unit in found.per_unit:
         z = _axes(campaign, unit.unit)[2]  # the axis along the table
-        # value = |slope| x 40 K; the run means resolve the SF to ~1 ppm per plateau
-        assert unit.value.si / 40 == pytest.approx(
+        # value: the change between the plateaus 20 K apart; the run means resolve the SF
+        # to ~1 ppm per plateau
+        assert unit.value.si / 20 == pytest.approx(
             abs(z["sf_temperature_sensitivity"]), abs=0.15 * PPM
         )
     assert found.verdict == "compliant"

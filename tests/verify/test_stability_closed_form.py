@@ -12,14 +12,13 @@ from ecssgyro.data.campaign import EolAllowance
 from ecssgyro.verify.analyses import analyses_by_name
 from ecssgyro.verify.analyses_stability import arw_from_window
 from ecssgyro.verify.judging import allowances_for
-from ecssgyro.verify.procedures_alignment import AxisEstimate
 from ecssgyro.verify.procedures_envelope import (
     about_remaining_axes,
     envelope_bounds,
     merged_runs,
     read_deadband,
 )
-from ecssgyro.verify.procedures_stability import _vector_slope, epochs, periodic_groups
+from ecssgyro.verify.procedures_stability import epochs, periodic_groups
 from ecssgyro.verify.registry import PROCEDURES
 
 DEG_H = math.pi / 180 / 3600
@@ -133,21 +132,6 @@ def test_periodic_groups_hold_both_signs() -> None:
         [-1.0, 3.0],
     ]
     assert periodic_groups([_run(1.0, 1.0), _run(2.0, 2.0)]) == []
-
-
-def test_vector_slope_of_a_misalignment_growing_with_temperature() -> None:
-    nominal = np.array([0.0, 0.0, 1.0])
-    slope = np.array([3.0, -4.0, 0.0]) * ARCSEC  # per kelvin: 5 arcsec/K
-    temperatures = [260.0, 290.0, 320.0]
-    covariance = np.diag([1e-14, 1e-14, 0.0])
-    estimates = [
-        AxisEstimate(nominal, slope * (t - 290.0) + np.array([1e-5, 0, 0]), covariance, 2)
-        for t in temperatures
-    ]
-    found, sigma = _vector_slope(temperatures, estimates)
-    assert found == pytest.approx(5.0 * ARCSEC, rel=1e-9)
-    # each component's slope sigma: 1e-7 / sqrt(sum (T - mean)^2) = 1e-7 / sqrt(1800)
-    assert sigma == pytest.approx(1e-7 / math.sqrt(1800.0), rel=1e-6)
 
 
 def test_allowances_match_the_metric_its_family_or_a_glob() -> None:
