@@ -267,7 +267,9 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
             f"this version verifies {requirement.metric} in the measurement phase only, not "
             f"over the {phase} phase",
         )
-    if requirement.metric not in PROCEDURES or "test" not in base["methods"]:
+    if requirement.metric not in PROCEDURES or not set(base["methods"]) & set(
+        PROCEDURES[requirement.metric]().methods
+    ):
         reason = (
             "verified by " + " and ".join(base["methods"]) + ", which needs a report"
             if requirement.metric in PROCEDURES

@@ -79,6 +79,9 @@ class Procedure:
 
     clause = ""
     kernel = ""
+    methods: tuple[str, ...] = ("test",)
+    """The verification methods it carries out; a requirement verified by none of them is
+    decided by the campaign's documents."""
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         raise NotImplementedError

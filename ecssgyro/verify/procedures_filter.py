@@ -2,9 +2,12 @@
 
 Each point of the template sits at a multiple of Fr and bounds the gain from below or
 above or the phase lag; the requirement may add the static gain and the largest overshoot.
-The response checked is the declared filter of the campaign (`filters`), or else the
-response measured by sine records. A sampled output cannot show frequencies above Fs/2,
-so a template point beyond the sine frequencies tested is left unverified and says so.
+A requirement verified by test (5.4.10.3a) is judged on the response its sine records
+measure; a filter the campaign declares (`filters`) never stands in for them. The declared
+filter serves a requirement verified by analysis: alone when analysis is the only method,
+and for the template points beyond the tested frequencies when the requirement lists both
+(a sampled output cannot show frequencies above Fs/2). Without it such points are left
+unverified and say so.
 
 Every check becomes a ratio that passes at 1 or less: gain over its upper bound, lower
 bound over gain (amplitudes), phase lag over its bound, static gain departure over 0.1 dB.
@@ -99,10 +102,16 @@ def template_ratios(
 
 
 class AntiAliasingTemplate(Bandwidth):
-    """The template checked on the declared filter, or on the sine-test response."""
+    """The template checked on the sine-test response (test) or the declared filter
+    (analysis), as the requirement's verification methods say."""
 
-    clause = "5.4.10.2a"
-    kernel = "frequency response at the template points (declared filter or sine fits)"
+    clause = "5.4.10.3a"
+    kernel = "frequency response at the template points (sine fits, or the declared filter)"
+    methods = ("test", "analysis")
+
+    def __init__(self) -> None:
+        self.by_test = True
+        self.by_analysis = False
 
     def _sine_records(self, requirement: Requirement, context: Context) -> list[CampaignRecord]:
         """The filtered output's sine records with the sensing axis along the table axis."""
@@ -114,43 +123,78 @@ class AntiAliasingTemplate(Bandwidth):
         return [f for f in context.campaign.filters if f.model is None or f.model in models]
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        if self._declared(context):
+        methods = context.spec.resolved(requirement, "verification") or ["test"]
+        self.by_test = "test" in methods
+        self.by_analysis = "analysis" in methods
+        declared = self._declared(context)
+        if not self.by_test:
+            if not declared:
+                raise NotVerifiable(
+                    "verified by analysis, but the campaign declares no anti-aliasing filter "
+                    "(campaign 'filters') to analyse (5.4.10.2)"
+                )
             return []
         try:
             return super().plan(requirement, context)
         except NotVerifiable:
             raise NotVerifiable(
-                "the campaign declares no anti-aliasing filter (campaign 'filters') and has no "
-                "sine record to measure the response: the template cannot be checked "
-                "(5.4.10.2)"
+                "verified by test, but the campaign has no sine record to measure the response "
+                "(5.4.10.3a)"
+                + (
+                    "; its declared filter serves only a requirement verified by analysis"
+                    if declared
+                    else ""
+                )
             ) from None
+
+    def _analysed(
+        self, requirement: Requirement, context: Context, above: float = 0.0
+    ) -> list[tuple[str, list[tuple[str, float, float]]]]:
+        """(document, checks) of each declared filter, the checks beyond `above` Hz."""
+        fr = requirement.filter_frequency.si  # type: ignore[attr-defined]
+        highest = max(p.at for p in requirement.points) * fr  # type: ignore[attr-defined]
+        found = []
+        for entry in self._declared(context):
+            checks, _ = template_ratios(requirement, _declared_response(entry), highest)
+            found.append(
+                (entry.document, [c for c in checks if c[1] > above * (1 + 1e-9) or not above])
+            )
+        return found
+
+    def _add_analysed(
+        self,
+        judgement: Judgement,
+        context: Context,
+        analysed: list[tuple[str, list[tuple[str, float, float]]]],
+        plot: dict[str, Any],
+    ) -> None:
+        for document, checks in analysed:
+            entry = next(f for f in self._declared(context) if f.document == document)
+            units = [
+                u.serial
+                for u in context.campaign.units
+                if entry.model is None or u.model == entry.model
+            ]
+            for unit in units:
+                for _, _, ratio in checks:
+                    add_value(judgement, unit, ratio, 0.0)
+            plot["checks"].append({"source": document, "checks": [list(c) for c in checks]})
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement(
             {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
         )
         plot: dict[str, Any] = {"kind": "anti-aliasing", "checks": []}
-        declared = self._declared(context)
-        if declared:
-            fr = requirement.filter_frequency.si  # type: ignore[attr-defined]
-            highest = max(p.at for p in requirement.points) * fr  # type: ignore[attr-defined]
-            for entry in declared:
-                checks, _ = template_ratios(requirement, _declared_response(entry), highest)
-                units = [
-                    u.serial
-                    for u in context.campaign.units
-                    if entry.model is None or u.model == entry.model
-                ]
-                for unit in units:
-                    for _, _, ratio in checks:
-                        add_value(judgement, unit, ratio, 0.0)
-                plot["checks"].append(
-                    {"source": entry.document, "checks": [list(c) for c in checks]}
-                )
-            judgement.note = "declared filter: " + ", ".join(d.document for d in declared)
+        if not self.by_test:
+            analysed = self._analysed(requirement, context)
+            self._add_analysed(judgement, context, analysed, plot)
+            judgement.note = (
+                "by analysis of the declared filter: " + ", ".join(d for d, _ in analysed)
+            )
             judgement.plot = plot
             return judgement
         left_out: set[str] = set()
+        tested_highest = 0.0
         for record, values in _usable(outcomes):
             points = sorted(values["points"])
             if len(points) < 2:
@@ -171,6 +215,7 @@ class AntiAliasingTemplate(Bandwidth):
             except EcssGyroError as error:
                 raise NotVerifiable(f"{record.file}: {error}") from None
             left_out.update(skipped)
+            tested_highest = max(tested_highest, float(f[-1]))
             for _, _, ratio in checks:
                 add_value(judgement, record.unit, ratio, 0.0)
             judgement.records.setdefault(record.unit, []).append(record.file)
@@ -179,12 +224,24 @@ class AntiAliasingTemplate(Bandwidth):
             raise NotVerifiable("no sine record reaches a template point (5.4.10.2)")
         judgement.plot = plot
         judgement.note = "measured by sine tests, interpolated in log frequency"
-        if left_out:
+        if left_out and self.by_analysis and self._declared(context):
+            analysed = self._analysed(requirement, context, above=tested_highest)
+            self._add_analysed(judgement, context, analysed, plot)
+            judgement.note += (
+                f"; {', '.join(sorted(left_out))}, beyond the sine frequencies tested, by "
+                "analysis of the declared filter: " + ", ".join(d for d, _ in analysed)
+            )
+        elif left_out:
             judgement.inconclusive = True
             judgement.note += (
                 f"; not tested: {', '.join(sorted(left_out))}, outside the sine "
                 "frequencies tested (a sampled output cannot show frequencies above Fs/2: "
-                "declare the filter in the campaign)"
+                + (
+                    "list analysis among the requirement's verification methods to judge "
+                    "them on the declared filter)"
+                    if self._declared(context)
+                    else "declare the filter in the campaign and verify them by analysis)"
+                )
             )
         return judgement
 

@@ -1,4 +1,5 @@
-"""Anti-aliasing template (5.4.10.2) on the FMM's declared filter and on sine tests.
+"""Anti-aliasing template (5.4.10.2) on sine tests (verified by test, 5.4.10.3a) and on the
+FMM's declared filter (verified by analysis).
 
 Reference values (DESIGN.md, checked numerically): a 2nd-order Butterworth with cut-off
 1.02 Fr gives 4.97 deg at Fr/16, -2.84 dB at Fr and -31.5 dB at 6.25 Fr; at exactly Fr it
@@ -27,6 +28,19 @@ requirements:
       - {at: Fr, min_gain: -3 dB}
       - {at: 6.25 Fr, max_gain: -14 dB}
 """
+BY_ANALYSIS = SPEC.replace(
+    "    metric: anti-aliasing.template\n",
+    "    metric: anti-aliasing.template\n    verification: [analysis]\n",
+)
+BY_BOTH = SPEC.replace(
+    "    metric: anti-aliasing.template\n",
+    "    metric: anti-aliasing.template\n    verification: [test, analysis]\n",
+)
+SINE = (
+    "role: sine\nsegments:\n"
+    "  - {kind: sine, amplitude: 1 deg/s, frequency: 0.125 Hz, duration: 16 s}\n"
+    "  - {kind: sine, amplitude: 1 deg/s, frequency: 2 Hz, duration: 10 s}\n"
+)
 
 
 @pytest.mark.parametrize(
@@ -42,20 +56,16 @@ def test_declared_filter_against_the_template(
 ) -> None:
     model = model_variant(tmp_path, replacements)
     campaign = simulate(tmp_path, {"static": STATIC}, model=model)
-    found = run(tmp_path, SPEC, campaign).requirement("AA")
+    found = run(tmp_path, BY_ANALYSIS, campaign).requirement("AA")
     assert found.verdict == verdict
+    assert "by analysis of the declared filter" in found.justification
     assert found.measured is not None
     # the 2 ms delay adds 0.09 deg at Fr/16; the published figures are rounded
     assert found.measured.si == pytest.approx(worst, abs=0.02)
 
 
 def test_sine_response_checks_what_it_reaches_and_says_what_it_does_not(tmp_path: Path) -> None:
-    sine = (
-        "role: sine\nsegments:\n"
-        "  - {kind: sine, amplitude: 1 deg/s, frequency: 0.125 Hz, duration: 16 s}\n"
-        "  - {kind: sine, amplitude: 1 deg/s, frequency: 2 Hz, duration: 10 s}\n"
-    )
-    campaign = simulate(tmp_path, {"sine": sine})
+    campaign = simulate(tmp_path, {"sine": SINE})
     undeclared = load_campaign(campaign).model_copy(update={"filters": []})
     campaign.write_text(dump_campaign(undeclared), encoding="utf-8")
     found = run(tmp_path, SPEC, campaign).requirement("AA")
@@ -77,10 +87,47 @@ def test_sine_response_checks_what_it_reaches_and_says_what_it_does_not(tmp_path
     assert found.verdict in ("partially-compliant", "non-compliant")
 
 
+def test_a_declared_filter_does_not_replace_the_test_records(tmp_path: Path) -> None:
+    """Verified by test with no sine record: not verified, whatever the campaign declares
+    (the demo's GYR-AA-010 was compliant on 0 records)."""
+    campaign = simulate(tmp_path, {"static": STATIC})
+    assert load_campaign(campaign).filters  # the FMM declares its filter
+    found = run(tmp_path, SPEC, campaign).requirement("AA")
+    assert found.verdict == "not-verified"
+    assert "verified by test, but the campaign has no sine record" in found.justification
+    assert "declared filter serves only a requirement verified by analysis" in found.justification
+    assert found.records == []
+
+
+def test_points_beyond_the_tested_frequencies_by_analysis_of_the_declared_filter(
+    tmp_path: Path,
+) -> None:
+    campaign = simulate(tmp_path, {"sine": SINE})
+    found = run(tmp_path, BY_BOTH, campaign).requirement("AA")
+    assert found.plot is not None
+    tested, analysed = found.plot["checks"]
+    assert "gain at 6.25 Fr" not in {c[0] for c in tested["checks"]}
+    beyond = {c[0]: c[2] for c in analysed["checks"]}
+    # 2nd-order Butterworth at 1.02 Fr: -31.5 dB at 6.25 Fr, 17.5 dB under the -14 dB bound
+    assert beyond["gain at 6.25 Fr"] == pytest.approx(10 ** (-17.5 / 20), rel=0.02)
+    assert "6.25 Fr (12.5 Hz), beyond the sine frequencies tested, by analysis" in (
+        found.justification
+    )
+    assert found.verdict == "compliant"
+
+
 def test_no_filter_and_no_sine_record_is_not_verified(tmp_path: Path) -> None:
     campaign = simulate(tmp_path, {"static": STATIC})
     plain = load_campaign(campaign).model_copy(update={"filters": []})
     campaign.write_text(dump_campaign(plain), encoding="utf-8")
-    found = run(tmp_path, SPEC, campaign).requirement("AA")
+    results = run(
+        tmp_path,
+        SPEC + BY_ANALYSIS.split("requirements:\n")[1].replace("id: AA", "id: AA-AN"),
+        campaign,
+    )
+    found = results.requirement("AA")
     assert found.verdict == "not-verified"
-    assert "declares no anti-aliasing filter" in found.justification
+    assert "verified by test, but the campaign has no sine record" in found.justification
+    analysed = results.requirement("AA-AN")
+    assert analysed.verdict == "not-verified"
+    assert "declares no anti-aliasing filter" in analysed.justification
