@@ -57,7 +57,11 @@ def cycle_spans(task: RecordTask, end_of_record: float) -> list[tuple[float, flo
 
 def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
     rate, tags = rate_and_time(record)
+    # the campaign dates the switch-ons in reference time; a record without the external
+    # reference has only the gyro's own time tags to time them on (said in the results)
+    on_reference = record.reference_time is not None
     reference = record.reference_time if record.reference_time is not None else record.time
+    temperatures = None if record.temperature is None else record.temperature[-len(rate) :]
     t = reference[-len(rate) :]
     valid = valid_mask(record, len(rate)) & np.isfinite(rate)
     applied = (
@@ -100,6 +104,9 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
                 if len(following) > 2
                 else 0.0,
                 "applied_rate": float(expected),
+                "table_rate": float(applied[first]),
+                "temperature": None if temperatures is None else float(temperatures[first]),
+                "time_base": "reference" if on_reference else "gyro",
             }
         if switch_on and tolerance > 0 and len(after) > 16:
             # the warm-up is read on the static stretch that follows the switch-on: a turning

@@ -16,7 +16,8 @@ from typing import Any
 
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
-from ecssgyro.spec.quantities import Quantity
+from ecssgyro.spec.quantities import Quantity, Range
+from ecssgyro.units import from_si
 from ecssgyro.verify.analyses import RecordTask
 from ecssgyro.verify.analyses_cycles import cycle_parameters, cycle_spans
 from ecssgyro.verify.judging import Judgement, add_value, timed_events
@@ -31,6 +32,7 @@ from ecssgyro.verify.procedures import (
     _table_earth_rate,
     _usable,
 )
+from ecssgyro.verify.procedures_thermal import short_of_range
 
 _CYCLE_ROLES = ("switch-on", "start-up")
 
@@ -109,8 +111,76 @@ def _cycles_of(outcomes: Outcomes) -> list[tuple[CampaignRecord, dict[str, Any]]
     return [(record, cycle) for record, values in _usable(outcomes) for cycle in values["cycles"]]
 
 
+def _operational_ranges(
+    requirement: Requirement, context: Context
+) -> tuple[float | None, tuple[float, float] | None]:
+    """(largest input rate, (low, high) temperature) of the requirement's condition set, in
+    SI; None for what the spec does not name."""
+    name = context.spec.resolved(requirement, "conditions")
+    sets = context.spec.conditions or {}
+    conditions = sets.get(name) if isinstance(name, str) else None
+    if conditions is None:
+        return None, None
+    rate = conditions.input_range
+    band = conditions.temperature_range
+    temperatures = None
+    if isinstance(band, Range):
+        low, high = sorted((band.low.si, band.high.si))
+        temperatures = (low, high)
+    return rate.si if isinstance(rate, Quantity) else None, temperatures
+
+
+def start_up_coverage(
+    requirement: Requirement,
+    context: Context,
+    rates: list[float],
+    temperatures: list[float],
+) -> tuple[str, bool]:
+    """What the start-ups cover of the operational input range and temperatures the clause
+    asks (5.4.7.3a), and whether that falls short."""
+    input_range, band = _operational_ranges(requirement, context)
+    if input_range is None and band is None:
+        return (
+            "; the spec names no operational input range or temperature range for it, so "
+            "the coverage of 5.4.7.3a is not checked",
+            False,
+        )
+    parts, short = [], False
+    largest = max((abs(r) for r in rates), default=0.0)
+    if input_range is not None:
+        covered = largest >= (1 - _RANGE_SLACK) * input_range
+        short = short or not covered
+        parts.append(
+            f"table rates up to {from_si(largest, 'deg/s'):.3g} deg/s of the "
+            f"{from_si(input_range, 'deg/s'):.3g} deg/s input range"
+        )
+    if band is not None:
+        if temperatures:
+            covered = not short_of_range(temperatures, band)
+            parts.append(
+                f"unit temperatures {min(temperatures) - 273.15:.1f} to "
+                f"{max(temperatures) - 273.15:.1f} degC of {band[0] - 273.15:g} to "
+                f"{band[1] - 273.15:g} degC"
+            )
+        else:
+            covered = False
+            parts.append("no temperature recorded")
+        short = short or not covered
+    return (
+        "; start-ups at "
+        + " and ".join(parts)
+        + (": the operational range the clause covers is not shown (5.4.7.3a)" if short else ""),
+        short,
+    )
+
+
+#: A tested rate within this fraction of the input range's end covers it.
+_RANGE_SLACK = 0.1
+
+
 class StartUp(Procedure):
-    """Switch-on to first valid output, and the rate error then (4.3.1a, 5.4.7.2a)."""
+    """Switch-on to first valid output, and the rate error then (4.3.1a, 5.4.7.2a), over
+    the operational input range and temperatures the spec names (5.4.7.3a)."""
 
     clause = "5.4.7.3a"
     kernel = "first valid sample after each switch-on (timing.start_up)"
@@ -127,11 +197,19 @@ class StartUp(Procedure):
         judgement = Judgement({}, kernel=self.kernel)
         absolute = getattr(requirement, "absolute_error", None)
         ratio = requirement.limit.si if isinstance(requirement.limit, Quantity) else math.inf
+        rates, temperatures, on_gyro_time = [], [], set()
         for record, cycle in _cycles_of(outcomes):
             found = cycle.get("start_up")
             if found is None:
                 continue
             judgement.records.setdefault(record.unit, []).append(record.file)
+            rates.append(found.get("table_rate", 0.0))
+            measured = found.get("temperature")
+            temperatures.append(
+                measured if measured is not None else record.conditions.temperature.si
+            )
+            if found.get("time_base") == "gyro":
+                on_gyro_time.add(record.file)
             if not self.rate_error:
                 add_value(judgement, record.unit, found["duration"], found["uncertainty"])
                 continue
@@ -155,7 +233,16 @@ class StartUp(Procedure):
                 "absolute error)"
             )
         else:
-            judgement.note = "switch-on to first valid sample, reference time"
+            judgement.note = "switch-on to first valid sample"
+        judgement.note += (
+            f", timed on the gyro's own time tags in {len(on_gyro_time)} record(s) without "
+            "the external reference time (reference_time column)"
+            if on_gyro_time
+            else ", timed on the external reference time"
+        )
+        coverage, short = start_up_coverage(requirement, context, rates, temperatures)
+        judgement.note += coverage
+        judgement.inconclusive = judgement.inconclusive or short
         return judgement
 
 
