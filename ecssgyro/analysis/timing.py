@@ -234,7 +234,9 @@ class WarmUp:
     the same minus the stabilised bias times the duration; `drift_uncertainty` combines
     the white noise of that integral with its largest change over the window of the end
     (`drift_resolution`). `settled_in_first_window` flags the unresolved case, where
-    duration and drift are read as upper bounds.
+    duration and drift are read as upper bounds. With a `noise_limit` (an ARW), a window
+    whose white noise is above it also keeps the warm-up going; `decided_by` says which
+    performance was reached last.
     """
 
     duration: float
@@ -247,6 +249,7 @@ class WarmUp:
     window: float
     drift_resolution: float = 0.0
     settled_in_first_window: bool = False
+    decided_by: str = "bias"
 
     @property
     def estimate(self) -> float:
@@ -267,8 +270,14 @@ def warm_up(
     earth_rate: float = 0.0,
     valid: npt.ArrayLike | None = None,
     final_fraction: float = 0.2,
+    noise_limit: float = 0.0,
 ) -> WarmUp:
-    """Warm-up duration and integrated drift from a record that reaches stabilisation (5.4.8.2a)."""
+    """Warm-up duration and integrated drift from a record that reaches stabilisation (5.4.8.2a).
+
+    `noise_limit` > 0 (rad/sqrt(s)): full performance also needs each window's angle random
+    walk, read from the Allan deviation at 1 s of its 1 s means, under that limit by more
+    than two of its own standard errors (so that noise alone does not prolong the warm-up).
+    """
     t = as_array(time, "time")
     omega = as_array(rate, "rate")
     n = same_length(time=t, rate=omega)
@@ -293,6 +302,14 @@ def warm_up(
     stabilised = float(np.mean(means[-final:]))
     outside = np.flatnonzero(np.abs(means - stabilised) > tolerance)
     settled_window = 0 if len(outside) == 0 else int(outside[-1]) + 1
+    decided_by = "bias"
+    if noise_limit > 0:
+        noisy = np.flatnonzero(
+            _window_arw(error[: windows * per_window].reshape(windows, per_window), period)
+            > noise_limit
+        )
+        if len(noisy) and int(noisy[-1]) + 1 > settled_window:
+            settled_window, decided_by = int(noisy[-1]) + 1, "noise"
     if settled_window >= windows - final:
         raise AnalysisError(
             "the bias does not settle within the tolerance before the end of the record",
@@ -325,4 +342,20 @@ def warm_up(
         window=per_window * period,
         drift_resolution=drift_resolution,
         settled_in_first_window=settled_window == 0,
+        decided_by=decided_by,
     )
+
+
+def _window_arw(windows: npt.NDArray[np.float64], period: float) -> npt.NDArray[np.float64]:
+    """Per window (row): ADEV at 1 s of its 1 s means times sqrt(1 s), the ARW for white rate
+    noise, lowered by two of its relative standard errors 1/sqrt(2 (K - 1)) for K means; a
+    window shorter than three seconds gives 0 (not judged)."""
+    per_second = max(1, round(1.0 / period))
+    seconds = windows.shape[1] // per_second
+    if seconds < 3:
+        return np.zeros(windows.shape[0])
+    means = windows[:, : seconds * per_second].reshape(len(windows), seconds, per_second)
+    means = means.mean(axis=2)
+    adev = np.sqrt(0.5 * np.mean(np.diff(means, axis=1) ** 2, axis=1))
+    tau = per_second * period
+    return np.asarray(adev * math.sqrt(tau) * (1 - 2 / math.sqrt(2 * (seconds - 1))))

@@ -115,7 +115,12 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
             static = after[: turning[0]] if len(turning) else after
             try:
                 found = warm_up(
-                    t[static], rate[static], tolerance=tolerance, window=window, earth_rate=earth
+                    t[static],
+                    rate[static],
+                    tolerance=tolerance,
+                    window=window,
+                    earth_rate=earth,
+                    noise_limit=dict(task.parameters).get("noise_limit", 0.0),
                 )
                 entry["warm_up"] = {
                     "duration": float(t[after[0]]) - start + found.duration,
@@ -127,6 +132,7 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
                     "window": found.window,
                     "drift_resolution": found.drift_resolution,
                     "settled_in_first_window": found.settled_in_first_window,
+                    "decided_by": found.decided_by,
                 }
             except EcssGyroError as error:
                 entry["warm_up_problem"] = str(error)

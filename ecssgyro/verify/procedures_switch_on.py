@@ -51,18 +51,53 @@ def _limit_of(context: Context, metric: str) -> Quantity | None:
     return None
 
 
-def full_performance(context: Context, compensated: bool) -> tuple[float, float] | None:
-    """(bias tolerance, window T) that define full performance, from the spec's bias limit."""
-    metric = "bias.compensated" if compensated else "bias.uncompensated"
+@dataclass(frozen=True)
+class FullPerformance:
+    """What ends the warm-up (4.4.1a): each measurement-phase performance the spec names
+    among those 5.4.8.2b lists, read on the windows of T after a switch-on where a static
+    record shows it (the bias over T, the ARW), named where it cannot (scale factor,
+    misalignment: they need a turning table or several orientations)."""
+
+    bias_tolerance: float
+    window: float
+    arw_limit: float = 0.0
+    """0 when the spec gives no ARW."""
+    unobserved: tuple[str, ...] = ()
+    """Requirements on performances the switch-on records cannot follow, as 'id (metric)'."""
+
+
+_NOT_ON_A_STATIC_RECORD = (
+    "scale-factor.compensated",
+    "scale-factor.uncompensated",
+    "misalignment.absolute",
+    "misalignment.relative",
+)
+
+
+def full_performance(context: Context, compensated: bool) -> FullPerformance | None:
+    """The full performance from the spec's measurement-phase requirements; None without a
+    bias value over T (the one the warm-up is timed on)."""
+    bias_metric = "bias.compensated" if compensated else "bias.uncompensated"
+    bias: tuple[float, float] | None = None
+    arw = 0.0
+    unobserved = []
     for requirement in context.spec.requirements:
+        if context.spec.resolved(requirement, "phase") not in (None, "measurement"):
+            continue
+        limit = requirement.limit if isinstance(requirement.limit, Quantity) else None
         observation = getattr(requirement, "observation_time", None)
-        if (
-            requirement.metric == metric
-            and isinstance(requirement.limit, Quantity)
-            and isinstance(observation, Quantity)
+        if requirement.metric == bias_metric and limit and isinstance(observation, Quantity):
+            if bias is None or limit.si < bias[0]:
+                bias = (limit.si, observation.si)
+        elif requirement.metric == "noise.arw" and limit:
+            arw = limit.si if not arw else min(arw, limit.si)
+        elif requirement.metric in _NOT_ON_A_STATIC_RECORD and requirement.metric != (
+            "scale-factor.uncompensated" if compensated else "scale-factor.compensated"
         ):
-            return requirement.limit.si, observation.si
-    return None
+            unobserved.append(f"{requirement.id} ({requirement.metric})")
+    if bias is None:
+        return None
+    return FullPerformance(bias[0], bias[1], arw, tuple(unobserved))
 
 
 def plan_cycles(
@@ -74,6 +109,7 @@ def plan_cycles(
     settle: float = 0.0,
     scale_factor: bool = False,
     warm_window: float = 0.0,
+    noise_limit: float = 0.0,
     what: str,
 ) -> Plan:
     """A 'cycles' task for every switch-on or start-up record with enough switch-ons."""
@@ -93,6 +129,7 @@ def plan_cycles(
                 ("tolerance", tolerance),
                 ("scale_factor", float(scale_factor)),
                 ("warm_window", warm_window),
+                ("noise_limit", noise_limit),
                 *cycle_parameters(
                     ons, offs, on_at_start=on_at_start, switched_on_at_start=switched
                 ),
@@ -250,10 +287,12 @@ class WarmUp(Procedure):
     """Switch-on to full performance, and the drift integrated over it (4.4.1a, 5.4.8.2a)."""
 
     clause = "5.4.8.3a"
-    kernel = "timing.warm_up: window means of T settle within the bias limit"
+    kernel = "timing.warm_up: windows of T settle within the bias (and ARW) limits"
 
     def __init__(self, drift: bool):
         self.drift = drift
+        self.performance = FullPerformance(0.0, 0.0)
+        """What ends the warm-up, read from the spec by `plan`."""
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         compensated = all(r.compensated for role in _CYCLE_ROLES for r in context.records(role))
@@ -264,12 +303,13 @@ class WarmUp(Procedure):
                 f"full performance is read as the bias settling within the spec's {which} "
                 "limit over its observation time, but the spec has no such requirement"
             )
-        tolerance, window = performance
+        self.performance = performance
         return plan_cycles(
             context,
             minimum_switch_ons=1,
-            window=window,
-            tolerance=tolerance,
+            window=performance.window,
+            tolerance=performance.bias_tolerance,
+            noise_limit=performance.arw_limit,
             what="the warm-up is timed from a switch-on",
         )
 
@@ -299,9 +339,33 @@ class WarmUp(Procedure):
         judgement.note = (
             "drift integrated from switch-on to the end of the warm-up, bias included"
             if self.drift
-            else "switch-on to the first window after which the bias stays within the limit"
-        ) + _resolution_note(plot["cycles"], self.drift)
+            else "switch-on to the end of the warm-up"
+        ) + self._performance_note(plot["cycles"])
+        judgement.note += _resolution_note(plot["cycles"], self.drift)
+        if self.performance.unobserved:
+            judgement.inconclusive = True
+            judgement.note += (
+                "; the switch-on records do not follow "
+                + ", ".join(self.performance.unobserved)
+                + ": whether those reach full performance by then is not shown"
+            )
         return judgement
+
+    def _performance_note(self, cycles: list[dict[str, Any]]) -> str:
+        """What full performance was read as, and which part of it came last."""
+        performance = self.performance
+        note = (
+            f" (full performance: the bias within {_rate_text(performance.bias_tolerance)} of "
+            f"its stabilised value over windows of T = {performance.window:g} s"
+        )
+        if performance.arw_limit:
+            by_noise = sum(1 for c in cycles if c.get("decided_by") == "noise")
+            arw = from_si(performance.arw_limit, "deg/sqrt(h)")
+            note += (
+                f", and the ARW of each window under {arw:.3g} deg/sqrt(h); the noise came "
+                f"last in {by_noise} of {len(cycles)} switch-ons"
+            )
+        return note + ")"
 
 
 def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
@@ -559,3 +623,7 @@ SWITCH_ON_PROCEDURES: dict[str, Any] = {
     "bias.repeatability.switch-on": lambda: SwitchOnRepeatability("bias"),
     "scale-factor.repeatability.switch-on": lambda: SwitchOnRepeatability("scale_factor"),
 }
+
+
+def _rate_text(rate: float) -> str:
+    return f"{from_si(rate, 'deg/h'):.3g} deg/h"
