@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from ecssgyro.analysis.common import noise_check
 from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.noise_fit import loglog_interpolate
 from ecssgyro.analysis.scale_factor import fit_scale_factor, nonlinearity_over
@@ -295,13 +296,41 @@ class BiasOverT(Procedure):
         for record, values in _usable(outcomes):
             if not values["estimates"]:
                 continue
-            for estimate in values["estimates"]:
-                _collect(judgement, record, float(estimate))
-            judgement.uncertainty[record.unit] = max(values["uncertainties"])
+            for estimate, sigma in zip(values["estimates"], values["uncertainties"], strict=True):
+                add_value(judgement, record.unit, float(estimate), float(sigma))
+            judgement.records.setdefault(record.unit, []).append(record.file)
             judgement.parameters = {"T_s": values["window"]}
         if not judgement.per_unit:
             raise NotVerifiable("every static record is shorter than the observation time T")
+        check_bias_noise(judgement, requirement)
         return judgement
+
+
+def check_bias_noise(judgement: Judgement, requirement: Requirement) -> None:
+    """5.4.2.3.2b note 1, with the requirement's limit as the bias test criterion: the noise
+    part of the estimates (their largest uncertainty) must be under a third of it, ideally
+    a tenth; over a third, the estimates cannot settle the verdict (at best partially
+    compliant) and T or the test is to be lengthened."""
+    if not isinstance(requirement.limit, Quantity) or not judgement.uncertainty:
+        return
+    check = noise_check(max(judgement.uncertainty.values()), requirement.limit.si)
+    assert check is not None
+    ratio = f"{check.ratio:.2g} of the criterion {requirement.limit}"
+    if check.below_tenth:
+        words = f"noise part of the estimates under a tenth ({ratio}, 5.4.2.3.2b note 1)"
+    elif check.below_third:
+        words = (
+            f"noise part of the estimates under a third but not a tenth ({ratio}, "
+            "5.4.2.3.2b note 1: a tenth is the ideal)"
+        )
+    else:
+        judgement.inconclusive = True
+        words = (
+            f"noise part of the estimates not under a third ({ratio}): 5.4.2.3.2b note 1 "
+            "asks at least a third, so the test does not settle the verdict; a longer T "
+            "or a quieter test is needed"
+        )
+    judgement.note = "; ".join(n for n in (judgement.note, words) if n)
 
 
 _ENVIRONMENT_WORDS = {

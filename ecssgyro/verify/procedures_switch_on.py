@@ -31,6 +31,7 @@ from ecssgyro.verify.procedures import (
     _along_table_axis,
     _table_earth_rate,
     _usable,
+    check_bias_noise,
 )
 from ecssgyro.verify.procedures_thermal import short_of_range
 
@@ -610,6 +611,7 @@ class PhaseAwareBias(Procedure):
                 + ("; ".join(sorted(set(problems))) or "no switch-on")
             )
         judgement.note = "bias per window of T from switch-on to the end of the warm-up phase"
+        check_bias_noise(judgement, requirement)
         return judgement
 
 
