@@ -3,8 +3,10 @@ switch-on repeatabilities of bias and scale factor (5.4.2.3.2d, 5.4.4.3j).
 
 They read the power cycles of switch-on and start-up records, dated by the campaign's
 events ('1800 s: power_on', reference time). Full performance, which ends the warm-up, is
-read as the bias settling within the spec's bias limit over its observation time T; the
-stabilised estimates of a cycle are taken after the spec's warm-up duration.
+read as each measurement-phase performance of the spec that a static record shows (the bias
+over T, the ARW) and names those it cannot show (`FullPerformance`); the stabilised
+estimates of a cycle are taken after the spec's warm-up duration, and the repeatability
+compares the one before each switch-off with the one after the next switch-on.
 """
 
 from __future__ import annotations
