@@ -188,8 +188,8 @@ class AntiAliasingTemplate(Bandwidth):
         if not self.by_test:
             analysed = self._analysed(requirement, context)
             self._add_analysed(judgement, context, analysed, plot)
-            judgement.note = (
-                "by analysis of the declared filter: " + ", ".join(d for d, _ in analysed)
+            judgement.note = "by analysis of the declared filter: " + ", ".join(
+                d for d, _ in analysed
             )
             judgement.plot = plot
             return judgement

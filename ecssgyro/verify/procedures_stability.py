@@ -58,13 +58,7 @@ from ecssgyro.verify.procedures_alignment import (
     relative_errors,
 )
 from ecssgyro.verify.procedures_envelope import ENVELOPE_PROCEDURES
-from ecssgyro.verify.procedures_thermal import (
-    coverage_note,
-    levels_in_range,
-    scalar_change,
-    short_of_range,
-    temperature_range,
-)
+from ecssgyro.verify.procedures_thermal import RangeCoverage, scalar_change, temperature_range
 
 
 def _period(requirement: Requirement) -> float:
@@ -102,6 +96,26 @@ def _by_output(
     for record in records:
         groups.setdefault(_output_key(record), []).append(record)
     return groups
+
+
+def require_span(
+    role: str, span: float, period: float, records: list[CampaignRecord], clause: str
+) -> None:
+    """Not verifiable when no series spans the period; undated records are told to be dated."""
+    if span >= period:
+        return
+    dated = all(r.conditions.elapsed is not None for r in records)
+    raise NotVerifiable(
+        f"the {role} records span {_span_text(span)}, less than the {_span_text(period)} "
+        "period of the stability"
+        + (
+            ""
+            if dated
+            else "; date the records repeated over the period in the campaign "
+            "(records[].conditions.elapsed)"
+        )
+        + f" ({clause})"
+    )
 
 
 def _span_text(seconds: float) -> str:
@@ -150,19 +164,7 @@ class BiasStability(Procedure):
         period = _period(requirement)
         series = periodic_series(records)
         spans = [covered_span(s) for s in series]
-        if max(spans) < period:
-            dated = all(r.conditions.elapsed is not None for r in records)
-            raise NotVerifiable(
-                f"the static records span {_span_text(max(spans))}, less than the "
-                f"{_span_text(period)} period of the stability"
-                + (
-                    ""
-                    if dated
-                    else "; date the records repeated over the period in the campaign "
-                    "(records[].conditions.elapsed)"
-                )
-                + " (5.4.2.3.2f)"
-            )
+        require_span("static", max(spans), period, records, "5.4.2.3.2f")
         chosen = [r for s, span in zip(series, spans, strict=True) if span >= period for r in s]
         self.series = [s for s, span in zip(series, spans, strict=True) if span >= period]
         return bias_tasks(chosen, context, BiasOverT(None)._window(requirement))
@@ -240,19 +242,7 @@ class ScaleFactorStability(Procedure):
         period = _period(requirement)
         # a compensated and an uncompensated output of one axis are two scale factors
         spans = {key: covered_span(group) for key, group in _by_output(records).items()}
-        if max(spans.values()) < period:
-            dated = all(r.conditions.elapsed is not None for r in records)
-            raise NotVerifiable(
-                f"the motion-table records span {_span_text(max(spans.values()))}, less than "
-                f"the {_span_text(period)} period of the stability"
-                + (
-                    ""
-                    if dated
-                    else "; date the records repeated over the period in the campaign "
-                    "(records[].conditions.elapsed)"
-                )
-                + " (5.4.4.3l)"
-            )
+        require_span("motion-table", max(spans.values()), period, records, "5.4.4.3l")
         chosen = [r for r in records if spans[_output_key(r)] >= period]
         return run_tasks(chosen, context)
 
@@ -475,7 +465,7 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
         levels, files = self.by_level(outcomes)
         temperatures = self._temperatures(outcomes)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        short, spans = [], []
+        coverage = RangeCoverage(band)
         if self.relative:
             for (unit, a, b), found in sorted(self.relative_by_level(levels).items()):
                 if len(found) < 2:
@@ -485,22 +475,18 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
                     float(np.mean([temperatures[(unit, a, lv)], temperatures[(unit, b, lv)]]))
                     for lv in names
                 ]
-                inside = levels_in_range(temps, band, f"{unit} axes {a}-{b} are measured")
+                inside = coverage.inside(f"{unit} {a}-{b}", temps, "are measured")
                 change, sigma = scalar_change(
                     [found[names[i]][0] for i in inside], [found[names[i]][1] for i in inside]
                 )
                 add_value(judgement, unit, change, sigma)
-                used = [temps[i] for i in inside]
-                spans.append((min(used), max(used)))
-                if short_of_range(used, band):
-                    short.append(f"{unit} {a}-{b}")
         else:
             for (unit, axis), axis_levels in sorted(levels.items()):
                 if len(axis_levels) < 2:
                     continue
                 names = list(axis_levels)
                 temps = [temperatures[(unit, axis, lv)] for lv in names]
-                inside = levels_in_range(temps, band, f"{unit} axis {axis} is measured")
+                inside = coverage.inside(f"{unit} {axis}", temps, "is measured")
                 chosen = [axis_levels[names[i]] for i in inside]
                 sigma = max(e.half_cone_uncertainty for e in chosen) * math.sqrt(2.0)
                 widest = max(
@@ -509,10 +495,6 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
                     for second in chosen[i + 1 :]
                 )
                 add_value(judgement, unit, widest, sigma)
-                used = [temps[i] for i in inside]
-                spans.append((min(used), max(used)))
-                if short_of_range(used, band):
-                    short.append(f"{unit} {axis}")
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no unit axis has alignment estimates at two temperature levels (5.4.5.3e)"
@@ -525,9 +507,7 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
             else "largest angle between the axis estimated at two temperature levels inside "
             "the range"
         )
-        if short:
-            judgement.inconclusive = True
-            judgement.note += coverage_note(short, spans, band)
+        coverage.apply(judgement)
         if not self.relative:
             judgement.performance_type = "max"
         return judgement

@@ -19,6 +19,7 @@ that stop short of the range's ends leave the change beyond them unmeasured, and
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -92,18 +93,35 @@ def short_of_range(temperatures: list[float], band: tuple[float, float]) -> bool
     return min(temperatures) > low + margin or max(temperatures) < high - margin
 
 
-def coverage_note(
-    short: list[str], spans: list[tuple[float, float]], band: tuple[float, float]
-) -> str:
-    """The words for levels that do not reach the ends of the range."""
-    low, high = band
-    tested_low = min(s[0] for s in spans)
-    tested_high = max(s[1] for s in spans)
-    return (
-        f"; the levels of {', '.join(short)} stop short of the range {_celsius(low)} to "
-        f"{_celsius(high)} (tested {_celsius(tested_low)} to {_celsius(tested_high)}): the "
-        "change beyond them is not measured"
-    )
+@dataclass
+class RangeCoverage:
+    """Which series (unit axes, axis pairs) were measured over the whole range: those whose
+    levels stop short of an end leave the change beyond them unmeasured."""
+
+    band: tuple[float, float]
+    short: list[str] = field(default_factory=list)
+    spans: list[tuple[float, float]] = field(default_factory=list)
+
+    def inside(self, name: str, temperatures: list[float], what: str) -> list[int]:
+        """Indices of the series' levels inside the range (two at least), noted for `apply`."""
+        chosen = levels_in_range(temperatures, self.band, f"{name} {what}")
+        used = [temperatures[i] for i in chosen]
+        self.spans.append((min(used), max(used)))
+        if short_of_range(used, self.band):
+            self.short.append(name)
+        return chosen
+
+    def apply(self, judgement: Judgement) -> None:
+        """At best partially compliant, and why, when a series stops short of the range."""
+        if not self.short:
+            return
+        low, high = self.band
+        judgement.inconclusive = True
+        judgement.note += (
+            f"; the levels of {', '.join(self.short)} stop short of the range {_celsius(low)} "
+            f"to {_celsius(high)} (tested {_celsius(min(s[0] for s in self.spans))} to "
+            f"{_celsius(max(s[1] for s in self.spans))}): the change beyond them is not measured"
+        )
 
 
 def _celsius(kelvin: float) -> str:
@@ -174,10 +192,10 @@ class BiasThermalSensitivity(_Thermal):
         data, files = self._gather(outcomes, "plateaus")
         judgement = Judgement({}, kernel=self.kernel, records=files)
         plot: dict[str, Any] = {"kind": "thermal", "series": []}
-        short, spans = [], []
+        coverage = RangeCoverage(band)
         for (unit, axis), plateaus in sorted(data.items()):
             temperatures = [p["temperature"] for p in plateaus]
-            inside = levels_in_range(temperatures, band, f"{unit} axis {axis} has plateaus")
+            inside = coverage.inside(f"{unit} {axis}", temperatures, "has plateaus")
             change, sigma = scalar_change(
                 [plateaus[i]["bias"] for i in inside], [plateaus[i]["uncertainty"] for i in inside]
             )
@@ -186,19 +204,13 @@ class BiasThermalSensitivity(_Thermal):
             plot["series"].append(
                 {"unit": unit, "axis": axis, "slope": slope, "plateaus": plateaus}
             )
-            used = [temperatures[i] for i in inside]
-            spans.append((min(used), max(used)))
-            if short_of_range(used, band):
-                short.append(f"{unit} {axis}")
         judgement.plot = plot
         judgement.parameters = dict(_PARAMETERS) | {"temperature_range_K": band[1] - band[0]}
         judgement.note = (
             "largest change of the plateau bias between two plateaus inside the range "
             "(highest less lowest)"
         )
-        if short:
-            judgement.inconclusive = True
-            judgement.note += coverage_note(short, spans, band)
+        coverage.apply(judgement)
         return judgement
 
 
@@ -256,7 +268,7 @@ class ScaleFactorThermalSensitivity(_Thermal):
         band = temperature_range(requirement)
         data, files = self._gather(outcomes, "runs")
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        short, spans = [], []
+        coverage = RangeCoverage(band)
         for (unit, axis), runs in sorted(data.items()):
             fits, temperatures = [], []
             for level in _by_temperature(runs):
@@ -267,15 +279,11 @@ class ScaleFactorThermalSensitivity(_Thermal):
                 temperatures.append(float(np.mean([r.temperature for r in level])))
             if len(fits) < 2:
                 continue
-            inside = levels_in_range(temperatures, band, f"{unit} axis {axis} has scale factors")
+            inside = coverage.inside(f"{unit} {axis}", temperatures, "has scale factors")
             change, sigma = scalar_change(
                 [fits[i].error for i in inside], [fits[i].error_uncertainty for i in inside]
             )
             add_value(judgement, unit, change, sigma)
-            used = [temperatures[i] for i in inside]
-            spans.append((min(used), max(used)))
-            if short_of_range(used, band):
-                short.append(f"{unit} {axis}")
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no unit axis has motion-table runs at opposite rates on two temperature "
@@ -284,9 +292,7 @@ class ScaleFactorThermalSensitivity(_Thermal):
         judgement.note = (
             "largest change of the scale factor error between two plateaus inside the range"
         )
-        if short:
-            judgement.inconclusive = True
-            judgement.note += coverage_note(short, spans, band)
+        coverage.apply(judgement)
         return judgement
 
 
