@@ -15,15 +15,15 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
-from ecssgyro.errors import EcssGyroError, Location
+from ecssgyro.core.errors import EcssGyroError, Location
 
 if TYPE_CHECKING:
+    from ecssgyro.core.units import parse_quantity, ureg
     from ecssgyro.spec.check import CheckResult, check_file
     from ecssgyro.spec.findings import Finding
     from ecssgyro.spec.loader import LoadedSpec, load_spec
     from ecssgyro.spec.model import Spec
     from ecssgyro.standard import catalogue, glossary
-    from ecssgyro.units import parse_quantity, ureg
 
 __version__ = "0.1.0"
 
@@ -36,8 +36,8 @@ _LAZY = {
     "Spec": "ecssgyro.spec.model",
     "catalogue": "ecssgyro.standard",
     "glossary": "ecssgyro.standard",
-    "parse_quantity": "ecssgyro.units",
-    "ureg": "ecssgyro.units",
+    "parse_quantity": "ecssgyro.core.units",
+    "ureg": "ecssgyro.core.units",
 }
 
 

@@ -27,9 +27,9 @@ import numpy.typing as npt
 from scipy import special, stats
 
 from ecssgyro.analysis import _kernels
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
-FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 Progress = Callable[[int, int], None]
 

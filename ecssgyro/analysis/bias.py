@@ -20,7 +20,6 @@ import numpy as np
 import numpy.typing as npt
 
 from ecssgyro.analysis.common import (
-    FloatArray,
     NoiseCheck,
     Sensitivity,
     Spread,
@@ -34,7 +33,8 @@ from ecssgyro.analysis.common import (
     spread_of,
     spread_result,
 )
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
 #: Fewest samples a bias estimate accepts (its uncertainty needs ADEV up to T/8).
 MIN_SAMPLES = 16

@@ -13,9 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from ecssgyro.errors import AnalysisError
-
-FloatArray = npt.NDArray[np.float64]
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
 
 def as_array(values: npt.ArrayLike, name: str) -> FloatArray:

@@ -15,19 +15,11 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from ecssgyro.analysis.common import FloatArray, as_array
-from ecssgyro.errors import AnalysisError
-from ecssgyro.units import EARTH_RATE
-
-#: Unit vectors of the named directions in ENU.
-NAMED_DIRECTIONS: dict[str, tuple[float, float, float]] = {
-    "east": (1.0, 0.0, 0.0),
-    "west": (-1.0, 0.0, 0.0),
-    "north": (0.0, 1.0, 0.0),
-    "south": (0.0, -1.0, 0.0),
-    "up": (0.0, 0.0, 1.0),
-    "down": (0.0, 0.0, -1.0),
-}
+from ecssgyro.analysis.common import as_array
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.constants import EARTH_RATE
+from ecssgyro.core.errors import AnalysisError
+from ecssgyro.core.frames import NAMED_DIRECTIONS
 
 
 def earth_rate_enu(latitude: float) -> FloatArray:

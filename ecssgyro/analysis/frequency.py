@@ -17,13 +17,13 @@ import numpy.typing as npt
 from scipy import signal as sps
 
 from ecssgyro.analysis.common import (
-    FloatArray,
     as_array,
     least_squares,
     line_fit,
     same_length,
 )
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
 ComplexArray = npt.NDArray[np.complex128]
 DB_PER_NEPER = 20.0 / math.log(10.0)

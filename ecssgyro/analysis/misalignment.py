@@ -24,7 +24,6 @@ import numpy as np
 import numpy.typing as npt
 
 from ecssgyro.analysis.common import (
-    FloatArray,
     Sensitivity,
     Spread,
     as_array,
@@ -34,7 +33,8 @@ from ecssgyro.analysis.common import (
     spread_of,
 )
 from ecssgyro.analysis.scale_factor import RateRun, RunMean, run_mean
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
 
 @dataclass(frozen=True)

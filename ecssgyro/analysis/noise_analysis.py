@@ -27,8 +27,9 @@ from ecssgyro.analysis.allan import (
     identified_alphas,
 )
 from ecssgyro.analysis.noise_fit import NoiseModel, fit_noise_model
-from ecssgyro.data.record import FloatArray, OutputKind, Record
-from ecssgyro.errors import RecordError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import RecordError
+from ecssgyro.data.record import OutputKind, Record
 
 
 @dataclass(frozen=True)

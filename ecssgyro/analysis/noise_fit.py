@@ -39,9 +39,8 @@ from ecssgyro.analysis.allan import (
     edf_of,
 )
 from ecssgyro.analysis.psd import RatePsd, band_edf, chi_square_interval, log_bands
-from ecssgyro.errors import AnalysisError
-
-FloatArray = npt.NDArray[np.float64]
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
 TERMS = ("Q", "N", "B", "K", "R")
 #: SI unit of each coefficient.

@@ -9,10 +9,9 @@ variance B**2, a rate random walk of step K sqrt(dt), and a ramp of slope R. SI 
 from __future__ import annotations
 
 import numpy as np
-import numpy.typing as npt
 from scipy import fft
 
-FloatArray = npt.NDArray[np.float64]
+from ecssgyro.core.arrays import FloatArray
 
 
 def kasdin_flicker(

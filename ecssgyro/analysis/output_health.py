@@ -14,8 +14,9 @@ import numpy as np
 import numpy.typing as npt
 from scipy.stats import beta
 
-from ecssgyro.analysis.common import FloatArray, as_array, quantum_of, same_length
-from ecssgyro.errors import AnalysisError
+from ecssgyro.analysis.common import as_array, quantum_of, same_length
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
 IntArray = npt.NDArray[np.int64]
 

@@ -19,9 +19,9 @@ import numpy as np
 import numpy.typing as npt
 from scipy import integrate, signal, stats
 
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
-FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 
 _SEGMENTS_PER_BATCH = 64

@@ -23,7 +23,6 @@ import numpy.typing as npt
 
 from ecssgyro.analysis.bias import mean_uncertainty
 from ecssgyro.analysis.common import (
-    FloatArray,
     NoiseCheck,
     Sensitivity,
     Spread,
@@ -37,7 +36,8 @@ from ecssgyro.analysis.common import (
     spread_of,
     spread_result,
 )
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
 PPM = 1e-6
 

@@ -14,14 +14,14 @@ import numpy.typing as npt
 
 from ecssgyro.analysis.bias import mean_uncertainty, sample_period
 from ecssgyro.analysis.common import (
-    FloatArray,
     as_array,
     broadcast,
     line_fit,
     quantum_of,
     same_length,
 )
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError
 
 PPM = 1e-6
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
 
 
 def check_writable(path: Path, force: bool, *, inputs: tuple[Path, ...] = ()) -> None:

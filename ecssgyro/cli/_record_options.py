@@ -12,13 +12,13 @@ from typing import Annotated, Any
 import numpy as np
 import typer
 
-from ecssgyro.analysis.common import FloatArray
 from ecssgyro.analysis.earth import unit_vector
 from ecssgyro.analysis.scale_factor import RateRun
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import AnalysisError, UsageError
+from ecssgyro.core.units import from_si, si_value
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
-from ecssgyro.errors import AnalysisError, UsageError
-from ecssgyro.units import from_si, si_value
 
 FORMATS = ("text", "json")
 

@@ -24,8 +24,8 @@ from ecssgyro.analysis.frequency import (
     DigitalFilter,
     check_declared_filter,
 )
-from ecssgyro.errors import AnalysisError, Location, SpecError, UnitError, UsageError
-from ecssgyro.units import si_value
+from ecssgyro.core.errors import AnalysisError, Location, SpecError, UnitError, UsageError
+from ecssgyro.core.units import si_value
 
 EXAMPLE = """\
 sampling_frequency: 1000 Hz

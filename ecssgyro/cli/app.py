@@ -15,7 +15,7 @@ from typing import Any
 import typer
 
 from ecssgyro import __version__
-from ecssgyro.errors import EcssGyroError
+from ecssgyro.core.errors import EcssGyroError
 
 app = typer.Typer(
     name="ecssgyro",

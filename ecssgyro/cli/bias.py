@@ -17,10 +17,10 @@ from ecssgyro.analysis.bias import (
 )
 from ecssgyro.analysis.common import NoiseCheck
 from ecssgyro.analysis.earth import earth_rate_on_axis
+from ecssgyro.analysis.runs import rate_and_time, valid_mask
 from ecssgyro.cli import _record_options as opts
-from ecssgyro.data.runs import rate_and_time, valid_mask
-from ecssgyro.errors import AnalysisError
-from ecssgyro.units import si_value
+from ecssgyro.core.errors import AnalysisError
+from ecssgyro.core.units import si_value
 
 
 def _noise(check: NoiseCheck | None, unit: str) -> dict[str, Any] | None:

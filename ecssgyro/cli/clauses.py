@@ -9,8 +9,8 @@ from typing import Annotated, Any
 
 import typer
 
-from ecssgyro.spec.metrics import METRICS, Metric
 from ecssgyro.standard import Catalogue, Clause, catalogue
+from ecssgyro.standard.metrics import METRICS, Metric
 
 
 class OutputFormat(StrEnum):

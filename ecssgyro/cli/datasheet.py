@@ -7,11 +7,11 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
+from ecssgyro.io.html import render_html
+from ecssgyro.io.pdf import render_pdf
 from ecssgyro.report.datasheet import datasheet_view
-from ecssgyro.report.html import render_html
 from ecssgyro.report.measured import measured_values
-from ecssgyro.report.pdf import render_pdf
 from ecssgyro.spec.loader import load_spec
 
 FORMATS = ("html", "pdf")

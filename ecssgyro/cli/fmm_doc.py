@@ -8,10 +8,10 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
+from ecssgyro.io.html import render_html
+from ecssgyro.io.pdf import render_pdf
 from ecssgyro.report.fmm_doc import fmm_doc_view
-from ecssgyro.report.html import render_html
-from ecssgyro.report.pdf import render_pdf
 from ecssgyro.sim.run import load_gyro_model, load_profile
 
 FORMATS = ("html", "pdf")

@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
 from ecssgyro.spec.draft import PRESETS, draft_text
 
 

@@ -18,11 +18,11 @@ import typer
 
 from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.misalignment import AxisProjection, misalignment
+from ecssgyro.analysis.runs import rate_runs
 from ecssgyro.analysis.scale_factor import RateRun
 from ecssgyro.cli import _record_options as opts
-from ecssgyro.data.runs import rate_runs
-from ecssgyro.errors import UsageError
-from ecssgyro.units import from_si, si_value
+from ecssgyro.core.errors import UsageError
+from ecssgyro.core.units import from_si, si_value
 
 
 def _split(records: list[str]) -> tuple[list[Path], list[Path]]:

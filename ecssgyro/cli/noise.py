@@ -21,10 +21,10 @@ from ecssgyro.analysis.noise_analysis import NoiseAnalysis, analyse_noise
 from ecssgyro.analysis.noise_fit import TERMS, TemplateCheck, Verdict, check_adev_template
 from ecssgyro.cli._output import check_writable
 from ecssgyro.cli._progress import Progress
+from ecssgyro.core.errors import UsageError
+from ecssgyro.core.units import from_si, si_value
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
-from ecssgyro.errors import UsageError
-from ecssgyro.units import from_si, si_value
 
 #: Report units of the deviation and of each coefficient (deg/h family; Q in arcsec).
 RATE_UNIT = "deg/h"

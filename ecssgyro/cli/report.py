@@ -8,8 +8,8 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.errors import UsageError
-from ecssgyro.report.compliance import FORMATS, read_results, write_report
+from ecssgyro.core.errors import UsageError
+from ecssgyro.io.compliance import FORMATS, read_results, write_report
 
 
 def report(

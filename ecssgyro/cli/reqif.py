@@ -11,8 +11,8 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.report.reqif_export import export_reqif
-from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
+from ecssgyro.io.reqif.export import export_reqif
+from ecssgyro.io.reqif.importer import read_reqif, skeleton_yaml
 from ecssgyro.spec.loader import load_spec
 
 export_app = typer.Typer(help="Export a spec to another tool's format.", no_args_is_help=True)

@@ -16,6 +16,7 @@ import numpy as np
 import typer
 
 from ecssgyro.analysis.earth import earth_rate_on_axis
+from ecssgyro.analysis.runs import rate_runs
 from ecssgyro.analysis.scale_factor import (
     PPM,
     RateRun,
@@ -24,9 +25,8 @@ from ecssgyro.analysis.scale_factor import (
     nonlinearity_over,
 )
 from ecssgyro.cli import _record_options as opts
-from ecssgyro.data.runs import rate_runs
-from ecssgyro.errors import AnalysisError
-from ecssgyro.units import si_value
+from ecssgyro.core.errors import AnalysisError
+from ecssgyro.core.units import si_value
 
 
 def register(app: typer.Typer) -> None:

@@ -10,7 +10,7 @@ from typing import Literal, cast
 
 import typer
 
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
 
 
 def register(app: typer.Typer) -> None:

@@ -10,11 +10,11 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
 from ecssgyro.spec.loader import load_spec
-from ecssgyro.verify.analyses import Outcome, RecordTask
 from ecssgyro.verify.engine import verify
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, Results
+from ecssgyro.verify.tasks import Outcome, RecordTask
 
 
 def _progress(index: int, total: int, task: RecordTask, outcome: Outcome) -> None:

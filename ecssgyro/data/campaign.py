@@ -18,8 +18,8 @@ from typing import Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
-from ecssgyro.spec.loader import load_model
-from ecssgyro.spec.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
+from ecssgyro.core.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
+from ecssgyro.core.yaml import load_model
 
 #: What a record serves to verify; the FMM's profiles carry the same roles.
 Role = Literal[

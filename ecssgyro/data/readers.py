@@ -21,15 +21,15 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import Location, RecordError, UnitError
+from ecssgyro.core.units import DIMENSIONS, parse_unit, si_value, ureg
 from ecssgyro.data.record import (
-    FloatArray,
     OutputKind,
     Record,
     check_time_axis,
     unwrap_counter,
 )
-from ecssgyro.errors import Location, RecordError, UnitError
-from ecssgyro.units import DIMENSIONS, parse_unit, si_value, ureg
 
 __all__ = ["read_record"]
 

@@ -21,9 +21,9 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from ecssgyro.errors import RecordError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import RecordError
 
-FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]
 

@@ -13,13 +13,13 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
+from ecssgyro.core.quantities import is_given
 from ecssgyro.report.texts import NOT_GIVEN, NOT_SPECIFIED, conditions_text, specified_text, text_of
 from ecssgyro.report.views import Entry, Header, Image, MeasuredValue
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Conditions, Requirement, Spec
 from ecssgyro.spec.product import Product
-from ecssgyro.spec.quantities import is_given
 
 #: Figure B-1 EOL performance lines: (group, item, metric names in the order they print).
 PERFORMANCE_LINES: tuple[tuple[str, str, tuple[str, ...]], ...] = (

@@ -26,6 +26,8 @@ from pydantic import BaseModel
 import ecssgyro.sim
 from ecssgyro import __version__
 from ecssgyro.analysis.allan import allan_deviation, confidence_band, identified_alphas
+from ecssgyro.core.quantities import Quantity
+from ecssgyro.core.units import from_si
 from ecssgyro.report.plots import Figure, figure_from_plot
 from ecssgyro.report.views import Entry, Header
 from ecssgyro.sim.engine import simulate
@@ -33,9 +35,7 @@ from ecssgyro.sim.ensemble import draw_unit
 from ecssgyro.sim.parameters import VARIABLES, GyroModel
 from ecssgyro.sim.profiles import Profile
 from ecssgyro.sim.quantities import _ParamBase
-from ecssgyro.spec.quantities import Quantity
 from ecssgyro.standard import glossary
-from ecssgyro.units import from_si
 
 #: The chain of 5.5f, in the order the model applies it: clause, stage, what the model does,
 #: and the parameter groups of the model file that feed the stage.

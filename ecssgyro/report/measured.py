@@ -13,7 +13,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from ecssgyro.errors import Location, UsageError
+from ecssgyro.core.errors import Location, UsageError
 from ecssgyro.report.texts import value_with_uncertainty, verdict_words
 from ecssgyro.report.views import MeasuredValue
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, Results

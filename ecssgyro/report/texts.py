@@ -9,8 +9,8 @@ from __future__ import annotations
 import re
 from decimal import Decimal, InvalidOperation
 
+from ecssgyro.core.quantities import TBS, Quantity, Range, is_given
 from ecssgyro.spec.model import Requirement, Spec
-from ecssgyro.spec.quantities import TBS, Quantity, Range, is_given
 
 NOT_GIVEN = "not given"
 NOT_SPECIFIED = "not specified"

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from ecssgyro import __version__
-from ecssgyro.errors import Location, SpecError
+from ecssgyro.core.errors import Location, SpecError
 from ecssgyro.spec.model import Document
 
 #: Image files a report can carry, by suffix.

@@ -19,11 +19,11 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from ecssgyro.errors import SpecError
+from ecssgyro.core.errors import SpecError
+from ecssgyro.core.quantities import Quantity, Range
+from ecssgyro.core.units import si_value
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.spec.model import Requirement, Spec
-from ecssgyro.spec.quantities import Quantity, Range
-from ecssgyro.units import si_value
 
 #: ADEV floor of true 1/f rate noise over its coefficient B: sqrt(2 ln 2 / pi).
 FLICKER_FLOOR = math.sqrt(2.0 * math.log(2.0) / math.pi)

@@ -26,9 +26,9 @@ import numpy as np
 import numpy.typing as npt
 import scipy.signal
 
-from ecssgyro.units import EARTH_RATE
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.constants import EARTH_RATE
 
-FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int64]
 

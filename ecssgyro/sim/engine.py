@@ -31,7 +31,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import numpy.typing as npt
 
-from ecssgyro.errors import UsageError
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.errors import UsageError
 from ecssgyro.sim import chain, noise
 from ecssgyro.sim.ensemble import AxisParameters, UnitParameters, unit_rng
 from ecssgyro.sim.modes import (
@@ -47,7 +48,6 @@ from ecssgyro.sim.modes import (
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import Failure, Profile, Rendered, render
 
-FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]
 

@@ -22,9 +22,8 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
-import numpy.typing as npt
 
-FloatArray = npt.NDArray[np.float64]
+from ecssgyro.core.arrays import FloatArray
 
 
 def white_rate(n: int, dt: float, arw: float, rng: np.random.Generator) -> FloatArray:

@@ -36,6 +36,15 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from ecssgyro.core.quantities import (
+    AngleQ,
+    FrequencyQ,
+    RateQ,
+    RatioQ,
+    TempDiffQ,
+    TemperatureQ,
+    TimeQ,
+)
 from ecssgyro.sim.quantities import (
     AngleParam,
     AnglePerTempParam,
@@ -50,15 +59,6 @@ from ecssgyro.sim.quantities import (
     TempDiffParam,
     qdef,
     zero,
-)
-from ecssgyro.spec.quantities import (
-    AngleQ,
-    FrequencyQ,
-    RateQ,
-    RatioQ,
-    TempDiffQ,
-    TemperatureQ,
-    TimeQ,
 )
 
 #: The chain's variables (5.5h): name, unit, meaning. Used by the FMM description.

@@ -23,11 +23,10 @@ import numpy.typing as npt
 import scipy.special
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from ecssgyro.data.campaign import Role
-from ecssgyro.sim.chain import earth_rate_enu, rotate_about, transform
-from ecssgyro.sim.modes import Health
-from ecssgyro.sim.quantities import Q, qdef
-from ecssgyro.spec.quantities import (
+from ecssgyro.core.arrays import FloatArray
+from ecssgyro.core.constants import EARTH_RATE
+from ecssgyro.core.frames import NAMED_DIRECTIONS, DirectionName
+from ecssgyro.core.quantities import (
     AccelQ,
     AngleQ,
     FrequencyQ,
@@ -36,25 +35,19 @@ from ecssgyro.spec.quantities import (
     TempRateQ,
     TimeQ,
 )
-from ecssgyro.units import EARTH_RATE
+from ecssgyro.data.campaign import Role
+from ecssgyro.sim.chain import earth_rate_enu, rotate_about, transform
+from ecssgyro.sim.modes import Health
+from ecssgyro.sim.quantities import Q, qdef
 
-FloatArray = npt.NDArray[np.float64]
-
-_NAMED = {
-    "east": (1.0, 0.0, 0.0),
-    "west": (-1.0, 0.0, 0.0),
-    "north": (0.0, 1.0, 0.0),
-    "south": (0.0, -1.0, 0.0),
-    "up": (0.0, 0.0, 1.0),
-    "down": (0.0, 0.0, -1.0),
-}
-
-Direction = Literal["east", "west", "north", "south", "up", "down"] | tuple[float, float, float]
+Direction = DirectionName | tuple[float, float, float]
 
 
 def direction_vector(direction: Direction) -> FloatArray:
     """A named direction or a vector in ENU, as a unit vector."""
-    vector = np.array(_NAMED[direction] if isinstance(direction, str) else direction, float)
+    vector = np.array(
+        NAMED_DIRECTIONS[direction] if isinstance(direction, str) else direction, float
+    )
     norm = float(np.linalg.norm(vector))
     if norm == 0.0:
         raise ValueError("a direction is the zero vector")

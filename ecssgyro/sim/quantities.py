@@ -1,6 +1,6 @@
 """Parameter fields for the FMM's YAML models, built on the spec package's `Quantity`.
 
-Plain quantity fields (``RateQ`` and the like, in `ecssgyro.spec.quantities`) take text with
+Plain quantity fields (``RateQ`` and the like, in `ecssgyro.core.quantities`) take text with
 a unit and give ``.si`` to the numerics, so specs, models and campaigns share one type.
 
 `Param` is a model parameter in the sense of 5.5g: a nominal value, optionally a worst-case
@@ -26,7 +26,7 @@ from pydantic import (
 )
 from pydantic_core import core_schema
 
-from ecssgyro.spec.quantities import Quantity, quantity
+from ecssgyro.core.quantities import Quantity, quantity
 
 #: The quantity type shared with the spec: the text as written and its SI value.
 Q = Quantity

@@ -22,8 +22,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from ecssgyro.core.units import from_si
 from ecssgyro.sim.engine import AxisOutput
-from ecssgyro.units import from_si
 
 Columns = dict[str, npt.NDArray[np.generic]]
 

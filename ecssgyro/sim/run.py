@@ -18,6 +18,8 @@ import numpy as np
 import numpy.typing as npt
 
 from ecssgyro import __version__
+from ecssgyro.core.errors import UsageError
+from ecssgyro.core.yaml import load_model
 from ecssgyro.data.campaign import (
     Campaign,
     CampaignRecord,
@@ -30,7 +32,6 @@ from ecssgyro.data.campaign import (
     dump_campaign,
     load_campaign,
 )
-from ecssgyro.errors import UsageError
 from ecssgyro.sim.chain import srf_basis
 from ecssgyro.sim.engine import make_grid, simulate_chunks
 from ecssgyro.sim.ensemble import UnitParameters, draw_unit
@@ -46,7 +47,6 @@ from ecssgyro.sim.profiles import (
 )
 from ecssgyro.sim.quantities import Case
 from ecssgyro.sim.records import RecordWriter, columns
-from ecssgyro.spec.loader import load_model
 
 FORMATS = ("csv", "npz")
 

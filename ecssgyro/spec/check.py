@@ -5,8 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from ecssgyro.core.yaml import YamlDocument, read_yaml
 from ecssgyro.spec.findings import SEVERITY_ORDER, Finding
-from ecssgyro.spec.loader import LoadedSpec, YamlDocument, read_yaml, validate_spec
+from ecssgyro.spec.loader import LoadedSpec, validate_spec
 from ecssgyro.spec.model import Spec
 from ecssgyro.spec.rules import RULES, Review
 

@@ -14,11 +14,11 @@ from typing import Any
 import yaml
 from pydantic import BaseModel
 
-from ecssgyro.resources import resource_dir
-from ecssgyro.spec.metrics import METRICS_BY_NAME
+from ecssgyro.core.quantities import TBS
+from ecssgyro.core.resources import resource_dir
 from ecssgyro.spec.model import Conditions, Defaults, Spec
-from ecssgyro.spec.quantities import TBS
 from ecssgyro.standard import Clause, Reference, catalogue
+from ecssgyro.standard.metrics import METRICS_BY_NAME
 
 #: Presets of `ecssgyro init`: the blank draft and the bundled example specs.
 PRESETS: dict[str, str] = {

@@ -2,7 +2,7 @@
 
 Sections follow the standard's chapters (configuration and modes of 4.2-4.13, conditions of
 5.3, ensemble of 5.1); measurable requirements are a discriminated union on ``metric``, one
-class per metric of `ecssgyro.spec.metrics`. Every section is optional so that a draft spec
+class per metric of `ecssgyro.standard.metrics`. Every section is optional so that a draft spec
 validates and the checker can say what is still to be specified, rather than the schema
 refusing the file.
 """
@@ -13,9 +13,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias, Union
 
 from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
-from ecssgyro.spec.metrics import METRICS, Metric
-from ecssgyro.spec.product import Product
-from ecssgyro.spec.quantities import (
+from ecssgyro.core.quantities import (
     Acceleration,
     AngleQ,
     AngularRate,
@@ -34,6 +32,8 @@ from ecssgyro.spec.quantities import (
     quantity,
     quantity_range,
 )
+from ecssgyro.spec.product import Product
+from ecssgyro.standard.metrics import METRICS, Metric
 
 PerformanceType = Literal["max", "1-sigma", "68%", "95%", "99.7%", "peak-to-peak"]
 StatisticalInterpretation = Literal["temporal", "ensemble", "mixed"]
@@ -413,7 +413,7 @@ class Requirement(SpecModel):
 
     @property
     def metric_info(self) -> Metric:
-        from ecssgyro.spec.metrics import METRICS_BY_NAME
+        from ecssgyro.standard.metrics import METRICS_BY_NAME
 
         return METRICS_BY_NAME[self.metric]
 

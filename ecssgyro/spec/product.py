@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Any, TypeAlias
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from ecssgyro.spec.quantities import (
+from ecssgyro.core.quantities import (
     Frequency,
     Quantity,
     Range,

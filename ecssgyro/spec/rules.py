@@ -20,10 +20,11 @@ from dataclasses import dataclass
 from fnmatch import fnmatchcase
 from typing import Any
 
+from ecssgyro.core.quantities import TBS, Quantity, is_given
+from ecssgyro.core.yaml import PathKey, format_path
 from ecssgyro.spec.findings import Finding, Severity
-from ecssgyro.spec.loader import LoadedSpec, PathKey, format_path
+from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Requirement, Spec
-from ecssgyro.spec.quantities import TBS, Quantity, is_given
 from ecssgyro.standard import Reference, catalogue
 
 

@@ -15,7 +15,7 @@ from typing import Any, TypeVar
 
 import yaml
 
-from ecssgyro.errors import Location
+from ecssgyro.core.errors import Location
 from ecssgyro.standard.model import (
     ACTORS,
     FORMS,
@@ -173,7 +173,7 @@ def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> C
         reference = references[-1]
         if reference.kind != "field" and not any(map(reference.matches_metric, metric_names)):
             raise entry.error(
-                f"{reference} names no metric of ecssgyro.spec.metrics",
+                f"{reference} names no metric of ecssgyro.standard.metrics",
                 hint="use a metric name of METRICS exactly",
             )
     alternative = bool(entry.flag("alternative"))
@@ -212,7 +212,7 @@ def _clause(entry: _Entry, section: Section, metric_names: tuple[str, ...]) -> C
 def _metric_names() -> tuple[str, ...]:
     # Imported here: ecssgyro.spec may one day import this package, never the other way round
     # at import time.
-    from ecssgyro.spec.metrics import METRICS
+    from ecssgyro.standard.metrics import METRICS
 
     return tuple(metric.name for metric in METRICS)
 

@@ -14,7 +14,7 @@ from fnmatch import fnmatchcase
 from types import MappingProxyType
 from typing import Literal, get_args
 
-from ecssgyro.errors import EcssGyroError
+from ecssgyro.core.errors import EcssGyroError
 
 Kind = Literal["functional", "performance", "verification", "general", "DRD"]
 Form = Literal["shall", "should", "may"]

@@ -20,16 +20,17 @@ from typing import Any
 import numpy as np
 
 from ecssgyro import __version__
+from ecssgyro.core.errors import AnalysisError, EcssGyroError, RecordError, UnitError
+from ecssgyro.core.quantities import TBS, Quantity
+from ecssgyro.core.units import from_si, parse_quantity, to_si
 from ecssgyro.data.campaign import CampaignRecord, load_campaign
-from ecssgyro.errors import AnalysisError, EcssGyroError, RecordError, UnitError
+from ecssgyro.data.digest import sha256_of
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Requirement
-from ecssgyro.spec.quantities import TBS, Quantity
 from ecssgyro.standard import catalogue
-from ecssgyro.units import from_si, parse_quantity, to_si
-from ecssgyro.verify.analyses import Outcome, RecordTask, run_task, sha256_of
+from ecssgyro.verify.analyses import run_task
 from ecssgyro.verify.judging import Judgement, allowances_for
-from ecssgyro.verify.procedures import Context, NotVerifiable, Procedure
+from ecssgyro.verify.procedures.base import Context, NotVerifiable, Procedure
 from ecssgyro.verify.registry import PROCEDURES
 from ecssgyro.verify.results import (
     VERDICT_ORDER,
@@ -43,6 +44,7 @@ from ecssgyro.verify.results import (
     UnitValue,
 )
 from ecssgyro.verify.statistics import assess
+from ecssgyro.verify.tasks import Outcome, RecordTask
 
 Progress = Callable[[int, int, RecordTask, Outcome], None]
 

@@ -11,9 +11,9 @@ from dataclasses import dataclass, field
 from fnmatch import fnmatchcase
 from typing import Any
 
+from ecssgyro.core.errors import EcssGyroError
+from ecssgyro.core.units import si_value
 from ecssgyro.data.campaign import EolAllowance
-from ecssgyro.errors import EcssGyroError
-from ecssgyro.units import si_value
 
 __all__ = [
     "InjectedFailure",

@@ -1,58 +1,54 @@
 """Which procedure verifies each metric: the one table the engine looks metrics up in.
 
-It lives apart from `procedures` so that the families (one module each) import the shared
-base without importing one another through the table.
+Each family module of `procedures/` lists the metrics it verifies; this table imports them
+(never the reverse) and refuses a metric claimed by two families.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from typing import Any
 
 from ecssgyro.verify.procedures import (
-    _TERM_OF_METRIC,
-    AdevTemplate,
-    Bandwidth,
-    BiasOverT,
-    BiasRepeatabilityEnvironment,
-    DataQuantisation,
-    FalseAlarms,
-    NoiseCoefficient,
-    Procedure,
-    ScaleFactor,
+    alignment,
+    bias,
+    envelope,
+    frequency,
+    health,
+    noise,
+    output,
+    scale_factor,
+    stability,
+    switch_on,
+    thermal,
+    timing,
 )
-from ecssgyro.verify.procedures_alignment import alignment_procedures
-from ecssgyro.verify.procedures_filter import FILTER_PROCEDURES
-from ecssgyro.verify.procedures_health import HEALTH_PROCEDURES
-from ecssgyro.verify.procedures_noise import NOISE_PROCEDURES
-from ecssgyro.verify.procedures_scale_factor import SCALE_FACTOR_PROCEDURES
-from ecssgyro.verify.procedures_stability import STABILITY_PROCEDURES
-from ecssgyro.verify.procedures_switch_on import SWITCH_ON_PROCEDURES
-from ecssgyro.verify.procedures_thermal import THERMAL_PROCEDURES
-from ecssgyro.verify.procedures_timing import TIMING_PROCEDURES
+from ecssgyro.verify.procedures.base import Procedure
 
-PROCEDURES: dict[str, Callable[[], Procedure]] = {
-    **{metric: NoiseCoefficient for metric in _TERM_OF_METRIC},
-    "noise.adev-template": AdevTemplate,
-    "bias.compensated": lambda: BiasOverT(True),
-    "bias.uncompensated": lambda: BiasOverT(False),
-    "bias.stability": lambda: BiasOverT(None, stability=True),
-    "bias.repeatability.mechanical": lambda: BiasRepeatabilityEnvironment("mechanical"),
-    "bias.repeatability.thermal-vacuum": lambda: BiasRepeatabilityEnvironment("thermal-vacuum"),
-    "bias.repeatability.irradiation": lambda: BiasRepeatabilityEnvironment("irradiation"),
-    "scale-factor.compensated": lambda: ScaleFactor(True),
-    "scale-factor.uncompensated": lambda: ScaleFactor(False),
-    "scale-factor.non-linearity": lambda: ScaleFactor(None, non_linearity=True),
-    "scale-factor.low-rate-non-linearity": lambda: ScaleFactor(None, non_linearity=True),
-    "output.bandwidth": Bandwidth,
-    "failure-detection.false-alarm": FalseAlarms,
-    "output.quantisation": DataQuantisation,
-    **alignment_procedures(),
-    **SWITCH_ON_PROCEDURES,
-    **THERMAL_PROCEDURES,
-    **TIMING_PROCEDURES,
-    **FILTER_PROCEDURES,
-    **NOISE_PROCEDURES,
-    **HEALTH_PROCEDURES,
-    **SCALE_FACTOR_PROCEDURES,
-    **STABILITY_PROCEDURES,
-}
+FAMILIES = (
+    noise,
+    bias,
+    scale_factor,
+    switch_on,
+    thermal,
+    stability,
+    timing,
+    envelope,
+    health,
+    frequency,
+    alignment,
+    output,
+)
+
+
+def _merged(tables: list[Mapping[str, Any]]) -> dict[str, Callable[[], Procedure]]:
+    merged: dict[str, Callable[[], Procedure]] = {}
+    for table in tables:
+        for metric, factory in table.items():
+            if metric in merged:
+                raise RuntimeError(f"metric {metric} is claimed by two procedure families")
+            merged[metric] = factory
+    return merged
+
+
+PROCEDURES: dict[str, Callable[[], Procedure]] = _merged([f.PROCEDURES for f in FAMILIES])

@@ -24,7 +24,7 @@ import numpy as np
 import numpy.typing as npt
 from scipy import stats
 
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 PerformanceType = Literal["max", "1-sigma", "68%", "95%", "99.7%", "peak-to-peak"]
 Interpretation = Literal["temporal", "ensemble", "mixed"]

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from ecssgyro.analysis.earth import direction_from_azimuth_elevation, earth_rate_on_axis
 from ecssgyro.analysis.frequency import AnalogFilter, AntiAliasingTemplate, check_declared_filter
 from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
-from ecssgyro.units import EARTH_RATE
+from ecssgyro.core.constants import EARTH_RATE
 from ecssgyro.verify.statistics import performance_value
 
 latitudes = st.floats(-math.pi / 2, math.pi / 2)

@@ -6,8 +6,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from ecssgyro.errors import SpecError
-from ecssgyro.spec.loader import parse_yaml, validate_spec
+from ecssgyro.core.errors import SpecError
+from ecssgyro.core.yaml import parse_yaml
+from ecssgyro.spec.loader import validate_spec
 
 BILLION_LAUGHS = b"""\
 a: &a ["x","x","x","x","x","x","x","x","x"]

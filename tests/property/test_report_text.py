@@ -13,9 +13,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from ecssgyro.io.html import render_html
+from ecssgyro.io.pdf import render_pdf
 from ecssgyro.report.datasheet import DatasheetView, datasheet_view
-from ecssgyro.report.html import render_html
-from ecssgyro.report.pdf import render_pdf
 from ecssgyro.spec.loader import load_spec
 from tests.conftest import SPECS
 

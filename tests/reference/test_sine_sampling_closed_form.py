@@ -23,7 +23,7 @@ from ecssgyro.analysis.frequency import (
     output_bandwidth,
     sine_response,
 )
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 CUTOFF = 12.24  # Hz, the demo FMM's 1.02 x 12 Hz
 SAMPLING = 50.0  # Hz

@@ -14,7 +14,7 @@ from ecssgyro.analysis.allan import (
     lag1_noise_alpha,
 )
 from ecssgyro.analysis.noise_synthesis import synthetic_rate
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 
 def test_grids() -> None:

@@ -13,7 +13,6 @@ from pathlib import Path
 
 import pytest
 
-from ecssgyro.spec.metrics import METRICS
 from ecssgyro.standard import (
     CatalogueError,
     Reference,
@@ -22,6 +21,7 @@ from ecssgyro.standard import (
     load_catalogue,
     parse_reference,
 )
+from ecssgyro.standard.metrics import METRICS
 from ecssgyro.standard.model import CLAUSE_ID, section_of
 
 ROOT = Path(__file__).resolve().parents[2]

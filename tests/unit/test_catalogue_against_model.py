@@ -7,9 +7,9 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from ecssgyro.spec.metrics import METRICS
 from ecssgyro.spec.model import REQUIREMENT_CLASSES, Defaults, Spec
 from ecssgyro.standard import catalogue
+from ecssgyro.standard.metrics import METRICS
 
 
 def _models_in(annotation: Any) -> list[type[BaseModel]]:

@@ -7,10 +7,10 @@ from typing import Any
 
 import pytest
 
-from ecssgyro.errors import SpecError, UsageError
+from ecssgyro.core.errors import SpecError, UsageError
+from ecssgyro.io.html import render_html
+from ecssgyro.io.pdf import render_pdf, view_json
 from ecssgyro.report.datasheet import datasheet_view
-from ecssgyro.report.html import render_html
-from ecssgyro.report.pdf import render_pdf, view_json
 from ecssgyro.report.texts import NOT_GIVEN, NOT_SPECIFIED
 from ecssgyro.report.views import MeasuredValue
 from ecssgyro.spec.loader import load_spec

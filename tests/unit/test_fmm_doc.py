@@ -12,9 +12,9 @@ import pytest
 import yaml
 
 from ecssgyro.cli.app import main
+from ecssgyro.io.html import render_html
+from ecssgyro.io.pdf import render_pdf
 from ecssgyro.report.fmm_doc import FmmDocView, adev_model, fmm_doc_view, static_profile
-from ecssgyro.report.html import render_html
-from ecssgyro.report.pdf import render_pdf
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.run import load_gyro_model
 from ecssgyro.standard import glossary

@@ -6,8 +6,9 @@ import textwrap
 
 import pytest
 
-from ecssgyro.errors import SpecError
-from ecssgyro.spec.loader import parse_yaml, validate_spec
+from ecssgyro.core.errors import SpecError
+from ecssgyro.core.yaml import parse_yaml
+from ecssgyro.spec.loader import validate_spec
 
 
 def findings_of(text: str) -> list[str]:

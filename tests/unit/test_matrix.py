@@ -13,10 +13,10 @@ from pathlib import Path
 import openpyxl
 import pytest
 
-from ecssgyro.report.compliance import render
-from ecssgyro.report.markdown import markdown_text
+from ecssgyro.io.compliance import render
+from ecssgyro.io.markdown import markdown_text
+from ecssgyro.io.xlsx import csv_cell, is_formula_like
 from ecssgyro.report.matrix import MatrixView, group_of, matrix_view
-from ecssgyro.report.spreadsheet import csv_cell, is_formula_like
 from ecssgyro.report.tables import FLAG_ORPHAN, FLAG_UNCOVERED, matrix_table
 from ecssgyro.standard import catalogue
 from tests.unit.matrix_helpers import (

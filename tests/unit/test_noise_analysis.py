@@ -8,8 +8,8 @@ from scipy import signal
 
 from ecssgyro.analysis.noise_analysis import RATE_FIT_START, analyse_noise, longest_valid_run
 from ecssgyro.analysis.noise_synthesis import synthetic_rate
+from ecssgyro.core.errors import RecordError
 from ecssgyro.data.record import OutputKind, Record, unwrap_counter
-from ecssgyro.errors import RecordError
 
 DT = 0.01
 

@@ -21,7 +21,7 @@ from ecssgyro.analysis.noise_fit import (
 )
 from ecssgyro.analysis.noise_synthesis import synthetic_rate
 from ecssgyro.analysis.psd import rate_psd
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 TRUE = {"Q": 2e-6, "N": 1e-5, "B": 3e-6, "K": 2e-7, "R": 1e-8}
 

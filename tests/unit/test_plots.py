@@ -6,6 +6,7 @@ from typing import Any
 
 import pytest
 
+from ecssgyro.core.units import from_si
 from ecssgyro.report.plots import (
     adev_figure,
     figure_from_plot,
@@ -15,7 +16,6 @@ from ecssgyro.report.plots import (
     plain_label,
     thermal_figure,
 )
-from ecssgyro.units import from_si
 from ecssgyro.verify.results import RequirementResult
 from tests.unit.matrix_helpers import SCRIPT, make_results
 

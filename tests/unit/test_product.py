@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import textwrap
 
-from ecssgyro.spec.loader import parse_yaml, validate_spec
+from ecssgyro.core.yaml import parse_yaml
+from ecssgyro.spec.loader import validate_spec
 
 
 def spec_text(product: str) -> bytes:

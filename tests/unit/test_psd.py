@@ -9,7 +9,7 @@ import pytest
 from scipy import signal
 
 from ecssgyro.analysis.psd import band_edf, integrated_psd, log_bands, rate_psd, welch_edf
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 
 def test_white_rate_level_is_two_n_squared() -> None:

@@ -10,9 +10,9 @@ from typing import Any
 import numpy as np
 import pytest
 
+from ecssgyro.core.errors import RecordError
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import OutputKind, Record, check_time_axis, unwrap_counter
-from ecssgyro.errors import RecordError
 
 DEG_H = math.pi / 180.0 / 3600.0
 ARCSEC = math.pi / 180.0 / 3600.0

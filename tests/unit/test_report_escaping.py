@@ -7,9 +7,9 @@ from typing import Any
 
 import pytest
 
+from ecssgyro.io.html import render_html
+from ecssgyro.io.pdf import render_pdf
 from ecssgyro.report.datasheet import datasheet_view
-from ecssgyro.report.html import render_html
-from ecssgyro.report.pdf import render_pdf
 from ecssgyro.spec.loader import load_spec
 from tests.unit.report_helpers import edited_spec, pdf_text
 

@@ -10,7 +10,8 @@ from pathlib import Path
 import openpyxl
 import pytest
 
-from ecssgyro.report.compliance import render
+from ecssgyro.core.resources import resource_dir
+from ecssgyro.io.compliance import render
 from ecssgyro.report.datasheet import MEASURED_NOTE, datasheet_view
 from ecssgyro.report.matrix import MatrixView, matrix_view
 from ecssgyro.report.plots import common_decimals, thermal_figure
@@ -20,7 +21,6 @@ from ecssgyro.report.texts import (
     value_with_uncertainty,
     verdict_words,
 )
-from ecssgyro.resources import resource_dir
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.results import Measured
 from tests.conftest import SPECS
@@ -262,7 +262,7 @@ def test_matrix_pdf_never_leaves_a_group_heading_alone(view: MatrixView, tmp_pat
 
 
 def test_pdf_pages_carry_the_document_date_and_title(tmp_path: Path) -> None:
-    from ecssgyro.report.pdf import render_pdf
+    from ecssgyro.io.pdf import render_pdf
 
     sheet = datasheet_view(load_spec(SPECS / "fog-geo-3axis.yaml"))
     pages = _pages(render_pdf("datasheet.typ", sheet), tmp_path)

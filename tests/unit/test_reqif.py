@@ -14,10 +14,10 @@ import reqif
 import xmlschema
 from reqif.parser import ReqIFParser
 
-from ecssgyro.errors import SpecError
-from ecssgyro.report.reqif_export import export_reqif
-from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
-from ecssgyro.report.reqif_model import CHAPTERS, REQIF_NAMESPACE
+from ecssgyro.core.errors import SpecError
+from ecssgyro.io.reqif.export import export_reqif
+from ecssgyro.io.reqif.importer import read_reqif, skeleton_yaml
+from ecssgyro.io.reqif.model import CHAPTERS, REQIF_NAMESPACE
 from ecssgyro.spec.draft import draft_text
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.spec.model import Spec

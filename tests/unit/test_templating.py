@@ -5,8 +5,8 @@ from __future__ import annotations
 import jinja2
 import pytest
 
-from ecssgyro.report.templating import environment
-from ecssgyro.resources import resource_dir
+from ecssgyro.core.resources import resource_dir
+from ecssgyro.io.templating import environment
 
 
 def test_a_misspelt_field_is_an_error_not_an_empty_cell() -> None:

@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from ecssgyro.errors import UnitError
-from ecssgyro.units import DIMENSIONS, format_quantity, from_si, parse_quantity, si_value
+from ecssgyro.core.errors import UnitError
+from ecssgyro.core.units import DIMENSIONS, format_quantity, from_si, parse_quantity, si_value
 
 DEG = math.pi / 180
 

@@ -9,17 +9,17 @@ import pytest
 
 from ecssgyro.analysis.scale_factor import RunMean
 from ecssgyro.data.campaign import EolAllowance
-from ecssgyro.verify.analyses import analyses_by_name
-from ecssgyro.verify.analyses_stability import arw_from_window
+from ecssgyro.verify.analyses import ANALYSES
+from ecssgyro.verify.analyses.envelope import arw_from_window
 from ecssgyro.verify.judging import allowances_for
-from ecssgyro.verify.procedures_alignment import AxisEstimate
-from ecssgyro.verify.procedures_envelope import (
+from ecssgyro.verify.procedures.alignment import AxisEstimate
+from ecssgyro.verify.procedures.envelope import (
     about_remaining_axes,
     envelope_bounds,
     merged_runs,
     read_deadband,
 )
-from ecssgyro.verify.procedures_stability import _vector_slope, epochs, periodic_groups
+from ecssgyro.verify.procedures.stability import _vector_slope, epochs, periodic_groups
 from ecssgyro.verify.registry import PROCEDURES
 
 DEG_H = math.pi / 180 / 3600
@@ -111,7 +111,7 @@ def test_arw_from_the_adev_at_one_second_of_white_rate_noise() -> None:
 
 
 def test_the_procedures_and_analyses_are_registered() -> None:
-    assert {"low_rate_runs", "degraded"} <= set(analyses_by_name())
+    assert {"low_rate_runs", "degraded"} <= set(ANALYSES)
     assert {
         "scale-factor.deadband",
         "scale-factor.stability",

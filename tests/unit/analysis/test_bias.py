@@ -21,7 +21,7 @@ from ecssgyro.analysis.bias import (
     thermal_sensitivity,
 )
 from ecssgyro.analysis.earth import earth_rate_on_axis
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 DEG_PER_H = math.pi / 180 / 3600
 LATITUDE = math.radians(43.6)

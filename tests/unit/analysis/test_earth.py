@@ -12,8 +12,8 @@ from ecssgyro.analysis.earth import (
     earth_rate_on_axis,
     earth_rate_on_table,
 )
-from ecssgyro.errors import AnalysisError
-from ecssgyro.units import EARTH_RATE
+from ecssgyro.core.constants import EARTH_RATE
+from ecssgyro.core.errors import AnalysisError
 
 DEG = math.pi / 180
 DEG_PER_H = DEG / 3600

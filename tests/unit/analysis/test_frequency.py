@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from ecssgyro.analysis.frequency import fit_sine, output_bandwidth, sine_response, stimulation
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 
 def first_order_point(f: float, cutoff: float, noise: float = 0.0, seed: int = 0):  # type: ignore[no-untyped-def]

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from ecssgyro.analysis import bias, frequency, misalignment, scale_factor, timing
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 
 def run(rate: float, seconds: float = 100.0) -> scale_factor.RateRun:

@@ -17,8 +17,8 @@ from ecssgyro.analysis.misalignment import (
     multi_axis_alignment,
 )
 from ecssgyro.analysis.scale_factor import RateRun
-from ecssgyro.errors import AnalysisError
-from ecssgyro.units import EARTH_RATE
+from ecssgyro.core.constants import EARTH_RATE
+from ecssgyro.core.errors import AnalysisError
 
 DEG = math.pi / 180
 LATITUDE = 43.6 * DEG

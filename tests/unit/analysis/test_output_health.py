@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from ecssgyro.analysis.output_health import data_quantisation, frozen_outputs, health_statistics
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 ARCSEC = math.pi / 180 / 3600
 

@@ -21,7 +21,7 @@ from ecssgyro.analysis.scale_factor import (
     stability,
     thermal_sensitivity,
 )
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 DEG = math.pi / 180
 DEG_PER_H = DEG / 3600

@@ -16,7 +16,7 @@ from ecssgyro.analysis.timing import (
     time_tag_scale_factor,
     warm_up,
 )
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 
 DEG_PER_H = math.pi / 180 / 3600
 

@@ -359,7 +359,7 @@ def test_same_seed_same_outputs_other_seed_differs() -> None:
 
 
 def test_profile_checked_against_the_model() -> None:
-    from ecssgyro.errors import UsageError
+    from ecssgyro.core.errors import UsageError
 
     m = model()
     typo = profile(

@@ -11,8 +11,8 @@ import pytest
 from _sim_helpers import model, profile
 from pydantic import BaseModel, ValidationError
 
+from ecssgyro.core.errors import SpecError
 from ecssgyro.data.campaign import Campaign, dump_campaign, load_campaign
-from ecssgyro.errors import SpecError
 from ecssgyro.sim.builders import FLICKER_FLOOR, from_datasheet, from_spec
 from ecssgyro.sim.ensemble import draw_unit
 from ecssgyro.sim.parameters import GyroModel

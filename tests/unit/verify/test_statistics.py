@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ecssgyro.errors import AnalysisError
+from ecssgyro.core.errors import AnalysisError
 from ecssgyro.verify.statistics import assess, performance_value
 
 

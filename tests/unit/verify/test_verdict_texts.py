@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ecssgyro.verify.engine import _lower_first, _statistics_note
-from ecssgyro.verify.procedures import _article
+from ecssgyro.verify.procedures.base import article
 
 
 def test_statistics_note_in_words() -> None:
@@ -17,7 +17,7 @@ def test_statistics_note_in_words() -> None:
 
 
 def test_articles_and_titles_inside_sentences() -> None:
-    assert [_article(w) for w in ("irradiation", "mechanical", "thermal-vacuum")] == [
+    assert [article(w) for w in ("irradiation", "mechanical", "thermal-vacuum")] == [
         "an",
         "a",
         "a",

@@ -1,0 +1,265 @@
+"""Reusable pydantic types for quantities with units, ranges, decibels and "to be specified".
+
+A spec writes every quantity with its unit (``0.005 deg/sqrt(h)``); the model keeps what was
+written (for reports in the user's units) and the SI value (for computation). ``TBS`` marks a
+value the customer still has to specify: it validates, and the checker reports it.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias
+
+from pydantic import PlainSerializer, PlainValidator, WithJsonSchema
+
+from ecssgyro.core.errors import UnitError
+from ecssgyro.core.units import DIMENSIONS, parse_quantity, to_si
+
+#: The marker of a value the customer has not specified yet.
+TBS: Literal["TBS"] = "TBS"
+ToBeSpecified = Literal["TBS"]
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A value as the user wrote it, with its SI equivalent."""
+
+    text: str
+    si: float
+    dimension: str
+
+    def __str__(self) -> str:
+        return self.text
+
+
+def _is_tbs(value: object) -> bool:
+    return isinstance(value, str) and value.strip().upper() in {"TBS", "TBD"}
+
+
+def _reader(dimensions: tuple[str, ...], allow_tbs: bool) -> Any:
+    def read(value: object) -> Quantity | str:
+        if isinstance(value, Quantity):
+            if value.dimension in dimensions:
+                return value
+            raise ValueError(f"expected {' or '.join(dimensions)}, got {value.dimension}")
+        if allow_tbs and _is_tbs(value):
+            return TBS
+        if not isinstance(value, str | int | float) or isinstance(value, bool):
+            raise ValueError(
+                f"expected a quantity with a unit such as '{DIMENSIONS[dimensions[0]].example}'"
+            )
+        errors: list[str] = []
+        for dimension in dimensions:
+            try:
+                quantity = parse_quantity(value, dimension)
+            except UnitError as error:
+                errors.append(str(error))
+                continue
+            text = value if isinstance(value, str) else repr(value)
+            return Quantity(text=" ".join(text.split()), si=to_si(quantity), dimension=dimension)
+        raise ValueError(errors[0] if len(errors) == 1 else "; or ".join(errors))
+
+    return read
+
+
+def _serialise(value: Quantity | str) -> str:
+    return value.text if isinstance(value, Quantity) else value
+
+
+def _schema(dimensions: tuple[str, ...], allow_tbs: bool) -> dict[str, Any]:
+    examples = [DIMENSIONS[d].example for d in dimensions]
+    text = " or ".join(f"{d} (e.g. '{DIMENSIONS[d].example}')" for d in dimensions)
+    schema: dict[str, Any] = {
+        "type": "string",
+        "description": f"A {text}: a number and a unit."
+        + (" 'TBS' while to be specified." if allow_tbs else ""),
+        "examples": examples,
+    }
+    if allow_tbs:
+        schema = {"anyOf": [schema, {"const": "TBS"}], "description": schema["description"]}
+    return schema
+
+
+def quantity(*dimensions: str, tbs: bool = True) -> Any:
+    """The Annotated type of a quantity of one of `dimensions` (``quantity('angular rate')``)."""
+    for dimension in dimensions:
+        if dimension not in DIMENSIONS:
+            raise KeyError(f"unknown dimension {dimension!r}")
+    value_type = (Quantity | ToBeSpecified) if tbs else Quantity
+    return Annotated[
+        value_type,
+        PlainValidator(_reader(dimensions, tbs)),
+        PlainSerializer(_serialise, return_type=str),
+        WithJsonSchema(_schema(dimensions, tbs)),
+    ]
+
+
+@dataclass(frozen=True)
+class Range:
+    """A closed interval of one dimension, e.g. an operating temperature range."""
+
+    low: Quantity
+    high: Quantity
+
+    def __str__(self) -> str:
+        return f"{self.low} .. {self.high}"
+
+
+def _range_reader(dimension: str, allow_tbs: bool) -> Any:
+    read_one = _reader((dimension,), allow_tbs=False)
+
+    def read(value: object) -> Range | str:
+        if isinstance(value, Range):
+            return value
+        if allow_tbs and _is_tbs(value):
+            return TBS
+        if isinstance(value, str) and ".." in value:
+            value = value.split("..", 1)
+        if not isinstance(value, list | tuple) or len(value) != 2:
+            example = DIMENSIONS[dimension].example
+            raise ValueError(
+                f"expected a range as two values [low, high], e.g. ['-{example}', '{example}']"
+            )
+        low, high = (read_one(v.strip() if isinstance(v, str) else v) for v in value)
+        assert isinstance(low, Quantity) and isinstance(high, Quantity)
+        if low.si > high.si:
+            raise ValueError(f"range low end {low} is above its high end {high}")
+        return Range(low, high)
+
+    return read
+
+
+def quantity_range(dimension: str, tbs: bool = True) -> Any:
+    """The Annotated type of a [low, high] range of `dimension`."""
+    value_type = (Range | ToBeSpecified) if tbs else Range
+    example = DIMENSIONS[dimension].example
+    item = {"type": ["string", "number"]}
+    schema: dict[str, Any] = {
+        "description": f"A {dimension} range [low, high], e.g. ['-{example}', '{example}']",
+        "anyOf": [
+            {"type": "array", "items": item, "minItems": 2, "maxItems": 2},
+            {"type": "string"},
+        ],
+    }
+    return Annotated[
+        value_type,
+        PlainValidator(_range_reader(dimension, tbs)),
+        PlainSerializer(lambda r: r if isinstance(r, str) else [r.low.text, r.high.text]),
+        WithJsonSchema(schema),
+    ]
+
+
+_DECIBEL = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*dB\s*$")
+
+
+def _read_decibels(value: object) -> float:
+    if isinstance(value, str):
+        match = _DECIBEL.match(value)
+        if match:
+            return float(match.group(1))
+    raise ValueError(f"expected a gain in decibels such as '-3 dB', got {value!r}")
+
+
+Decibels = Annotated[
+    float,
+    PlainValidator(_read_decibels),
+    PlainSerializer(lambda v: f"{v:g} dB", return_type=str),
+    WithJsonSchema(
+        {"type": "string", "pattern": r"^\s*[-+]?[0-9.eE+-]+\s*dB\s*$", "examples": ["-3 dB"]}
+    ),
+]
+
+
+def _read_fraction(value: object) -> float:
+    if isinstance(value, bool):
+        raise ValueError("expected a percentage such as '95 %'")
+    if isinstance(value, int | float):
+        fraction = float(value)
+    elif isinstance(value, str):
+        try:
+            fraction = to_si(parse_quantity(value, "ratio"))
+        except UnitError as error:
+            raise ValueError(str(error)) from None
+    else:
+        raise ValueError("expected a percentage such as '95 %'")
+    if not 0.0 < fraction < 1.0:
+        raise ValueError(f"a confidence level lies strictly between 0 and 100 %, got {value!r}")
+    return fraction
+
+
+ConfidenceLevel = Annotated[
+    float,
+    PlainValidator(_read_fraction),
+    PlainSerializer(lambda v: f"{100 * v:g} %", return_type=str),
+    WithJsonSchema(
+        {
+            "type": ["string", "number"],
+            "examples": ["95 %", "99.7 %"],
+            "description": "A confidence level as a percentage ('95 %') or a fraction (0.95).",
+        }
+    ),
+]
+
+
+def is_given(value: object) -> bool:
+    """True when a spec value is present and not marked to be specified."""
+    if value is None or value == TBS:
+        return False
+    return not (isinstance(value, list | tuple | dict | str) and len(value) == 0)
+
+
+# Named types for the model. mypy cannot see through `quantity(...)` calls, so it is told the
+# plain value types; pydantic gets the validating Annotated types.
+if TYPE_CHECKING:
+    Angle: TypeAlias = Quantity | str
+    AngularRate: TypeAlias = Quantity | str
+    Time: TypeAlias = Quantity | str
+    Frequency: TypeAlias = Quantity | str
+    Ratio: TypeAlias = Quantity | str
+    Temperature: TypeAlias = Quantity | str
+    TemperatureRate: TypeAlias = Quantity | str
+    Acceleration: TypeAlias = Quantity | str
+    ScaleFactor: TypeAlias = Quantity | str
+    TemperatureRange: TypeAlias = Range | str
+    RateRange: TypeAlias = Range | str
+    FrequencyRange: TypeAlias = Range | str
+else:
+    Angle = quantity("angle")
+    AngularRate = quantity("angular rate")
+    Time = quantity("time")
+    Frequency = quantity("frequency")
+    Ratio = quantity("ratio")
+    Temperature = quantity("temperature")
+    TemperatureRate = quantity("temperature rate")
+    Acceleration = quantity("acceleration")
+    ScaleFactor = quantity("scale factor", "ratio")
+    TemperatureRange = quantity_range("temperature")
+    RateRange = quantity_range("angular rate")
+    FrequencyRange = quantity_range("frequency")
+
+
+# Quantity fields that must be given (no 'TBS'): template points, FMM models, profiles and
+# campaigns.
+if TYPE_CHECKING:
+    RateQ: TypeAlias = Quantity
+    AngleQ: TypeAlias = Quantity
+    RatioQ: TypeAlias = Quantity
+    TimeQ: TypeAlias = Quantity
+    FrequencyQ: TypeAlias = Quantity
+    TemperatureQ: TypeAlias = Quantity
+    TempDiffQ: TypeAlias = Quantity
+    TempRateQ: TypeAlias = Quantity
+    AccelQ: TypeAlias = Quantity
+    RatePsdQ: TypeAlias = Quantity
+else:
+    RateQ = quantity("angular rate", tbs=False)
+    AngleQ = quantity("angle", tbs=False)
+    RatioQ = quantity("ratio", tbs=False)
+    TimeQ = quantity("time", tbs=False)
+    FrequencyQ = quantity("frequency", tbs=False)
+    TemperatureQ = quantity("temperature", tbs=False)
+    TempDiffQ = quantity("temperature difference", tbs=False)
+    TempRateQ = quantity("temperature rate", tbs=False)
+    AccelQ = quantity("angular acceleration", tbs=False)
+    RatePsdQ = quantity("rate PSD", tbs=False)

@@ -1,0 +1,167 @@
+"""Record analyses of switch-on cycles: start-up, warm-up and the stabilised estimates.
+
+A switch-on record holds one or more power cycles; the campaign dates them (its events,
+'1800 s: power_on', in the facility's reference time). Each cycle runs from a switch-on
+(or the record start) to the next switch-off (or the record end). Per cycle this gives
+the start-up duration and rate error (5.4.7, 4.3), the warm-up duration and integrated
+drift (5.4.8, 4.4), and the stabilised bias and scale factor after warm-up, the inputs of
+the switch-on repeatabilities (5.4.2.3.2d, 5.4.4.3j). Pure function of (record, parameters).
+
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ecssgyro.analysis.bias import bias_per_window, estimate_bias
+from ecssgyro.analysis.runs import rate_and_time, rate_runs, valid_mask
+from ecssgyro.analysis.scale_factor import RateRun, fit_scale_factor, run_mean
+from ecssgyro.analysis.timing import warm_up
+from ecssgyro.core.errors import EcssGyroError
+from ecssgyro.data.record import Record
+from ecssgyro.verify.tasks import RecordTask
+
+
+def cycle_parameters(
+    ons: list[float], offs: list[float], *, on_at_start: bool, switched_on_at_start: bool
+) -> tuple[tuple[str, float], ...]:
+    """Task parameters for the cycles' switch-on and switch-off times."""
+    parameters: list[tuple[str, float]] = [
+        ("on_at_start", float(on_at_start)),
+        ("switched_on_at_start", float(switched_on_at_start)),
+        ("ons", float(len(ons))),
+        ("offs", float(len(offs))),
+    ]
+    parameters += [(f"on{i}", t) for i, t in enumerate(ons)]
+    parameters += [(f"off{i}", t) for i, t in enumerate(offs)]
+    return tuple(parameters)
+
+
+def _cycles(task: RecordTask, end_of_record: float) -> list[tuple[float, float, bool]]:
+    """(start, end, starts at a switch-on) of every cycle of the record."""
+    values = dict(task.parameters)
+    ons = [values[f"on{i}"] for i in range(int(values["ons"]))]
+    offs = [values[f"off{i}"] for i in range(int(values["offs"]))]
+    starts = [(0.0, bool(values["switched_on_at_start"]))] if values["on_at_start"] else []
+    starts += [(t, True) for t in ons]
+    cycles = []
+    for start, switch_on in starts:
+        later = [t for t in offs if t > start]
+        end = min(later[0] if later else end_of_record, end_of_record)
+        if end > start:
+            cycles.append((start, end, switch_on))
+    return cycles
+
+
+def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
+    rate, tags = rate_and_time(record)
+    reference = record.reference_time if record.reference_time is not None else record.time
+    t = reference[-len(rate) :]
+    valid = valid_mask(record, len(rate)) & np.isfinite(rate)
+    applied = (
+        np.zeros(len(rate))
+        if record.applied_rate is None
+        else np.asarray(record.applied_rate[-len(rate) :], dtype=np.float64)
+    )
+    earth = task.parameter("earth_rate")
+    settle = task.parameter("settle")
+    window = task.parameter("window")
+    tolerance = task.parameter("tolerance")
+    period = record.sample_interval
+    runs: list[RateRun] = []
+    if task.parameter("scale_factor") and record.applied_rate is not None:
+        try:
+            runs = [
+                run
+                for run in rate_runs(
+                    record, task.parameter("table_earth_rate"), time_is_reference=False, settle=0.0
+                )
+                if run.table_rate != 0.0
+            ]
+        except EcssGyroError:
+            runs = []
+    cycles = []
+    for start, end, switch_on in _cycles(task, float(t[-1]) + period):
+        inside = (t >= start) & (t < end)
+        entry: dict[str, Any] = {"start": start, "end": end, "switch_on": switch_on}
+        after = np.flatnonzero(inside & valid)
+        if switch_on and len(after):
+            first = int(after[0])
+            expected = applied[first] + earth
+            error = float(rate[first]) - expected
+            following = rate[after[:100]] - applied[after[:100]]
+            entry["start_up"] = {
+                "duration": float(t[first]) - start,
+                "uncertainty": period,
+                "rate_error": error,
+                "rate_error_uncertainty": float(np.std(following, ddof=1))
+                if len(following) > 2
+                else 0.0,
+                "applied_rate": float(expected),
+            }
+        if switch_on and tolerance > 0 and len(after) > 16:
+            # the warm-up is read on the static stretch that follows the switch-on: a turning
+            # table would add its scale factor error to the bias
+            turning = np.flatnonzero(applied[after] != 0.0)
+            static = after[: turning[0]] if len(turning) else after
+            try:
+                found = warm_up(
+                    t[static], rate[static], tolerance=tolerance, window=window, earth_rate=earth
+                )
+                entry["warm_up"] = {
+                    "duration": float(t[after[0]]) - start + found.duration,
+                    "uncertainty": found.duration_uncertainty,
+                    "integrated_drift": found.integrated_drift,
+                    "excess_drift": found.excess_drift,
+                    "drift_uncertainty": found.drift_uncertainty,
+                    "stabilised_bias": found.stabilised_bias,
+                    "window": found.window,
+                    "drift_resolution": found.drift_resolution,
+                    "settled_in_first_window": found.settled_in_first_window,
+                }
+            except EcssGyroError as error:
+                entry["warm_up_problem"] = str(error)
+        warm_window = dict(task.parameters).get("warm_window", 0.0)
+        if switch_on and warm_window > 0 and settle > 0:
+            # the bias over the warm-up phase itself (5.4.8.2b): windows of T up to its end
+            warming = np.flatnonzero(inside & valid & (t < start + settle) & (applied == 0.0))
+            try:
+                windows = bias_per_window(
+                    tags[warming], rate[warming], warm_window, earth_rate=earth
+                )
+                entry["warm_up_bias"] = {
+                    "estimates": [e.estimate for e in windows.estimates],
+                    "uncertainties": [e.uncertainty for e in windows.estimates],
+                }
+            except EcssGyroError as error:
+                entry["warm_up_bias_problem"] = str(error)
+        stabilised = inside & valid & (t >= start + settle) & (applied == 0.0)
+        chosen = np.flatnonzero(stabilised)
+        if window > 0:
+            chosen = chosen[-max(1, round(window / period)) :]
+        if len(chosen) >= 16:
+            try:
+                bias = estimate_bias(tags[chosen], rate[chosen], earth_rate=earth)
+                entry["bias"] = {"estimate": bias.estimate, "uncertainty": bias.uncertainty}
+            except EcssGyroError as error:
+                entry["bias_problem"] = str(error)
+        mine = [
+            r for r in runs if start + settle <= r.reference_time[0] and r.reference_time[-1] < end
+        ]
+        if mine:
+            try:
+                fit = fit_scale_factor([run_mean(r) for r in mine])
+                entry["scale_factor"] = {
+                    "error": fit.error,
+                    "uncertainty": fit.error_uncertainty,
+                    "runs": len(mine),
+                }
+            except EcssGyroError as error:
+                entry["scale_factor_problem"] = str(error)
+        cycles.append(entry)
+    return {"cycles": cycles, "sample_interval": period}
+
+
+ANALYSES = {"cycles": _cycle_analysis}

@@ -1,0 +1,373 @@
+"""Misalignment procedures (5.4.5.3): motion-table runs with the sensing axis across the table.
+
+Each record of one mounting, the sensing axis perpendicular to the table axis and runs at
+opposite table rates over whole revolutions, gives the projection p = s . k of the true
+sensing axis s on the table axis k (the slope of output against table rate: bias, Earth
+rate and scale factor drop to second order, note 1). With the table axis expressed in the
+unit's reference frame (the campaign's `orientation.frame`), two mountings whose table axes
+span the plane across the nominal axis n give the misalignment vector m in that plane, by
+weighted least squares on p_i = m . k_i. Its norm is the half-cone value (5.4.5.1b); the
+estimated axis is n sqrt(1 - |m|^2) + m, and the relative error of two axes is the angle
+between their estimated axes minus the nominal angle (5.4.5.2.1b).
+
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from ecssgyro.analysis.earth import earth_rate_on_axis
+from ecssgyro.analysis.misalignment import axis_projection
+from ecssgyro.core.errors import EcssGyroError
+from ecssgyro.data.campaign import CampaignRecord
+from ecssgyro.spec.model import Requirement
+from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.procedures.base import (
+    ENVIRONMENT_WORDS,
+    Context,
+    NotVerifiable,
+    Outcomes,
+    Plan,
+    Procedure,
+    article,
+    usable,
+)
+from ecssgyro.verify.tasks import RecordTask
+
+Vector = npt.NDArray[np.float64]
+
+#: Largest angle between sensing and table axes still called perpendicular (note 1).
+_PERPENDICULAR_TOLERANCE = math.sin(math.radians(1.0))
+
+_MOTION_ROLES = ("motion-table", "multi-position", "environment")
+
+
+@dataclass(frozen=True)
+class _Mounting:
+    """One record's mounting: table axis and nominal sensing axis in the unit frame."""
+
+    table_axis: Vector
+    nominal_axis: Vector
+
+
+def mounting_of(record: CampaignRecord) -> _Mounting | None:
+    """The mounting of a record turning about one fixed table axis, or None.
+
+    None when the campaign does not give the unit frame, when segments change the mounting,
+    or when the record has no turning segment.
+    """
+    frame = record.orientation.frame
+    if frame is None:
+        return None
+    turning = [s for s in record.segments if s.rates]
+    if not turning:
+        return None
+    first = turning[0]
+    for segment in turning:
+        same_frame = segment.frame is None or np.allclose(segment.frame, frame, atol=1e-9)
+        same_table = segment.table_axis is None or np.allclose(
+            segment.table_axis, record.orientation.table_axis, atol=1e-9
+        )
+        if not (same_frame and same_table and np.allclose(segment.input_axis, first.input_axis)):
+            return None
+    to_enu = np.array(frame, dtype=np.float64).T  # columns: the frame's axes in ENU
+    table = to_enu.T @ np.asarray(record.orientation.table_axis, dtype=np.float64)
+    nominal = to_enu.T @ np.asarray(record.orientation.input_axis, dtype=np.float64)
+    return _Mounting(table / np.linalg.norm(table), nominal / np.linalg.norm(nominal))
+
+
+def _across(record: CampaignRecord) -> bool:
+    mounting = mounting_of(record)
+    return (
+        mounting is not None
+        and abs(float(mounting.table_axis @ mounting.nominal_axis)) < _PERPENDICULAR_TOLERANCE
+    )
+
+
+def _spans_plane(mountings: list[_Mounting]) -> bool:
+    """Two table axes across the sensing axis that are not parallel (both orientations)."""
+    axes = [m.table_axis for m in mountings]
+    return any(
+        np.linalg.norm(np.cross(a, b)) > 0.5 for i, a in enumerate(axes) for b in axes[i + 1 :]
+    )
+
+
+@dataclass(frozen=True)
+class AxisEstimate:
+    """The misalignment of one sensing axis from its mountings (rad, unit frame)."""
+
+    nominal: Vector
+    vector: Vector
+    covariance: Vector
+    mountings: int
+
+    @property
+    def half_cone(self) -> float:
+        return float(np.linalg.norm(self.vector))
+
+    @property
+    def half_cone_uncertainty(self) -> float:
+        norm = self.half_cone
+        if norm == 0.0:
+            return math.sqrt(float(np.trace(self.covariance)))
+        direction = self.vector / norm
+        return math.sqrt(max(float(direction @ self.covariance @ direction), 0.0))
+
+    @property
+    def axis(self) -> Vector:
+        cone = min(self.half_cone, 1.0)
+        return self.nominal * math.sqrt(1.0 - cone**2) + self.vector
+
+
+def estimate_axis(
+    nominal: Vector, table_axes: list[Vector], projections: list[float], sigmas: list[float]
+) -> AxisEstimate:
+    """The misalignment vector across `nominal` from projections on table axes across it."""
+    helper = np.array([1.0, 0.0, 0.0]) if abs(nominal[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    e1 = helper - nominal * float(helper @ nominal)
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(nominal, e1)
+    design = np.array([[float(k @ e1), float(k @ e2)] for k in table_axes])
+    weights = 1.0 / np.maximum(np.asarray(sigmas, dtype=np.float64), 1e-30)
+    a = design * weights[:, None]
+    b = np.asarray(projections, dtype=np.float64) * weights
+    solution, *_ = np.linalg.lstsq(a, b, rcond=None)
+    covariance_2d = np.linalg.pinv(a.T @ a)
+    basis = np.column_stack([e1, e2])
+    return AxisEstimate(
+        nominal=nominal,
+        vector=np.asarray(basis @ solution, dtype=np.float64),
+        covariance=np.asarray(basis @ covariance_2d @ basis.T, dtype=np.float64),
+        mountings=len(table_axes),
+    )
+
+
+def angle_between(a: Vector, b: Vector) -> float:
+    return math.atan2(float(np.linalg.norm(np.cross(a, b))), float(a @ b))
+
+
+class AlignmentProcedure(Procedure):
+    """Shared planning: records across the table in two orientations, per unit and axis."""
+
+    clause = "5.4.5.3"
+    kernel = "misalignment.axis_projection per mounting, least squares across the axis"
+
+    def _select(self, record: CampaignRecord) -> bool:
+        return True
+
+    def _missing(self) -> str:
+        return ""
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        turning = [
+            r
+            for role in _MOTION_ROLES
+            for r in context.records(role)
+            if self._select(r) and any(s.rates for s in r.segments)
+        ]
+        if not turning:
+            raise NotVerifiable(
+                "no motion-table record with table rates" + self._missing() + " (5.4.5.3a)"
+            )
+        if all(r.orientation.frame is None for r in turning):
+            raise NotVerifiable(
+                "the campaign does not say how the unit frame was mounted on the table "
+                "(records[].orientation.frame): the table axis cannot be expressed in the "
+                "unit frame (5.4.5.3 note 2)"
+            )
+        across = [r for r in turning if _across(r)]
+        groups: dict[tuple[str, str, str], list[_Mounting]] = {}
+        for record in across:
+            mounting = mounting_of(record)
+            assert mounting is not None
+            groups.setdefault(self._key(record), []).append(mounting)
+        usable = [r for r in across if _spans_plane(groups[self._key(r)])]
+        if not usable:
+            raise NotVerifiable(
+                "no unit axis was turned with its sensing axis perpendicular to the table axis "
+                "in two perpendicular orientations" + self._missing() + " (5.4.5.3 note 1)"
+            )
+        return [
+            (
+                r,
+                RecordTask(
+                    "runs",
+                    context.path_of(r),
+                    (
+                        (
+                            "earth_rate",
+                            earth_rate_on_axis(r.orientation.table_axis, context.latitude).estimate,
+                        ),
+                    ),
+                ),
+            )
+            for r in usable
+        ]
+
+    def _key(self, record: CampaignRecord) -> tuple[str, str, str]:
+        return (record.unit, record.axis, record.conditions.phase or "")
+
+    def estimates(
+        self, outcomes: Outcomes
+    ) -> tuple[dict[tuple[str, str, str], AxisEstimate], dict[str, list[str]]]:
+        """One misalignment estimate per (unit, axis, phase)."""
+        data: dict[tuple[str, str, str], tuple[list[Vector], list[float], list[float]]] = {}
+        nominal: dict[tuple[str, str, str], Vector] = {}
+        files: dict[str, list[str]] = {}
+        for record, values in usable(outcomes):
+            mounting = mounting_of(record)
+            assert mounting is not None
+            key = self._key(record)
+            try:
+                projection = axis_projection(values["runs"])
+            except EcssGyroError as error:
+                raise NotVerifiable(f"{record.file}: {error}") from None
+            axes, found, sigmas = data.setdefault(key, ([], [], []))
+            # The slope is s . k for the positive table rate about k.
+            axes.append(mounting.table_axis)
+            found.append(math.sin(projection.estimate))
+            sigmas.append(projection.uncertainty)
+            nominal[key] = mounting.nominal_axis
+            files.setdefault(record.unit, []).append(record.file)
+        estimates = {}
+        for key, (axes, found, sigmas) in data.items():
+            if _spans_plane([_Mounting(k, nominal[key]) for k in axes]):
+                estimates[key] = estimate_axis(nominal[key], axes, found, sigmas)
+        if not estimates:
+            raise NotVerifiable("no unit axis has usable runs in two perpendicular orientations")
+        return estimates, files
+
+
+class AbsoluteMisalignment(AlignmentProcedure):
+    """Half-cone angle between each estimated sensing axis and its nominal (5.4.5.2.1a)."""
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        estimates, files = self.estimates(outcomes)
+        judgement = Judgement({}, kernel=self.kernel, records=files)
+        plot: dict[str, Any] = {"kind": "misalignment", "axes": []}
+        for (unit, axis, phase), estimate in sorted(estimates.items()):
+            add_value(judgement, unit, estimate.half_cone, estimate.half_cone_uncertainty)
+            plot["axes"].append(
+                {
+                    "unit": unit,
+                    "axis": axis,
+                    "phase": phase or None,
+                    "misalignment_vector": estimate.vector.tolist(),
+                    "estimated_axis": estimate.axis.tolist(),
+                    "half_cone": estimate.half_cone,
+                    "half_cone_uncertainty": estimate.half_cone_uncertainty,
+                }
+            )
+        judgement.plot = plot
+        judgement.note = "half-cone angle of each axis from its nominal, in the unit frame"
+        return judgement
+
+
+def relative_errors(estimates: list[AxisEstimate]) -> list[tuple[float, float]]:
+    """Angle between estimated axes minus the nominal angle, for each pair, with uncertainty."""
+    pairs = []
+    for i, first in enumerate(estimates):
+        for second in estimates[i + 1 :]:
+            error = angle_between(first.axis, second.axis) - angle_between(
+                first.nominal, second.nominal
+            )
+            sigma = math.hypot(first.half_cone_uncertainty, second.half_cone_uncertainty)
+            pairs.append((error, sigma))
+    return pairs
+
+
+class RelativeMisalignment(AlignmentProcedure):
+    """Error of the angle between each pair of axes against nominal (5.4.5.2.1b)."""
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        estimates, files = self.estimates(outcomes)
+        judgement = Judgement({}, kernel=self.kernel, records=files)
+        by_unit: dict[tuple[str, str], list[AxisEstimate]] = {}
+        for (unit, _axis, phase), estimate in sorted(estimates.items()):
+            by_unit.setdefault((unit, phase), []).append(estimate)
+        for (unit, _phase), axes in by_unit.items():
+            for error, sigma in relative_errors(axes):
+                add_value(judgement, unit, error, sigma)
+        if not judgement.per_unit:
+            raise NotVerifiable(
+                "the relative misalignment needs two axes of one unit, each turned in two "
+                "perpendicular orientations (5.4.5.3 note 1)"
+            )
+        judgement.note = "angle between estimated axes minus the nominal angle, per axis pair"
+        return judgement
+
+
+class MisalignmentRepeatability(AlignmentProcedure):
+    """Move of the axes between before and after an environment (5.4.5.3c)."""
+
+    def __init__(self, environment: str, relative: bool):
+        self.environment = environment
+        self.relative = relative
+
+    def _select(self, record: CampaignRecord) -> bool:
+        label = (record.conditions.environment or "").lower()
+        return record.conditions.phase is not None and any(
+            word in label for word in ENVIRONMENT_WORDS[self.environment]
+        )
+
+    def _missing(self) -> str:
+        return f" before and after {article(self.environment)} {self.environment} environment"
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        estimates, files = self.estimates(outcomes)
+        judgement = Judgement({}, kernel=self.kernel, records=files)
+        units = sorted({(u, a) for u, a, p in estimates if p == "before"})
+        before: dict[str, list[AxisEstimate]] = {}
+        after: dict[str, list[AxisEstimate]] = {}
+        for unit, axis in units:
+            first = estimates[(unit, axis, "before")]
+            second = estimates.get((unit, axis, "after"))
+            if second is None:
+                continue
+            before.setdefault(unit, []).append(first)
+            after.setdefault(unit, []).append(second)
+            if not self.relative:
+                change = second.vector - first.vector
+                covariance = first.covariance + second.covariance
+                norm = float(np.linalg.norm(change))
+                direction = change / norm if norm else change
+                sigma = math.sqrt(max(float(direction @ covariance @ direction), 0.0))
+                add_value(judgement, unit, norm, sigma)
+        if self.relative:
+            for unit, axes in before.items():
+                for (b, sb), (a, sa) in zip(
+                    relative_errors(axes), relative_errors(after[unit]), strict=True
+                ):
+                    add_value(judgement, unit, a - b, math.hypot(sa, sb))
+        if not judgement.per_unit:
+            raise NotVerifiable(
+                f"no unit axis has misalignment estimates both before and after the "
+                f"{self.environment} environment (5.4.5.3c)"
+            )
+        judgement.note = (
+            "change of the angles between axes from before to after"
+            if self.relative
+            else "angle by which each sensing axis moved from before to after"
+        )
+        return judgement
+
+
+def _procedures() -> dict[str, Any]:
+    table: dict[str, Any] = {
+        "misalignment.absolute": AbsoluteMisalignment,
+        "misalignment.relative": RelativeMisalignment,
+    }
+    for environment in ("mechanical", "thermal-vacuum"):
+        for kind in ("absolute", "relative"):
+            table[f"misalignment.repeatability.{kind}.{environment}"] = (
+                lambda e=environment, k=kind: MisalignmentRepeatability(e, k == "relative")
+            )
+    return table
+
+
+PROCEDURES: dict[str, Any] = _procedures()

@@ -1,0 +1,203 @@
+"""The base of every procedure: what it reads (`Context`), how it says a campaign cannot
+support a requirement (`NotVerifiable`), and the helpers the families share.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ecssgyro.analysis.earth import earth_rate_on_axis
+from ecssgyro.core.errors import EcssGyroError
+from ecssgyro.core.quantities import Quantity
+from ecssgyro.core.units import from_si
+from ecssgyro.data.campaign import Campaign, CampaignRecord
+from ecssgyro.spec.model import Requirement, Spec
+from ecssgyro.verify.judging import Judgement
+from ecssgyro.verify.tasks import Outcome, RecordTask
+
+
+class NotVerifiable(Exception):
+    """The campaign cannot support this requirement; the message says what is missing."""
+
+
+@dataclass
+class Context:
+    """What procedures read: the spec, the campaign and where its records are."""
+
+    spec: Spec
+    campaign: Campaign
+    campaign_path: Path
+
+    @property
+    def latitude(self) -> float:
+        return self.campaign.site.latitude.si
+
+    def records(
+        self,
+        role: str,
+        *,
+        compensated: bool | None = None,
+        prefer_raw: bool = True,
+        where: Callable[[CampaignRecord], bool] | None = None,
+    ) -> list[CampaignRecord]:
+        chosen = [
+            r
+            for r in self.campaign.records
+            if r.role == role
+            and (compensated is None or r.compensated == compensated)
+            and (where is None or where(r))
+        ]
+        if prefer_raw and any(r.processing == "raw" for r in chosen):
+            chosen = [r for r in chosen if r.processing == "raw"]
+        return chosen
+
+    def path_of(self, record: CampaignRecord) -> str:
+        return str(self.campaign.record_path(record, self.campaign_path))
+
+    def earth_rate(self, record: CampaignRecord) -> float:
+        return earth_rate_on_axis(record.orientation.input_axis, self.latitude).estimate
+
+
+Plan = list[tuple[CampaignRecord, RecordTask]]
+
+Outcomes = Sequence[tuple[CampaignRecord, Outcome]]
+
+
+class Procedure:
+    """Base: plan the analyses, then judge them. Subclasses name their clause."""
+
+    clause = ""
+    kernel = ""
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        raise NotImplementedError
+
+    def judge(
+        self,
+        requirement: Requirement,
+        context: Context,
+        outcomes: Sequence[tuple[CampaignRecord, Outcome]],
+    ) -> Judgement:
+        raise NotImplementedError
+
+
+def usable(
+    outcomes: Sequence[tuple[CampaignRecord, Outcome]],
+) -> list[tuple[CampaignRecord, dict[str, Any]]]:
+    good = [(r, o.values) for r, o in outcomes if o.values is not None]
+    if not good:
+        problems = "; ".join(sorted({o.problem or "" for _, o in outcomes}))
+        raise NotVerifiable(f"no record could be analysed: {problems}")
+    return good
+
+
+def bias_tasks(records: list[CampaignRecord], context: Context, window: float) -> Plan:
+    """One bias-per-window task for each static record, the Earth rate on its axis removed."""
+    return [
+        (
+            r,
+            RecordTask(
+                "bias",
+                context.path_of(r),
+                (("earth_rate", context.earth_rate(r)), ("window", window)),
+            ),
+        )
+        for r in records
+    ]
+
+
+def run_tasks(records: list[CampaignRecord], context: Context, analysis: str = "runs") -> Plan:
+    """One motion-table runs task per record, with the Earth rate along the table axis."""
+    return [
+        (
+            r,
+            RecordTask(
+                analysis, context.path_of(r), (("earth_rate", table_earth_rate(r, context)),)
+            ),
+        )
+        for r in records
+    ]
+
+
+def collect_value(judgement: Judgement, record: CampaignRecord, value: float) -> None:
+    judgement.per_unit.setdefault(record.unit, []).append(value)
+    judgement.records.setdefault(record.unit, []).append(record.file)
+
+
+ENVIRONMENT_WORDS = {
+    "mechanical": ("vibration", "shock", "mechanical", "sine", "random"),
+    "thermal-vacuum": ("thermal vacuum", "thermal-vacuum", "tvac", "tv "),
+    "irradiation": ("irradiation", "radiation", "dose"),
+}
+
+
+def along_table_axis(record: CampaignRecord) -> bool:
+    """The sensing axis parallel to the table axis, as 5.4.4.3 note 2 advises."""
+    cosine = float(np.dot(record.orientation.table_axis, record.orientation.input_axis))
+    return cosine > math.cos(math.radians(1.0))
+
+
+def table_earth_rate(record: CampaignRecord, context: Context) -> float:
+    return earth_rate_on_axis(record.orientation.table_axis, context.latitude).estimate * float(
+        np.dot(record.orientation.table_axis, record.orientation.input_axis)
+    )
+
+
+def named_output_records(
+    requirement: Requirement,
+    context: Context,
+    role: str,
+    where: Callable[[CampaignRecord], bool] | None = None,
+) -> list[CampaignRecord]:
+    """The records of a role that hold the output the requirement names (its kind and its
+    raw or filtered processing, 4.9.1); without a named output, the raw records."""
+    outputs = context.spec.outputs if isinstance(context.spec.outputs, list) else []
+    named = {o.name: o for o in outputs}.get(getattr(requirement, "output", None) or "")
+    if named is None:
+        records = context.records(role, where=where)
+        if not records:
+            raise NotVerifiable(f"no {role} record in the campaign")
+        return records
+    kind = named.kind.replace("-", "_")
+    records = context.records(
+        role,
+        prefer_raw=False,
+        where=lambda r: (
+            r.output == kind
+            and (named.processing not in ("raw", "filtered") or r.processing == named.processing)
+            and (where is None or where(r))
+        ),
+    )
+    if not records:
+        raise NotVerifiable(
+            f"no {role} record of the {named.kind} {named.processing} output "
+            f"'{named.name}' the requirement names"
+        )
+    return records
+
+
+def article(word: str) -> str:
+    """'a' or 'an' before a word (environment names: 'an irradiation', 'a mechanical')."""
+    return "an" if word[:1].lower() in "aeiou" else "a"
+
+
+def show_value(requirement: Requirement, value: float) -> str:
+    """An SI value in the unit the spec wrote the requirement's limit in."""
+    if isinstance(requirement.limit, Quantity):
+        unit = requirement.limit.text.split(maxsplit=1)[-1]
+        try:
+            return f"{from_si(value, unit):.3g} {unit}"
+        except EcssGyroError:
+            pass
+    return f"{value:.3g} (SI)"
+
+
+def limit_si(requirement: Requirement) -> float:
+    limit = requirement.limit
+    return limit.si if isinstance(limit, Quantity) else math.inf

@@ -1,0 +1,269 @@
+"""Anti-aliasing template procedure (5.4.10.2): the spec's own template points.
+
+Each point of the template sits at a multiple of Fr and bounds the gain from below or
+above or the phase lag; the requirement may add the static gain and the largest overshoot.
+The response checked is the declared filter of the campaign (`filters`), or else the
+response measured by sine records. A sampled output cannot show frequencies above Fs/2,
+so a template point beyond the sine frequencies tested is left unverified and says so.
+
+Every check becomes a ratio that passes at 1 or less: gain over its upper bound, lower
+bound over gain (amplitudes), phase lag over its bound, static gain departure over 0.1 dB.
+
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from ecssgyro.analysis.frequency import AnalogFilter, DigitalFilter, to_db
+from ecssgyro.core.errors import EcssGyroError
+from ecssgyro.data.campaign import CampaignRecord, DeclaredFilter
+from ecssgyro.spec.model import Requirement
+from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.procedures.base import (
+    Context,
+    NotVerifiable,
+    Outcomes,
+    Plan,
+    Procedure,
+    along_table_axis,
+    collect_value,
+    limit_si,
+    named_output_records,
+    usable,
+)
+from ecssgyro.verify.tasks import RecordTask
+
+
+class Bandwidth(Procedure):
+    """The -3 dB frequency from sine tests, output against applied motion (5.4.9.2)."""
+
+    clause = "5.4.9.2a"
+    kernel = "frequency.sine_response + output_bandwidth"
+
+    def _sine_records(self, requirement: Requirement, context: Context) -> list[CampaignRecord]:
+        # only an axis along the table sees the sine motion (5.4.9.2a)
+        return named_output_records(requirement, context, "sine", along_table_axis)
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        plans: Plan = []
+        for record in self._sine_records(requirement, context):
+            sines = [s for s in record.segments if s.kind == "sine" and s.frequency]
+            if not sines:
+                continue
+            # a filtered output is read at one instant per sample, a raw one integrates
+            # over the sample like the applied_rate column (record contract)
+            parameters: list[tuple[str, float]] = [
+                ("segments", float(len(sines))),
+                ("instantaneous", 1.0 if record.processing == "filtered" else 0.0),
+            ]
+            for i, segment in enumerate(sines):
+                parameters += [
+                    (f"start{i}", segment.start.si),
+                    (f"duration{i}", segment.duration.si),
+                    (f"frequency{i}", float(str(segment.frequency).split()[0])),
+                ]
+            plans.append((record, RecordTask("sine", context.path_of(record), tuple(parameters))))
+        if not plans:
+            raise NotVerifiable("no sine record with sine segments in the campaign (5.4.9.2a)")
+        return plans
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        judgement = Judgement({}, kernel=self.kernel, performance_type="max")
+        beyond = False
+        references: set[str] = set()
+        for record, values in usable(outcomes):
+            collect_value(judgement, record, values["bandwidth"])
+            judgement.uncertainty[record.unit] = values["uncertainty"]
+            beyond = beyond or values["beyond_tested_range"]
+            references.add(values.get("reference", ""))
+        if beyond:
+            tested = max(v for values in judgement.per_unit.values() for v in values)
+            if tested < limit_si(requirement):
+                raise NotVerifiable(
+                    f"the gain stays above -3 dB up to the highest sine frequency tested, "
+                    f"{tested:.3g} Hz: a {requirement.limit} bandwidth needs sine inputs up to "
+                    "that frequency (5.4.9.2a)"
+                )
+            judgement.note = "the gain stays above -3 dB up to the highest frequency tested"
+        if "applied rate at the sample instants" in references:
+            # 5.4.9.2a: a filtered output is read at one instant per sample
+            judgement.note = "; ".join(
+                n
+                for n in (
+                    judgement.note,
+                    "filtered output against the table rate at the sample instants: the "
+                    "applied-rate column's interval means corrected by sinc(pi f dt) and half "
+                    "a sample",
+                )
+                if n
+            )
+        return judgement
+
+
+Complex = npt.NDArray[np.complex128]
+
+Floats = npt.NDArray[np.float64]
+
+Response = Callable[[Floats], Complex]
+
+#: Static gain tolerance when the spec names the static gain (the kernel's default).
+STATIC_TOLERANCE_DB = 0.1
+
+
+def _declared_response(declared: DeclaredFilter) -> Response:
+    delay = declared.delay.si if declared.delay is not None else 0.0
+    if declared.kind == "butterworth":
+        if declared.order is None or declared.cutoff is None:
+            raise NotVerifiable(f"{declared.document}: a Butterworth needs order and cutoff")
+        return AnalogFilter.butterworth(declared.order, declared.cutoff.si, delay).response
+    if not declared.b or not declared.a or declared.sampling_frequency is None:
+        raise NotVerifiable(f"{declared.document}: a digital filter needs b, a and its rate")
+    return DigitalFilter(
+        tuple(declared.b), tuple(declared.a), declared.sampling_frequency.si, delay
+    ).response
+
+
+def template_ratios(
+    requirement: Requirement, response: Response, highest: float, lowest: float = 0.0
+) -> tuple[list[tuple[str, float, float]], list[str]]:
+    """(check, frequency, ratio) of every template check from `lowest` to `highest` Hz,
+    and the checks left out because they lie outside (the static gain is read at the
+    lowest frequency)."""
+    fr = requirement.filter_frequency.si  # type: ignore[attr-defined]
+    checks: list[tuple[str, float, float]] = []
+    skipped: list[str] = []
+
+    def at(frequency: float) -> complex:
+        return complex(response(np.array([max(frequency, fr * 1e-6)]))[0])
+
+    for point in requirement.points:  # type: ignore[attr-defined]
+        frequency = point.at * fr
+        if frequency > highest * (1 + 1e-9) or 0.0 < frequency < lowest * (1 - 1e-9):
+            skipped.append(f"{point.at:g} Fr ({frequency:g} Hz)")
+            continue
+        h = at(frequency)
+        gain_db = float(to_db(abs(h)))
+        if point.min_gain is not None:
+            checks.append(
+                (f"gain at {point.at:g} Fr", frequency, 10 ** ((point.min_gain - gain_db) / 20))
+            )
+        if point.max_gain is not None:
+            checks.append(
+                (f"gain at {point.at:g} Fr", frequency, 10 ** ((gain_db - point.max_gain) / 20))
+            )
+        if point.max_phase is not None:
+            lag = abs(math.atan2(h.imag, h.real))
+            checks.append((f"phase at {point.at:g} Fr", frequency, lag / point.max_phase.si))
+    static = getattr(requirement, "static_gain", None)
+    if static is not None:
+        departure = abs(float(to_db(abs(at(0.0)))) - static)
+        checks.append(("static gain", 0.0, departure / STATIC_TOLERANCE_DB))
+    overshoot = getattr(requirement, "max_overshoot", None)
+    if overshoot is not None:
+        grid = np.geomspace(fr * 1e-3, highest, 2000)
+        peak = float(np.max(to_db(np.abs(response(grid)))))
+        checks.append(("overshoot", float(highest), 10 ** ((peak - overshoot) / 20)))
+    return checks, skipped
+
+
+class AntiAliasingTemplate(Bandwidth):
+    """The template checked on the declared filter, or on the sine-test response."""
+
+    clause = "5.4.10.2a"
+    kernel = "frequency response at the template points (declared filter or sine fits)"
+
+    def _sine_records(self, requirement: Requirement, context: Context) -> list[CampaignRecord]:
+        """The filtered output's sine records with the sensing axis along the table axis."""
+        records = context.records("sine", prefer_raw=False, where=along_table_axis)
+        return [r for r in records if r.processing == "filtered"] or records
+
+    def _declared(self, context: Context) -> list[DeclaredFilter]:
+        models = {u.model for u in context.campaign.units}
+        return [f for f in context.campaign.filters if f.model is None or f.model in models]
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        if self._declared(context):
+            return []
+        try:
+            return super().plan(requirement, context)
+        except NotVerifiable:
+            raise NotVerifiable(
+                "the campaign declares no anti-aliasing filter (campaign 'filters') and has no "
+                "sine record to measure the response: the template cannot be checked "
+                "(5.4.10.2)"
+            ) from None
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        judgement = Judgement(
+            {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
+        )
+        plot: dict[str, Any] = {"kind": "anti-aliasing", "checks": []}
+        declared = self._declared(context)
+        if declared:
+            fr = requirement.filter_frequency.si  # type: ignore[attr-defined]
+            highest = max(p.at for p in requirement.points) * fr  # type: ignore[attr-defined]
+            for entry in declared:
+                checks, _ = template_ratios(requirement, _declared_response(entry), highest)
+                units = [
+                    u.serial
+                    for u in context.campaign.units
+                    if entry.model is None or u.model == entry.model
+                ]
+                for unit in units:
+                    for _, _, ratio in checks:
+                        add_value(judgement, unit, ratio, 0.0)
+                plot["checks"].append(
+                    {"source": entry.document, "checks": [list(c) for c in checks]}
+                )
+            judgement.note = "declared filter: " + ", ".join(d.document for d in declared)
+            judgement.plot = plot
+            return judgement
+        left_out: set[str] = set()
+        for record, values in usable(outcomes):
+            points = sorted(values["points"])
+            if len(points) < 2:
+                continue
+            f = np.array([p[0] for p in points])
+            gain_db = to_db(np.array([p[1] for p in points]))
+            phase = np.unwrap(np.array([p[2] for p in points]))
+
+            def measured(
+                at: Floats, f: Floats = f, gain_db: Floats = gain_db, phase: Floats = phase
+            ) -> Complex:
+                x = np.log(np.clip(at, f[0], f[-1]))
+                g = 10 ** (np.interp(x, np.log(f), gain_db) / 20)
+                return np.asarray(g * np.exp(1j * np.interp(x, np.log(f), phase)), np.complex128)
+
+            try:
+                checks, skipped = template_ratios(requirement, measured, float(f[-1]), float(f[0]))
+            except EcssGyroError as error:
+                raise NotVerifiable(f"{record.file}: {error}") from None
+            left_out.update(skipped)
+            for _, _, ratio in checks:
+                add_value(judgement, record.unit, ratio, 0.0)
+            judgement.records.setdefault(record.unit, []).append(record.file)
+            plot["checks"].append({"source": record.file, "checks": [list(c) for c in checks]})
+        if not judgement.per_unit:
+            raise NotVerifiable("no sine record reaches a template point (5.4.10.2)")
+        judgement.plot = plot
+        judgement.note = "measured by sine tests, interpolated in log frequency"
+        if left_out:
+            judgement.inconclusive = True
+            judgement.note += (
+                f"; not tested: {', '.join(sorted(left_out))}, outside the sine "
+                "frequencies tested (a sampled output cannot show frequencies above Fs/2: "
+                "declare the filter in the campaign)"
+            )
+        return judgement
+
+
+PROCEDURES: dict[str, Any] = {
+    "output.bandwidth": Bandwidth,
+    "anti-aliasing.template": AntiAliasingTemplate,
+}

@@ -1,0 +1,305 @@
+"""Spectral and integrated noise procedures (5.4.3.2a.1, 5.4.3.2b notes, 5.4.3.3d).
+
+On the static records: the one-sided Welch rate PSD against the spec's template (bins
+averaged into log-spaced bands, their chi-square intervals holding jointly at the level: the
+largest lower bound decides, the largest upper bound says whether the test is long enough),
+the rate RMS over a band from the integrated PSD, and the spread of the angle accumulated
+over a period.
+
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from ecssgyro.analysis.noise_fit import loglog_interpolate
+from ecssgyro.core.quantities import Quantity, Range
+from ecssgyro.spec.model import Requirement
+from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.procedures.base import (
+    Context,
+    NotVerifiable,
+    Outcomes,
+    Plan,
+    Procedure,
+    limit_si,
+    show_value,
+    usable,
+)
+from ecssgyro.verify.tasks import RecordTask
+
+TERM_OF_METRIC = {
+    "noise.quantisation": "Q",
+    "noise.arw": "N",
+    "noise.bias-instability": "B",
+    "noise.rrw": "K",
+    "noise.rate-ramp": "R",
+    "noise.awn": "Q",
+}
+
+
+class NoiseCoefficient(Procedure):
+    """A coefficient of the IEEE 952 model fitted to the Allan variance of static records."""
+
+    clause = "5.4.3.3b"
+    kernel = "allan.overlapping + noise_fit (weighted NNLS)"
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        records = context.records("static")
+        if not records:
+            raise NotVerifiable(
+                "no static record in the campaign for the Allan variance (5.4.3.3a)"
+            )
+        return [(r, RecordTask("noise", context.path_of(r))) for r in records]
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        term = TERM_OF_METRIC[requirement.metric]
+        judgement = Judgement({}, kernel=self.kernel, performance_type="max")
+        limit = limit_si(requirement)
+        hidden: list[str] = []
+        hidden_over: list[float] = []
+        observed_over = False
+        for record, values in usable(outcomes):
+            coefficient = values["coefficients"][term]
+            scale = 1.0
+            if requirement.metric == "noise.awn":
+                fs = requirement.sampling_frequency.si  # type: ignore[attr-defined]
+                scale = math.sqrt(fs * values["sample_interval"])
+            value = coefficient["value"] * scale
+            half_width = (coefficient["high"] - coefficient["low"]) * scale / 2
+            add_value(judgement, record.unit, value, half_width)
+            judgement.records.setdefault(record.unit, []).append(record.file)
+            if coefficient["observable"]:
+                observed_over = observed_over or value > limit
+                if coefficient["high"] * scale > limit >= value:
+                    judgement.inconclusive = True
+            else:
+                hidden.append(record.file)
+                if value > limit:
+                    hidden_over.append(value)
+            judgement.parameters = {"tau_range_s": values["tau_range"], "level": values["level"]}
+        if hidden_over and not observed_over:
+            raise NotVerifiable(
+                f"{term} is not observable in the static records (too short, or no region of "
+                f"its slope): its upper bound {show_value(requirement, max(hidden_over))} exceeds "
+                "the "
+                f"limit {requirement.limit}; a longer static record is needed (5.4.3.3c)"
+            )
+        if hidden:
+            judgement.note = (
+                f"{term} is not observable in {len(hidden)} record(s): the value is an upper bound"
+            )
+        return judgement
+
+
+class AdevTemplate(Procedure):
+    """The measured Allan deviation against the template, point by point (5.4.3.2a.2)."""
+
+    clause = "5.4.3.3b"
+    kernel = "allan.overlapping, Greenhall-Riley chi-square band"
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        return NoiseCoefficient().plan(requirement, context)
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        points = requirement.points  # type: ignore[attr-defined]
+        tau_points = np.array([p.tau.si for p in points])
+        adev_points = np.array([p.adev.si for p in points])
+        judgement = Judgement(
+            {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
+        )
+        plot: dict[str, Any] = {
+            "kind": "adev",
+            "template_tau": tau_points.tolist(),
+            "template_adev": adev_points.tolist(),
+            "curves": [],
+        }
+        longest = 0.0
+        for record, values in usable(outcomes):
+            tau = np.array(values["tau"])
+            limit = loglog_interpolate(tau_points, adev_points, tau)
+            inside = np.isfinite(limit)
+            if not np.any(inside):
+                continue
+            ratio = np.array(values["adev"])[inside] / limit[inside]
+            high_ratio = np.array(values["high"])[inside] / limit[inside]
+            add_value(
+                judgement, record.unit, float(np.max(ratio)), float(np.max(high_ratio - ratio))
+            )
+            judgement.records.setdefault(record.unit, []).append(record.file)
+            if np.max(high_ratio) > 1.0 >= np.max(ratio):
+                judgement.inconclusive = True
+            longest = max(longest, float(tau[-1]))
+            plot["curves"].append(
+                {
+                    "unit": record.unit,
+                    "file": record.file,
+                    "tau": values["tau"],
+                    "adev": values["adev"],
+                    "low": values["low"],
+                    "high": values["high"],
+                    "model": values["model"],
+                }
+            )
+        if not judgement.per_unit:
+            raise NotVerifiable("no measured tau of the static records lies inside the template")
+        if longest < tau_points[-1] * (1 - 1e-6):
+            judgement.note = (
+                f"the records reach tau = {longest:.4g} s of the template's "
+                f"{tau_points[-1]:.4g} s: longer static records are needed for the rest (5.4.3.3c)"
+            )
+            judgement.inconclusive = True
+        judgement.plot = plot
+        judgement.parameters = {"ratio": "largest measured / template ADEV"}
+        return judgement
+
+
+def _static_tasks(
+    context: Context, analysis: str, parameters: tuple[tuple[str, float], ...]
+) -> Plan:
+    records = context.records("static")
+    if not records:
+        raise NotVerifiable(f"no static record in the campaign for the {analysis} (5.4.3.3)")
+    return [(r, RecordTask(analysis, context.path_of(r), parameters)) for r in records]
+
+
+def _per_record(kernel: str, outcomes: Outcomes, value: str, uncertainty: str) -> Judgement:
+    """One value per record with its uncertainty, gathered per unit."""
+    judgement = Judgement({}, kernel=kernel)
+    for record, values in usable(outcomes):
+        add_value(judgement, record.unit, values[value], values[uncertainty])
+        judgement.records.setdefault(record.unit, []).append(record.file)
+    return judgement
+
+
+class PsdTemplate(Procedure):
+    """The measured one-sided rate PSD under the template at every frequency (5.4.3.2a.1),
+    judged in log-spaced bands with a joint confidence level over the bands."""
+
+    clause = "5.4.3.3d"
+    kernel = "psd.rate_psd (Welch, Hann, 50 %) + noise_fit.check_psd_template (bands, Sidak)"
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        if context.spec.psd_sidedness == "double-sided":
+            raise NotVerifiable(
+                "the spec states a double-sided PSD convention, but the template of "
+                "5.4.3.2a.1 is one-sided: restate the template"
+            )
+        points = requirement.points  # type: ignore[attr-defined]
+        parameters: list[tuple[str, float]] = [("points", float(len(points)))]
+        for i, point in enumerate(points):
+            parameters += [(f"f{i}", point.frequency.si), (f"psd{i}", point.psd.si)]
+        return _static_tasks(context, "psd", tuple(parameters))
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        judgement = Judgement(
+            {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
+        )
+        points = requirement.points  # type: ignore[attr-defined]
+        plot: dict[str, Any] = {
+            "kind": "psd",
+            "template_frequency": [p.frequency.si for p in points],
+            "template_psd": [p.psd.si for p in points],
+            "curves": [],
+        }
+        for record, values in usable(outcomes):
+            # The bins are averaged into log-spaced bands whose intervals hold jointly: the
+            # deciding value is the largest lower bound, so "non-compliant" means the PSD is
+            # above the template somewhere with the joint confidence (check_psd_template).
+            add_value(
+                judgement,
+                record.unit,
+                values["low_ratio"],
+                values["high_ratio"] - values["low_ratio"],
+            )
+            judgement.records.setdefault(record.unit, []).append(record.file)
+            if values["high_ratio"] > 1.0 >= values["low_ratio"]:
+                judgement.inconclusive = True
+            plot["curves"].append(
+                {
+                    "unit": record.unit,
+                    "file": record.file,
+                    **{k: values[k] for k in ("frequency", "psd", "low", "high")},
+                }
+            )
+            judgement.parameters = {"edf": values["edf"], "averages": values["averages"]}
+        top = max(p.frequency.si for p in points)
+        nyquist = min(v["nyquist"] for _, v in usable(outcomes))
+        judgement.plot = plot
+        analysed = [v for _, v in usable(outcomes)]
+        largest = max(analysed, key=lambda v: v["ratio"])
+        judgement.note = (
+            f"largest ratio to the template of the PSD's lower chi-square bound in "
+            f"{largest['bands_per_decade']} bands per decade, the bands' intervals holding "
+            f"jointly at {100 * largest['level']:.1f} % ({100 * largest['point_level']:.2f} % "
+            f"each over "
+            f"{largest['bands']}); largest band-mean ratio {largest['ratio']:.3g} at "
+            f"{largest['ratio_frequency']:.3g} Hz"
+        )
+        if nyquist < top * (1 - 1e-6):
+            judgement.inconclusive = True
+            judgement.note += (
+                f"; the records reach {nyquist:.4g} Hz (Nyquist) of the template's {top:.4g} Hz"
+            )
+        return judgement
+
+
+class IntegratedPsd(Procedure):
+    """Rate RMS over a band, from the one-sided PSD integrated over it (5.4.3.2b note)."""
+
+    clause = "5.4.3.2b"
+    kernel = "psd.rate_psd + psd.integrated_psd"
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        band = getattr(requirement, "band", None)
+        if not isinstance(band, Range):
+            raise NotVerifiable("the requirement gives no frequency band")
+        low, high = sorted((band.low.si, band.high.si))
+        plans = _static_tasks(context, "psd", (("band_low", low), ("band_high", high)))
+        fs = getattr(requirement, "sampling_frequency", None)
+        if isinstance(fs, Quantity):
+            rates = {r.sample_rate for r, _ in plans}
+            if high > fs.si / 2:
+                raise NotVerifiable(f"the band reaches beyond half the {fs} sampling frequency")
+            self.note = f"at the records' sampling ({', '.join(sorted(rates))}); the spec's {fs}"
+        return plans
+
+    note = ""
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        judgement = _per_record(self.kernel, outcomes, "band_rms", "band_rms_uncertainty")
+        judgement.note = "square root of the one-sided rate PSD integrated over the band"
+        if self.note:
+            judgement.note += f" ({self.note})"
+        return judgement
+
+
+class IntegratedNoise(Procedure):
+    """Spread of the angle accumulated over the period, bias removed (5.4.3.2b note)."""
+
+    clause = "5.4.3.2b"
+    kernel = "noise_fit.integrated_angle_noise"
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        period = getattr(requirement, "period", None)
+        if not isinstance(period, Quantity):
+            raise NotVerifiable("the requirement gives no period")
+        return _static_tasks(context, "integrated", (("period", period.si),))
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        judgement = _per_record(self.kernel, outcomes, "value", "uncertainty")
+        judgement.parameters = {"periods": usable(outcomes)[0][1]["periods"]}
+        judgement.note = "RMS of the angle over consecutive periods of the static records"
+        return judgement
+
+
+PROCEDURES: dict[str, Any] = {
+    **{metric: NoiseCoefficient for metric in TERM_OF_METRIC},
+    "noise.adev-template": AdevTemplate,
+    "noise.psd-template": PsdTemplate,
+    "noise.integrated-psd": IntegratedPsd,
+    "noise.integrated": IntegratedNoise,
+}

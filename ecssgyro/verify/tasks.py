@@ -1,0 +1,34 @@
+"""What travels between the engine and its workers: one record analysis and what it gave.
+
+A task is a pure function of (record file, SI parameters): hashable, picklable, run once per
+campaign however many requirements read it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class RecordTask:
+    """One analysis of one record file, with its parameters (SI floats)."""
+
+    analysis: str
+    path: str
+    parameters: tuple[tuple[str, float], ...] = ()
+
+    def parameter(self, name: str) -> float:
+        return dict(self.parameters)[name]
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a task gave: its values, or why the record could not give them."""
+
+    task: RecordTask
+    values: dict[str, Any] | None
+    problem: str | None = None
+    unreadable: bool = False
+    """The record file itself cannot be read (missing column, bad cell, unknown unit)."""
+    hint: str | None = None
