@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ecssgyro.verify.procedures_thermal import scalar_change, short_of_range
+from ecssgyro.verify.procedures.thermal import scalar_change, short_of_range
 from ecssgyro.verify.results import Results
 from tests.verify.handmade import DEG_PER_H, HandRecord, white, write_campaign
 from tests.verify.simulated import run
