@@ -53,6 +53,9 @@ _PARAMETERS = (
 
 #: Temperatures closer than this belong to one plateau when grouping scale factor runs (K).
 _SAME_PLATEAU = 2.0
+#: Levels that stop short of a range end by more than this fraction of the width leave the
+#: change beyond them unmeasured; levels beyond an end by at most as much still count.
+_COVERAGE = 0.1
 
 
 def temperature_range(requirement: Requirement) -> tuple[float, float]:
@@ -65,11 +68,13 @@ def temperature_range(requirement: Requirement) -> tuple[float, float]:
 
 
 def levels_in_range(temperatures: list[float], band: tuple[float, float], what: str) -> list[int]:
-    """Indices of the levels measured inside the range (within the plateau tolerance)."""
+    """Indices of the levels inside the range, or beyond an end by at most a tenth of its
+    width: the gyro's own temperature runs above the environment's by its self-heating, so
+    a plateau set at the end of the range reads a few kelvin past it (the change then spans a
+    little more than the range: the safe side)."""
     low, high = band
-    inside = [
-        i for i, t in enumerate(temperatures) if low - _SAME_PLATEAU <= t <= high + _SAME_PLATEAU
-    ]
+    slack = _COVERAGE * (high - low)
+    inside = [i for i, t in enumerate(temperatures) if low - slack <= t <= high + slack]
     if len(inside) < 2:
         raise NotVerifiable(
             f"{what} at {len(inside)} temperature(s) inside the range {_celsius(low)} to "
@@ -82,11 +87,6 @@ def scalar_change(values: list[float], sigmas: list[float]) -> tuple[float, floa
     """Largest change between two levels (highest less lowest) and its 1-sigma."""
     high, low = int(np.argmax(values)), int(np.argmin(values))
     return values[high] - values[low], math.hypot(sigmas[high], sigmas[low])
-
-
-#: Levels that stop short of a range end by more than this fraction of the width leave the
-#: change beyond them unmeasured.
-_COVERAGE = 0.1
 
 
 def short_of_range(temperatures: list[float], band: tuple[float, float]) -> bool:
