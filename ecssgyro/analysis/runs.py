@@ -48,8 +48,9 @@ def rate_runs(
     else:
         raise RecordError(
             f"{record.source}: no reference_time column to time the runs (5.4.4.3d-e)",
-            hint="add reference_time[s] from the facility clock, or pass --time-is-reference"
-            " if the time column is already the external reference",
+            hint="add reference_time[s] from the facility clock, or declare the time column the"
+            " external reference if it already is",
+            setting="time_is_reference",
         )
     if record.kind is OutputKind.RATE:
         output = record.output

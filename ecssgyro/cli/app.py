@@ -8,11 +8,14 @@ from __future__ import annotations
 
 import functools
 import importlib
+import inspect
 import sys
+import typing
 from collections.abc import Callable
 from typing import Any
 
 import typer
+from typer.models import OptionInfo
 
 from ecssgyro import __version__
 from ecssgyro.core.errors import EcssGyroError
@@ -82,15 +85,49 @@ def _register(argv: list[str]) -> None:
 def _exit_code_from_return(callback: Callable[..., Any]) -> Callable[..., Any]:
     """Let a command return its exit code (1 for findings) instead of raising typer.Exit."""
 
+    flags = flags_of(callback)
+
     @functools.wraps(callback)
     def run(*args: Any, **kwargs: Any) -> Any:
-        code = callback(*args, **kwargs)
+        try:
+            code = callback(*args, **kwargs)
+        except EcssGyroError as error:
+            name_the_flag(error, flags)
+            raise
         if isinstance(code, int) and code != 0:
             raise typer.Exit(code)
         return code
 
     run.exit_code_wrapped = True  # type: ignore[attr-defined]
     return run
+
+
+def flags_of(callback: Callable[..., Any]) -> frozenset[str]:
+    """The option flags a command declares (``--sample-rate``, ``-o``), read from its
+    signature: typer options as defaults or as `Annotated` metadata."""
+    flags: set[str] = set()
+    for parameter in inspect.signature(callback).parameters.values():
+        declared = [parameter.default, *getattr(parameter.annotation, "__metadata__", ())]
+        if isinstance(parameter.annotation, str):  # postponed annotations: evaluate them
+            hints = typing.get_type_hints(callback, include_extras=True)
+            declared += list(getattr(hints.get(parameter.name), "__metadata__", ()))
+        for info in declared:
+            if isinstance(info, OptionInfo):
+                flags.update(info.param_decls or ("--" + parameter.name.replace("_", "-"),))
+    return frozenset(flags)
+
+
+def name_the_flag(error: EcssGyroError, flags: frozenset[str]) -> None:
+    """Point the hint at the option of this command that sets what the error names.
+
+    Lower layers name a setting in the domain's words (`sample_rate`); its flag is the same
+    name in kebab case (`--sample-rate`), shown only when the command that ran has it."""
+    if error.setting is None:
+        return
+    flag = "--" + error.setting.replace("_", "-")
+    if flag not in flags:
+        return
+    error.hint = f"{error.hint}: {flag}" if error.hint else f"set {flag}"
 
 
 def main(argv: list[str] | None = None) -> int:

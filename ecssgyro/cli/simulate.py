@@ -10,6 +10,7 @@ from typing import Literal, cast
 
 import typer
 
+from ecssgyro import __version__
 from ecssgyro.core.errors import UsageError
 
 
@@ -60,6 +61,8 @@ def register(app: typer.Typer) -> None:
             first_unit=first_unit,
             jobs=jobs,
             progress=_LongJob(Progress(sys.stderr, "simulate", "output samples")),
+            invocation=f"ecssgyro {__version__} simulate {model.name} --units {units} "
+            f"--first-unit {first_unit} --seed {seed} --case {case}",
         )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "

@@ -1,8 +1,9 @@
 """The error tree: every error says where it happened and how to fix it.
 
 The CLI prints an `EcssGyroError` as one line,
-``error: specs/x.yaml:42:7: <what> (hint: <fix>)``, and exits with `exit_code`;
-only ``--debug`` shows the traceback.
+``error: specs/x.yaml:42:7: <what> (hint: <fix>)``, and exits with `exit_code`. An error
+that a setting of the call fixes names that setting (`setting`, e.g. ``sample_rate``); the
+CLI turns it into the flag of the command that ran, so no layer below it names a flag.
 """
 
 from __future__ import annotations
@@ -32,11 +33,19 @@ class EcssGyroError(Exception):
 
     exit_code = 2
 
-    def __init__(self, message: str, *, where: Location | None = None, hint: str | None = None):
+    def __init__(
+        self,
+        message: str,
+        *,
+        where: Location | None = None,
+        hint: str | None = None,
+        setting: str | None = None,
+    ):
         super().__init__(message)
         self.message = message
         self.where = where
         self.hint = hint
+        self.setting = setting
 
     def __str__(self) -> str:
         text = f"{self.where}: {self.message}" if self.where else self.message

@@ -418,7 +418,7 @@ def _choose_output(table: _Table, column: str | None) -> _Column:
             raise RecordError(
                 f"no column '{column}' in the record (it has: {names})",
                 where=Location(str(table.path)),
-                hint="give --column with one of these names",
+                hint="choose one of these names as the output column", setting="column",
             )
         return found
     outputs = [c for c in table.columns if c.name in _OUTPUT_NAMES]
@@ -433,12 +433,13 @@ def _choose_output(table: _Table, column: str | None) -> _Column:
             "the record has no output column rate, increment or cumulated_increment"
             f" (it has: {names})",
             where=Location(str(table.path)),
-            hint="name the output column rate[deg/h] or give --column NAME",
+            hint="name the output column rate[deg/h], or choose the output column",
+            setting="column",
         )
     raise RecordError(
         f"the record has several output columns ({', '.join(c.header for c in outputs)})",
         where=Location(str(table.path)),
-        hint="choose one with --column NAME",
+        hint="choose the output column", setting="column",
     )
 
 
@@ -468,7 +469,8 @@ def _sample_rate_si(sample_rate: float | str | None) -> float | None:
     )
     if not (math.isfinite(value) and value > 0.0):
         raise RecordError(
-            f"sample rate {sample_rate!r} is not positive", hint="give e.g. --sample-rate 100Hz"
+            f"sample rate {sample_rate!r} is not positive", hint="give the sample rate, e.g. 100Hz",
+            setting="sample_rate",
         )
     return value
 
@@ -483,7 +485,8 @@ def _time_axis(
             raise RecordError(
                 "the record has no time column and no sample rate was given",
                 where=Location(str(table.path)),
-                hint="add a time[s] column or give --sample-rate HZ",
+                hint="add a time[s] column or give the sample rate",
+                setting="sample_rate",
             )
         return 1.0 / sample_rate, None
     time = _numeric(table, time_column, time_column.unit, "time")
@@ -505,9 +508,10 @@ def _time_axis(
     if sample_rate is not None and abs(interval * sample_rate - 1.0) > max_jitter:
         raise RecordError(
             f"the time column gives {1.0 / interval:.6g} Hz"
-            f" but --sample-rate says {sample_rate:.6g} Hz",
+            f" but the sample rate given says {sample_rate:.6g} Hz",
             where=Location(str(table.path)),
-            hint="drop --sample-rate when the record has a time column",
+            hint="give no sample rate when the record has a time column",
+            setting="sample_rate",
         )
     return interval, time
 
@@ -541,7 +545,8 @@ def read_record(
         raise RecordError(
             f"the output column '{output_column.header}' has no unit",
             where=Location(str(path)),
-            hint="give --unit, e.g. --unit deg/h, or write rate[deg/h] in the header",
+            hint="give the output unit, e.g. deg/h, or write rate[deg/h] in the header",
+            setting="unit",
         )
     dimension = _output_dimension(output_unit, output_column.header, path)
     kind = _output_kind(output_column.name, dimension)

@@ -79,7 +79,8 @@ class Record:
         if not (math.isfinite(self.sample_interval) and self.sample_interval > 0.0):
             raise RecordError(
                 f"{self.source}: sample interval {self.sample_interval!r} s is not positive",
-                hint="give the sample rate, e.g. --sample-rate 100Hz",
+                hint="give the sample rate, e.g. 100Hz",
+                setting="sample_rate",
             )
         if self.output.ndim != 1:
             raise RecordError(f"{self.source}: the output must be one-dimensional")

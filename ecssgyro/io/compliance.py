@@ -45,7 +45,7 @@ def read_results(path: Path) -> Results:
         raise UsageError(
             f"not an ecssgyro results file ({place}: {first['msg']})",
             where=Location(str(path)),
-            hint="give the JSON written by `ecssgyro verify ... -o results.json`",
+            hint="give the results JSON that the verify command wrote",
         ) from None
 
 

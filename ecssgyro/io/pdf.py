@@ -60,7 +60,7 @@ def render_pdf(template: str, view: Any) -> bytes:
         except typst.TypstError as error:
             raise SpecError(
                 f"the PDF could not be typeset: {error.message}",
-                hint="check the images the spec points to; --debug shows the details",
+                hint="check the images the spec points to",
             ) from error
     for warning in warnings_of_typst:
         # a missing glyph or an unknown font would silently change the PDF; say so

@@ -18,7 +18,7 @@ from ecssgyro.report.texts import value_with_uncertainty, verdict_words
 from ecssgyro.report.views import MeasuredValue
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, Results
 
-HINT = "give the results JSON that `ecssgyro verify SPEC CAMPAIGN -o results.json` wrote"
+HINT = "give the results JSON that the verify command wrote"
 
 
 def measured_value(result: RequirementResult) -> MeasuredValue:

@@ -6,7 +6,7 @@ Naming convention (5.5h)
 (``noise.arw``, ``bias.temperature_sensitivity``, ``timing.time_tag_jitter``). A parameter
 that varies from unit to unit is written either as a bare quantity (its nominal value) or as
 ``{nominal, worst_case, spread, distribution}`` (5.5g); ``spread`` is the 1-sigma spread over
-the statistical ensemble (5.1) from which ``--units N`` draws N units. Every quantity carries
+the statistical ensemble (5.1) from which a simulation draws its units. Every quantity carries
 its unit; inside the package values are SI floats.
 
 *Variables* are the signals of the chain (`ecssgyro.sim.chain`). Their names are built from a

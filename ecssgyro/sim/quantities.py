@@ -90,7 +90,7 @@ def param_type(dimension: str) -> type[_ParamBase]:
         nominal=(qt, Field(description="Value of the nominal unit.")),
         worst_case=(
             qt | None,
-            Field(None, description="Worst-case value (5.5g), used with --case worst-case."),
+            Field(None, description="Worst-case value (5.5g), used to simulate the worst case."),
         ),
         spread=(
             qt | None,

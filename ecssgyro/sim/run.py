@@ -217,11 +217,16 @@ def _declared_filters(model: GyroModel) -> list[DeclaredFilter]:
 def check_output_dir(out_dir: Path, force: bool) -> None:
     """Refuse a non-empty output folder unless forced."""
     if out_dir.exists() and not out_dir.is_dir():
-        raise UsageError(f"{out_dir} exists and is not a folder", hint="choose another -o")
+        raise UsageError(
+            f"{out_dir} exists and is not a folder",
+            hint="choose another output folder",
+            setting="output",
+        )
     if out_dir.is_dir() and any(out_dir.iterdir()) and not force:
         raise UsageError(
             f"output folder {out_dir} is not empty",
-            hint="choose an empty folder, or pass --force to write over its files",
+            hint="choose an empty folder, or allow writing over its files",
+            setting="force",
         )
 
 
@@ -322,14 +327,15 @@ def _previous_campaign(campaign_file: Path, latitude: float) -> Campaign:
     """The campaign to append to; its site must be the profiles' site."""
     if not campaign_file.is_file():
         raise UsageError(
-            f"--append: there is no {campaign_file} to append to",
-            hint="run once without --append first",
+            f"there is no {campaign_file} to append the units to",
+            hint="simulate once without appending first",
+            setting="append",
         )
     previous = load_campaign(campaign_file)
     if previous.site.latitude.si != latitude:
         raise UsageError(
-            f"--append: the profiles' site latitude differs from {previous.site.latitude.text} "
-            f"in {campaign_file}",
+            "cannot append: the profiles' site latitude differs from "
+            f"{previous.site.latitude.text} in {campaign_file}",
             hint="one campaign has one test site",
         )
     return previous
@@ -350,6 +356,7 @@ def simulate_campaign(
     chunk: int = 1 << 18,
     jobs: int = 1,
     progress: Callable[[int, int], None] | None = None,
+    invocation: str | None = None,
 ) -> SimulationSummary:
     """Simulate `units` units through every profile; write records and campaign.yaml.
 
@@ -360,17 +367,23 @@ def simulate_campaign(
     the units are simulated in that many processes (each unit draws from its own streams,
     so the files are the same). `progress`, if given, is called with the output samples
     done and their total: after each chunk, or after each unit with `jobs` > 1.
+    `invocation` is how the campaign file records what generated it (the CLI gives its
+    command line); by default, the settings in words.
     """
     if units < 1:
-        raise UsageError(f"--units {units}: at least one unit is needed")
+        raise UsageError(f"{units} units: at least one unit is needed", setting="units")
     if jobs < 1:
-        raise UsageError(f"--jobs {jobs}: at least one process is needed")
+        raise UsageError(f"{jobs} processes: at least one is needed", setting="jobs")
     if first_unit < 1:
-        raise UsageError(f"--first-unit {first_unit}: units are numbered from 1")
+        raise UsageError(
+            f"first unit {first_unit}: units are numbered from 1", setting="first_unit"
+        )
     if seed < 0:
-        raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
+        raise UsageError(f"seed {seed}: the seed is a non-negative integer", setting="seed")
     if not profile_paths:
-        raise UsageError("no profile given", hint="pass --profile PROFILE.yaml")
+        raise UsageError(
+            "no profile given", hint="give at least one input profile", setting="profile"
+        )
     model = load_gyro_model(model_path)
     profiles = [load_profile(path) for path in profile_paths]
     names = [profile.name for profile in profiles]
@@ -398,7 +411,8 @@ def simulate_campaign(
     if clash:
         raise UsageError(
             f"unit {clash[0]} is already in {campaign_file}",
-            hint="use another serial_prefix in the model or --first-unit",
+            hint="use another serial_prefix in the model or another first unit number",
+            setting="first_unit",
         )
     # check every profile against the model before writing
     rows = [make_grid(model, profile).n_out for profile in profiles]
@@ -431,8 +445,9 @@ def simulate_campaign(
         records += entries
         written += files
         samples += count
-    generator = f"ecssgyro {__version__} simulate {model_path.name} --units {units} " + (
-        f"--first-unit {first_unit} --seed {seed} --case {case}"
+    generator = invocation or (
+        f"ecssgyro {__version__} simulate {model_path.name}: {units} unit(s) from unit "
+        f"{first_unit}, seed {seed}, case {case}"
     )
     description = f"{units} unit(s) of '{model.name}' through {len(profiles)} profile(s)."
     campaign = Campaign(

@@ -46,7 +46,7 @@ def validate_spec(document: YamlDocument) -> tuple[Spec | None, list[Finding]]:
                 "error",
                 "SCHEMA",
                 "a spec is a YAML mapping with a 'document' section",
-                hint="start from `ecssgyro init -o spec.yaml`",
+                hint="start from a draft spec, as the init command writes it",
                 file=where.file,
                 line=where.line,
                 column=where.column,
@@ -132,12 +132,12 @@ def _finding_from_error(error: Any, data: Any, source: SourceMap) -> Finding:
         hint = (
             f"did you mean '{close[0]}'?"
             if close
-            else "list the metrics with `ecssgyro clauses --metrics`"
+            else "the clauses command lists the metrics"
         )
         path = (*path, "metric")
     elif kind == "union_tag_not_found":
         message = "requirement without 'metric'"
-        hint = "add 'metric:', e.g. 'metric: bias.compensated' (see `ecssgyro clauses --metrics`)"
+        hint = "add 'metric:', e.g. 'metric: bias.compensated' (the clauses command lists them)"
     elif kind == "literal_error":
         expected = re.findall(r"'([^']*)'", str(error.get("ctx", {}).get("expected", "")))
         given = error.get("input")

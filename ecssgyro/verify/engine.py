@@ -87,7 +87,7 @@ def verify(
     unknown = [i for i in only if i not in {r.id for r in spec.requirements}]
     if unknown:
         raise EcssGyroError(
-            f"--only names requirements the spec does not have: {', '.join(unknown)}",
+            f"requirements asked for that the spec does not have: {', '.join(unknown)}",
             hint="give ids from the spec's requirements list",
         )
     chosen = [r for r in spec.requirements if not only or r.id in only]
