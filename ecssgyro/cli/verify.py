@@ -11,6 +11,7 @@ import typer
 
 from ecssgyro.cli._output import check_writable
 from ecssgyro.core.errors import UsageError
+from ecssgyro.report.texts import margin_percent_text
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.engine import verify
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, Results
@@ -31,17 +32,6 @@ def _limit_cell(limit: str | None, bound: str | None) -> str:
     return f"{'>=' if bound == 'lower' else '<='} {limit}"
 
 
-def _margin_cell(percent: float | None) -> str:
-    """Whole percent, except that a margin short of 100 % or above 0 never rounds onto them."""
-    if percent is None:
-        return "-"
-    if 99.5 <= percent < 100.0:
-        return f"+{min(percent, 99.99):.2f} %"
-    if 0.0 < abs(percent) < 0.5:
-        return f"{percent:+.2g} %"
-    return f"{percent:+.0f} %"
-
-
 def summary_table(results: Results) -> str:
     """One line per requirement: id, verdict, measured, limit, margin."""
     rows = [("requirement", "verdict", "measured", "limit", "margin")]
@@ -52,7 +42,7 @@ def summary_table(results: Results) -> str:
                 VERDICT_ABBREVIATIONS[result.verdict],
                 result.measured.text if result.measured else "-",
                 _limit_cell(result.limit, result.bound),
-                _margin_cell(result.margin_percent),
+                margin_percent_text(result.margin_percent),
             )
         )
     widths = [max(len(row[i]) for row in rows) for i in range(5)]

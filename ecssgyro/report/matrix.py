@@ -17,6 +17,7 @@ from urllib.parse import quote
 from ecssgyro import __version__
 from ecssgyro.report.plots import Figure, figures_of
 from ecssgyro.report.texts import (
+    margin_percent_text,
     performance_label,
     plain_number,
     value_with_uncertainty,
@@ -249,7 +250,7 @@ def _margin_text(result: RequirementResult) -> str:
         return "-"
     if result.margin_percent is None:
         return plain_number(result.margin.text)
-    return f"{plain_number(result.margin.text)} ({result.margin_percent:+.0f} %)"
+    return f"{plain_number(result.margin.text)} ({margin_percent_text(result.margin_percent)})"
 
 
 def _statistics_text(result: RequirementResult) -> str:

@@ -140,3 +140,16 @@ def conditions_text(requirement: Requirement) -> str:
         if label is not None and is_given(value):
             parts.append(f"{label} {text_of(value)}")
     return "; ".join(parts)
+
+
+def margin_percent_text(percent: float | None) -> str:
+    """A margin in percent of the limit, for the verify table and every report: whole
+    percent, except that a margin short of 100 % or above 0 never rounds onto them (a
+    value at 99.7 % of the way to zero is not 'all margin', one just inside is not 'none')."""
+    if percent is None:
+        return "-"
+    if 99.5 <= percent < 100.0:
+        return f"+{min(percent, 99.99):.2f} %"
+    if 0.0 < abs(percent) < 0.5:
+        return f"{percent:+.2g} %"
+    return f"{percent:+.0f} %"

@@ -27,7 +27,8 @@ def test_articles_and_titles_inside_sentences() -> None:
 
 
 def test_verify_table_cells_show_the_limit_side_and_honest_margins() -> None:
-    from ecssgyro.cli.verify import _limit_cell, _margin_cell
+    from ecssgyro.cli.verify import _limit_cell
+    from ecssgyro.report.texts import margin_percent_text as _margin_cell
 
     assert _limit_cell("10 Hz", "lower") == ">= 10 Hz"
     assert _limit_cell("0.01 deg/h", "upper") == "<= 0.01 deg/h"
