@@ -7,14 +7,10 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.core.errors import UsageError
-from ecssgyro.io.html import render_html
-from ecssgyro.io.pdf import render_pdf
+from ecssgyro.io.formats import DATASHEET
 from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.measured import measured_values
 from ecssgyro.spec.loader import load_spec
-
-FORMATS = ("html", "pdf")
 
 
 def datasheet(
@@ -31,18 +27,13 @@ def datasheet(
     ),
 ) -> None:
     """Write the data sheet of Figure B-1: product facts, EOL performance, special features."""
-    chosen = format or output.suffix.lstrip(".").lower()
-    if chosen not in FORMATS:
-        raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
+    chosen = DATASHEET.choose(format, output)
     inputs = (spec,) if results is None else (spec, results)
     check_writable(output, force, inputs=inputs)
     loaded = load_spec(spec)
     measured = None if results is None else measured_values(results, loaded.spec.document.id)
     view = datasheet_view(loaded, measured)
-    if chosen == "html":
-        output.write_text(render_html("datasheet.html.j2", view), encoding="utf-8")
-    else:
-        output.write_bytes(render_pdf("datasheet.typ", view))
+    output.write_bytes(chosen.render(view))
     typer.echo(f"wrote {output}")
 
 

@@ -9,12 +9,9 @@ import typer
 
 from ecssgyro.cli._output import check_writable
 from ecssgyro.core.errors import UsageError
-from ecssgyro.io.html import render_html
-from ecssgyro.io.pdf import render_pdf
+from ecssgyro.io.formats import FMM_DESCRIPTION
 from ecssgyro.report.fmm_doc import fmm_doc_view
 from ecssgyro.sim.run import load_gyro_model, load_profile
-
-FORMATS = ("html", "pdf")
 
 
 def fmm_doc(
@@ -39,9 +36,7 @@ def fmm_doc(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Describe an FMM as the DRD of Annex A asks, with its expected outputs simulated."""
-    chosen = (format or output.suffix.lstrip(".")).lower()
-    if chosen not in FORMATS:
-        raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
+    chosen = FMM_DESCRIPTION.choose(format, output)
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
     check_writable(output, force, inputs=(model,) + ((profile,) if profile is not None else ()))
@@ -54,10 +49,7 @@ def fmm_doc(
         document_id=document_id,
         issue=issue,
     )
-    if chosen == "html":
-        output.write_text(render_html("fmm.html.j2", view), encoding="utf-8")
-    else:
-        output.write_bytes(render_pdf("fmm.typ", view))
+    output.write_bytes(chosen.render(view))
     typer.echo(f"wrote {output}")
 
 

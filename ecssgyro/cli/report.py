@@ -8,8 +8,9 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.core.errors import UsageError
-from ecssgyro.io.compliance import FORMATS, read_results, write_report
+from ecssgyro.io.formats import COMPLIANCE
+from ecssgyro.report.matrix import matrix_view
+from ecssgyro.verify.results import read_results
 
 
 def report(
@@ -22,15 +23,9 @@ def report(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Write the compliance matrix, VCD and traceability of a verification."""
-    chosen = (format or output.suffix.lstrip(".")).lower()
-    if chosen == "markdown":
-        chosen = "md"
-    if chosen not in FORMATS:
-        raise UsageError(
-            f"unknown report format '{chosen}'", hint="use --format " + ", ".join(FORMATS)
-        )
+    chosen = COMPLIANCE.choose(format, output)
     check_writable(output, force, inputs=(results,))
-    write_report(read_results(results), chosen, output)
+    output.write_bytes(chosen.render(matrix_view(read_results(results))))
     typer.echo(f"wrote {output}")
 
 

@@ -11,14 +11,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pydantic import ValidationError
-
 from ecssgyro.core.errors import Location, UsageError
 from ecssgyro.report.texts import value_with_uncertainty, verdict_words
 from ecssgyro.report.views import MeasuredValue
-from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, Results
-
-HINT = "give the results JSON that the verify command wrote"
+from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, read_results
 
 
 def measured_value(result: RequirementResult) -> MeasuredValue:
@@ -31,25 +27,6 @@ def measured_value(result: RequirementResult) -> MeasuredValue:
         verdict=VERDICT_ABBREVIATIONS[result.verdict],
         verdict_name=verdict_words(result.verdict),
     )
-
-
-def read_results(path: Path) -> Results:
-    """The results JSON of `ecssgyro verify`, or a UsageError saying what is wrong with it."""
-    where = Location(str(path))
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise UsageError(f"{path} does not exist", hint=HINT) from None
-    except UnicodeDecodeError as error:
-        raise UsageError(f"not a results file: {error}", where=where, hint=HINT) from None
-    try:
-        return Results.model_validate_json(text)
-    except ValidationError as error:
-        first = error.errors()[0]
-        place = ".".join(str(part) for part in first["loc"]) or "the file"
-        raise UsageError(
-            f"not an ecssgyro results file: {place}: {first['msg']}", where=where, hint=HINT
-        ) from None
 
 
 def measured_values(path: Path, document_id: str) -> dict[str, MeasuredValue]:

@@ -8,9 +8,12 @@ time stamp: the same inputs give byte-identical JSON.
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from ecssgyro.core.errors import Location, UsageError
 
 Verdict = Literal[
     "compliant",
@@ -161,3 +164,27 @@ class Results(ResultModel):
             if result.id == requirement_id:
                 return result
         raise KeyError(requirement_id)
+
+
+def read_results(path: Path) -> Results:
+    """The results JSON that `verify` wrote; anything else is a UsageError saying where."""
+    hint = "give the results JSON that the verify command wrote"
+    where = Location(str(path))
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise UsageError(f"results file {path} does not exist", hint=hint) from None
+    except UnicodeDecodeError as error:
+        raise UsageError(f"not a results file: {error}", where=where, hint=hint) from None
+    except OSError as error:
+        raise UsageError(
+            f"cannot read the results: {error.strerror or error}", where=where, hint=hint
+        ) from None
+    try:
+        return Results.model_validate_json(text)
+    except ValidationError as error:
+        first = error.errors()[0]
+        place = ".".join(str(part) for part in first["loc"]) or "top level"
+        raise UsageError(
+            f"not an ecssgyro results file ({place}: {first['msg']})", where=where, hint=hint
+        ) from None

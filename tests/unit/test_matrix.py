@@ -13,7 +13,7 @@ from pathlib import Path
 import openpyxl
 import pytest
 
-from ecssgyro.io.compliance import render
+from ecssgyro.io.formats import COMPLIANCE
 from ecssgyro.io.markdown import markdown_text
 from ecssgyro.io.xlsx import csv_cell, is_formula_like
 from ecssgyro.report.matrix import MatrixView, group_of, matrix_view
@@ -115,7 +115,7 @@ def test_figures_only_for_known_and_sound_plot_data(view: MatrixView) -> None:
 
 
 def test_html_has_a_body_per_clause_and_every_requirement(view: MatrixView) -> None:
-    html = render(view, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(view).decode("utf-8")
     assert html.count('<tbody class="clause') == len(catalogue())
     for row in view.requirements:
         assert f'id="req-{row.id}"' in html
@@ -125,7 +125,7 @@ def test_html_has_a_body_per_clause_and_every_requirement(view: MatrixView) -> N
 
 
 def test_html_prints_hostile_text_as_text(hostile: MatrixView) -> None:
-    html = render(hostile, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(hostile).decode("utf-8")
     assert SCRIPT not in html
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in html
     assert html.count("<script") == 1, "only the report's own filter script"
@@ -133,7 +133,7 @@ def test_html_prints_hostile_text_as_text(hostile: MatrixView) -> None:
 
 
 def test_html_is_self_contained(view: MatrixView) -> None:
-    html = render(view, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(view).decode("utf-8")
     assert not re.search(r"""(src|href)=["']?(https?:)?//""", html)
     assert "<link" not in html
 
@@ -143,7 +143,7 @@ def test_html_is_self_contained(view: MatrixView) -> None:
 
 def test_pdf_carries_the_document_id_and_hostile_text(hostile: MatrixView, tmp_path: Path) -> None:
     pdf = tmp_path / "matrix.pdf"
-    pdf.write_bytes(render(hostile, "pdf"))
+    pdf.write_bytes(COMPLIANCE.by_name["pdf"].render(hostile))
     text = pdf_text(pdf)
     if text is None:
         pytest.skip("pdftotext missing: apt-get install poppler-utils")
@@ -164,7 +164,7 @@ def test_pdf_carries_the_document_id_and_hostile_text(hostile: MatrixView, tmp_p
 
 def _workbook(view: MatrixView, tmp_path: Path) -> openpyxl.Workbook:
     path = tmp_path / "matrix.xlsx"
-    path.write_bytes(render(view, "xlsx"))
+    path.write_bytes(COMPLIANCE.by_name["xlsx"].render(view))
     return openpyxl.load_workbook(path)
 
 
@@ -212,7 +212,7 @@ def test_xlsx_never_holds_a_formula(hostile: MatrixView, tmp_path: Path) -> None
 
 
 def test_csv_one_row_per_requirement_with_header(view: MatrixView) -> None:
-    text = render(view, "csv").decode("utf-8")
+    text = COMPLIANCE.by_name["csv"].render(view).decode("utf-8")
     rows = list(csv.reader(io.StringIO(text)))
     assert rows[0][:3] == ["Requirement", "Title", "Clause"]
     assert [row[0] for row in rows[1:]] == [r.id for r in view.requirements]
@@ -220,7 +220,7 @@ def test_csv_one_row_per_requirement_with_header(view: MatrixView) -> None:
 
 
 def test_csv_cells_never_start_a_formula(hostile: MatrixView) -> None:
-    text = render(hostile, "csv").decode("utf-8")
+    text = COMPLIANCE.by_name["csv"].render(hostile).decode("utf-8")
     rows = list(csv.reader(io.StringIO(text)))
     cells = [cell for row in rows for cell in row]
     assert not [cell for cell in cells if is_formula_like(cell) and not _is_number(cell)]
@@ -248,7 +248,7 @@ def test_csv_cell_defuses_each_formula_start(start: str) -> None:
 
 
 def test_markdown_has_every_requirement_and_clause(view: MatrixView) -> None:
-    text = render(view, "md").decode("utf-8")
+    text = COMPLIANCE.by_name["md"].render(view).decode("utf-8")
     for row in view.requirements:
         assert f"| {row.id} |" in text
     table = matrix_table(view)
@@ -257,7 +257,7 @@ def test_markdown_has_every_requirement_and_clause(view: MatrixView) -> None:
 
 
 def test_markdown_escapes_html_and_table_syntax(hostile: MatrixView) -> None:
-    text = render(hostile, "md").decode("utf-8")
+    text = COMPLIANCE.by_name["md"].render(hostile).decode("utf-8")
     assert "<script" not in text and "&lt;script&gt;" in text
     header = next(line for line in text.splitlines() if line.startswith("| Requirement | Title"))
     columns = header.count(" | ") + 1
@@ -274,5 +274,5 @@ def test_markdown_text_round_trip_of_plain_words() -> None:
 
 def test_same_results_give_the_same_html_and_pdf(view: MatrixView) -> None:
     again = matrix_view(make_results())
-    assert render(view, "html") == render(again, "html")
-    assert render(view, "pdf") == render(again, "pdf")
+    assert COMPLIANCE.by_name["html"].render(view) == COMPLIANCE.by_name["html"].render(again)
+    assert COMPLIANCE.by_name["pdf"].render(view) == COMPLIANCE.by_name["pdf"].render(again)

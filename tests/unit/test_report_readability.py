@@ -11,7 +11,7 @@ import openpyxl
 import pytest
 
 from ecssgyro.core.resources import resource_dir
-from ecssgyro.io.compliance import render
+from ecssgyro.io.formats import COMPLIANCE
 from ecssgyro.report.datasheet import MEASURED_NOTE, datasheet_view
 from ecssgyro.report.matrix import MatrixView, matrix_view
 from ecssgyro.report.plots import common_decimals, thermal_figure
@@ -91,7 +91,7 @@ def test_datasheet_with_results_explains_its_badges() -> None:
 
 
 def test_plots_have_a_text_alternative(view: MatrixView) -> None:
-    html = render(view, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(view).decode("utf-8")
     for figure in view.figures:
         assert f'<div role="img" aria-label="{figure.title}"><svg' in html
 
@@ -171,7 +171,7 @@ def test_verdict_badges_are_legible_and_alike_in_html_and_pdf() -> None:
 
 
 def test_every_link_of_the_matrix_lands(view: MatrixView) -> None:
-    html = render(view, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(view).decode("utf-8")
     ids = set(re.findall(r'\sid="([^"]+)"', html))
     targets = re.findall(r'href="#([^"]+)"', html)
     assert targets
@@ -179,7 +179,7 @@ def test_every_link_of_the_matrix_lands(view: MatrixView) -> None:
 
 
 def test_open_items_link_to_the_matrix_row_and_plots_back(view: MatrixView) -> None:
-    html = render(view, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(view).decode("utf-8")
     opened = html[html.index('id="open"') : html.index('id="matrix"')]
     assert 'href="#m-R-NL"' in opened, "an open item leads to its values and justification"
     assert 'href="#clause-5.4.4.2.2b"' in opened
@@ -189,7 +189,7 @@ def test_open_items_link_to_the_matrix_row_and_plots_back(view: MatrixView) -> N
 
 
 def test_the_matrix_has_an_index_of_its_clause_groups(view: MatrixView) -> None:
-    html = render(view, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(view).decode("utf-8")
     index = html[html.index('<nav class="groups"') : html.index("</nav>", html.index('"groups"'))]
     for group in view.groups:
         assert f'href="#group-{group.key}"' in index, group.key
@@ -197,14 +197,14 @@ def test_the_matrix_has_an_index_of_its_clause_groups(view: MatrixView) -> None:
 
 
 def test_wide_tables_scroll_instead_of_overlapping(view: MatrixView) -> None:
-    html = render(view, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(view).decode("utf-8")
     tables = html.count('<table class="matrix"')
     assert tables >= 5
     assert html.count('<div class="wide">\n  <table class="matrix"') == tables
 
 
 def test_summary_speaks_verdicts_in_words(view: MatrixView) -> None:
-    html = render(view, "html").decode("utf-8")
+    html = COMPLIANCE.by_name["html"].render(view).decode("utf-8")
     summary = html[html.index('id="summary"') : html.index('id="open"')]
     assert "not verified" in summary and "not-verified" not in summary.replace('"', " ")
 
@@ -214,7 +214,7 @@ def test_summary_speaks_verdicts_in_words(view: MatrixView) -> None:
 
 def test_xlsx_prints_with_identification_and_formats(view: MatrixView, tmp_path: Path) -> None:
     path = tmp_path / "matrix.xlsx"
-    path.write_bytes(render(view, "xlsx"))
+    path.write_bytes(COMPLIANCE.by_name["xlsx"].render(view))
     book = openpyxl.load_workbook(path)
     assert book.sheetnames[-1] == "Sources"
     sources = {row[0]: row[1] for row in book["Sources"].iter_rows(min_row=2, values_only=True)}
@@ -251,7 +251,7 @@ def test_matrix_pdf_never_leaves_a_group_heading_alone(view: MatrixView, tmp_pat
     """A clause group's heading row stays with its first clause, and repeats on the next page
     when the group runs on."""
     headings = {f"{group.key} {group.heading}" for group in view.groups}
-    pages = _pages(render(view, "pdf"), tmp_path)
+    pages = _pages(COMPLIANCE.by_name["pdf"].render(view), tmp_path)
     shown = 0
     for number, lines in enumerate(pages, start=1):
         body = [line for line in lines if not line.startswith(view.header.generator)]
