@@ -127,7 +127,7 @@ def name_the_flag(error: EcssGyroError, flags: frozenset[str]) -> None:
     flag = "--" + error.setting.replace("_", "-")
     if flag not in flags:
         return
-    error.hint = f"{error.hint}: {flag}" if error.hint else f"set {flag}"
+    error.hint = f"{error.hint}; use {flag}" if error.hint else f"set {flag}"
 
 
 def main(argv: list[str] | None = None) -> int:

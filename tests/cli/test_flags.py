@@ -18,7 +18,7 @@ def test_a_command_names_its_own_flag(tmp_path: Path, capsys: pytest.CaptureFixt
     assert main(["noise", str(record)]) == 2
     err = capsys.readouterr().err
     assert "no sample rate was given" in err
-    assert err.rstrip().endswith("give the sample rate: --sample-rate)")
+    assert err.rstrip().endswith("give the sample rate; use --sample-rate)")
 
 
 def test_a_flag_the_command_lacks_is_not_offered() -> None:
@@ -29,7 +29,7 @@ def test_a_flag_the_command_lacks_is_not_offered() -> None:
     name_the_flag(error, frozenset({"--only", "--jobs", "-o", "--output"}))
     assert error.hint == "declare the time column"
     name_the_flag(error, frozenset({"--time-is-reference"}))
-    assert error.hint == "declare the time column: --time-is-reference"
+    assert error.hint == "declare the time column; use --time-is-reference"
 
 
 def test_flags_are_read_from_defaults_and_annotations() -> None:
