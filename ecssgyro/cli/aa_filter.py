@@ -15,7 +15,6 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
-import yaml
 
 from ecssgyro.analysis.frequency import (
     AnalogFilter,
@@ -26,6 +25,7 @@ from ecssgyro.analysis.frequency import (
 )
 from ecssgyro.core.errors import AnalysisError, Location, SpecError, UnitError, UsageError
 from ecssgyro.core.units import si_value
+from ecssgyro.core.yaml import read_yaml
 
 EXAMPLE = """\
 sampling_frequency: 1000 Hz
@@ -39,47 +39,20 @@ _DB = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*dB\s*$")
 
 
 class _Document:
-    """The YAML data with the node tree beside it, to point errors at file:line:column."""
+    """The filter declaration, read by the one YAML reader, with the position of each value."""
 
     def __init__(self, path: Path) -> None:
-        self.path = path
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise UsageError(
-                f"cannot read '{path}': {exc.strerror}", hint="check the path"
-            ) from None
-        try:
-            self.root = yaml.compose(text)
-            self.data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            where = (
-                Location(str(path), mark.line + 1, mark.column + 1) if mark else Location(str(path))
-            )
-            raise SpecError(
-                f"not valid YAML: {getattr(exc, 'problem', exc)}", where=where
-            ) from None
+        document = read_yaml(path)
+        self.data = document.data
+        self.source = document.source
         if not isinstance(self.data, dict):
             raise SpecError(
                 "a filter declaration is a mapping", where=Location(str(path)), hint=EXAMPLE
             )
 
     def where(self, *keys: str) -> Location:
-        """Location of the value at `keys`, or of the deepest parent found."""
-        node = self.root
-        for key in keys:
-            if not isinstance(node, yaml.MappingNode):
-                break
-            for key_node, value_node in node.value:
-                if key_node.value == key:
-                    node = value_node
-                    break
-            else:
-                break
-        if node is None:
-            return Location(str(self.path))
-        return Location(str(self.path), node.start_mark.line + 1, node.start_mark.column + 1)
+        """Location of the value at `keys`, or of the deepest parent written."""
+        return self.source.where(keys)
 
     def error(self, message: str, *keys: str, hint: str | None = None) -> SpecError:
         return SpecError(message, where=self.where(*keys), hint=hint)
