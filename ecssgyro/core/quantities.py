@@ -8,10 +8,12 @@ value the customer still has to specify: it validates, and the checker reports i
 from __future__ import annotations
 
 import re
+import typing
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias
+from typing import Annotated, Any, Literal
 
-from pydantic import PlainSerializer, PlainValidator, WithJsonSchema
+from pydantic import GetCoreSchemaHandler, PlainSerializer, PlainValidator, WithJsonSchema
+from pydantic_core import core_schema
 
 from ecssgyro.core.errors import UnitError
 from ecssgyro.core.units import DIMENSIONS, parse_quantity, to_si
@@ -209,57 +211,57 @@ def is_given(value: object) -> bool:
     return not (isinstance(value, list | tuple | dict | str) and len(value) == 0)
 
 
-# Named types for the model. mypy cannot see through `quantity(...)` calls, so it is told the
-# plain value types; pydantic gets the validating Annotated types.
-if TYPE_CHECKING:
-    Angle: TypeAlias = Quantity | str
-    AngularRate: TypeAlias = Quantity | str
-    Time: TypeAlias = Quantity | str
-    Frequency: TypeAlias = Quantity | str
-    Ratio: TypeAlias = Quantity | str
-    Temperature: TypeAlias = Quantity | str
-    TemperatureRate: TypeAlias = Quantity | str
-    Acceleration: TypeAlias = Quantity | str
-    ScaleFactor: TypeAlias = Quantity | str
-    TemperatureRange: TypeAlias = Range | str
-    RateRange: TypeAlias = Range | str
-    FrequencyRange: TypeAlias = Range | str
-else:
-    Angle = quantity("angle")
-    AngularRate = quantity("angular rate")
-    Time = quantity("time")
-    Frequency = quantity("frequency")
-    Ratio = quantity("ratio")
-    Temperature = quantity("temperature")
-    TemperatureRate = quantity("temperature rate")
-    Acceleration = quantity("acceleration")
-    ScaleFactor = quantity("scale factor", "ratio")
-    TemperatureRange = quantity_range("temperature")
-    RateRange = quantity_range("angular rate")
-    FrequencyRange = quantity_range("frequency")
+@dataclass(frozen=True, init=False)
+class Dimension:
+    """`Annotated` metadata naming the dimension(s) a `Quantity` or `Range` field accepts, as
+    pydantic's `UuidVersion` does for UUIDs: ``Annotated[Quantity, Dimension("time")]``.
 
+    mypy sees the plain value type; pydantic validates the text against the dimension, keeps
+    it as written and serialises it back. A type that admits `ToBeSpecified` also takes
+    'TBS'; a `Range` type takes [low, high] of the (first) dimension."""
+
+    names: tuple[str, ...]
+
+    def __init__(self, *names: str) -> None:
+        for name in names:
+            if name not in DIMENSIONS:
+                raise KeyError(f"unknown dimension {name!r}")
+        object.__setattr__(self, "names", names)
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        members = typing.get_args(source) or (source,)
+        tbs = ToBeSpecified in members
+        if Range in members:
+            return handler.generate_schema(quantity_range(self.names[0], tbs=tbs))
+        return handler.generate_schema(quantity(*self.names, tbs=tbs))
+
+
+# Named types for the model (with 'TBS' where a customer may leave the value open).
+Angle = Annotated[Quantity | ToBeSpecified, Dimension("angle")]
+AngularRate = Annotated[Quantity | ToBeSpecified, Dimension("angular rate")]
+Time = Annotated[Quantity | ToBeSpecified, Dimension("time")]
+Frequency = Annotated[Quantity | ToBeSpecified, Dimension("frequency")]
+Ratio = Annotated[Quantity | ToBeSpecified, Dimension("ratio")]
+Temperature = Annotated[Quantity | ToBeSpecified, Dimension("temperature")]
+TemperatureRate = Annotated[Quantity | ToBeSpecified, Dimension("temperature rate")]
+Acceleration = Annotated[Quantity | ToBeSpecified, Dimension("acceleration")]
+MagneticFluxDensity = Annotated[Quantity | ToBeSpecified, Dimension("magnetic flux density")]
+ScaleFactor = Annotated[Quantity | ToBeSpecified, Dimension("scale factor", "ratio")]
+TemperatureRange = Annotated[Range | ToBeSpecified, Dimension("temperature")]
+RateRange = Annotated[Range | ToBeSpecified, Dimension("angular rate")]
+FrequencyRange = Annotated[Range | ToBeSpecified, Dimension("frequency")]
 
 # Quantity fields that must be given (no 'TBS'): template points, FMM models, profiles and
 # campaigns.
-if TYPE_CHECKING:
-    RateQ: TypeAlias = Quantity
-    AngleQ: TypeAlias = Quantity
-    RatioQ: TypeAlias = Quantity
-    TimeQ: TypeAlias = Quantity
-    FrequencyQ: TypeAlias = Quantity
-    TemperatureQ: TypeAlias = Quantity
-    TempDiffQ: TypeAlias = Quantity
-    TempRateQ: TypeAlias = Quantity
-    AccelQ: TypeAlias = Quantity
-    RatePsdQ: TypeAlias = Quantity
-else:
-    RateQ = quantity("angular rate", tbs=False)
-    AngleQ = quantity("angle", tbs=False)
-    RatioQ = quantity("ratio", tbs=False)
-    TimeQ = quantity("time", tbs=False)
-    FrequencyQ = quantity("frequency", tbs=False)
-    TemperatureQ = quantity("temperature", tbs=False)
-    TempDiffQ = quantity("temperature difference", tbs=False)
-    TempRateQ = quantity("temperature rate", tbs=False)
-    AccelQ = quantity("angular acceleration", tbs=False)
-    RatePsdQ = quantity("rate PSD", tbs=False)
+RateQ = Annotated[Quantity, Dimension("angular rate")]
+AngleQ = Annotated[Quantity, Dimension("angle")]
+RatioQ = Annotated[Quantity, Dimension("ratio")]
+TimeQ = Annotated[Quantity, Dimension("time")]
+FrequencyQ = Annotated[Quantity, Dimension("frequency")]
+TemperatureQ = Annotated[Quantity, Dimension("temperature")]
+TempDiffQ = Annotated[Quantity, Dimension("temperature difference")]
+TempRateQ = Annotated[Quantity, Dimension("temperature rate")]
+AccelQ = Annotated[Quantity, Dimension("angular acceleration")]
+RatePsdQ = Annotated[Quantity, Dimension("rate PSD")]

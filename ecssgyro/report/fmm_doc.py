@@ -34,7 +34,7 @@ from ecssgyro.sim.engine import simulate
 from ecssgyro.sim.ensemble import draw_unit
 from ecssgyro.sim.parameters import VARIABLES, GyroModel
 from ecssgyro.sim.profiles import Profile
-from ecssgyro.sim.quantities import _ParamBase
+from ecssgyro.sim.quantities import Parameter
 from ecssgyro.standard import glossary
 
 #: The chain of 5.5f, in the order the model applies it: clause, stage, what the model does,
@@ -301,12 +301,9 @@ def static_profile(duration_s: float = 3600.0, latitude_deg: float = 45.0) -> Pr
 
 def _value_text(value: Any) -> tuple[str, str, str]:
     """Nominal, worst-case and spread text of one field value."""
-    if isinstance(value, _ParamBase):
-        nominal: Quantity = value.nominal  # type: ignore[attr-defined]
-        worst: Quantity | None = value.worst_case  # type: ignore[attr-defined]
-        spread: Quantity | None = value.spread  # type: ignore[attr-defined]
-        distribution: str = value.distribution  # type: ignore[attr-defined]
-        spread_text = f"{spread.text} ({distribution})" if spread is not None else "-"
+    if isinstance(value, Parameter):
+        nominal, worst, spread = value.nominal, value.worst_case, value.spread
+        spread_text = f"{spread.text} ({value.distribution})" if spread is not None else "-"
         return nominal.text, worst.text if worst is not None else "= nominal", spread_text
     if isinstance(value, Quantity):
         return value.text, "= nominal", "-"
@@ -344,7 +341,7 @@ def parameter_groups(model: GyroModel) -> tuple[ParameterGroup, ...]:
     groups = [ParameterGroup("general", tuple(general))]
     for name in type(model).model_fields:
         value = getattr(model, name)
-        if isinstance(value, BaseModel) and not isinstance(value, _ParamBase | Quantity):
+        if isinstance(value, BaseModel) and not isinstance(value, Parameter | Quantity):
             groups.append(ParameterGroup(name, tuple(_rows(value, f"{name}."))))
     return tuple(groups)
 
@@ -355,14 +352,14 @@ def parameter_groups(model: GyroModel) -> tuple[ParameterGroup, ...]:
 def adev_model(model: GyroModel, tau: np.ndarray[Any, np.dtype[np.float64]]) -> list[float]:
     """The closed-form ADEV (rad/s) of the nominal noise terms (IEEE 952 Annex C sum)."""
     noise = model.noise
-    q2 = noise.awn.nominal.si**2  # type: ignore[attr-defined]
+    q2 = noise.awn.nominal.si**2
     lsb = model.output.angle_lsb
     if lsb is not None:
         q2 += lsb.si**2 / 12.0
-    n = noise.arw.nominal.si  # type: ignore[attr-defined]
-    b = noise.bias_instability.nominal.si  # type: ignore[attr-defined]
-    k = noise.rrw.nominal.si  # type: ignore[attr-defined]
-    r = noise.rate_ramp.nominal.si  # type: ignore[attr-defined]
+    n = noise.arw.nominal.si
+    b = noise.bias_instability.nominal.si
+    k = noise.rrw.nominal.si
+    r = noise.rate_ramp.nominal.si
     variance = (
         3.0 * q2 / tau**2
         + n**2 / tau

@@ -106,19 +106,19 @@ class Alignment(_Strict):
     """Misalignment of each real sensing axis w.r.t. its nominal direction (5.4.5)."""
 
     misalignment_x: AngleParam = Field(
-        default_factory=zero(AngleParam, "arcsec"),
+        default_factory=zero("angle", "arcsec"),
         description="Projection of the real sensing axis on X of its SRF (3.2.27 note 3).",
     )
     misalignment_y: AngleParam = Field(
-        default_factory=zero(AngleParam, "arcsec"),
+        default_factory=zero("angle", "arcsec"),
         description="Projection of the real sensing axis on Y of its SRF.",
     )
     compensated_misalignment_x: AngleParam = Field(
-        default_factory=zero(AngleParam, "arcsec"),
+        default_factory=zero("angle", "arcsec"),
         description="Residual X projection once the gyro compensates its misalignment.",
     )
     compensated_misalignment_y: AngleParam = Field(
-        default_factory=zero(AngleParam, "arcsec"),
+        default_factory=zero("angle", "arcsec"),
         description="Residual Y projection once the gyro compensates its misalignment.",
     )
     environment_repeatability: AngleQ = Field(
@@ -126,12 +126,12 @@ class Alignment(_Strict):
         description="1-sigma change of each projection at an environment step (5.4.5.2.3).",
     )
     temperature_sensitivity_x: AnglePerTempParam = Field(
-        default_factory=zero(AnglePerTempParam, "arcsec/delta_degC"),
+        default_factory=zero("angle per temperature", "arcsec/delta_degC"),
         description="Change of the X projection per kelvin away from the reference "
         "temperature (5.4.5.2.5), to first order in the projection.",
     )
     temperature_sensitivity_y: AnglePerTempParam = Field(
-        default_factory=zero(AnglePerTempParam, "arcsec/delta_degC"),
+        default_factory=zero("angle per temperature", "arcsec/delta_degC"),
         description="Change of the Y projection per kelvin away from the reference temperature.",
     )
 
@@ -195,7 +195,7 @@ class Timing(_Strict):
         description="Quantum of the time tag counter; 0: exact.",
     )
     time_tag_scale_factor_error: RatioParam = Field(
-        default_factory=zero(RatioParam, "ppm"),
+        default_factory=zero("ratio", "ppm"),
         description="Relative error of the gyro clock rate.",
     )
     time_tag_jitter: TimeQ = Field(
@@ -218,25 +218,25 @@ class ScaleFactor(_Strict):
     """
 
     error: RatioParam = Field(
-        default_factory=zero(RatioParam, "ppm"), description="Uncompensated SF error."
+        default_factory=zero("ratio", "ppm"), description="Uncompensated SF error."
     )
     non_linearity: RatioParam = Field(
-        default_factory=zero(RatioParam, "ppm"),
+        default_factory=zero("ratio", "ppm"),
         description="SF error added at full input range, growing as |rate|/range.",
     )
     asymmetry: RatioParam = Field(
-        default_factory=zero(RatioParam, "ppm"),
+        default_factory=zero("ratio", "ppm"),
         description="Difference of SF error between positive and negative rates.",
     )
     temperature_sensitivity: RatioPerTempParam = Field(
-        default_factory=zero(RatioPerTempParam, "ppm/degC"),
+        default_factory=zero("ratio per temperature", "ppm/degC"),
         description="SF error per kelvin away from the reference temperature.",
     )
     compensated_error: RatioParam = Field(
-        default_factory=zero(RatioParam, "ppm"), description="SF error left by compensation."
+        default_factory=zero("ratio", "ppm"), description="SF error left by compensation."
     )
     compensated_temperature_sensitivity: RatioPerTempParam = Field(
-        default_factory=zero(RatioPerTempParam, "ppm/degC"),
+        default_factory=zero("ratio per temperature", "ppm/degC"),
         description="Thermal SF sensitivity left by compensation.",
     )
     switch_on_repeatability: RatioQ = Field(
@@ -253,21 +253,21 @@ class Bias(_Strict):
     """Bias (5.4.2): constant, thermal, thermal-gradient, switch-on and environment parts."""
 
     value: RateParam = Field(
-        default_factory=zero(RateParam, "deg/h"), description="Uncompensated bias."
+        default_factory=zero("angular rate", "deg/h"), description="Uncompensated bias."
     )
     temperature_sensitivity: RatePerTempParam = Field(
-        default_factory=zero(RatePerTempParam, "deg/h/degC"),
+        default_factory=zero("rate per temperature", "deg/h/degC"),
         description="Bias per kelvin away from the reference temperature.",
     )
     temperature_gradient_sensitivity: RatePerTempRateParam = Field(
-        default_factory=zero(RatePerTempRateParam, "deg/h/(degC/min)"),
+        default_factory=zero("rate per temperature rate", "deg/h/(degC/min)"),
         description="Bias per unit rate of change of temperature (5.4.2.2.5b).",
     )
     compensated_value: RateParam = Field(
-        default_factory=zero(RateParam, "deg/h"), description="Bias left by compensation."
+        default_factory=zero("angular rate", "deg/h"), description="Bias left by compensation."
     )
     compensated_temperature_sensitivity: RatePerTempParam = Field(
-        default_factory=zero(RatePerTempParam, "deg/h/degC"),
+        default_factory=zero("rate per temperature", "deg/h/degC"),
         description="Thermal bias sensitivity left by compensation.",
     )
     switch_on_repeatability: RateQ = Field(
@@ -294,21 +294,22 @@ class Noise(_Strict):
     """Noise terms (5.4.3, IEEE 952 coefficients)."""
 
     arw: ArwParam = Field(
-        default_factory=zero(ArwParam, "deg/sqrt(h)"), description="Angular random walk N."
+        default_factory=zero("angular random walk", "deg/sqrt(h)"),
+        description="Angular random walk N.",
     )
     awn: AngleParam = Field(
-        default_factory=zero(AngleParam, "arcsec"),
+        default_factory=zero("angle", "arcsec"),
         description="Angular white noise Q: white angle error of this standard deviation.",
     )
     bias_instability: RateParam = Field(
-        default_factory=zero(RateParam, "deg/h"),
+        default_factory=zero("angular rate", "deg/h"),
         description="Rate flicker coefficient B (true 1/f); the ADEV floor is 0.664 B.",
     )
     rrw: RrwParam = Field(
-        default_factory=zero(RrwParam, "deg/h/sqrt(h)"), description="Rate random walk K."
+        default_factory=zero("rate random walk", "deg/h/sqrt(h)"), description="Rate random walk K."
     )
     rate_ramp: RampParam = Field(
-        default_factory=zero(RampParam, "deg/h/h"), description="Rate ramp R."
+        default_factory=zero("rate ramp", "deg/h/h"), description="Rate ramp R."
     )
 
 
@@ -324,7 +325,7 @@ class Temperature(_Strict):
         description="Internal rise above the environment once warmed up.",
     )
     measurement_bias: TempDiffParam = Field(
-        default_factory=zero(TempDiffParam, "delta_degC"),
+        default_factory=zero("temperature difference", "delta_degC"),
         description="Error of the gyro's temperature measurement.",
     )
     measurement_noise: TempDiffQ = Field(
@@ -358,7 +359,7 @@ class StartUp(_Strict):
         "to exp(-5) of its start by then.",
     )
     warm_up_bias_transient: RateParam = Field(
-        default_factory=zero(RateParam, "deg/h"),
+        default_factory=zero("angular rate", "deg/h"),
         description="Extra bias at switch-on, decaying exponentially over the warm-up.",
     )
     start_up_output: Literal["zero", "transient"] = Field(

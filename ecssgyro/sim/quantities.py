@@ -11,14 +11,16 @@ simulated unit draws its own value.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from functools import cache
-from typing import TYPE_CHECKING, Any, Literal, TypeAlias
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    GetCoreSchemaHandler,
     GetJsonSchemaHandler,
     TypeAdapter,
     create_model,
@@ -41,10 +43,18 @@ Case = Literal["nominal", "worst-case", "ensemble"]
 Distribution = Literal["normal", "uniform"]
 
 
-class _ParamBase(BaseModel):
-    """Shared behaviour of the per-dimension parameter models built by `param_type`."""
+class Parameter(BaseModel):
+    """A model parameter (5.5g): nominal value, worst case and spread over the ensemble.
+
+    Fields are typed here for mypy and the report; `param_type` builds the validating model
+    of one dimension on this base, and `ParameterOf` puts it behind an `Annotated` type."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+    nominal: Quantity
+    worst_case: Quantity | None = None
+    spread: Quantity | None = None
+    distribution: Distribution = "normal"
 
     @model_validator(mode="before")
     @classmethod
@@ -63,29 +73,26 @@ class _ParamBase(BaseModel):
 
     def draw(self, case: Case, rng: np.random.Generator) -> float:
         """This parameter's SI value for one unit: nominal, worst case or an ensemble draw."""
-        nominal: Q = getattr(self, "nominal")  # noqa: B009 - fields come from create_model
-        worst: Q | None = getattr(self, "worst_case")  # noqa: B009
-        spread: Q | None = getattr(self, "spread")  # noqa: B009
-        distribution: str = getattr(self, "distribution")  # noqa: B009
+        nominal, worst, spread = self.nominal, self.worst_case, self.spread
         if case == "nominal":
             return nominal.si
         if case == "worst-case":
             return worst.si if worst is not None else nominal.si
         if spread is None or spread.si == 0.0:
             return nominal.si
-        if distribution == "uniform":
+        if self.distribution == "uniform":
             return nominal.si + spread.si * float(rng.uniform(-np.sqrt(3.0), np.sqrt(3.0)))
         return nominal.si + spread.si * float(rng.standard_normal())
 
 
 @cache
-def param_type(dimension: str) -> type[_ParamBase]:
+def param_type(dimension: str) -> type[Parameter]:
     """The parameter model of one dimension (5.5g): a bare quantity is its nominal value."""
     name = "".join(part.capitalize() for part in dimension.split()) + "Parameter"
     qt = q_type(dimension)
-    model: type[_ParamBase] = create_model(
+    model: type[Parameter] = create_model(
         name,
-        __base__=_ParamBase,
+        __base__=Parameter,
         __doc__=f"A model parameter of dimension {dimension}: nominal, worst case, spread.",
         nominal=(qt, Field(description="Value of the nominal unit.")),
         worst_case=(
@@ -104,38 +111,36 @@ def param_type(dimension: str) -> type[_ParamBase]:
     return model
 
 
-# Typed names for the model's fields; mypy sees the shared base, pydantic the real models.
-if TYPE_CHECKING:
-    RateParam: TypeAlias = _ParamBase
-    AngleParam: TypeAlias = _ParamBase
-    RatioParam: TypeAlias = _ParamBase
-    ArwParam: TypeAlias = _ParamBase
-    RrwParam: TypeAlias = _ParamBase
-    RampParam: TypeAlias = _ParamBase
-    TimeParam: TypeAlias = _ParamBase
-    TempDiffParam: TypeAlias = _ParamBase
-    RatePerTempParam: TypeAlias = _ParamBase
-    RatePerTempRateParam: TypeAlias = _ParamBase
-    RatioPerTempParam: TypeAlias = _ParamBase
-    AnglePerTempParam: TypeAlias = _ParamBase
-else:
-    RateParam = param_type("angular rate")
-    AngleParam = param_type("angle")
-    RatioParam = param_type("ratio")
-    ArwParam = param_type("angular random walk")
-    RrwParam = param_type("rate random walk")
-    RampParam = param_type("rate ramp")
-    TimeParam = param_type("time")
-    TempDiffParam = param_type("temperature difference")
-    RatePerTempParam = param_type("rate per temperature")
-    RatePerTempRateParam = param_type("rate per temperature rate")
-    RatioPerTempParam = param_type("ratio per temperature")
-    AnglePerTempParam = param_type("angle per temperature")
+@dataclass(frozen=True)
+class ParameterOf:
+    """`Annotated` metadata: a `Parameter` field of one dimension,
+    ``Annotated[Parameter, ParameterOf("angular rate")]``."""
+
+    dimension: str
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        return handler.generate_schema(param_type(self.dimension))
 
 
-def zero(param: type[_ParamBase], unit: str) -> Any:
-    """A default factory: the parameter with nominal value zero in `unit`."""
-    return lambda: param.model_validate(f"0 {unit}")
+RateParam = Annotated[Parameter, ParameterOf("angular rate")]
+AngleParam = Annotated[Parameter, ParameterOf("angle")]
+RatioParam = Annotated[Parameter, ParameterOf("ratio")]
+ArwParam = Annotated[Parameter, ParameterOf("angular random walk")]
+RrwParam = Annotated[Parameter, ParameterOf("rate random walk")]
+RampParam = Annotated[Parameter, ParameterOf("rate ramp")]
+TimeParam = Annotated[Parameter, ParameterOf("time")]
+TempDiffParam = Annotated[Parameter, ParameterOf("temperature difference")]
+RatePerTempParam = Annotated[Parameter, ParameterOf("rate per temperature")]
+RatePerTempRateParam = Annotated[Parameter, ParameterOf("rate per temperature rate")]
+RatioPerTempParam = Annotated[Parameter, ParameterOf("ratio per temperature")]
+AnglePerTempParam = Annotated[Parameter, ParameterOf("angle per temperature")]
+
+
+def zero(dimension: str, unit: str) -> Callable[[], Parameter]:
+    """A default factory: the parameter of `dimension` with nominal value zero in `unit`."""
+    return lambda: param_type(dimension).model_validate(f"0 {unit}")
 
 
 def qdef(dimension: str, text: str) -> Callable[[], Quantity]:

@@ -8,32 +8,25 @@ before a supplier is chosen can still carry a product placeholder.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, TypeAlias
+from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ecssgyro.core.quantities import (
+    Dimension,
     Frequency,
     Quantity,
     Range,
     TemperatureRange,
     Time,
-    quantity,
-    quantity_range,
+    ToBeSpecified,
 )
 
-if TYPE_CHECKING:
-    Power: TypeAlias = Quantity | str
-    Voltage: TypeAlias = Quantity | str
-    VoltageRange: TypeAlias = Range | str
-    Mass: TypeAlias = Quantity | str
-    Length: TypeAlias = Quantity | str
-else:
-    Power = quantity("power")
-    Voltage = quantity("voltage")
-    VoltageRange = quantity_range("voltage")
-    Mass = quantity("mass")
-    Length = quantity("length")
+Power = Annotated[Quantity | ToBeSpecified, Dimension("power")]
+Voltage = Annotated[Quantity | ToBeSpecified, Dimension("voltage")]
+VoltageRange = Annotated[Range | ToBeSpecified, Dimension("voltage")]
+Mass = Annotated[Quantity | ToBeSpecified, Dimension("mass")]
+Length = Annotated[Quantity | ToBeSpecified, Dimension("length")]
 
 
 class _ProductModel(BaseModel):

@@ -17,12 +17,13 @@ from ecssgyro.sim.builders import FLICKER_FLOOR, from_datasheet, from_spec
 from ecssgyro.sim.ensemble import draw_unit
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import Orientation, Profile, render, temperature_history
-from ecssgyro.sim.quantities import RateParam
+from ecssgyro.sim.quantities import param_type
 from ecssgyro.sim.run import load_gyro_model, load_profile
 from ecssgyro.sim.schema import schemas
 from ecssgyro.spec.loader import load_spec
 
 ROOT = Path(__file__).resolve().parents[3]
+RateParam = param_type("angular rate")
 FMM = ROOT / "specs" / "fmm"
 DEG_H = math.pi / 180 / 3600
 EARTH = 7.292115e-5
