@@ -10,7 +10,7 @@ import re
 from decimal import Decimal, InvalidOperation
 
 from ecssgyro.core.quantities import TBS, Quantity, Range, is_given
-from ecssgyro.spec.model import Requirement, Spec
+from ecssgyro.spec.model import Requirement, Spec, WithText
 
 NOT_GIVEN = "not given"
 NOT_SPECIFIED = "not specified"
@@ -122,10 +122,10 @@ def specified_text(spec: Spec, requirement: Requirement) -> str:
     if limit == TBS:
         return "TBS"
     if limit is None:
-        return getattr(requirement, "text", None) or NOT_SPECIFIED
+        return (requirement.text if isinstance(requirement, WithText) else None) or NOT_SPECIFIED
     bound = requirement.metric_info.bound
     sign = "≥" if bound == "lower" else "≤"
-    performance = spec.resolved(requirement, "performance_type")
+    performance = spec.effective(requirement).performance_type
     suffix = f" ({performance_label(str(performance), bound)})" if is_given(performance) else ""
     return f"{sign} {text_of(limit)}{suffix}"
 
@@ -136,7 +136,7 @@ def conditions_text(requirement: Requirement) -> str:
     parts = []
     for name in (*metric.required, *metric.optional):
         label = CONDITION_LABELS.get(name)
-        value = getattr(requirement, name, None)
+        value = requirement.parameter(name)
         if label is not None and is_given(value):
             parts.append(f"{label} {text_of(value)}")
     return "; ".join(parts)

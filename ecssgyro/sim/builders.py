@@ -23,7 +23,7 @@ from ecssgyro.core.errors import SpecError
 from ecssgyro.core.quantities import Quantity, Range
 from ecssgyro.core.units import si_value
 from ecssgyro.sim.parameters import GyroModel
-from ecssgyro.spec.model import Requirement, Spec
+from ecssgyro.spec.model import Requirement, Spec, WithTemperatureRange
 
 #: ADEV floor of true 1/f rate noise over its coefficient B: sqrt(2 ln 2 / pi).
 FLICKER_FLOOR = math.sqrt(2.0 * math.log(2.0) / math.pi)
@@ -119,12 +119,12 @@ def from_datasheet(
 
 
 def _limit(requirement: Requirement) -> float | None:
-    limit = getattr(requirement, "limit", None)
+    limit = requirement.limit
     return limit.si if isinstance(limit, Quantity) else None
 
 
 def _span(requirement: Requirement) -> float | None:
-    band = getattr(requirement, "temperature_range", None)
+    band = requirement.temperature_range if isinstance(requirement, WithTemperatureRange) else None
     if isinstance(band, Range) and band.high.si > band.low.si:
         return band.high.si - band.low.si
     return None
@@ -186,7 +186,7 @@ def from_spec(spec: Spec, name: str | None = None) -> GyroModel:
         value = _limit(requirement)
         if value is None:
             continue
-        ptype = spec.resolved(requirement, "performance_type")
+        ptype = spec.effective(requirement).performance_type
         k = SIGMAS.get(str(ptype), 3.0)
         metric = requirement.metric
         span = _span(requirement)

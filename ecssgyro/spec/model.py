@@ -9,9 +9,19 @@ refusing the file.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias, Union
+import typing
+from dataclasses import dataclass
+from typing import Annotated, Any, Literal, TypeVar, Union
 
-from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    GetCoreSchemaHandler,
+    create_model,
+    model_validator,
+)
+from pydantic_core import core_schema
 
 from ecssgyro.core.quantities import (
     Acceleration,
@@ -21,16 +31,19 @@ from ecssgyro.core.quantities import (
     Decibels,
     Frequency,
     FrequencyQ,
+    FrequencyRange,
+    MagneticFluxDensity,
     RatePsdQ,
     RateQ,
+    RateRange,
     Ratio,
+    ScaleFactor,
     TemperatureRange,
     TemperatureRate,
     Time,
     TimeQ,
     ToBeSpecified,
     quantity,
-    quantity_range,
 )
 from ecssgyro.spec.product import Product
 from ecssgyro.standard.metrics import METRICS, Metric
@@ -65,6 +78,27 @@ class Document(SpecModel):
     supplier: str | None = _text("Gyro supplier, when known.")
     mission: str | None = _text("Mission and orbit the gyro serves, e.g. 'GEO telecom, 15 years'.")
     date: str | None = _text("Date of this issue (ISO 8601).")
+
+
+ValueT = TypeVar("ValueT")
+DefaultT = TypeVar("DefaultT")
+
+
+def _given_or(own: ValueT | None, default: DefaultT) -> ValueT | DefaultT:
+    """The requirement's own value where it gives one (even an empty list), else the default."""
+    return default if own is None else own
+
+
+@dataclass(frozen=True)
+class Effective:
+    """A requirement's statistics and context after the spec's defaults (`Spec.effective`)."""
+
+    performance_type: PerformanceType | ToBeSpecified | None
+    confidence_level: float | ToBeSpecified | None
+    statistical_interpretation: StatisticalInterpretation | ToBeSpecified | None
+    conditions: str | None
+    verification: list[VerificationMethod] | None
+    phase: Phase | None
 
 
 class Defaults(SpecModel):
@@ -350,43 +384,6 @@ def _fr_multiple(text: str) -> float:
     )
 
 
-_PARAMETERS: dict[str, tuple[Any, str]] = {
-    "observation_time": (quantity("time"), "Observation time T of each estimate (5.4.2.2.2c)."),
-    "off_duration": (quantity("time"), "Time switched off between the two estimates."),
-    "on_duration": (quantity("time"), "Time switched on before the estimate."),
-    "environment": (str, "The environment applied between the estimates."),
-    "on_off_during_environment": (Literal["on", "off"], "Whether the unit is on during it."),
-    "period": (quantity("time"), "Period over which the stability applies."),
-    "temperature_range": (quantity_range("temperature"), "Temperature range it applies over."),
-    "temperature_slope": (quantity("temperature rate"), "Temperature slope applied."),
-    "magnetic_range": (quantity("magnetic flux density"), "Largest magnetic flux density applied."),
-    "acceleration_range": (quantity("acceleration"), "Largest specific force applied."),
-    "sampling_frequency": (quantity("frequency"), "Sampling frequency the value refers to."),
-    "band": (quantity_range("frequency"), "Frequency band [low, high] of the integration."),
-    "nominal": (quantity("scale factor", "ratio"), "Nominal (reference) scale factor SF0."),
-    "max_error": (quantity("ratio"), "Largest output error inside the deadband, e.g. '10 %'."),
-    "input_range": (
-        quantity_range("angular rate"),
-        "Input rate range [low, high] it applies over.",
-    ),
-    "absolute_error": (quantity("angular rate"), "Largest absolute rate error."),
-    "output": (str, "Name of the output in `outputs` it applies to."),
-    "filter_frequency": (quantity("frequency"), "Filter frequency Fr the template scales with."),
-    "text": (str, "The requirement as one verifiable sentence."),
-    "test_duration": (quantity("time"), "Length of the test record the value is measured on."),
-    "estimate_accuracy": (
-        quantity("ratio"),
-        "Allowed relative error of the Allan deviation at the longest tau (default 25 %).",
-    ),
-}
-
-_POINTS: dict[str, Any] = {
-    "noise.adev-template": list[AdevPoint],
-    "noise.psd-template": list[PsdPoint],
-    "anti-aliasing.template": list[FilterPoint],
-}
-
-
 class Requirement(SpecModel):
     """What every requirement has, whatever its metric."""
 
@@ -410,6 +407,13 @@ class Requirement(SpecModel):
     phase: Phase | None = _text("Operating phase it applies in (warm-up values, 5.4.8.2b).")
     rationale: str | None = _text("Why this value.")
     note: str | None = _text("Free-text note (not part of the requirement).")
+
+    def parameter(self, name: str) -> Any:
+        """The value of parameter `name` of the metric table, or None for a metric without it.
+
+        For code that walks the table's names (completeness, conditions text); code that knows
+        its parameter narrows with ``isinstance(requirement, WithPeriod)`` and reads the field."""
+        return dict(self).get(name)
 
     @property
     def metric_info(self) -> Metric:
@@ -445,16 +449,217 @@ _WARM_UP_CLAUSES = {
 }
 
 
-class AntiAliasingExtras(SpecModel):
-    """Template-wide figures of 5.4.10.2 besides its points."""
+# --- the parameters a metric takes, one class each ---------------------------------------
+#
+# A requirement class of one metric inherits the classes of the parameters the metric table
+# (`standard.metrics`) lists for it, so mypy sees each field with its type where a procedure
+# narrows with `isinstance(requirement, WithPeriod)`, and pydantic sees exactly the metric's
+# fields. A test checks the table and these classes against each other.
 
-    static_gain: Decibels | None = _text("Gain at zero frequency, e.g. '0 dB'.")
-    max_overshoot: Decibels | None = _text("Largest gain at any frequency, e.g. '+3 dB'.")
+
+class WithObservationTime(Requirement):
+    observation_time: Time | None = Field(
+        None, description="Observation time T of each estimate (5.4.2.2.2c)."
+    )
+
+
+class WithOffDuration(Requirement):
+    off_duration: Time | None = Field(
+        None, description="Time switched off between the two estimates."
+    )
+
+
+class WithOnDuration(Requirement):
+    on_duration: Time | None = Field(None, description="Time switched on before the estimate.")
+
+
+class WithEnvironment(Requirement):
+    environment: str | None = Field(
+        None, description="The environment applied between the estimates."
+    )
+
+
+class WithOnOffDuringEnvironment(Requirement):
+    on_off_during_environment: Literal["on", "off"] | None = Field(
+        None, description="Whether the unit is on during it."
+    )
+
+
+class WithPeriod(Requirement):
+    period: Time | None = Field(None, description="Period over which the stability applies.")
+
+
+class WithTemperatureRange(Requirement):
+    temperature_range: TemperatureRange | None = Field(
+        None, description="Temperature range it applies over."
+    )
+
+
+class WithTemperatureSlope(Requirement):
+    temperature_slope: TemperatureRate | None = Field(
+        None, description="Temperature slope applied."
+    )
+
+
+class WithMagneticRange(Requirement):
+    magnetic_range: MagneticFluxDensity | None = Field(
+        None, description="Largest magnetic flux density applied."
+    )
+
+
+class WithAccelerationRange(Requirement):
+    acceleration_range: Acceleration | None = Field(
+        None, description="Largest specific force applied."
+    )
+
+
+class WithSamplingFrequency(Requirement):
+    sampling_frequency: Frequency | None = Field(
+        None, description="Sampling frequency the value refers to."
+    )
+
+
+class WithBand(Requirement):
+    band: FrequencyRange | None = Field(
+        None, description="Frequency band [low, high] of the integration."
+    )
+
+
+class WithNominal(Requirement):
+    nominal: ScaleFactor | None = Field(None, description="Nominal (reference) scale factor SF0.")
+
+
+class WithMaxError(Requirement):
+    max_error: Ratio | None = Field(
+        None, description="Largest output error inside the deadband, e.g. '10 %'."
+    )
+
+
+class WithInputRange(Requirement):
+    input_range: RateRange | None = Field(
+        None, description="Input rate range [low, high] it applies over."
+    )
+
+
+class WithAbsoluteError(Requirement):
+    absolute_error: AngularRate | None = Field(None, description="Largest absolute rate error.")
+
+
+class WithOutput(Requirement):
+    output: str | None = Field(None, description="Name of the output in `outputs` it applies to.")
+
+
+class WithFilterFrequency(Requirement):
+    filter_frequency: Frequency | None = Field(
+        None, description="Filter frequency Fr the template scales with."
+    )
+
+
+class WithText(Requirement):
+    text: str | None = Field(None, description="The requirement as one verifiable sentence.")
+
+
+class WithTestDuration(Requirement):
+    test_duration: Time | None = Field(
+        None, description="Length of the test record the value is measured on."
+    )
+
+
+class WithEstimateAccuracy(Requirement):
+    estimate_accuracy: Ratio | None = Field(
+        None,
+        description="Allowed relative error of the Allan deviation at the"
+        " longest tau (default 25 %).",
+    )
+
+
+class WithAdevPoints(Requirement):
+    points: list[AdevPoint] | ToBeSpecified | None = Field(
+        None, description="Template points, each a limit of its own."
+    )
+
+
+class WithPsdPoints(Requirement):
+    points: list[PsdPoint] | ToBeSpecified | None = Field(
+        None, description="Template points, each a limit of its own."
+    )
+
+
+class WithFilterPoints(Requirement):
+    points: list[FilterPoint] | ToBeSpecified | None = Field(
+        None, description="Template points, each a limit of its own."
+    )
+
+
+class WithAntiAliasingExtras(Requirement):
+    """The template-wide figures of 5.4.10.2 besides its points."""
+
+    static_gain: Decibels | None = Field(None, description="Gain at 0 Hz, e.g. '0 dB'.")
+    max_overshoot: Decibels | None = Field(None, description="Largest gain, e.g. '+3 dB'.")
+
+
+KindT = TypeVar("KindT", bound=Requirement)
+
+#: The class of each parameter a metric can list; `points` depends on the metric.
+PARAMETER_CLASSES: dict[str, type[Requirement]] = {
+    "observation_time": WithObservationTime,
+    "off_duration": WithOffDuration,
+    "on_duration": WithOnDuration,
+    "environment": WithEnvironment,
+    "on_off_during_environment": WithOnOffDuringEnvironment,
+    "period": WithPeriod,
+    "temperature_range": WithTemperatureRange,
+    "temperature_slope": WithTemperatureSlope,
+    "magnetic_range": WithMagneticRange,
+    "acceleration_range": WithAccelerationRange,
+    "sampling_frequency": WithSamplingFrequency,
+    "band": WithBand,
+    "nominal": WithNominal,
+    "max_error": WithMaxError,
+    "input_range": WithInputRange,
+    "absolute_error": WithAbsoluteError,
+    "output": WithOutput,
+    "filter_frequency": WithFilterFrequency,
+    "text": WithText,
+    "test_duration": WithTestDuration,
+    "estimate_accuracy": WithEstimateAccuracy,
+}
+
+POINTS_CLASSES: dict[str, type[Requirement]] = {
+    "noise.adev-template": WithAdevPoints,
+    "noise.psd-template": WithPsdPoints,
+    "anti-aliasing.template": WithFilterPoints,
+}
+
+
+def with_parameters(requirement: Requirement, kind: type[KindT]) -> KindT:
+    """`requirement` seen as having `kind`'s parameters, for a procedure whose metrics all
+    take them (the metric table says so and a test checks it); any other is a table error."""
+    if not isinstance(requirement, kind):
+        raise TypeError(f"metric {requirement.metric} does not take the {kind.__name__} fields")
+    return requirement
+
+
+def parameter_classes(metric: Metric) -> list[type[Requirement]]:
+    """The parameter classes of `metric`, in the order the metric table lists them."""
+    classes = [
+        POINTS_CLASSES[metric.name] if name == "points" else PARAMETER_CLASSES[name]
+        for name in metric.required + metric.optional
+    ]
+    if metric.name == "anti-aliasing.template":
+        classes.append(WithAntiAliasingExtras)
+    return classes
 
 
 def _class_name(metric: Metric) -> str:
     words = metric.name.replace(".", "-").split("-")
     return "".join(word.capitalize() for word in words) + "Requirement"
+
+
+def _required(annotation: Any) -> Any:
+    """`X | None` without the None: the type of a parameter the metric requires."""
+    members = [arg for arg in typing.get_args(annotation) if arg is not type(None)]
+    return Union[tuple(members)] if len(members) > 1 else members[0]  # noqa: UP007
 
 
 def _requirement_class(metric: Metric) -> type[Requirement]:
@@ -469,43 +674,39 @@ def _requirement_class(metric: Metric) -> type[Requirement]:
         )
     else:
         fields["limit"] = (None, Field(None, description="Not used: the points are the limit."))
-    for name in metric.required + metric.optional:
-        if name == "points":
-            field_type: Any = _POINTS[metric.name] | ToBeSpecified
-            description = "Template points, each a limit of its own."
-        else:
-            field_type, description = _PARAMETERS[name]
-        if name in metric.required:
-            fields[name] = (field_type, Field(description=description))
-        else:
-            fields[name] = (field_type | None, Field(None, description=description))
-    if metric.name == "anti-aliasing.template":
-        fields["static_gain"] = (
-            Decibels | None,
-            Field(None, description="Gain at 0 Hz, e.g. '0 dB'."),
-        )
-        fields["max_overshoot"] = (
-            Decibels | None,
-            Field(None, description="Largest gain, e.g. '+3 dB'."),
-        )
-    model: type[Requirement] = create_model(
+    bases = parameter_classes(metric)
+    for base in bases:
+        for name, info in base.model_fields.items():
+            if name in metric.required and name not in Requirement.model_fields:
+                fields[name] = (_required(info.annotation), Field(description=info.description))
+    # Later bases come first in pydantic's field order: reversed, the fields follow the table.
+    model = create_model(
         _class_name(metric),
-        __base__=Requirement,
+        __base__=tuple(reversed(bases)) or Requirement,
         __doc__=f"{metric.title} ({metric.clause or 'any clause'}).",
         **fields,
     )
-    return model
+    return typing.cast(type[Requirement], model)  # every base is a Requirement
 
 
 REQUIREMENT_CLASSES: dict[str, type[Requirement]] = {m.name: _requirement_class(m) for m in METRICS}
 
-if TYPE_CHECKING:
-    AnyRequirement: TypeAlias = Requirement
-else:
-    AnyRequirement = Annotated[
-        Union[tuple(REQUIREMENT_CLASSES.values())],  # noqa: UP007
-        Field(discriminator="metric"),
-    ]
+
+class _RequirementUnion:
+    """`Annotated` metadata: a requirement is validated as the class of its `metric`."""
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        # The union is built at run time from the metric table, so it is typed as a value.
+        special: Any = Union
+        annotated: Any = Annotated
+        union = special[tuple(REQUIREMENT_CLASSES.values())]
+        return handler.generate_schema(annotated[union, Field(discriminator="metric")])
+
+
+#: Any requirement: mypy sees the base class, pydantic the discriminated union on `metric`.
+AnyRequirement = Annotated[Requirement, _RequirementUnion()]
 
 
 class Tailoring(SpecModel):
@@ -552,11 +753,26 @@ class Spec(SpecModel):
     )
     tailoring: list[Tailoring] = Field(default_factory=list, description="Tailoring per clause.")
 
-    def resolved(self, requirement: Requirement, attribute: str) -> Any:
-        """A requirement's attribute, or the spec default when it has none."""
-        value = getattr(requirement, attribute, None)
-        if value is None and attribute in Defaults.model_fields:
-            value = getattr(self.defaults, attribute)
+    def effective(self, requirement: Requirement) -> Effective:
+        """What a requirement means once the spec's defaults fill what it leaves out."""
+        own, default = requirement, self.defaults
+        return Effective(
+            performance_type=_given_or(own.performance_type, default.performance_type),
+            confidence_level=_given_or(own.confidence_level, default.confidence_level),
+            statistical_interpretation=_given_or(
+                own.statistical_interpretation, default.statistical_interpretation
+            ),
+            conditions=_given_or(own.conditions, default.conditions),
+            verification=_given_or(own.verification, default.verification),
+            phase=_given_or(own.phase, default.phase),
+        )
+
+    def attribute_of(self, requirement: Requirement, name: str) -> Any:
+        """A requirement's attribute or parameter named by the catalogue (`each:` references),
+        the spec default filling a missing one."""
+        value = requirement.parameter(name)
+        if value is None and name in Defaults.model_fields:
+            value = dict(self.defaults)[name]
         return value
 
     def tailoring_of(self, clause: str) -> Tailoring | None:

@@ -24,7 +24,18 @@ from ecssgyro.core.quantities import TBS, Quantity, is_given
 from ecssgyro.core.yaml import PathKey, format_path
 from ecssgyro.spec.findings import Finding, Severity
 from ecssgyro.spec.loader import LoadedSpec
-from ecssgyro.spec.model import Requirement, Spec
+from ecssgyro.spec.model import (
+    Requirement,
+    Spec,
+    WithAdevPoints,
+    WithEstimateAccuracy,
+    WithFilterFrequency,
+    WithObservationTime,
+    WithOutput,
+    WithTestDuration,
+    WithText,
+    with_parameters,
+)
 from ecssgyro.standard import Reference, catalogue
 
 
@@ -147,7 +158,7 @@ def _satisfied(reference: Reference, spec: Spec) -> bool:
         return any(_has_limit(r) for r in matching)
     if reference.kind == "each":
         attribute = reference.attribute or ""
-        return bool(matching) and all(is_given(spec.resolved(r, attribute)) for r in matching)
+        return bool(matching) and all(is_given(spec.attribute_of(r, attribute)) for r in matching)
     return False
 
 
@@ -155,7 +166,7 @@ def _has_limit(requirement: Requirement) -> bool:
     info = requirement.metric_info
     if info.dimension is not None:
         return is_given(requirement.limit)
-    return all(is_given(getattr(requirement, name, None)) for name in info.required)
+    return all(is_given(requirement.parameter(name)) for name in info.required)
 
 
 def _values_at(root: Any, path: str) -> Iterator[Any]:
@@ -282,7 +293,7 @@ def requirement_identity(review: Review) -> Iterator[Finding]:
                 clause=requirement.clause,
                 hint=f"trace it to {info.clause} or choose the metric of {requirement.clause}",
             )
-        conditions = spec.resolved(requirement, "conditions")
+        conditions = spec.effective(requirement).conditions
         if conditions is not None and conditions not in condition_names:
             yield review.finding(
                 "error",
@@ -295,7 +306,7 @@ def requirement_identity(review: Review) -> Iterator[Finding]:
                 hint=f"define conditions.{conditions} or use one of: "
                 f"{', '.join(sorted(condition_names)) or '(none defined)'}",
             )
-        output = getattr(requirement, "output", None)
+        output = requirement.output if isinstance(requirement, WithOutput) else None
         if output is not None and output not in output_names and output != TBS:
             yield review.finding(
                 "error",
@@ -396,8 +407,8 @@ def wording(review: Review) -> Iterator[Finding]:
     spec = review.spec
     texts: list[tuple[PathKey, str]] = []
     for index, requirement in review.requirements():
-        for name in ("text", "title"):
-            value = getattr(requirement, name, None)
+        statement = requirement.text if isinstance(requirement, WithText) else None
+        for name, value in (("text", statement), ("title", requirement.title)):
             if isinstance(value, str):
                 texts.append((("requirements", index, name), value))
     for index, entry in enumerate(spec.tailoring):
@@ -414,7 +425,7 @@ def wording(review: Review) -> Iterator[Finding]:
             )
     for index, requirement in review.requirements():
         base = ("requirements", index)
-        if not spec.resolved(requirement, "verification"):
+        if not spec.effective(requirement).verification:
             yield review.finding(
                 "error",
                 "REQ-NO-METHOD",
@@ -432,9 +443,8 @@ def wording(review: Review) -> Iterator[Finding]:
                 path=base,
                 hint=f"add 'limit:' as {' or '.join(info.dimensions)}, or 'limit: TBS' for now",
             )
-        if info.family in {"bias", "scale-factor", "misalignment"} and not spec.resolved(
-            requirement, "performance_type"
-        ):
+        performance = spec.effective(requirement).performance_type
+        if info.family in {"bias", "scale-factor", "misalignment"} and not performance:
             yield review.finding(
                 "warning",
                 "REQ-NO-PERFORMANCE-TYPE",
@@ -455,8 +465,8 @@ def confidence_against_type(review: Review) -> Iterator[Finding]:
     """A percentile performance type and a confidence level that disagree (5.1.1)."""
     spec = review.spec
     for index, requirement in review.requirements():
-        kind = spec.resolved(requirement, "performance_type")
-        level = spec.resolved(requirement, "confidence_level")
+        kind = spec.effective(requirement).performance_type
+        level = spec.effective(requirement).confidence_level
         if kind in _TYPE_CONFIDENCE and isinstance(level, float):
             implied = _TYPE_CONFIDENCE[kind]
             if abs(level - implied) > 0.006:
@@ -485,7 +495,7 @@ def anti_aliasing(review: Review) -> Iterator[Finding]:
             )
         )
     for index, requirement in review.requirements("anti-aliasing.template"):
-        value = getattr(requirement, "filter_frequency", None)
+        value = with_parameters(requirement, WithFilterFrequency).filter_frequency
         if isinstance(value, Quantity):
             filter_frequencies.append(
                 (("requirements", index, "filter_frequency"), value.si, value.text)
@@ -530,13 +540,15 @@ def anti_aliasing(review: Review) -> Iterator[Finding]:
 def allan_test_duration(review: Review) -> Iterator[Finding]:
     """An Allan template's test long enough for the accuracy asked (5.4.3.3c, IEEE 952 C-22)."""
     for index, requirement in review.requirements("noise.adev-template"):
-        points = _listed(getattr(requirement, "points", None))
+        template = with_parameters(requirement, WithAdevPoints)
+        points = _listed(template.points)
         if not points:
             continue
         longest_tau = max(point.tau.si for point in points)
-        accuracy = _si(getattr(requirement, "estimate_accuracy", None)) or 0.25
+        asked = _si(with_parameters(requirement, WithEstimateAccuracy).estimate_accuracy)
+        accuracy = asked or 0.25
         needed = longest_tau * (1.0 + 1.0 / (2.0 * accuracy**2))
-        duration = _si(getattr(requirement, "test_duration", None))
+        duration = _si(with_parameters(requirement, WithTestDuration).test_duration)
         path = ("requirements", index)
         if duration is None:
             yield review.finding(
@@ -566,13 +578,17 @@ def bias_time_within_allan(review: Review) -> Iterator[Finding]:
     taus = [
         point.tau.si
         for _, requirement in review.requirements("noise.adev-template")
-        for point in _listed(getattr(requirement, "points", None))
+        for point in _listed(with_parameters(requirement, WithAdevPoints).points)
     ]
     if not taus:
         return
     longest = max(taus)
     for index, requirement in review.requirements("bias.*"):
-        observation = getattr(requirement, "observation_time", None)
+        observation = (
+            requirement.observation_time
+            if isinstance(requirement, WithObservationTime)
+            else None
+        )
         if isinstance(observation, Quantity) and observation.si > longest:
             yield review.finding(
                 "warning",
@@ -597,7 +613,8 @@ def quantisation(review: Review) -> Iterator[Finding]:
         lsb = requirement.limit
         if not isinstance(lsb, Quantity):
             continue
-        output = outputs.get(getattr(requirement, "output", ""))
+        named = requirement.output if isinstance(requirement, WithOutput) else None
+        output = outputs.get(named or "")
         angle_lsb = lsb.si if lsb.dimension == "angle" else (lsb.si / fs if fs else None)
         path = ("requirements", index, "limit")
         for _, q_requirement in q_limits:
@@ -639,7 +656,7 @@ def quantisation(review: Review) -> Iterator[Finding]:
 def _input_range(review: Review, requirement: Requirement) -> float | None:
     spec = review.spec
     sets = spec.conditions or {}
-    name = spec.resolved(requirement, "conditions")
+    name = spec.effective(requirement).conditions
     chosen = [sets[name]] if name in sets else list(sets.values())
     ranges = [c.input_range.si for c in chosen if isinstance(c.input_range, Quantity)]
     return max(ranges) if ranges else None

@@ -208,8 +208,8 @@ def _collect(
 
 def _base(requirement: Requirement, context: Context) -> dict[str, Any]:
     spec = context.spec
-    methods = spec.resolved(requirement, "verification") or ["test"]
-    level = spec.resolved(requirement, "confidence_level")
+    methods = spec.effective(requirement).verification or ["test"]
+    level = spec.effective(requirement).confidence_level
     return {
         "id": requirement.id,
         "clause": requirement.traced_clause,
@@ -219,9 +219,9 @@ def _base(requirement: Requirement, context: Context) -> dict[str, Any]:
         "limit": _limit_text(requirement),
         "limit_si": requirement.limit.si if isinstance(requirement.limit, Quantity) else None,
         "bound": requirement.metric_info.bound,
-        "performance_type": _text_or_none(spec.resolved(requirement, "performance_type")),
+        "performance_type": _text_or_none(spec.effective(requirement).performance_type),
         "statistical_interpretation": _text_or_none(
-            spec.resolved(requirement, "statistical_interpretation")
+            spec.effective(requirement).statistical_interpretation
         ),
         "confidence_level": level if isinstance(level, float) else None,
     }
@@ -234,7 +234,7 @@ def _text_or_none(value: Any) -> str | None:
 def _limit_text(requirement: Requirement) -> str | None:
     if isinstance(requirement.limit, Quantity):
         return requirement.limit.text
-    points = getattr(requirement, "points", None)
+    points = requirement.parameter("points")
     if isinstance(points, list):
         return f"template of {len(points)} points"
     return None
@@ -253,7 +253,7 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
     open_items = [
         name
         for name in ("limit", *requirement.metric_info.required)
-        if getattr(requirement, name, None) == TBS
+        if requirement.parameter(name) == TBS
     ]
     if open_items:
         return RequirementResult(
@@ -261,7 +261,7 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
             verdict="to-be-specified",
             justification=f"the spec still has {', '.join(open_items)} to be specified",
         )
-    phase = spec.resolved(requirement, "phase")
+    phase = spec.effective(requirement).phase
     if phase in ("warm-up", "start-up") and requirement.metric not in _PHASE_AWARE:
         return _by_documents(
             requirement,
@@ -551,7 +551,7 @@ def _statistics_note(kind: str, interpretation: str, method: str) -> str:
 def _eol_allowance(requirement: Requirement, context: Context, notes: list[str]) -> float:
     """Declared ageing and radiation allowances, when the requirement holds at EOL (5.1.2c)."""
     spec = context.spec
-    name = spec.resolved(requirement, "conditions")
+    name = spec.effective(requirement).conditions
     conditions = (spec.conditions or {}).get(name) if isinstance(name, str) else None
     if conditions is not None and conditions.life != "EOL":
         return 0.0

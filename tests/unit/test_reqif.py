@@ -136,8 +136,8 @@ def requirement_facts(spec: Spec) -> list[tuple[Any, ...]]:
             r.metric,
             r.traced_clause,
             getattr(r.limit, "text", r.limit),
-            tuple(spec.resolved(r, "verification") or ()),
-            spec.resolved(r, "performance_type"),
+            tuple(spec.effective(r).verification or ()),
+            spec.effective(r).performance_type,
             r.model_dump(
                 mode="json",
                 exclude_none=True,

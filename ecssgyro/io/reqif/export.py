@@ -20,7 +20,7 @@ from ecssgyro.core.quantities import TBS, is_given
 from ecssgyro.io.reqif import model as names
 from ecssgyro.io.reqif.model import REQIF_NAMESPACE, identifier
 from ecssgyro.report.texts import conditions_text, specified_text
-from ecssgyro.spec.model import Requirement, Spec
+from ecssgyro.spec.model import Requirement, Spec, WithText
 
 #: Requirement fields that have an attribute of their own; the rest go to ECSS.Parameters.
 _OWN_ATTRIBUTES = {
@@ -69,7 +69,7 @@ def last_change(spec: Spec) -> str:
 
 def requirement_text(spec: Spec, requirement: Requirement) -> str:
     """The requirement as one readable line for ReqIF.Text."""
-    statement = getattr(requirement, "text", None)
+    statement = requirement.text if isinstance(requirement, WithText) else None
     if requirement.limit is None and statement:
         return str(statement)
     text = f"{requirement.metric_info.title}: {specified_text(spec, requirement)}"
@@ -77,15 +77,15 @@ def requirement_text(spec: Spec, requirement: Requirement) -> str:
     return f"{text}; {conditions}" if conditions else text
 
 
-def _effective(spec: Spec, requirement: Requirement, attribute: str) -> str:
-    value = spec.resolved(requirement, attribute)
+def _cell(value: object) -> str:
+    """A default-filled statistics value as ReqIF attribute text."""
     if value == TBS:
         return TBS  # still to be specified: the importer writes it back as TBS
     if not is_given(value):
         return ""
     if isinstance(value, list):
         return ", ".join(value)
-    if attribute == "confidence_level" and isinstance(value, float):
+    if isinstance(value, float):  # the confidence level, a fraction
         return f"{100 * value:g} %"
     return str(value)
 
@@ -98,6 +98,7 @@ def parameters_json(requirement: Requirement) -> str:
 
 
 def requirement_record(spec: Spec, requirement: Requirement) -> ObjectRecord:
+    effective = spec.effective(requirement)
     values = {
         names.FOREIGN_ID: requirement.id,
         names.NAME: requirement.title or requirement.metric_info.title,
@@ -107,10 +108,10 @@ def requirement_record(spec: Spec, requirement: Requirement) -> ObjectRecord:
         names.LIMIT: requirement.limit.text
         if hasattr(requirement.limit, "text")
         else str(requirement.limit or ""),
-        names.VERIFICATION: _effective(spec, requirement, "verification"),
-        names.PERFORMANCE_TYPE: _effective(spec, requirement, "performance_type"),
-        names.CONFIDENCE_LEVEL: _effective(spec, requirement, "confidence_level"),
-        names.INTERPRETATION: _effective(spec, requirement, "statistical_interpretation"),
+        names.VERIFICATION: _cell(effective.verification),
+        names.PERFORMANCE_TYPE: _cell(effective.performance_type),
+        names.CONFIDENCE_LEVEL: _cell(effective.confidence_level),
+        names.INTERPRETATION: _cell(effective.statistical_interpretation),
         names.RATIONALE: requirement.rationale or "",
         names.PARAMETERS: parameters_json(requirement),
     }

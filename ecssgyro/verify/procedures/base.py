@@ -17,7 +17,7 @@ from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.core.units import from_si
 from ecssgyro.data.campaign import Campaign, CampaignRecord
-from ecssgyro.spec.model import Requirement, Spec
+from ecssgyro.spec.model import Requirement, Spec, WithOutput
 from ecssgyro.verify.judging import Judgement
 from ecssgyro.verify.tasks import Outcome, RecordTask
 
@@ -158,7 +158,8 @@ def named_output_records(
     """The records of a role that hold the output the requirement names (its kind and its
     raw or filtered processing, 4.9.1); without a named output, the raw records."""
     outputs = context.spec.outputs if isinstance(context.spec.outputs, list) else []
-    named = {o.name: o for o in outputs}.get(getattr(requirement, "output", None) or "")
+    output = requirement.output if isinstance(requirement, WithOutput) else None
+    named = {o.name: o for o in outputs}.get(output or "")
     if named is None:
         records = context.records(role, where=where)
         if not records:

@@ -10,7 +10,7 @@ import numpy as np
 
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithObservationTime, WithPeriod
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
@@ -37,7 +37,11 @@ class BiasOverT(Procedure):
         self.stability = stability
 
     def _window(self, requirement: Requirement) -> float:
-        observation = getattr(requirement, "observation_time", None)
+        observation = (
+            requirement.observation_time
+            if isinstance(requirement, WithObservationTime)
+            else None
+        )
         if isinstance(observation, Quantity):
             return observation.si
         return 100.0
@@ -49,7 +53,7 @@ class BiasOverT(Procedure):
             raise NotVerifiable(f"no static record with {which} output in the campaign")
         window = self._window(requirement)
         if self.stability:
-            period = getattr(requirement, "period", None)
+            period = requirement.period if isinstance(requirement, WithPeriod) else None
             covered = max((r.segments[0].duration.si for r in records if r.segments), default=0.0)
             if isinstance(period, Quantity) and covered < period.si:
                 raise NotVerifiable(
@@ -137,10 +141,10 @@ class PhaseAwareBias(Procedure):
         self.measurement = BiasOverT(compensated)
 
     def _warm_up(self, requirement: Requirement, context: Context) -> bool:
-        return bool(context.spec.resolved(requirement, "phase") == "warm-up")
+        return bool(context.spec.effective(requirement).phase == "warm-up")
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        if context.spec.resolved(requirement, "phase") == "start-up":
+        if context.spec.effective(requirement).phase == "start-up":
             raise NotVerifiable(
                 f"this version verifies {requirement.metric} in the measurement and warm-up "
                 "phases, not over the start-up phase"

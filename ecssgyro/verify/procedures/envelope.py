@@ -33,7 +33,7 @@ from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.core.units import si_value
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithMaxError, WithText
 from ecssgyro.verify.analyses.base import window_parameters
 from ecssgyro.verify.judging import Judgement, add_value, injected_failures
 from ecssgyro.verify.procedures.base import (
@@ -127,7 +127,7 @@ class Deadband(Procedure):
         return run_tasks(records, context, "low_rate_runs")
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        max_error = getattr(requirement, "max_error", None)
+        max_error = requirement.max_error if isinstance(requirement, WithMaxError) else None
         threshold = max_error.si if isinstance(max_error, Quantity) else 0.5
         runs: dict[tuple[str, str], list[RunMean]] = {}
         files: dict[str, list[str]] = {}
@@ -215,7 +215,7 @@ class DegradedEnvelope(Procedure):
     kernel = "mean and overlapping ADEV at 1 s inside each degraded window"
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        text = getattr(requirement, "text", "") or ""
+        text = (requirement.text if isinstance(requirement, WithText) else None) or ""
         bounds = envelope_bounds(text)
         remaining = about_remaining_axes(text)
         if not bounds:
@@ -247,7 +247,7 @@ class DegradedEnvelope(Procedure):
         return plans
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        text = getattr(requirement, "text", "") or ""
+        text = (requirement.text if isinstance(requirement, WithText) else None) or ""
         bounds = envelope_bounds(text)
         judgement = Judgement(
             {},

@@ -22,8 +22,16 @@ import numpy.typing as npt
 
 from ecssgyro.analysis.frequency import AnalogFilter, DigitalFilter, to_db
 from ecssgyro.core.errors import EcssGyroError
+from ecssgyro.core.quantities import Quantity
 from ecssgyro.data.campaign import CampaignRecord, DeclaredFilter
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import (
+    FilterPoint,
+    Requirement,
+    WithAntiAliasingExtras,
+    WithFilterFrequency,
+    WithFilterPoints,
+    with_parameters,
+)
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -129,20 +137,35 @@ def _declared_response(declared: DeclaredFilter) -> Response:
     ).response
 
 
+def _filter_frequency(requirement: Requirement) -> float:
+    """Fr in Hz; the engine judges a requirement with it open as TBS before any procedure."""
+    fr = with_parameters(requirement, WithFilterFrequency).filter_frequency
+    if not isinstance(fr, Quantity):
+        raise NotVerifiable("the requirement gives no filter frequency Fr")
+    return fr.si
+
+
+def _listed_points(template: WithFilterPoints) -> list[FilterPoint]:
+    if not isinstance(template.points, list):
+        raise NotVerifiable("the requirement gives no template points")
+    return template.points
+
+
 def template_ratios(
     requirement: Requirement, response: Response, highest: float, lowest: float = 0.0
 ) -> tuple[list[tuple[str, float, float]], list[str]]:
     """(check, frequency, ratio) of every template check from `lowest` to `highest` Hz,
     and the checks left out because they lie outside (the static gain is read at the
     lowest frequency)."""
-    fr = requirement.filter_frequency.si  # type: ignore[attr-defined]
+    template = with_parameters(requirement, WithFilterPoints)
+    fr = _filter_frequency(requirement)
     checks: list[tuple[str, float, float]] = []
     skipped: list[str] = []
 
     def at(frequency: float) -> complex:
         return complex(response(np.array([max(frequency, fr * 1e-6)]))[0])
 
-    for point in requirement.points:  # type: ignore[attr-defined]
+    for point in _listed_points(template):
         frequency = point.at * fr
         if frequency > highest * (1 + 1e-9) or 0.0 < frequency < lowest * (1 - 1e-9):
             skipped.append(f"{point.at:g} Fr ({frequency:g} Hz)")
@@ -160,11 +183,12 @@ def template_ratios(
         if point.max_phase is not None:
             lag = abs(math.atan2(h.imag, h.real))
             checks.append((f"phase at {point.at:g} Fr", frequency, lag / point.max_phase.si))
-    static = getattr(requirement, "static_gain", None)
+    extras = with_parameters(requirement, WithAntiAliasingExtras)
+    static = extras.static_gain
     if static is not None:
         departure = abs(float(to_db(abs(at(0.0)))) - static)
         checks.append(("static gain", 0.0, departure / STATIC_TOLERANCE_DB))
-    overshoot = getattr(requirement, "max_overshoot", None)
+    overshoot = extras.max_overshoot
     if overshoot is not None:
         grid = np.geomspace(fr * 1e-3, highest, 2000)
         peak = float(np.max(to_db(np.abs(response(grid)))))
@@ -206,8 +230,9 @@ class AntiAliasingTemplate(Bandwidth):
         plot: dict[str, Any] = {"kind": "anti-aliasing", "checks": []}
         declared = self._declared(context)
         if declared:
-            fr = requirement.filter_frequency.si  # type: ignore[attr-defined]
-            highest = max(p.at for p in requirement.points) * fr  # type: ignore[attr-defined]
+            fr = _filter_frequency(requirement)
+            template = with_parameters(requirement, WithFilterPoints)
+            highest = max(p.at for p in _listed_points(template)) * fr
             for entry in declared:
                 checks, _ = template_ratios(requirement, _declared_response(entry), highest)
                 units = [

@@ -11,13 +11,21 @@ over a period.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
 from ecssgyro.analysis.noise_fit import loglog_interpolate
 from ecssgyro.core.quantities import Quantity, Range
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import (
+    Requirement,
+    WithAdevPoints,
+    WithBand,
+    WithPeriod,
+    WithPsdPoints,
+    WithSamplingFrequency,
+    with_parameters,
+)
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -39,6 +47,24 @@ TERM_OF_METRIC = {
     "noise.rate-ramp": "R",
     "noise.awn": "Q",
 }
+
+
+
+PointT = TypeVar("PointT")
+
+
+def _sampling_frequency(requirement: Requirement) -> float:
+    fs = with_parameters(requirement, WithSamplingFrequency).sampling_frequency
+    if not isinstance(fs, Quantity):
+        raise NotVerifiable("the requirement gives no sampling frequency")
+    return fs.si
+
+
+def _points(points: list[PointT] | str | None) -> list[PointT]:
+    """Template points; the engine judges a template left TBS before any procedure runs."""
+    if not isinstance(points, list):
+        raise NotVerifiable("the requirement gives no template points")
+    return points
 
 
 class NoiseCoefficient(Procedure):
@@ -66,7 +92,7 @@ class NoiseCoefficient(Procedure):
             coefficient = values["coefficients"][term]
             scale = 1.0
             if requirement.metric == "noise.awn":
-                fs = requirement.sampling_frequency.si  # type: ignore[attr-defined]
+                fs = _sampling_frequency(requirement)
                 scale = math.sqrt(fs * values["sample_interval"])
             value = coefficient["value"] * scale
             half_width = (coefficient["high"] - coefficient["low"]) * scale / 2
@@ -105,7 +131,7 @@ class AdevTemplate(Procedure):
         return NoiseCoefficient().plan(requirement, context)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        points = requirement.points  # type: ignore[attr-defined]
+        points = _points(with_parameters(requirement, WithAdevPoints).points)
         tau_points = np.array([p.tau.si for p in points])
         adev_points = np.array([p.adev.si for p in points])
         judgement = Judgement(
@@ -188,7 +214,7 @@ class PsdTemplate(Procedure):
                 "the spec states a double-sided PSD convention, but the template of "
                 "5.4.3.2a.1 is one-sided: restate the template"
             )
-        points = requirement.points  # type: ignore[attr-defined]
+        points = _points(with_parameters(requirement, WithPsdPoints).points)
         parameters: list[tuple[str, float]] = [("points", float(len(points)))]
         for i, point in enumerate(points):
             parameters += [(f"f{i}", point.frequency.si), (f"psd{i}", point.psd.si)]
@@ -198,7 +224,7 @@ class PsdTemplate(Procedure):
         judgement = Judgement(
             {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
         )
-        points = requirement.points  # type: ignore[attr-defined]
+        points = _points(with_parameters(requirement, WithPsdPoints).points)
         plot: dict[str, Any] = {
             "kind": "psd",
             "template_frequency": [p.frequency.si for p in points],
@@ -254,12 +280,16 @@ class IntegratedPsd(Procedure):
     kernel = "psd.rate_psd + psd.integrated_psd"
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        band = getattr(requirement, "band", None)
+        band = requirement.band if isinstance(requirement, WithBand) else None
         if not isinstance(band, Range):
             raise NotVerifiable("the requirement gives no frequency band")
         low, high = sorted((band.low.si, band.high.si))
         plans = _static_tasks(context, "psd", (("band_low", low), ("band_high", high)))
-        fs = getattr(requirement, "sampling_frequency", None)
+        fs = (
+            requirement.sampling_frequency
+            if isinstance(requirement, WithSamplingFrequency)
+            else None
+        )
         if isinstance(fs, Quantity):
             rates = {r.sample_rate for r, _ in plans}
             if high > fs.si / 2:
@@ -284,7 +314,7 @@ class IntegratedNoise(Procedure):
     kernel = "noise_fit.integrated_angle_noise"
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        period = getattr(requirement, "period", None)
+        period = requirement.period if isinstance(requirement, WithPeriod) else None
         if not isinstance(period, Quantity):
             raise NotVerifiable("the requirement gives no period")
         return _static_tasks(context, "integrated", (("period", period.si),))

@@ -15,7 +15,7 @@ from ecssgyro.analysis.scale_factor import fit_scale_factor, nonlinearity_over
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Quantity, Range
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithInputRange, WithNominal
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
@@ -42,7 +42,7 @@ class ScaleFactor(Procedure):
         self.non_linearity = non_linearity
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        nominal = getattr(requirement, "nominal", None)
+        nominal = requirement.nominal if isinstance(requirement, WithNominal) else None
         if isinstance(nominal, Quantity) and nominal.dimension == "scale factor":
             raise NotVerifiable(
                 f"the nominal scale factor {nominal} is per LSB, but the records hold "
@@ -61,7 +61,7 @@ class ScaleFactor(Procedure):
         return run_tasks(records, context)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        nominal = getattr(requirement, "nominal", None)
+        nominal = requirement.nominal if isinstance(requirement, WithNominal) else None
         sf0 = nominal.si if isinstance(nominal, Quantity) else 1.0
         by_axis: dict[tuple[str, str], list[Any]] = {}
         files: dict[str, list[str]] = {}
@@ -76,7 +76,7 @@ class ScaleFactor(Procedure):
             except EcssGyroError as error:
                 raise NotVerifiable(f"{unit} axis {axis}: {error}") from None
             if self.non_linearity:
-                band = getattr(requirement, "input_range", None)
+                band = requirement.input_range if isinstance(requirement, WithInputRange) else None
                 low, high = (
                     (abs(band.low.si), abs(band.high.si))
                     if isinstance(band, Range)

@@ -38,7 +38,7 @@ from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithPeriod
 from ecssgyro.verify.judging import Judgement, add_value, allowances_for
 from ecssgyro.verify.procedures.alignment import (
     AlignmentProcedure,
@@ -63,7 +63,7 @@ from ecssgyro.verify.procedures.thermal import range_width
 
 
 def _period(requirement: Requirement) -> float:
-    period = getattr(requirement, "period", None)
+    period = requirement.period if isinstance(requirement, WithPeriod) else None
     return period.si if isinstance(period, Quantity) else 0.0
 
 
@@ -285,7 +285,7 @@ class AlignmentStability(_AlignmentOverLevels):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         levels, files = self.by_level(outcomes)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        peak = context.spec.resolved(requirement, "performance_type") == "peak-to-peak"
+        peak = context.spec.effective(requirement).performance_type == "peak-to-peak"
         if self.relative:
             for (unit, _a, _b), found in sorted(self.relative_by_level(levels).items()):
                 if len(found) < 2:

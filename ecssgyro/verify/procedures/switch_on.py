@@ -17,7 +17,7 @@ import numpy as np
 
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithAbsoluteError, WithObservationTime, WithOffDuration
 from ecssgyro.verify.analyses.switch_on import cycle_parameters
 from ecssgyro.verify.judging import Judgement, add_value, timed_events
 from ecssgyro.verify.procedures.base import (
@@ -53,7 +53,11 @@ def full_performance(context: Context, compensated: bool) -> tuple[float, float]
     """(bias tolerance, window T) that define full performance, from the spec's bias limit."""
     metric = "bias.compensated" if compensated else "bias.uncompensated"
     for requirement in context.spec.requirements:
-        observation = getattr(requirement, "observation_time", None)
+        observation = (
+            requirement.observation_time
+            if isinstance(requirement, WithObservationTime)
+            else None
+        )
         if (
             requirement.metric == metric
             and isinstance(requirement.limit, Quantity)
@@ -125,7 +129,9 @@ class StartUp(Procedure):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
-        absolute = getattr(requirement, "absolute_error", None)
+        absolute = (
+            requirement.absolute_error if isinstance(requirement, WithAbsoluteError) else None
+        )
         ratio = requirement.limit.si if isinstance(requirement.limit, Quantity) else math.inf
         for record, cycle in cycles_of(outcomes):
             found = cycle.get("start_up")
@@ -258,7 +264,11 @@ class SwitchOnRepeatability(Procedure):
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         settle_limit = spec_limit(context, "warm-up.duration")
         settle = settle_limit.si if settle_limit is not None else 0.0
-        observation = getattr(requirement, "observation_time", None)
+        observation = (
+            requirement.observation_time
+            if isinstance(requirement, WithObservationTime)
+            else None
+        )
         window = observation.si if isinstance(observation, Quantity) else 0.0
         plans = plan_cycles(
             context,
@@ -268,7 +278,7 @@ class SwitchOnRepeatability(Procedure):
             scale_factor=self.kind == "scale_factor",
             what="the repeatability compares estimates from two switch-ons at least",
         )
-        off = getattr(requirement, "off_duration", None)
+        off = requirement.off_duration if isinstance(requirement, WithOffDuration) else None
         if isinstance(off, Quantity):
             longest = 0.0
             for record, _ in plans:

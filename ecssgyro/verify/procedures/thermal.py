@@ -25,7 +25,7 @@ from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
 from ecssgyro.analysis.scale_factor import thermal_sensitivity as sf_thermal_sensitivity
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Range
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithTemperatureRange
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -53,7 +53,7 @@ _SAME_PLATEAU = 2.0
 
 
 def range_width(requirement: Requirement) -> float:
-    band = getattr(requirement, "temperature_range", None)
+    band = requirement.temperature_range if isinstance(requirement, WithTemperatureRange) else None
     if not isinstance(band, Range):
         raise NotVerifiable("the requirement gives no temperature range")
     return abs(band.high.si - band.low.si)
