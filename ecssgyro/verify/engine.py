@@ -9,13 +9,14 @@ EOL allowances, and rolls the verdicts up to every clause of the standard.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -42,6 +43,7 @@ from ecssgyro.verify.results import (
     Results,
     Source,
     UnitValue,
+    Verdict,
 )
 from ecssgyro.verify.statistics import assess
 from ecssgyro.verify.tasks import Outcome, RecordTask
@@ -206,25 +208,58 @@ def _collect(
 # --- requirements decided without records --------------------------------------------------
 
 
-def _base(requirement: Requirement, context: Context) -> dict[str, Any]:
-    spec = context.spec
-    methods = spec.effective(requirement).verification or ["test"]
-    level = spec.effective(requirement).confidence_level
-    return {
-        "id": requirement.id,
-        "clause": requirement.traced_clause,
-        "metric": requirement.metric,
-        "title": requirement.title or requirement.metric_info.title,
-        "methods": list(methods),
-        "limit": _limit_text(requirement),
-        "limit_si": requirement.limit.si if isinstance(requirement.limit, Quantity) else None,
-        "bound": requirement.metric_info.bound,
-        "performance_type": _text_or_none(spec.effective(requirement).performance_type),
-        "statistical_interpretation": _text_or_none(
-            spec.effective(requirement).statistical_interpretation
-        ),
-        "confidence_level": level if isinstance(level, float) else None,
-    }
+@dataclass(frozen=True)
+class _Identity:
+    """What every verdict on a requirement states about it, whatever decided it."""
+
+    id: str
+    clause: str
+    metric: str
+    title: str
+    methods: list[str]
+    limit: str | None
+    limit_si: float | None
+    bound: Literal["upper", "lower"]
+    performance_type: str | None
+    statistical_interpretation: str | None
+    confidence_level: float | None
+
+    def result(self, verdict: Verdict, justification: str, **found: Any) -> RequirementResult:
+        """The result of this requirement: its identity, the verdict and what was found."""
+        return RequirementResult(
+            id=self.id,
+            clause=self.clause,
+            metric=self.metric,
+            title=self.title,
+            methods=self.methods,
+            limit=self.limit,
+            limit_si=self.limit_si,
+            bound=self.bound,
+            performance_type=self.performance_type,
+            statistical_interpretation=self.statistical_interpretation,
+            confidence_level=self.confidence_level,
+            verdict=verdict,
+            justification=justification,
+            **found,
+        )
+
+
+def _identity(requirement: Requirement, context: Context) -> _Identity:
+    effective = context.spec.effective(requirement)
+    level = effective.confidence_level
+    return _Identity(
+        id=requirement.id,
+        clause=requirement.traced_clause,
+        metric=requirement.metric,
+        title=requirement.title or requirement.metric_info.title,
+        methods=list(effective.verification or ["test"]),
+        limit=_limit_text(requirement),
+        limit_si=requirement.limit.si if isinstance(requirement.limit, Quantity) else None,
+        bound=requirement.metric_info.bound,
+        performance_type=_text_or_none(effective.performance_type),
+        statistical_interpretation=_text_or_none(effective.statistical_interpretation),
+        confidence_level=level if isinstance(level, float) else None,
+    )
 
 
 def _text_or_none(value: Any) -> str | None:
@@ -242,11 +277,10 @@ def _limit_text(requirement: Requirement) -> str | None:
 
 def _without_records(requirement: Requirement, context: Context) -> RequirementResult | None:
     spec = context.spec
-    base = _base(requirement, context)
+    base = _identity(requirement, context)
     tailoring = spec.tailoring_of(requirement.traced_clause)
     if tailoring is not None and tailoring.status == "not-applicable":
-        return RequirementResult(
-            **base,
+        return base.result(
             verdict="not-applicable",
             justification=f"clause {tailoring.clause} is tailored out: {tailoring.rationale}",
         )
@@ -256,8 +290,7 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
         if requirement.parameter(name) == TBS
     ]
     if open_items:
-        return RequirementResult(
-            **base,
+        return base.result(
             verdict="to-be-specified",
             justification=f"the spec still has {', '.join(open_items)} to be specified",
         )
@@ -269,9 +302,9 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
             f"this version verifies {requirement.metric} in the measurement phase only, not "
             f"over the {phase} phase",
         )
-    if requirement.metric not in PROCEDURES or "test" not in base["methods"]:
+    if requirement.metric not in PROCEDURES or "test" not in base.methods:
         reason = (
-            "verified by " + " and ".join(base["methods"]) + ", which needs a report"
+            "verified by " + " and ".join(base.methods) + ", which needs a report"
             if requirement.metric in PROCEDURES
             else "no test procedure in this version for "
             f"{_lower_first(requirement.metric_info.title)} ({requirement.metric})"
@@ -288,11 +321,10 @@ def _by_documents(
     `tested`: the reason is what the test records lack, which says all; otherwise it adds
     that no document was declared either.
     """
-    base = _base(requirement, context)
+    base = _identity(requirement, context)
     entries = [e for e in context.campaign.evidence if e.requirement == requirement.id]
     if not entries:
-        return RequirementResult(
-            **base,
+        return base.result(
             verdict="not-verified",
             justification=reason
             if tested
@@ -315,8 +347,7 @@ def _by_documents(
             try:
                 value = to_si(parse_quantity(entry.value or "", requirement.limit.dimension))
             except UnitError as error:
-                return RequirementResult(
-                    **base,
+                return base.result(
                     verdict="not-verified",
                     justification=f"declared value of {entry.document} unreadable: {error}",
                     documents=documents,
@@ -334,14 +365,14 @@ def _by_documents(
             documents=documents,
         )
     verdicts = {str(e.verdict).lower() for e in entries if e.verdict}
+    verdict: Verdict
     if verdicts and verdicts <= {"compliant", "c", "pass", "passed"}:
         verdict, why = "compliant", "declared compliant"
     elif verdicts & {"non-compliant", "nc", "fail", "failed"}:
         verdict, why = "non-compliant", "declared non-compliant"
     else:
         verdict, why = "not-verified", "the evidence declares neither a value nor a verdict"
-    return RequirementResult(
-        **base,
+    return base.result(
         verdict=verdict,
         justification=f"{why} by " + ", ".join(f"{d.document} issue {d.issue}" for d in documents),
         documents=documents,
@@ -363,9 +394,9 @@ def _evaluate(
     hashes: dict[str, str],
 ) -> RequirementResult:
     requirement = item.requirement
-    base = _base(requirement, context)
-    kind = judgement.performance_type or base["performance_type"] or "max"
-    interpretation = judgement.interpretation or base["statistical_interpretation"] or "temporal"
+    base = _identity(requirement, context)
+    kind = judgement.performance_type or base.performance_type or "max"
+    interpretation = judgement.interpretation or base.statistical_interpretation or "temporal"
     units = sorted(judgement.per_unit)
     series: list[np.ndarray[Any, np.dtype[np.float64]]] = []
     for unit in units:
@@ -400,7 +431,7 @@ def _evaluate(
     result = _verdict_result(
         requirement,
         context,
-        {**base, "performance_type": kind},
+        dataclasses.replace(base, performance_type=kind),
         value + allowance,
         uncertainty,
         judgement.inconclusive,
@@ -432,7 +463,7 @@ def _evaluate(
 def _verdict_result(
     requirement: Requirement,
     context: Context,
-    base: dict[str, Any],
+    base: _Identity,
     value: float,
     uncertainty: float | None,
     inconclusive: bool,
@@ -447,11 +478,12 @@ def _verdict_result(
     ratio_of: str = "the template",
     per_unit: list[UnitValue] | None = None,
 ) -> RequirementResult:
-    limit = dimensionless if dimensionless is not None else base["limit_si"]
+    limit = dimensionless if dimensionless is not None else base.limit_si
     assert limit is not None
-    lower = base["bound"] == "lower"
+    lower = base.bound == "lower"
     margin = value - limit if lower else limit - value
     u = uncertainty or 0.0
+    verdict: Verdict
     if margin < 0:
         verdict = "non-compliant"
     elif inconclusive or margin < u:
@@ -459,7 +491,7 @@ def _verdict_result(
     else:
         verdict = "compliant"
     measured = _measured(value, uncertainty, requirement, dimensionless, ratio_of)
-    limit_text = ratio_of if dimensionless is not None else base["limit"]
+    limit_text = ratio_of if dimensionless is not None else base.limit
     relation = {
         "compliant": "meets",
         "partially-compliant": "meets, within its uncertainty,",
@@ -473,8 +505,7 @@ def _verdict_result(
         justification += ", but the test does not settle it"
     if note:
         justification += f" ({note})"
-    return RequirementResult(
-        **base,
+    return base.result(
         verdict=verdict,
         justification=justification,
         measured=measured,
