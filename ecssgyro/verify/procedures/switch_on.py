@@ -19,7 +19,13 @@ from typing import Any
 from ecssgyro.core.quantities import Quantity, Range
 from ecssgyro.core.units import from_si
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import (
+    Requirement,
+    WithAbsoluteError,
+    WithObservationTime,
+    WithOffDuration,
+    WithOnDuration,
+)
 from ecssgyro.verify.analyses.switch_on import cycle_parameters, cycle_spans
 from ecssgyro.verify.judging import Judgement, add_value, timed_events
 from ecssgyro.verify.procedures.base import (
@@ -83,10 +89,14 @@ def full_performance(context: Context, compensated: bool) -> FullPerformance | N
     arw = 0.0
     unobserved = []
     for requirement in context.spec.requirements:
-        if context.spec.resolved(requirement, "phase") not in (None, "measurement"):
+        if context.spec.effective(requirement).phase not in (None, "measurement"):
             continue
         limit = requirement.limit if isinstance(requirement.limit, Quantity) else None
-        observation = getattr(requirement, "observation_time", None)
+        observation = (
+            requirement.observation_time
+            if isinstance(requirement, WithObservationTime)
+            else None
+        )
         if requirement.metric == bias_metric and limit and isinstance(observation, Quantity):
             if bias is None or limit.si < bias[0]:
                 bias = (limit.si, observation.si)
@@ -154,7 +164,7 @@ def _operational_ranges(
 ) -> tuple[float | None, tuple[float, float] | None]:
     """(largest input rate, (low, high) temperature) of the requirement's condition set, in
     SI; None for what the spec does not name."""
-    name = context.spec.resolved(requirement, "conditions")
+    name = context.spec.effective(requirement).conditions
     sets = context.spec.conditions or {}
     conditions = sets.get(name) if isinstance(name, str) else None
     if conditions is None:
@@ -233,7 +243,9 @@ class StartUp(Procedure):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
-        absolute = getattr(requirement, "absolute_error", None)
+        absolute = (
+            requirement.absolute_error if isinstance(requirement, WithAbsoluteError) else None
+        )
         ratio = requirement.limit.si if isinstance(requirement.limit, Quantity) else math.inf
         rates, temperatures, on_gyro_time = [], [], set()
         for record, cycle in cycles_of(outcomes):
@@ -442,17 +454,22 @@ class SwitchOnRepeatability(Procedure):
     def __init__(self, kind: str):
         self.kind = kind  # "bias" or "scale_factor"
 
-    def _asked(self, requirement: Requirement) -> tuple[float, float]:
-        on = getattr(requirement, "on_duration", None)
-        off = getattr(requirement, "off_duration", None)
+    @staticmethod
+    def _durations(requirement: Requirement) -> tuple[Quantity | None, Quantity | None]:
+        """The on and off durations the requirement asks (5.4.2.2.3a note)."""
+        on = requirement.on_duration if isinstance(requirement, WithOnDuration) else None
+        off = requirement.off_duration if isinstance(requirement, WithOffDuration) else None
         return (
-            on.si if isinstance(on, Quantity) else 0.0,
-            off.si if isinstance(off, Quantity) else 0.0,
+            on if isinstance(on, Quantity) else None,
+            off if isinstance(off, Quantity) else None,
         )
 
+    def _asked(self, requirement: Requirement) -> tuple[float, float]:
+        on, off = self._durations(requirement)
+        return (on.si if on else 0.0, off.si if off else 0.0)
+
     def _asked_text(self, requirement: Requirement) -> str:
-        on = getattr(requirement, "on_duration", None)
-        off = getattr(requirement, "off_duration", None)
+        on, off = self._durations(requirement)
         return f"on {on or 'not given'} and off {off or 'not given'}"
 
     def _matches(self, requirement: Requirement, off: SwitchOff) -> bool:
@@ -463,7 +480,11 @@ class SwitchOnRepeatability(Procedure):
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         settle_limit = spec_limit(context, "warm-up.duration")
         settle = settle_limit.si if settle_limit is not None else 0.0
-        observation = getattr(requirement, "observation_time", None)
+        observation = (
+            requirement.observation_time
+            if isinstance(requirement, WithObservationTime)
+            else None
+        )
         window = observation.si if isinstance(observation, Quantity) else 0.0
         plans = plan_cycles(
             context,

@@ -28,7 +28,7 @@ from ecssgyro.analysis.common import regress_sensitivity
 from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Range
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithTemperatureRange
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -60,7 +60,7 @@ _COVERAGE = 0.1
 
 def temperature_range(requirement: Requirement) -> tuple[float, float]:
     """(lowest, highest) temperature of the requirement's range, K."""
-    band = getattr(requirement, "temperature_range", None)
+    band = requirement.temperature_range if isinstance(requirement, WithTemperatureRange) else None
     if not isinstance(band, Range):
         raise NotVerifiable("the requirement gives no temperature range")
     low, high = sorted((band.low.si, band.high.si))
