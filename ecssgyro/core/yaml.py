@@ -12,6 +12,9 @@ from __future__ import annotations
 
 import difflib
 import re
+import types
+import typing
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TypeVar
@@ -313,6 +316,207 @@ def data_path(loc: tuple[Any, ...], data: Any) -> PathKey:
 
 
 _HINT = re.compile(r"^(.*) \(hint: (.*)\)$", re.S)
+
+
+@dataclass(frozen=True)
+class TagWords:
+    """What a file calls the choice a discriminator tag makes, for the errors about it."""
+
+    missing: str
+    missing_hint: str
+    unknown_hint: str
+
+
+@dataclass(frozen=True)
+class SchemaProblem:
+    """One pydantic error walked back to the user's file: the path, what, how to fix, where."""
+
+    kind: str
+    path: PathKey
+    message: str
+    hint: str | None
+    where: Location
+
+
+def describe_error(
+    error: Any,
+    data: Any,
+    source: SourceMap,
+    root: type[BaseModel],
+    *,
+    tags: Mapping[str, TagWords] | None = None,
+) -> SchemaProblem:
+    """The problem of one pydantic error in `data` (validated as `root`), at its position,
+    with a did-you-mean for unknown keys, tags and choices: the one mapper every YAML input
+    (spec, campaign, FMM model, profile) goes through."""
+    path = data_path(error["loc"], data)
+    kind = error["type"]
+    message = str(error["msg"]).removeprefix("Value error, ")
+    hint: str | None = None
+    key_position = False
+    if kind == "extra_forbidden":
+        key = str(path[-1])
+        allowed = _allowed_keys(root, path[:-1], data)
+        close = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
+        message = f"unknown key '{key}'"
+        hint = (
+            f"did you mean '{close[0]}'?"
+            if close
+            else (f"allowed here: {', '.join(sorted(allowed))}" if allowed else "remove it")
+        )
+        key_position = True
+    elif kind == "missing":
+        name = str(path[-1])
+        description = _field_description(root, path, data)
+        message = f"missing '{name}'" + (f": {description}" if description else "")
+        hint = f"add '{name}:' under {format_path(path[:-1])}"
+    elif kind == "union_tag_invalid":
+        context = error.get("ctx", {})
+        tag = str(context.get("tag", ""))
+        discriminator = str(context.get("discriminator", "kind")).strip("'")
+        expected = re.findall(r"'([^']*)'", str(context.get("expected_tags", "")))
+        close = difflib.get_close_matches(tag, expected, n=1, cutoff=0.5)
+        words = (tags or {}).get(discriminator)
+        message = f"unknown {discriminator} '{tag}'"
+        hint = (
+            f"did you mean '{close[0]}'?"
+            if close
+            else (words.unknown_hint if words else f"write one of: {', '.join(expected)}")
+        )
+        path = (*path, discriminator)
+    elif kind == "union_tag_not_found":
+        discriminator = str(error.get("ctx", {}).get("discriminator", "kind")).strip("'")
+        words = (tags or {}).get(discriminator)
+        message = words.missing if words else f"no '{discriminator}'"
+        hint = words.missing_hint if words else f"add '{discriminator}:'"
+    elif kind == "literal_error":
+        expected = re.findall(r"'([^']*)'", str(error.get("ctx", {}).get("expected", "")))
+        given = error.get("input")
+        close = difflib.get_close_matches(str(given), expected, n=1, cutoff=0.5)
+        message = f"'{given}' is not one of {', '.join(expected)}"
+        hint = f"did you mean '{close[0]}'?" if close else f"write one of: {', '.join(expected)}"
+    else:
+        match = _HINT.match(message)
+        if match:
+            message, hint = match.group(1), match.group(2)
+    where = source.where(path, key=key_position) if key_position else source.where(path)
+    if kind == "missing":
+        where = (
+            source.where(path[:-1], key=True)
+            if path[:-1] in source.keys
+            else source.where(path[:-1])
+        )
+    return SchemaProblem(kind, path, message, hint, where)
+
+
+def _inner_model(annotation: Any, node: Any) -> type[BaseModel] | None:
+    """Find the BaseModel inside Optional[...], list[...], dict[str, ...] or a requirement union."""
+    stack = [annotation]
+    while stack:
+        current = stack.pop()
+        if isinstance(current, type) and issubclass(current, BaseModel):
+            return current
+        origin = typing.get_origin(current)
+        if origin is typing.Annotated:
+            base, *metadata = typing.get_args(current)
+            members = [m for meta in metadata for m in getattr(meta, "members", lambda: ())()]
+            chosen = _tagged_member(members, node)
+            if chosen is not None:
+                return chosen
+            stack.append(base)
+        elif origin in (typing.Union, types.UnionType, list, dict):
+            args = typing.get_args(current)
+            chosen = _tagged_member([a for a in args if isinstance(a, type)], node)
+            if chosen is not None:
+                return chosen
+            stack.extend(args)
+    return None
+
+
+def _tagged_member(members: list[Any], node: Any) -> type[BaseModel] | None:
+    """The member of a discriminated union that `node`'s tag picks (a Literal field whose
+    value the node holds), or None where nothing tells them apart."""
+    if not isinstance(node, dict):
+        return None
+    for member in members:
+        if not (isinstance(member, type) and issubclass(member, BaseModel)):
+            continue
+        for name, info in member.model_fields.items():
+            literal = typing.get_origin(info.annotation) is typing.Literal
+            if literal and node.get(name) in typing.get_args(info.annotation):
+                return member
+    return None
+
+
+def _allowed_keys(root: type[BaseModel], path: PathKey, data: Any) -> list[str]:
+    model = _model_for_mapping(root, path, data)
+    if model is None:
+        return []
+    return [info.alias or name for name, info in model.model_fields.items()]
+
+
+def _model_for_mapping(root: type[BaseModel], path: PathKey, data: Any) -> type[BaseModel] | None:
+    """The model of the mapping at `path`, walking field annotations from `root` down."""
+    model: type[BaseModel] | None = root
+    node = data
+    annotation: Any = None
+    pending_container = False
+    for part in path:
+        if pending_container:
+            # inside list[...] or dict[str, ...]: step into the item, keep the item model
+            node = node[part] if isinstance(node, list | dict) and _has(node, part) else None  # type: ignore[index]
+            pending_container = False
+            model = _inner_model(annotation, node)
+            continue
+        if model is None:
+            return None
+        info = model.model_fields.get(str(part))
+        if info is None:
+            return None
+        node = node.get(part) if isinstance(node, dict) else None
+        annotation = info.annotation
+        inner = _inner_model(annotation, node)
+        origin_is_container = _is_container(annotation)
+        if origin_is_container:
+            pending_container = True
+            model = None
+        else:
+            model = inner
+    if pending_container:
+        return None
+    return model
+
+
+def _has(container: Any, part: Any) -> bool:
+    if isinstance(container, list):
+        return isinstance(part, int) and 0 <= part < len(container)
+    return part in container
+
+
+def _is_container(annotation: Any) -> bool:
+    stack = [annotation]
+    while stack:
+        current = stack.pop()
+        origin = typing.get_origin(current)
+        if origin in (list, dict):
+            return True
+        if origin in (typing.Union, types.UnionType, typing.Annotated):
+            stack.extend(
+                typing.get_args(current)[:1]
+                if origin is typing.Annotated
+                else typing.get_args(current)
+            )
+    return False
+
+
+def _field_description(root: type[BaseModel], path: PathKey, data: Any) -> str | None:
+    model = _model_for_mapping(root, path[:-1], data)
+    if model is None:
+        return None
+    info = model.model_fields.get(str(path[-1]))
+    return info.description if info else None
+
+
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
 
@@ -333,34 +537,13 @@ def load_model(file: str | Path, model: type[ModelT], kind: str, schema: str) ->
         return model.model_validate(document.data)
     except ValidationError as exc:
         detail = exc.errors(include_url=False)[0]
-        path = data_path(tuple(detail["loc"]), document.data)
-        message = str(detail["msg"]).removeprefix("Value error, ")
-        hint = None
-        split = _HINT.match(message)
-        if split:
-            message, hint = split.group(1), split.group(2)
-        context = detail.get("ctx") or {}
-        if detail["type"] == "union_tag_invalid":
-            message = f"unknown {context.get('discriminator', 'kind')} '{context.get('tag')}'"
-            hint = f"write one of: {context.get('expected_tags')}"
-            where = document.source.where(path)
-        elif detail["type"] == "literal_error":
-            expected = re.findall(r"'([^']*)'", str(context.get("expected", "")))
-            close = difflib.get_close_matches(str(detail.get("input")), expected, n=1)
-            message = f"'{detail.get('input')}' is not one of {', '.join(expected)}"
-            hint = f"did you mean '{close[0]}'?" if close else None
-            where = document.source.where(path)
-        elif detail["type"] == "extra_forbidden":
-            message = f"unknown key '{path[-1]}'"
+        problem = describe_error(detail, document.data, document.source, model)
+        hint = problem.hint
+        top_level = len(problem.path) == 1 and problem.kind in ("extra_forbidden", "missing")
+        if top_level:  # a file of another kind fails at its first keys
+            hint = f"is {Path(file).name} {kind}? compare with schemas/{schema}"
+        elif problem.kind == "extra_forbidden" and hint in (None, "remove it"):
             hint = f"check its spelling against schemas/{schema} (`ecssgyro schema`)"
-            if len(path) == 1:
-                hint = f"is {Path(file).name} {kind}? compare with schemas/{schema}"
-            where = document.source.where(path, key=True)
-        elif detail["type"] == "missing":
-            message = f"missing '{path[-1]}'"
-            if len(path) == 1:
-                hint = f"is {Path(file).name} {kind}? compare with schemas/{schema}"
-            where = document.source.where(path[:-1], key=True)
-        else:
-            where = document.source.where(path)
-        raise SpecError(f"{format_path(path)}: {message}", where=where, hint=hint) from None
+        raise SpecError(
+            f"{format_path(problem.path)}: {problem.message}", where=problem.where, hint=hint
+        ) from None

@@ -695,6 +695,10 @@ REQUIREMENT_CLASSES: dict[str, type[Requirement]] = {m.name: _requirement_class(
 class _RequirementUnion:
     """`Annotated` metadata: a requirement is validated as the class of its `metric`."""
 
+    def members(self) -> tuple[type[Requirement], ...]:
+        """The union's classes, for the error mapper's did-you-mean on a requirement's keys."""
+        return tuple(REQUIREMENT_CLASSES.values())
+
     def __get_pydantic_core_schema__(
         self, source: Any, handler: GetCoreSchemaHandler
     ) -> core_schema.CoreSchema:
