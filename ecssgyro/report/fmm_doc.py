@@ -25,13 +25,11 @@ from pydantic import BaseModel
 
 import ecssgyro.sim
 from ecssgyro import __version__
-from ecssgyro.analysis.allan import allan_deviation, confidence_band, identified_alphas
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.core.units import from_si
 from ecssgyro.report.plots import Figure, figure_from_plot
 from ecssgyro.report.views import Entry, Header
-from ecssgyro.sim.engine import simulate
-from ecssgyro.sim.ensemble import draw_unit
+from ecssgyro.sim.expected import adev_closed_form, expected_outputs, static_profile
 from ecssgyro.sim.parameters import VARIABLES, GyroModel
 from ecssgyro.sim.profiles import Profile
 from ecssgyro.sim.quantities import Parameter
@@ -283,19 +281,6 @@ def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def static_profile(duration_s: float = 3600.0, latitude_deg: float = 45.0) -> Profile:
-    """A static record at a bench site: the profile of the expected outputs (A.2.1<4>f)."""
-    return Profile.model_validate(
-        {
-            "name": "static",
-            "role": "static",
-            "description": "static on the bench, axes along East, North, Up",
-            "site": {"name": "bench", "latitude": f"{latitude_deg} deg"},
-            "segments": [{"kind": "static", "duration": f"{duration_s:g} s"}],
-        }
-    )
-
-
 # --- parameters ------------------------------------------------------------------------------
 
 
@@ -349,60 +334,31 @@ def parameter_groups(model: GyroModel) -> tuple[ParameterGroup, ...]:
 # --- expected outputs ------------------------------------------------------------------------
 
 
-def adev_model(model: GyroModel, tau: np.ndarray[Any, np.dtype[np.float64]]) -> list[float]:
-    """The closed-form ADEV (rad/s) of the nominal noise terms (IEEE 952 Annex C sum)."""
-    noise = model.noise
-    q2 = noise.awn.nominal.si**2
-    lsb = model.output.angle_lsb
-    if lsb is not None:
-        q2 += lsb.si**2 / 12.0
-    n = noise.arw.nominal.si
-    b = noise.bias_instability.nominal.si
-    k = noise.rrw.nominal.si
-    r = noise.rate_ramp.nominal.si
-    variance = (
-        3.0 * q2 / tau**2
-        + n**2 / tau
-        + 2.0 * math.log(2.0) / math.pi * b**2
-        + k**2 * tau / 3.0
-        + r**2 * tau**2 / 2.0
-    )
-    return [float(v) for v in np.sqrt(variance)]
-
-
-def expected_outputs(
+def expected_plot_and_table(
     model: GyroModel, profile: Profile, seed: int
 ) -> tuple[dict[str, Any], ExpectedTable]:
-    """Simulate one nominal unit through `profile`: ADEV plot data and the table at TABLE_TAUS."""
-    unit = draw_unit(model, 1, seed, "nominal")
-    outputs = [o for o in simulate(model, profile, unit, seed) if o.path == "raw"]
-    dt = 1.0 / model.output.sample_rate.si
+    """The expected outputs as the ADEV plot data and the table at TABLE_TAUS."""
     curves = []
     table_rows: list[tuple[str, ...]] = []
-    for output in outputs:
-        rate = output.rate[output.valid.astype(bool)]
-        result = allan_deviation(rate, dt)
-        band = confidence_band(result, identified_alphas(rate, result))
+    for axis in expected_outputs(model, profile, seed):
         curves.append(
             {
                 "unit": "nominal",
-                "file": f"{profile.name}_{output.axis}",
-                "tau": result.tau.tolist(),
-                "adev": result.deviation.tolist(),
-                "low": band.low.tolist(),
-                "high": band.high.tolist(),
-                "model": adev_model(model, result.tau),
+                "file": f"{profile.name}_{axis.axis}",
+                "tau": axis.tau.tolist(),
+                "adev": axis.adev.tolist(),
+                "low": axis.low.tolist(),
+                "high": axis.high.tolist(),
+                "model": adev_closed_form(model, axis.tau),
             }
         )
-        cells = [output.axis]
+        cells = [axis.axis]
         for tau in TABLE_TAUS:
-            index = int(np.argmin(np.abs(np.log(result.tau / tau))))
-            close = abs(math.log(result.tau[index] / tau)) < 0.05
-            cells.append(
-                f"{from_si(float(result.deviation[index]), 'deg/h'):.3g}" if close else "-"
-            )
+            index = int(np.argmin(np.abs(np.log(axis.tau / tau))))
+            close = abs(math.log(axis.tau[index] / tau)) < 0.05
+            cells.append(f"{from_si(float(axis.adev[index]), 'deg/h'):.3g}" if close else "-")
         table_rows.append(tuple(cells))
-    theory = adev_model(model, np.asarray(TABLE_TAUS, dtype=np.float64))
+    theory = adev_closed_form(model, np.asarray(TABLE_TAUS, dtype=np.float64))
     table_rows.append(("model", *(f"{from_si(v, 'deg/h'):.3g}" for v in theory)))
     plot = {
         "kind": "adev",
@@ -471,7 +427,7 @@ def fmm_doc_view(
 ) -> FmmDocView:
     """The FMM description of `model` (read from `model_path`), with its expected outputs."""
     profile = profile or static_profile()
-    plot, table = expected_outputs(model, profile, seed)
+    plot, table = expected_plot_and_table(model, profile, seed)
     figure = figure_from_plot(plot, "expected-adev", f"Expected ADEV, profile {profile.name}")
     words = glossary()
     header = Header(

@@ -14,7 +14,9 @@ import yaml
 from ecssgyro.cli.app import main
 from ecssgyro.io.html import render_html
 from ecssgyro.io.pdf import render_pdf
-from ecssgyro.report.fmm_doc import FmmDocView, adev_model, fmm_doc_view, static_profile
+from ecssgyro.report.fmm_doc import FmmDocView, fmm_doc_view
+from ecssgyro.sim.expected import adev_closed_form as adev_model
+from ecssgyro.sim.expected import static_profile
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.run import load_gyro_model
 from ecssgyro.standard import glossary
