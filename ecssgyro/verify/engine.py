@@ -28,7 +28,8 @@ from ecssgyro.spec.quantities import TBS, Quantity
 from ecssgyro.standard import catalogue
 from ecssgyro.units import from_si, parse_quantity, to_si
 from ecssgyro.verify.analyses import Outcome, RecordTask, run_task, sha256_of
-from ecssgyro.verify.judging import Judgement, allowances_for
+from ecssgyro.verify.evidence import ensemble_status, life_basis, weigh_evidence
+from ecssgyro.verify.judging import Judgement
 from ecssgyro.verify.procedures import Context, NotVerifiable, Procedure
 from ecssgyro.verify.registry import PROCEDURES
 from ecssgyro.verify.results import (
@@ -133,6 +134,7 @@ def verify(
         campaign=Source(
             path=str(campaign_path), sha256=sha256_of(campaign_path), id=campaign.campaign
         ),
+        ensemble=ensemble_status(spec, campaign),
         summary=summary,
         requirements=ordered,
         clauses=_clause_statuses(loaded, ordered),
@@ -389,24 +391,27 @@ def _evaluate(
         notes.append(_statistics_note(kind, interpretation, assessment.method))
     worst_unit = units[worst_index]
     uncertainty = judgement.uncertainty.get(worst_unit)
-    allowance = (
-        0.0
-        if judgement.dimensionless_limit is not None
-        else _eol_allowance(requirement, context, notes)
+    basis = life_basis(
+        requirement,
+        context.spec,
+        context.campaign,
+        units,
+        dimensionless=judgement.dimensionless_limit is not None,
     )
+    notes.extend(basis.notes)
     evidence = _record_evidence(item, pairs, judgement, context, hashes)
     result = _verdict_result(
         requirement,
         context,
         {**base, "performance_type": kind},
-        value + allowance,
+        value + basis.allowance,
         uncertainty,
         judgement.inconclusive,
         "; ".join(notes),
         worst_unit=worst_unit,
         records=evidence,
         plot=judgement.plot,
-        eol=allowance or None,
+        eol=basis.allowance if basis.life == "EOL" and basis.notes else None,
         dimensionless=judgement.dimensionless_limit,
         ratio_of=judgement.ratio_of,
         per_unit=[
@@ -424,7 +429,7 @@ def _evaluate(
             for unit, s in zip(units, series, strict=True)
         ],
     )
-    return result
+    return weigh_evidence(result, basis, units, context.spec, context.campaign)
 
 
 def _verdict_result(
@@ -544,25 +549,6 @@ def _statistics_note(kind: str, interpretation: str, method: str) -> str:
     words = _KIND_WORDS.get(kind, f"{kind} bound")
     note = f"{words} {_OVER.get(interpretation, interpretation)}"
     return note if method in _PLAIN_METHODS else f"{note}, {method}"
-
-
-def _eol_allowance(requirement: Requirement, context: Context, notes: list[str]) -> float:
-    """Declared ageing and radiation allowances, when the requirement holds at EOL (5.1.2c)."""
-    spec = context.spec
-    name = spec.resolved(requirement, "conditions")
-    conditions = (spec.conditions or {}).get(name) if isinstance(name, str) else None
-    if conditions is not None and conditions.life != "EOL":
-        return 0.0
-    total = 0.0
-    if not isinstance(requirement.limit, Quantity):
-        return 0.0
-    for allowance in allowances_for(requirement.metric, context.campaign.eol_allowances):
-        try:
-            total += to_si(parse_quantity(allowance.value, requirement.limit.dimension))
-        except UnitError:
-            continue
-        notes.append(f"EOL: + {allowance.value} {allowance.kind} ({allowance.analysis})")
-    return total
 
 
 def _record_evidence(

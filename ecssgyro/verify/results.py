@@ -21,6 +21,12 @@ Verdict = Literal[
     "to-be-specified",
 ]
 
+#: What the test values of a verdict are: measured on hardware, drawn by the FMM, or both.
+EvidenceKind = Literal["measured", "simulated", "measured and simulated"]
+
+#: The life a value stands for (5.1.2c): beginning of life, or end of life.
+Life = Literal["BOL", "EOL"]
+
 #: Short forms used in tables (ECSS-E-ST-10-02 compliance words, plus the open states).
 VERDICT_ABBREVIATIONS: dict[str, str] = {
     "compliant": "C",
@@ -61,6 +67,7 @@ class UnitValue(ResultModel):
     unit: str = Field(description="Unit serial.")
     value: Measured = Field(description="Its value.")
     records: list[str] = Field(default_factory=list, description="Record files used.")
+    simulated: bool = Field(False, description="True when the unit was drawn by the FMM.")
 
 
 class RecordEvidence(ResultModel):
@@ -108,6 +115,26 @@ class RequirementResult(ResultModel):
     statistical_interpretation: str | None = Field(None, description="temporal, ensemble, mixed.")
     confidence_level: float | None = Field(None, description="Confidence level, as a fraction.")
     eol_allowance: Measured | None = Field(None, description="EOL allowances added, if any.")
+    life: Life | None = Field(
+        None,
+        description="Life the measured value stands for: EOL (measured at EOL, or BOL plus the "
+        "declared allowances) or BOL (a BOL requirement, or shown for information when an EOL "
+        "requirement lacks its allowance).",
+    )
+    evidence_kind: EvidenceKind | None = Field(
+        None, description="Whether the test values were measured, simulated by the FMM, or both."
+    )
+    ensemble_units: int | None = Field(
+        None, description="Number of units whose values entered the verdict."
+    )
+    verdict_cap: str | None = Field(
+        None,
+        description="Why the verdict is capped below what the values alone give, e.g. fewer "
+        "units than the agreed ensemble (5.1.2b).",
+    )
+    uncapped_verdict: Verdict | None = Field(
+        None, description="The verdict the values alone give, when a cap lowered it."
+    )
     worst_unit: str | None = Field(None, description="Serial of the worst-case unit (5.1.2a).")
     per_unit: list[UnitValue] = Field(default_factory=list, description="Value of each unit.")
     records: list[RecordEvidence] = Field(default_factory=list, description="Test evidence.")
@@ -133,6 +160,33 @@ class ClauseStatus(ResultModel):
     note: str | None = Field(None, description="Tailoring rationale or why the status.")
 
 
+class EnsembleStatus(ResultModel):
+    """The campaign's units against the statistical ensemble the spec agrees (5.1.2b)."""
+
+    agreed_sensors: int | None = Field(
+        None, description="Number of sensors the spec agrees; none when it gives no number."
+    )
+    description: str | None = Field(None, description="The spec's description of the ensemble.")
+    units: list[str] = Field(default_factory=list, description="Serials of the campaign's units.")
+    simulated_units: list[str] = Field(
+        default_factory=list, description="Serials of the units drawn by the FMM."
+    )
+
+    @property
+    def shortfall(self) -> bool:
+        """Fewer units in the campaign than the spec agrees."""
+        return self.agreed_sensors is not None and len(self.units) < self.agreed_sensors
+
+    @property
+    def evidence_kind(self) -> EvidenceKind:
+        """Whether the campaign's units are hardware, FMM draws, or both."""
+        if not self.simulated_units:
+            return "measured"
+        if len(self.simulated_units) == len(self.units):
+            return "simulated"
+        return "measured and simulated"
+
+
 class Source(ResultModel):
     """An input file the results trace back to."""
 
@@ -152,6 +206,10 @@ class Results(ResultModel):
     standard: str = Field("ECSS-E-ST-60-21C", description="Standard verified against.")
     spec: Source = Field(description="The procurement spec.")
     campaign: Source = Field(description="The test campaign.")
+    ensemble: EnsembleStatus = Field(
+        default_factory=EnsembleStatus,
+        description="The campaign's units against the agreed ensemble, and which are simulated.",
+    )
     summary: dict[str, int] = Field(description="Number of requirements per verdict.")
     requirements: list[RequirementResult] = Field(description="One result per requirement.")
     clauses: list[ClauseStatus] = Field(description="One status per clause of the standard.")

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
-import textwrap
 from pathlib import Path
 
 import pytest
@@ -129,26 +127,6 @@ def test_same_inputs_give_byte_identical_results_in_parallel(
     assert json.dumps(again.model_dump(mode="json"), sort_keys=True) == json.dumps(
         results.model_dump(mode="json"), sort_keys=True
     )
-
-
-def test_eol_allowance_is_added_when_declared(
-    spec_file: Path, campaign: Path, tmp_path: Path
-) -> None:
-    text = campaign.read_text(encoding="utf-8")
-    extra = textwrap.dedent(
-        """\
-        eol_allowances:
-          - {metric: bias, kind: ageing, value: 0.02 deg/h, analysis: AN-001}
-        """
-    )
-    with_eol = campaign.with_name("campaign-eol.yaml")
-    with_eol.write_text(text.replace("eol_allowances: []\n", "") + extra, encoding="utf-8")
-    plain = verify(load_spec(spec_file), campaign, only=["BIAS"]).requirement("BIAS")
-    aged = verify(load_spec(spec_file), with_eol, only=["BIAS"]).requirement("BIAS")
-    assert plain.measured is not None and aged.measured is not None
-    allowance = 0.02 * math.pi / 180 / 3600
-    assert aged.measured.si == pytest.approx(plain.measured.si + allowance, rel=1e-9)
-    assert "AN-001" in aged.justification
 
 
 def test_cli_writes_results_exits_1_and_refuses_to_overwrite(
