@@ -1,6 +1,6 @@
 // The Annex B data sheet (Figure B-1). The DatasheetView arrives as JSON in sys.inputs.data:
 // every string in it is printed as text, never evaluated as markup.
-#import "report.typ": report, lines, measured as measured-value
+#import "report.typ": report, lines, banner, measured as measured-value
 #let data = json(bytes(sys.inputs.data))
 #show: report.with(data.header)
 
@@ -35,7 +35,9 @@
   },
 )
 
-== EOL performance
+#for warning in data.banners { banner(warning) }
+
+== #data.performance_title
 #text(9pt, data.eol_life + "; " + data.eol_temperature + ".")
 
 #let measured = data.has_measured
@@ -46,7 +48,7 @@
     (19mm, 1fr, 35mm, 42mm, 24mm)
   },
   table.header(
-    ..([Line], [What], [Specified], ..if measured { ([Measured],) } else { () },
+    ..([Line], [What], [Specified], ..if measured { ([#data.measured_heading],) } else { () },
       [Conditions], [Requirement]).map(cell => text(weight: "bold", cell)),
   ),
   ..data.groups.map(group => (
@@ -54,7 +56,7 @@
     ..group.rows.map(row => (
       row.item,
       row.detail,
-      row.specified,
+      [#row.specified#if row.life != "" [ \ #text(7pt, weight: "bold", fill: luma(90), row.life)]],
       ..if measured { (measured-value(row.measured),) } else { () },
       text(8.5pt, row.conditions),
       text(8.5pt)[#row.requirement_id \ #text(fill: luma(90), row.clause)],

@@ -1,6 +1,6 @@
 // The compliance matrix (MatrixView, ecssgyro/report/matrix.py), A4 landscape. The view
 // arrives as JSON in sys.inputs.data: every string in it is printed as text, never as markup.
-#import "report.typ": report, verdict
+#import "report.typ": report, verdict, banner, basis
 #let data = json(bytes(sys.inputs.data))
 #show: report.with(data.header)
 #set page(flipped: true, margin: (x: 12mm, top: 20mm, bottom: 16mm))
@@ -22,6 +22,7 @@
 #v(-0.8em)
 = #data.header.document_id issue #data.header.issue
 #v(0.3em)
+#for warning in data.banners { banner(warning) }
 
 #grid(
   columns: (1fr, 1fr),
@@ -86,7 +87,7 @@
       (..group-row, clause-cell, tailoring-cell, ..clause.requirements.enumerate().map(((i, r)) => (
         [*#r.id* \ #r.title],
         r.methods_short,
-        r.measured,
+        [#r.measured #if r.basis != "" [\ #basis(r.basis, r.simulated)]],
         r.limit,
         r.margin,
         badge(r.abbreviation),

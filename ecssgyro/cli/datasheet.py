@@ -37,8 +37,12 @@ def datasheet(
     inputs = (spec,) if results is None else (spec, results)
     check_writable(output, force, inputs=inputs)
     loaded = load_spec(spec)
-    measured = None if results is None else measured_values(results, loaded.spec.document.id)
-    view = datasheet_view(loaded, measured)
+    found = None if results is None else measured_values(results, loaded.spec.document.id)
+    view = datasheet_view(
+        loaded,
+        found.values if found else None,
+        banners=found.banners if found else (),
+    )
     if chosen == "html":
         output.write_text(render_html("datasheet.html.j2", view), encoding="utf-8")
     else:

@@ -11,6 +11,7 @@ import typer
 
 from ecssgyro.cli._output import check_writable
 from ecssgyro.errors import UsageError
+from ecssgyro.report.evidence import banners, value_basis
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.analyses import Outcome, RecordTask
 from ecssgyro.verify.engine import verify
@@ -43,21 +44,23 @@ def _margin_cell(percent: float | None) -> str:
 
 
 def summary_table(results: Results) -> str:
-    """One line per requirement: id, verdict, measured, limit, margin."""
-    rows = [("requirement", "verdict", "measured", "limit", "margin")]
+    """One line per requirement: id, verdict, value, what the value is, limit, margin; then the
+    warnings about the evidence (simulated units, ensemble shortfall, EOL not shown)."""
+    rows = [("requirement", "verdict", "value", "value is", "limit", "margin")]
     for result in results.requirements:
         rows.append(
             (
                 result.id,
                 VERDICT_ABBREVIATIONS[result.verdict],
                 result.measured.text if result.measured else "-",
+                value_basis(result) or "-",
                 _limit_cell(result.limit, result.bound),
                 _margin_cell(result.margin_percent),
             )
         )
-    widths = [max(len(row[i]) for row in rows) for i in range(5)]
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     lines = [
-        "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True))
+        "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True)).rstrip()
         for row in rows
     ]
     counts = ", ".join(
@@ -65,6 +68,7 @@ def summary_table(results: Results) -> str:
         for verdict, count in results.summary.items()
         if count
     )
+    lines.extend(banners(results))
     lines.append(f"{len(results.requirements)} requirements: {counts}")
     return "\n".join(lines)
 

@@ -2,10 +2,12 @@
 
 Product facts come from the spec's `product` section, with the spec's own sections as
 fallback (configuration, interface, output frequency, operating temperature, lifetime). The
-EOL performance table takes each of its lines (ARW, AWN, RRW, rate flicker; bias, scale factor
+performance table takes each of its lines (ARW, AWN, RRW, rate flicker; bias, scale factor
 and misalignment stability, sensitivity and repeatability) from the requirements of the
 matching metrics, printed in the units the spec was written in. Measured values, when given,
-are a mapping requirement id -> `MeasuredValue` and appear beside the specified ones.
+are a mapping requirement id -> `MeasuredValue` and appear beside the specified ones, each
+saying what it is (measured or simulated, BOL or EOL); every specified line says whether the
+requirement holds at EOL or BOL, so the table is titled "EOL performance" only when it is.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Conditions, Requirement, Spec
 from ecssgyro.spec.product import Product
 from ecssgyro.spec.quantities import is_given
+from ecssgyro.verify.evidence import requirement_life
 
 #: Figure B-1 EOL performance lines: (group, item, metric names in the order they print).
 PERFORMANCE_LINES: tuple[tuple[str, str, tuple[str, ...]], ...] = (
@@ -92,12 +95,14 @@ PERFORMANCE_LINES: tuple[tuple[str, str, tuple[str, ...]], ...] = (
 )
 
 
-#: What the Measured column and its badges mean (the sheet's legend when results are given).
+#: What the value column and its badges mean (the sheet's legend when results are given).
 MEASURED_NOTE = (
-    "Measured values are the worst unit's value ± its standard uncertainty, from the results "
-    "of ecssgyro verify; the badge is the requirement's verdict: C compliant, PC partially "
-    "compliant, NC non-compliant, NV not verified (no evidence yet), NA not applicable, "
-    "TBS to be specified."
+    "Values beside the specified ones are the worst unit's value ± its standard uncertainty, "
+    "from the results of ecssgyro verify, each marked as what it is: measured on hardware or "
+    "simulated by the FMM, and BOL, EOL (units at EOL) or EOL = BOL + declared allowances "
+    "(5.1.2c). The badge is the requirement's verdict: C compliant, PC partially compliant, "
+    "NC non-compliant, NV not verified (no evidence yet), NA not applicable, TBS to be "
+    "specified."
 )
 
 
@@ -109,6 +114,7 @@ class PerformanceRow:
     detail: str
     requirement_id: str
     specified: str
+    life: str
     measured: MeasuredValue | None
     conditions: str
     clause: str
@@ -134,6 +140,9 @@ class DatasheetView:
     logo: Image | None
     eol_life: str
     eol_temperature: str
+    performance_title: str
+    measured_heading: str
+    banners: tuple[str, ...]
     groups: tuple[PerformanceGroup, ...]
     features: tuple[Entry, ...]
     has_measured: bool
@@ -168,6 +177,7 @@ def _performance_rows(
                     detail=requirement.title or requirement.metric_info.title,
                     requirement_id=requirement.id,
                     specified=specified_text(spec, requirement),
+                    life=_life_of(spec, requirement),
                     measured=measured.get(requirement.id),
                     conditions=conditions_text(requirement),
                     clause=requirement.traced_clause,
@@ -180,12 +190,33 @@ def _performance_rows(
                 detail="",
                 requirement_id="",
                 specified=NOT_SPECIFIED,
+                life="",
                 measured=None,
                 conditions="",
                 clause="",
             )
         )
     return rows
+
+
+def _life_of(spec: Spec, requirement: Requirement) -> str:
+    """'EOL' or 'BOL' as the requirement's conditions say; 'life not stated' otherwise."""
+    life, _ = requirement_life(spec, requirement)
+    return life or "life not stated"
+
+
+def _performance_title(groups: tuple[PerformanceGroup, ...]) -> str:
+    """Figure B-1's 'EOL performance' only when every specified line holds at EOL."""
+    lives = {row.life for group in groups for row in group.rows if row.requirement_id}
+    return "EOL performance" if lives <= {"EOL"} else "Performance (EOL and BOL lines marked)"
+
+
+def _measured_heading(measured: Mapping[str, MeasuredValue]) -> str:
+    """'Measured' for hardware values only; a simulated value never sits under that word."""
+    drawn = [value.simulated for value in measured.values() if value.text]
+    if drawn and all(drawn):
+        return "Simulated (FMM)"
+    return "Measured or simulated" if any(drawn) else "Measured"
 
 
 def _groups(spec: Spec, measured: Mapping[str, MeasuredValue]) -> tuple[PerformanceGroup, ...]:
@@ -343,9 +374,13 @@ def _check_measured(spec: Spec, measured: Mapping[str, MeasuredValue]) -> None:
 
 
 def datasheet_view(
-    loaded: LoadedSpec, measured: Mapping[str, MeasuredValue] | None = None
+    loaded: LoadedSpec,
+    measured: Mapping[str, MeasuredValue] | None = None,
+    *,
+    banners: tuple[str, ...] = (),
 ) -> DatasheetView:
-    """The data sheet of the spec's product; `measured` maps requirement ids to their values."""
+    """The data sheet of the spec's product; `measured` maps requirement ids to their values,
+    `banners` are the results' warnings about the evidence behind them."""
     spec = loaded.spec
     measured = dict(measured or {})
     _check_measured(spec, measured)
@@ -374,6 +409,7 @@ def datasheet_view(
     )
     if measured:
         notes.append(MEASURED_NOTE)
+    groups = _groups(spec, measured)
     return DatasheetView(
         header=Header.of(spec.document, "Gyro data sheet (ECSS-E-ST-60-21C Annex B)"),
         name=product.name,
@@ -383,7 +419,10 @@ def datasheet_view(
         logo=_image(loaded, "logo", "logo"),
         eol_life=eol_life,
         eol_temperature=eol_temperature,
-        groups=_groups(spec, measured),
+        performance_title=_performance_title(groups),
+        measured_heading=_measured_heading(measured),
+        banners=banners,
+        groups=groups,
         features=_features(spec, product, measured),
         has_measured=bool(measured),
         notes=tuple(notes),

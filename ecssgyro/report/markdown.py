@@ -60,6 +60,9 @@ def render_markdown(view: MatrixView) -> str:
         parts.append(
             f"- **{markdown_text(entry.label)}**: " + "; ".join(map(markdown_text, entry.lines))
         )
+    if view.banners:
+        parts.append("")
+        parts += [f"> **{markdown_text(banner)}**" for banner in view.banners]
     parts += [
         "",
         f"## Summary ({view.total} requirements)",

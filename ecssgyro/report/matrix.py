@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from urllib.parse import quote
 
 from ecssgyro import __version__
+from ecssgyro.report.evidence import banners, life_text, value_basis
 from ecssgyro.report.plots import Figure, figures_of
 from ecssgyro.report.texts import (
     performance_label,
@@ -129,6 +130,8 @@ class RequirementRow:
     abbreviation: str
     css: str
     measured: str
+    basis: str
+    simulated: bool
     limit: str
     margin: str
     margin_percent: float | None
@@ -141,6 +144,11 @@ class RequirementRow:
     @property
     def evidence_text(self) -> str:
         return "; ".join(item.text for item in self.evidence)
+
+    @property
+    def measured_with_basis(self) -> str:
+        """The value and what it is, in one cell: '0.002 deg/h (worst unit A); simulated, BOL'."""
+        return f"{self.measured}; {self.basis}" if self.basis else self.measured
 
     @property
     def verdict_words(self) -> str:
@@ -201,6 +209,7 @@ class MatrixView:
 
     header: Header
     sources: tuple[Entry, ...]
+    banners: tuple[str, ...]
     counts: tuple[Count, ...]
     clause_counts: tuple[Count, ...]
     open_items: tuple[RequirementRow, ...]
@@ -260,6 +269,10 @@ def _statistics_text(result: RequirementResult) -> str:
     ]
     if result.confidence_level is not None:
         parts.append(f"{100 * result.confidence_level:g} % confidence")
+    if result.measured is not None and result.life is not None:
+        parts.append(f"{life_text(result)} value")
+    if result.ensemble_units is not None:
+        parts.append(f"{result.ensemble_units} unit{'' if result.ensemble_units == 1 else 's'}")
     if result.eol_allowance is not None:
         parts.append(f"EOL allowance {result.eol_allowance.text}")
     return ", ".join(part for part in parts if part)
@@ -306,6 +319,8 @@ def requirement_row(result: RequirementResult, standard: Catalogue) -> Requireme
         abbreviation=verdict_abbreviation(result.verdict),
         css=verdict_css(result.verdict),
         measured=_measured_text(result),
+        basis=value_basis(result),
+        simulated=result.evidence_kind in ("simulated", "measured and simulated"),
         limit=_limit_text(result),
         margin=_margin_text(result),
         margin_percent=result.margin_percent,
@@ -393,8 +408,23 @@ def _sources(results: Results) -> tuple[Entry, ...]:
             "Test campaign",
             (campaign.id or campaign.path, f"{campaign.path} [{short_sha(campaign.sha256)}]"),
         ),
+        _ensemble_entry(results),
         Entry("Verified by", (results.tool,)),
     )
+
+
+def _ensemble_entry(results: Results) -> Entry:
+    """The agreed ensemble beside the campaign's units (5.1.2b), and what they are."""
+    ensemble = results.ensemble
+    if ensemble.agreed_sensors is not None:
+        agreed = f"agreed: {ensemble.agreed_sensors} sensors"
+    else:
+        agreed = "agreed: no number of sensors in the spec"
+    if ensemble.description:
+        agreed += f" ({ensemble.description})"
+    units = ", ".join(ensemble.units) or "none"
+    tested = f"in the campaign: {len(ensemble.units)} units ({units}), {ensemble.evidence_kind}"
+    return Entry("Ensemble", (agreed, tested))
 
 
 LEGEND: tuple[Entry, ...] = (
@@ -411,6 +441,13 @@ LEGEND: tuple[Entry, ...] = (
         "Evidence",
         ("record files with the first 12 hex digits of their SHA-256; documents with issue",),
     ),
+    Entry(
+        "Values",
+        (
+            "each test value says what it is: measured (hardware) or simulated (FMM units), "
+            "and BOL, EOL (units at EOL) or EOL = BOL + declared allowances (5.1.2c)",
+        ),
+    ),
 )
 
 
@@ -425,6 +462,7 @@ def matrix_view(results: Results, standard: Catalogue | None = None) -> MatrixVi
     return MatrixView(
         header=_header(results),
         sources=_sources(results),
+        banners=banners(results),
         counts=_counts([r.verdict for r in results.requirements], VERDICT_ORDER),
         clause_counts=_counts(
             [c.status for c in results.clauses], (*VERDICT_ORDER, NO_REQUIREMENT)

@@ -9,11 +9,13 @@ engine did.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 from pydantic import ValidationError
 
 from ecssgyro.errors import Location, UsageError
+from ecssgyro.report.evidence import banners, value_basis
 from ecssgyro.report.texts import value_with_uncertainty, verdict_words
 from ecssgyro.report.views import MeasuredValue
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, Results
@@ -30,6 +32,9 @@ def measured_value(result: RequirementResult) -> MeasuredValue:
         text=text,
         verdict=VERDICT_ABBREVIATIONS[result.verdict],
         verdict_name=verdict_words(result.verdict),
+        basis=value_basis(result),
+        simulated=result.measured is not None
+        and result.evidence_kind in ("simulated", "measured and simulated"),
     )
 
 
@@ -52,7 +57,16 @@ def read_results(path: Path) -> Results:
         ) from None
 
 
-def measured_values(path: Path, document_id: str) -> dict[str, MeasuredValue]:
+@dataclass(frozen=True)
+class Measurements:
+    """The results a report puts beside the spec: values by requirement id, and the warnings
+    about the evidence they rest on (simulated units, ensemble shortfall, EOL not shown)."""
+
+    values: dict[str, MeasuredValue]
+    banners: tuple[str, ...]
+
+
+def measured_values(path: Path, document_id: str) -> Measurements:
     """Requirement id -> measured value, from results made for the spec `document_id`."""
     results = read_results(path)
     if results.spec.id not in (None, document_id):
@@ -61,4 +75,7 @@ def measured_values(path: Path, document_id: str) -> dict[str, MeasuredValue]:
             where=Location(str(path)),
             hint="verify this spec first, or give the results that belong to it",
         )
-    return {result.id: measured_value(result) for result in results.requirements}
+    return Measurements(
+        values={result.id: measured_value(result) for result in results.requirements},
+        banners=banners(results),
+    )

@@ -122,7 +122,7 @@ def _requirement_cells(row: RequirementRow) -> tuple[Cell, ...]:
         row.id,
         row.title,
         _blank(row.methods),
-        _blank(row.measured),
+        _blank(row.measured_with_basis),
         _blank(row.limit),
         _blank(row.margin),
         None if row.margin_percent is None else round(row.margin_percent, 1),
@@ -251,6 +251,7 @@ def sources_table(view: MatrixView) -> Table:
     rows: tuple[tuple[Cell, ...], ...] = tuple(
         (entry.label, "\n".join(entry.lines)) for entry in view.sources
     )
+    rows += tuple(("Warning", banner) for banner in view.banners)
     rows += (("Report written by", view.header.generator),)
     columns = (Column("Source", 18), Column("Identification", 80, wrap=True))
     return Table("Sources", "Sources", columns, rows)

@@ -105,11 +105,18 @@ class MeasuredValue:
     text: str
     verdict: str
     verdict_name: str
+    basis: str = ""
+    """What the value is: 'simulated, BOL', 'measured, EOL = BOL + allowances'."""
+    simulated: bool = False
 
     @property
     def line(self) -> str:
-        """One line for running text: '0.0021 deg/sqrt(h) (C)', or the verdict in words."""
-        return f"{self.text} ({self.verdict})" if self.text else self.verdict_name
+        """One line for running text: '0.0021 deg/sqrt(h), simulated, BOL (C)', or the verdict
+        in words."""
+        if not self.text:
+            return self.verdict_name
+        basis = f", {self.basis}" if self.basis else ""
+        return f"{self.text}{basis} ({self.verdict})"
 
 
 def plain_data(view: Any) -> Any:

@@ -19,7 +19,13 @@ from ecssgyro.spec.model import Requirement, Spec
 from ecssgyro.spec.quantities import Quantity
 from ecssgyro.units import parse_quantity, to_si
 from ecssgyro.verify.judging import allowances_for
-from ecssgyro.verify.results import EnsembleStatus, EvidenceKind, Life, RequirementResult
+from ecssgyro.verify.results import (
+    EnsembleStatus,
+    EvidenceKind,
+    Life,
+    RequirementResult,
+    VerdictCap,
+)
 
 __all__ = [
     "LifeBasis",
@@ -67,6 +73,8 @@ def weigh_evidence(
         result = result.model_copy(
             update={
                 "verdict": "not-verified",
+                "uncapped_verdict": result.verdict,
+                "caps": [VerdictCap(cause="eol-allowance", reason=basis.missing)],
                 "justification": f"{basis.missing}; BOL value for information: "
                 f"{result.justification}",
                 "margin": None,
@@ -100,7 +108,7 @@ def cap_for_ensemble(
             f"the spec agrees an ensemble of {agreed} sensors and {len(units)} gave values "
             f"({serials}), 5.1.2b"
         )
-        update["verdict_cap"] = reason
+        update["caps"] = [*result.caps, VerdictCap(cause="ensemble", reason=reason)]
         if result.verdict == "compliant":
             update["uncapped_verdict"] = result.verdict
             update["verdict"] = "partially-compliant"
@@ -112,9 +120,15 @@ def cap_for_ensemble(
     return result.model_copy(update=update)
 
 
+#: Metrics defined over the whole life: they hold at EOL whatever the conditions say.
+OVER_THE_LIFE: frozenset[str] = frozenset({"bias.max-over-life"})
+
+
 def requirement_life(spec: Spec, requirement: Requirement) -> tuple[Life | None, str]:
     """The life a requirement holds at and where the spec says so; none when the spec states
     no life for it (no condition set and no agreed EOL conditions)."""
+    if requirement.metric in OVER_THE_LIFE:
+        return "EOL", "a value over the life"
     name = spec.resolved(requirement, "conditions")
     conditions = (spec.conditions or {}).get(name) if isinstance(name, str) else None
     if conditions is not None:

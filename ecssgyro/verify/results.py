@@ -93,6 +93,16 @@ class DocumentEvidence(ResultModel):
     declared: str | None = Field(None, description="Declared value or verdict.")
 
 
+class VerdictCap(ResultModel):
+    """A limit the evidence puts on a verdict, and why."""
+
+    cause: Literal["ensemble", "eol-allowance"] = Field(
+        description="ensemble: fewer units than agreed (at most PC); eol-allowance: an EOL "
+        "requirement on BOL values without declared allowance (not verified)."
+    )
+    reason: str = Field(description="The reason, as the justification gives it.")
+
+
 class RequirementResult(ResultModel):
     """The verdict on one requirement, with the values and evidence behind it."""
 
@@ -127,10 +137,10 @@ class RequirementResult(ResultModel):
     ensemble_units: int | None = Field(
         None, description="Number of units whose values entered the verdict."
     )
-    verdict_cap: str | None = Field(
-        None,
-        description="Why the verdict is capped below what the values alone give, e.g. fewer "
-        "units than the agreed ensemble (5.1.2b).",
+    caps: list[VerdictCap] = Field(
+        default_factory=list,
+        description="What holds the verdict below what the values alone give: fewer units "
+        "than the agreed ensemble (5.1.2b), an EOL allowance not declared (5.1.2c).",
     )
     uncapped_verdict: Verdict | None = Field(
         None, description="The verdict the values alone give, when a cap lowered it."

@@ -89,6 +89,8 @@ def test_an_eol_requirement_without_allowance_is_not_verified_and_shows_its_bol_
         assert found.verdict == "not-verified"
         assert found.justification.startswith(f"EOL allowance not declared for {found.metric}")
         assert found.life == "BOL"
+        assert [cap.cause for cap in found.caps] == ["eol-allowance"]
+        assert found.uncapped_verdict == reference.verdict
         assert found.margin is None and found.margin_percent is None
         assert found.measured is not None and reference.measured is not None
         assert found.measured.si == reference.measured.si
@@ -177,8 +179,8 @@ def test_fewer_units_than_the_agreed_ensemble_cap_a_compliant_verdict(
     assert reference.verdict == "compliant"
     assert loose.verdict == "partially-compliant" and loose.uncapped_verdict == "compliant"
     assert loose.ensemble_units == 2
-    assert loose.verdict_cap is not None
-    assert "ensemble of 4 sensors and 2 gave values" in loose.verdict_cap
+    assert [cap.cause for cap in loose.caps] == ["ensemble"]
+    assert "ensemble of 4 sensors and 2 gave values" in loose.caps[0].reason
     assert "at most partially compliant" in loose.justification
     assert loose.measured == reference.measured and loose.margin == reference.margin
     tight = results.requirement("ARW-TIGHT")
@@ -192,7 +194,7 @@ def test_an_ensemble_as_large_as_agreed_leaves_the_verdict(
     results = _verify(tmp_path, spec_text(life="BOL", sensors=2), campaign)
     assert not results.ensemble.shortfall
     found = results.requirement("ARW-LOOSE")
-    assert found.verdict == "compliant" and found.verdict_cap is None
+    assert found.verdict == "compliant" and not found.caps
     assert found.ensemble_units == 2
 
 

@@ -1,0 +1,74 @@
+"""How every report marks the evidence under a value: simulated or measured, BOL or EOL, and
+the ensemble the verdicts rest on (5.1.2). One wording for the compliance matrix, the data
+sheet and the table `ecssgyro verify` prints, so a simulated value never reads like a
+measurement anywhere."""
+
+from __future__ import annotations
+
+from ecssgyro.verify.results import RequirementResult, Results
+
+__all__ = ["banners", "life_text", "value_basis"]
+
+
+def life_text(result: RequirementResult) -> str:
+    """'EOL = BOL + allowances', 'EOL' (units at EOL) or 'BOL'; empty without a life."""
+    if result.life == "EOL":
+        return "EOL = BOL + allowances" if result.eol_allowance is not None else "EOL"
+    return result.life or ""
+
+
+def value_basis(result: RequirementResult) -> str:
+    """What a test value is: 'simulated, EOL = BOL + allowances', 'measured, BOL'; empty for a
+    result without test value (documents, TBS, NA)."""
+    if result.measured is None or result.evidence_kind is None:
+        return ""
+    life = life_text(result)
+    return f"{result.evidence_kind}, {life}" if life else result.evidence_kind
+
+
+def banners(results: Results) -> tuple[str, ...]:
+    """The warnings a report shows above its values: simulated units, an ensemble shortfall,
+    EOL requirements left unverified for want of declared allowances."""
+    ensemble = results.ensemble
+    lines = []
+    if ensemble.evidence_kind == "simulated":
+        lines.append(
+            f"SIMULATED EVIDENCE: every test value comes from units drawn by the FMM "
+            f"({', '.join(ensemble.simulated_units)}), not from measurements of hardware; the "
+            "verdicts say what the model predicts, and each value is marked 'simulated'."
+        )
+    elif ensemble.evidence_kind == "measured and simulated":
+        lines.append(
+            f"PARTLY SIMULATED EVIDENCE: units {', '.join(ensemble.simulated_units)} were drawn "
+            "by the FMM; values that rest on them are marked 'simulated'."
+        )
+    capped = _count(results, "ensemble")
+    if ensemble.shortfall:
+        lines.append(
+            f"ENSEMBLE SHORTFALL: the spec agrees an ensemble of {ensemble.agreed_sensors} "
+            f"sensors (5.1.2b), the campaign has {len(ensemble.units)} "
+            f"({', '.join(ensemble.units)}); {capped} verdict{_s(capped)} "
+            "on too few units held at most partially compliant."
+        )
+    elif capped:
+        lines.append(
+            f"ENSEMBLE: {capped} verdict{_s(capped)} rest on fewer units than the "
+            f"{ensemble.agreed_sensors} agreed (5.1.2b) and are held at most partially compliant."
+        )
+    missing = _count(results, "eol-allowance")
+    if missing:
+        lines.append(
+            f"EOL NOT SHOWN: {missing} requirement{_s(missing)} at EOL conditions "
+            f"{'are' if missing > 1 else 'is'} not verified: the campaign declares no EOL "
+            "allowance for the metric and the units are BOL (5.1.2c); their BOL values are "
+            "shown for information, marked BOL."
+        )
+    return tuple(lines)
+
+
+def _count(results: Results, cause: str) -> int:
+    return sum(1 for r in results.requirements if any(cap.cause == cause for cap in r.caps))
+
+
+def _s(count: int) -> str:
+    return "" if count == 1 else "s"
