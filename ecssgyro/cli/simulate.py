@@ -37,9 +37,16 @@ def register(app: typer.Typer) -> None:
             1, "--first-unit", help="Number of the first unit (keys its draws and serial)."
         ),
         jobs: int = typer.Option(1, "--jobs", help="Units simulated in parallel processes."),
+        eol_allowances: Path | None = typer.Option(
+            None,
+            "--eol-allowances",
+            help="YAML of the supplier's declared EOL allowances (eol_allowances: [...]) "
+            "for the campaign to carry (5.1.2c).",
+        ),
     ) -> None:
         """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
         from ecssgyro.cli._progress import Progress
+        from ecssgyro.data.campaign import load_allowances
         from ecssgyro.sim.run import FORMATS, simulate_campaign
 
         if case not in ("ensemble", "nominal", "worst-case"):
@@ -59,6 +66,7 @@ def register(app: typer.Typer) -> None:
             append=append,
             first_unit=first_unit,
             jobs=jobs,
+            eol_allowances=load_allowances(eol_allowances) if eol_allowances else (),
             progress=_LongJob(Progress(sys.stderr, "simulate", "output samples")),
         )
         typer.echo(

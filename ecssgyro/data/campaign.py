@@ -178,6 +178,15 @@ class EolAllowance(_Strict):
     analysis: str = Field(description="Reference of the supporting analysis.")
 
 
+class DeclaredAllowances(_Strict):
+    """A file of declared EOL allowances alone, for a campaign that is written by a tool (the
+    simulator) and still needs the supplier's EOL analysis (5.1.2c)."""
+
+    eol_allowances: list[EolAllowance] = Field(
+        min_length=1, description="Declared EOL allowances, each with its analysis."
+    )
+
+
 class DeclaredFilter(_Strict):
     """An anti-aliasing filter as the supplier declares it (5.4.10.2), for the template check
     where a sine test cannot reach the template's frequencies."""
@@ -226,6 +235,12 @@ class Campaign(_Strict):
 def load_campaign(path: str | Path) -> Campaign:
     """Read a campaign YAML; errors name file:line:column."""
     return load_model(path, Campaign, "a campaign file", "campaign.schema.json")
+
+
+def load_allowances(path: str | Path) -> list[EolAllowance]:
+    """Read a file of declared EOL allowances; errors name file:line:column."""
+    declared = load_model(path, DeclaredAllowances, "an EOL allowance file", "campaign.schema.json")
+    return declared.eol_allowances
 
 
 def dump_campaign(campaign: Campaign) -> str:

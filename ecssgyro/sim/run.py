@@ -8,7 +8,7 @@ describes them all. The same inputs and seed give byte-identical files.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from functools import partial
@@ -25,6 +25,7 @@ from ecssgyro.data.campaign import (
     CampaignUnit,
     Conditions,
     DeclaredFilter,
+    EolAllowance,
     Orientation,
     SegmentSummary,
     dump_campaign,
@@ -350,6 +351,7 @@ def simulate_campaign(
     chunk: int = 1 << 18,
     jobs: int = 1,
     progress: Callable[[int, int], None] | None = None,
+    eol_allowances: Sequence[EolAllowance] = (),
 ) -> SimulationSummary:
     """Simulate `units` units through every profile; write records and campaign.yaml.
 
@@ -360,6 +362,8 @@ def simulate_campaign(
     the units are simulated in that many processes (each unit draws from its own streams,
     so the files are the same). `progress`, if given, is called with the output samples
     done and their total: after each chunk, or after each unit with `jobs` > 1.
+    `eol_allowances` are the supplier's declared EOL allowances (5.1.2c) the campaign carries:
+    the FMM draws BOL units, and EOL requirements need them.
     """
     if units < 1:
         raise UsageError(f"--units {units}: at least one unit is needed")
@@ -447,7 +451,7 @@ def simulate_campaign(
         units=campaign_units,
         records=records,
         evidence=previous.evidence if previous else [],
-        eol_allowances=previous.eol_allowances if previous else [],
+        eol_allowances=[*(previous.eol_allowances if previous else []), *eol_allowances],
         filters=_declared_filters(model),
     )
     campaign_file.write_text(dump_campaign(campaign), encoding="utf-8")
