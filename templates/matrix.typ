@@ -67,7 +67,7 @@
 #let matrix-columns = (52mm, 15mm, 31mm, 10mm, 25mm, 18mm, 22mm, 12mm, 1fr, 42mm)
 #table(
   columns: matrix-columns,
-  head[Clause][Tailoring][Requirement][Meth.][Measured][Limit][Margin][Verd.][Justification][Evidence],
+  head[Clause][Tailoring][Requirement][Meth.][#data.value_heading][Limit][Margin][Verd.][Justification][Evidence],
   ..data.clauses.enumerate().map(((index, clause)) => {
     let span = calc.max(clause.requirements.len(), 1)
     let group-row = if index == 0 or data.clauses.at(index - 1).group != clause.group {

@@ -16,6 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from ecssgyro.errors import UsageError
+from ecssgyro.report.evidence import value_heading
 from ecssgyro.report.texts import NOT_GIVEN, NOT_SPECIFIED, conditions_text, specified_text, text_of
 from ecssgyro.report.views import Entry, Header, Image, MeasuredValue
 from ecssgyro.spec.loader import LoadedSpec
@@ -209,14 +210,6 @@ def _performance_title(groups: tuple[PerformanceGroup, ...]) -> str:
     """Figure B-1's 'EOL performance' only when every specified line holds at EOL."""
     lives = {row.life for group in groups for row in group.rows if row.requirement_id}
     return "EOL performance" if lives <= {"EOL"} else "Performance (EOL and BOL lines marked)"
-
-
-def _measured_heading(measured: Mapping[str, MeasuredValue]) -> str:
-    """'Measured' for hardware values only; a simulated value never sits under that word."""
-    drawn = [value.simulated for value in measured.values() if value.text]
-    if drawn and all(drawn):
-        return "Simulated (FMM)"
-    return "Measured or simulated" if any(drawn) else "Measured"
 
 
 def _groups(spec: Spec, measured: Mapping[str, MeasuredValue]) -> tuple[PerformanceGroup, ...]:
@@ -420,7 +413,7 @@ def datasheet_view(
         eol_life=eol_life,
         eol_temperature=eol_temperature,
         performance_title=_performance_title(groups),
-        measured_heading=_measured_heading(measured),
+        measured_heading=value_heading([v.simulated for v in measured.values() if v.text]),
         banners=banners,
         groups=groups,
         features=_features(spec, product, measured),

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from ecssgyro.verify.results import RequirementResult, Results
 
-__all__ = ["banners", "life_text", "value_basis"]
+__all__ = ["banners", "life_text", "value_basis", "value_heading"]
 
 
 def life_text(result: RequirementResult) -> str:
@@ -24,6 +24,14 @@ def value_basis(result: RequirementResult) -> str:
         return ""
     life = life_text(result)
     return f"{result.evidence_kind}, {life}" if life else result.evidence_kind
+
+
+def value_heading(simulated: list[bool]) -> str:
+    """The heading of a value column, from whether each value shown is simulated: 'Measured'
+    for hardware values only, so a simulated value never sits under that word."""
+    if simulated and all(simulated):
+        return "Simulated (FMM)"
+    return "Measured or simulated" if any(simulated) else "Measured"
 
 
 def banners(results: Results) -> tuple[str, ...]:

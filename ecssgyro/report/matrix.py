@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from urllib.parse import quote
 
 from ecssgyro import __version__
-from ecssgyro.report.evidence import banners, life_text, value_basis
+from ecssgyro.report.evidence import banners, life_text, value_basis, value_heading
 from ecssgyro.report.plots import Figure, figures_of
 from ecssgyro.report.texts import (
     performance_label,
@@ -210,6 +210,7 @@ class MatrixView:
     header: Header
     sources: tuple[Entry, ...]
     banners: tuple[str, ...]
+    value_heading: str
     counts: tuple[Count, ...]
     clause_counts: tuple[Count, ...]
     open_items: tuple[RequirementRow, ...]
@@ -463,6 +464,7 @@ def matrix_view(results: Results, standard: Catalogue | None = None) -> MatrixVi
         header=_header(results),
         sources=_sources(results),
         banners=banners(results),
+        value_heading=value_heading([r.simulated for r in requirements if r.basis]),
         counts=_counts([r.verdict for r in results.requirements], VERDICT_ORDER),
         clause_counts=_counts(
             [c.status for c in results.clauses], (*VERDICT_ORDER, NO_REQUIREMENT)

@@ -50,39 +50,51 @@ class Table:
         return self.header.index(name)
 
 
-#: The values of a requirement, shared by the matrix and the requirement list.
-_VALUE_COLUMNS = (
-    Column("Method", 16),
-    Column("Measured", 24, wrap=True),
+_LIMIT_COLUMNS = (
     Column("Limit", 18, wrap=True),
     Column("Margin", 20, wrap=True),
     Column("Margin [%]", 10, number_format="+0.0;-0.0;0.0"),
 )
+
+
+def _value_columns(heading: str) -> tuple[Column, ...]:
+    """The values of a requirement, shared by the matrix and the requirement list; the value
+    column is headed as the view says (Measured, Simulated (FMM), Measured or simulated)."""
+    return (Column("Method", 16), Column(heading, 24, wrap=True), *_LIMIT_COLUMNS)
+
+
 _VERDICT_COLUMNS = (
     Column("Verdict", 8),
     Column("Justification", 60, wrap=True),
     Column("Evidence", 60, wrap=True),
 )
 
-MATRIX_COLUMNS = (
-    Column("Clause", 11),
-    Column("Clause title", 34, wrap=True),
-    Column("Tailoring", 14, wrap=True),
-    Column("Clause status", 9),
-    Column("Requirement", 15),
-    Column("Requirement title", 34, wrap=True),
-    *_VALUE_COLUMNS,
-    *_VERDICT_COLUMNS,
-)
 
-REQUIREMENT_COLUMNS = (
-    Column("Requirement", 15),
-    Column("Title", 34, wrap=True),
-    Column("Clause", 11),
-    *_VALUE_COLUMNS,
-    Column("Statistics", 28, wrap=True),
-    *_VERDICT_COLUMNS,
-)
+def matrix_columns(heading: str) -> tuple[Column, ...]:
+    """The columns of the matrix by clause."""
+    return (
+        Column("Clause", 11),
+        Column("Clause title", 34, wrap=True),
+        Column("Tailoring", 14, wrap=True),
+        Column("Clause status", 9),
+        Column("Requirement", 15),
+        Column("Requirement title", 34, wrap=True),
+        *_value_columns(heading),
+        *_VERDICT_COLUMNS,
+    )
+
+
+def requirement_columns(heading: str) -> tuple[Column, ...]:
+    """The columns of the requirement list (the CSV export)."""
+    return (
+        Column("Requirement", 15),
+        Column("Title", 34, wrap=True),
+        Column("Clause", 11),
+        *_value_columns(heading),
+        Column("Statistics", 28, wrap=True),
+        *_VERDICT_COLUMNS,
+    )
+
 
 VCD_COLUMNS = (
     Column("Requirement", 15),
@@ -148,7 +160,8 @@ def matrix_table(view: MatrixView) -> Table:
             rows.append((*_clause_cells(clause), *_requirement_cells(requirement)))
     for orphan in view.orphans:
         rows.append((orphan.clause, FLAG_ORPHAN, "", "", *_requirement_cells(orphan)))
-    return Table("Matrix", "Compliance matrix", MATRIX_COLUMNS, tuple(rows))
+    columns = matrix_columns(view.value_heading)
+    return Table("Matrix", "Compliance matrix", columns, tuple(rows))
 
 
 def requirements_table(view: MatrixView) -> Table:
@@ -157,7 +170,8 @@ def requirements_table(view: MatrixView) -> Table:
     for row in view.requirements:
         cells = _requirement_cells(row)
         rows.append((cells[0], cells[1], row.clause, *cells[2:7], row.statistics, *cells[7:]))
-    return Table("Requirements", "Requirements", REQUIREMENT_COLUMNS, tuple(rows))
+    columns = requirement_columns(view.value_heading)
+    return Table("Requirements", "Requirements", columns, tuple(rows))
 
 
 def _mark(row: RequirementRow, method: str) -> str:

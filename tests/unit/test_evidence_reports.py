@@ -102,8 +102,10 @@ def test_each_matrix_value_says_what_it_is() -> None:
         "agreed: 4 sensors (the flight lot)",
         "in the campaign: 2 units (SN-1, SN-2), simulated",
     )
+    assert view.value_heading == "Simulated (FMM)"
     measured = matrix_view(evidence_results(simulated=False))
     assert {row.id: row for row in measured.requirements}["R-NV"].basis == "measured, BOL"
+    assert measured.value_heading == "Measured"
 
 
 def _visible_text(page: str) -> str:
@@ -113,6 +115,8 @@ def _visible_text(page: str) -> str:
 def test_html_matrix_shows_the_banners_and_marks_each_value() -> None:
     page = render(matrix_view(evidence_results()), "html").decode("utf-8")
     assert page.count('<p class="banner" role="note">') == 3
+    assert '<th scope="col">Simulated (FMM)</th>' in page
+    assert '<th scope="col">Measured</th>' not in page
     text = _visible_text(page)
     assert "SIMULATED EVIDENCE: every test value comes from units drawn by the FMM" in text
     assert f"0.002 deg/sqrt(h) (worst unit SN-1) {SIMULATED_EOL}" in text
@@ -134,7 +138,8 @@ def test_pdf_matrix_shows_the_banners_and_marks_each_value(tmp_path: Path) -> No
 def test_spreadsheets_and_markdown_mark_each_value(tmp_path: Path) -> None:
     view = matrix_view(evidence_results())
     rows = list(csv.reader(io.StringIO(render(view, "csv").decode("utf-8"))))
-    measured = rows[0].index("Measured")
+    measured = rows[0].index("Simulated (FMM)")
+    assert "Measured" not in rows[0]
     by_id = {row[0]: row for row in rows[1:]}
     assert by_id["R-ARW"][measured].endswith(SIMULATED_EOL)
     assert by_id["R-NV"][measured] == f"0.004 deg/h; {SIMULATED_BOL}"
