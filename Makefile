@@ -15,7 +15,8 @@ $(STAMP): pyproject.toml
 
 # The main job on the bundled example: check the spec, simulate the qualification campaign
 # the GEO spec asks for (two units of the FMM of the procured FOG through every profile of
-# specs/fmm/geo-qualification/), verify it, and write the reports into out/.
+# specs/fmm/geo-qualification/, with the supplier's declared EOL allowances), verify it, and
+# write the reports into out/.
 DEMO_SPEC := specs/fog-geo-3axis.yaml
 DEMO_MODEL := specs/fmm/geo-fog-qualification.yaml
 DEMO_PROFILES := $(sort $(wildcard specs/fmm/geo-qualification/*.yaml))
@@ -27,7 +28,8 @@ demo: $(STAMP)
 	mkdir -p out
 	rm -rf out/campaign
 	$(BIN)/ecssgyro simulate $(DEMO_MODEL) $(foreach p,$(DEMO_PROFILES),-p $(p)) \
-		--units 2 --seed 1 --format npz -o out/campaign --jobs 2
+		--units 2 --seed 1 --format npz -o out/campaign --jobs 2 \
+		--eol-allowances specs/fmm/geo-fog-eol-allowances.yaml
 	$(BIN)/ecssgyro verify $(DEMO_SPEC) out/campaign/campaign.yaml -o out/results.json \
 		--jobs 2 --force --quiet || test $$? -eq 1
 	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --results out/results.json -o out/datasheet.html --force

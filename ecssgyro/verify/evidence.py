@@ -145,7 +145,8 @@ class LifeBasis:
     life: Life
     """The life the value compared with the limit stands for."""
     allowance: float
-    """Declared allowances added to the value, SI (or in the template's ratio)."""
+    """Declared allowances added to the value, SI (or in the template's ratio); negative for
+    a lower limit, whose value the allowances lower."""
     notes: tuple[str, ...]
     """The allowances added, as text for the justification."""
     missing: str | None
@@ -185,7 +186,9 @@ def life_basis(
             continue
         notes.append(f"EOL: + {allowance.value} {allowance.kind} ({allowance.analysis})")
     if notes:
-        return LifeBasis("EOL", total, tuple(notes), None)
+        # an allowance is a degradation: it lowers a value that has to stay above its limit
+        signed = -total if requirement.metric_info.bound == "lower" else total
+        return LifeBasis("EOL", signed, tuple(notes), None)
     missing = (
         f"EOL allowance not declared for {requirement.metric}: the requirement holds at EOL "
         f"({source}, 5.1.2c) and unit{'s' if len(bol_units) > 1 else ''} "

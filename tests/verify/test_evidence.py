@@ -222,3 +222,28 @@ def test_simulated_units_mark_the_results_and_measured_ones_do_not(
     assert [v.simulated for v in found.per_unit] == [
         v.unit == loaded.units[1].serial for v in found.per_unit
     ]
+
+
+def test_an_allowance_lowers_the_value_of_a_lower_limit(tmp_path: Path, campaign: Path) -> None:
+    """A bandwidth degrades downwards: its allowance is subtracted (no records needed)."""
+    from ecssgyro.verify.evidence import life_basis
+
+    spec = tmp_path / "bandwidth.yaml"
+    spec.write_text(
+        spec_text().split("requirements:")[0]
+        + "outputs:\n  - {name: increment, kind: increment}\n"
+        + "requirements:\n"
+        + "  - {id: BW, metric: output.bandwidth, limit: 10 Hz, output: increment}\n",
+        encoding="utf-8",
+    )
+    loaded = load_spec(spec).spec
+    declared = load_campaign(campaign).model_copy(
+        update={
+            "eol_allowances": [
+                EolAllowance(metric="output.bandwidth", kind="ageing", value="0.5 Hz", analysis="A")
+            ]
+        }
+    )
+    units = [unit.serial for unit in declared.units]
+    basis = life_basis(loaded.requirements[0], loaded, declared, units, dimensionless=False)
+    assert basis.life == "EOL" and basis.allowance == pytest.approx(-0.5)
