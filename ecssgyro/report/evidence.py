@@ -38,6 +38,11 @@ def banners(results: Results) -> tuple[str, ...]:
     """The warnings a report shows above its values: simulated units, an ensemble shortfall,
     EOL requirements left unverified for want of declared allowances."""
     ensemble = results.ensemble
+    if ensemble is None:
+        return (
+            "EVIDENCE NOT RECORDED: these results predate the record of the ensemble and of "
+            "simulated units; verify again to see what the values rest on.",
+        )
     lines = []
     if ensemble.evidence_kind == "simulated":
         lines.append(

@@ -417,6 +417,8 @@ def _sources(results: Results) -> tuple[Entry, ...]:
 def _ensemble_entry(results: Results) -> Entry:
     """The agreed ensemble beside the campaign's units (5.1.2b), and what they are."""
     ensemble = results.ensemble
+    if ensemble is None:
+        return Entry("Ensemble", ("not recorded in these results",))
     if ensemble.agreed_sensors is not None:
         agreed = f"agreed: {ensemble.agreed_sensors} sensors"
     else:

@@ -216,9 +216,10 @@ class Results(ResultModel):
     standard: str = Field("ECSS-E-ST-60-21C", description="Standard verified against.")
     spec: Source = Field(description="The procurement spec.")
     campaign: Source = Field(description="The test campaign.")
-    ensemble: EnsembleStatus = Field(
-        default_factory=EnsembleStatus,
-        description="The campaign's units against the agreed ensemble, and which are simulated.",
+    ensemble: EnsembleStatus | None = Field(
+        None,
+        description="The campaign's units against the agreed ensemble, and which are simulated "
+        "(none in results of versions before it was recorded).",
     )
     summary: dict[str, int] = Field(description="Number of requirements per verdict.")
     requirements: list[RequirementResult] = Field(description="One result per requirement.")

@@ -85,7 +85,12 @@ def test_measured_hardware_with_a_full_ensemble_needs_no_warning_but_the_eol_one
     found = banners(evidence_results(simulated=False, agreed=2))
     assert len(found) == 2 and found[1].startswith("EOL NOT SHOWN")
     assert found[0].startswith("ENSEMBLE: 1 verdict rest")
-    assert banners(make_results()) == ()
+    hardware = EnsembleStatus(agreed_sensors=2, units=["SN-1", "SN-2"])
+    assert banners(make_results().model_copy(update={"ensemble": hardware})) == ()
+    (older,) = banners(make_results())
+    assert older.startswith("EVIDENCE NOT RECORDED")
+    ensemble = {e.label: e.lines for e in matrix_view(make_results()).sources}["Ensemble"]
+    assert ensemble == ("not recorded in these results",)
 
 
 def test_each_matrix_value_says_what_it_is() -> None:
