@@ -55,18 +55,25 @@ def banners(results: Results) -> tuple[str, ...]:
             f"PARTLY SIMULATED EVIDENCE: units {', '.join(ensemble.simulated_units)} were drawn "
             "by the FMM; values that rest on them are marked 'simulated'."
         )
-    capped = _count(results, "ensemble")
+    lowered = sum(
+        1
+        for r in results.requirements
+        if r.uncapped_verdict == "compliant" and r.verdict == "partially-compliant"
+    )
+    held = (
+        f"{lowered} requirement{_s(lowered)} that the values alone make compliant "
+        f"{'are' if lowered != 1 else 'is'} held at partially compliant"
+    )
     if ensemble.shortfall:
         lines.append(
             f"ENSEMBLE SHORTFALL: the spec agrees an ensemble of {ensemble.agreed_sensors} "
             f"sensors (5.1.2b), the campaign has {len(ensemble.units)} "
-            f"({', '.join(ensemble.units)}); {capped} verdict{_s(capped)} "
-            "on too few units held at most partially compliant."
+            f"({', '.join(ensemble.units)}); {held}."
         )
-    elif capped:
+    elif _count(results, "ensemble"):
         lines.append(
-            f"ENSEMBLE: {capped} verdict{_s(capped)} rest on fewer units than the "
-            f"{ensemble.agreed_sensors} agreed (5.1.2b) and are held at most partially compliant."
+            f"ENSEMBLE: some verdicts rest on fewer units than the {ensemble.agreed_sensors} "
+            f"agreed (5.1.2b); {held}."
         )
     missing = _count(results, "eol-allowance")
     if missing:

@@ -77,14 +77,15 @@ def test_banners_name_the_simulated_units_the_shortfall_and_the_missing_allowanc
     simulated, shortfall, eol = found
     assert simulated.startswith("SIMULATED EVIDENCE") and "SN-1, SN-2" in simulated
     assert "ensemble of 4 sensors" in shortfall and "the campaign has 2" in shortfall
-    assert "1 verdict on too few units" in shortfall
+    assert "1 requirement that the values alone make compliant is held at partially" in shortfall
     assert eol.startswith("EOL NOT SHOWN: 1 requirement at EOL conditions is not verified")
 
 
 def test_measured_hardware_with_a_full_ensemble_needs_no_warning_but_the_eol_one() -> None:
     found = banners(evidence_results(simulated=False, agreed=2))
     assert len(found) == 2 and found[1].startswith("EOL NOT SHOWN")
-    assert found[0].startswith("ENSEMBLE: 1 verdict rest")
+    assert found[0].startswith("ENSEMBLE: some verdicts rest on fewer units than the 2 agreed")
+    assert "1 requirement that the values alone make compliant is held" in found[0]
     hardware = EnsembleStatus(agreed_sensors=2, units=["SN-1", "SN-2"])
     assert banners(make_results().model_copy(update={"ensemble": hardware})) == ()
     (older,) = banners(make_results())
