@@ -60,9 +60,8 @@ def render_markdown(view: MatrixView) -> str:
         parts.append(
             f"- **{markdown_text(entry.label)}**: " + "; ".join(map(markdown_text, entry.lines))
         )
-    if view.banners:
-        parts.append("")
-        parts += [f"> **{markdown_text(banner)}**" for banner in view.banners]
+    for banner in view.banners:
+        parts += ["", f"> **{markdown_text(banner)}**"]
     parts += [
         "",
         f"## Summary ({view.total} requirements)",
