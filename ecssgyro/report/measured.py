@@ -14,7 +14,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from ecssgyro.errors import Location, UsageError
+from ecssgyro.core.errors import Location, UsageError
 from ecssgyro.report.evidence import banners, value_basis
 from ecssgyro.report.texts import value_with_uncertainty, verdict_words
 from ecssgyro.report.views import MeasuredValue

@@ -13,11 +13,11 @@ from __future__ import annotations
 from collections.abc import Collection
 from dataclasses import dataclass
 
+from ecssgyro.core.errors import UnitError
+from ecssgyro.core.quantities import Quantity
+from ecssgyro.core.units import parse_quantity, to_si
 from ecssgyro.data.campaign import Campaign
-from ecssgyro.errors import UnitError
 from ecssgyro.spec.model import Requirement, Spec
-from ecssgyro.spec.quantities import Quantity
-from ecssgyro.units import parse_quantity, to_si
 from ecssgyro.verify.judging import allowances_for
 from ecssgyro.verify.results import (
     EnsembleStatus,

@@ -13,13 +13,13 @@ import openpyxl
 import pytest
 
 from ecssgyro.cli.verify import summary_table
-from ecssgyro.report.compliance import render
+from ecssgyro.io.compliance import render
+from ecssgyro.io.html import render_html
+from ecssgyro.io.pdf import render_pdf
 from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.evidence import banners
-from ecssgyro.report.html import render_html
 from ecssgyro.report.matrix import matrix_view
 from ecssgyro.report.measured import measured_value
-from ecssgyro.report.pdf import render_pdf
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.results import EnsembleStatus, Measured, Results, VerdictCap
 from tests.conftest import SPECS
