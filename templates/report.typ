@@ -55,14 +55,18 @@
 }
 
 // What a value is ("simulated, BOL"): small, and marked when it is not a measurement.
+#let simulated-ink = rgb("#8a3b00")
+#let warning-ink = rgb("#6b2400")
+#let warning-paper = rgb("#fff1e0")
+#let warning-rule = rgb("#e08a3c")
 #let basis(text-of, simulated) = if text-of != "" {
-  text(6.5pt, fill: if simulated { rgb("#8a3b00") } else { luma(95) },
+  text(6.5pt, fill: if simulated { simulated-ink } else { luma(95) },
     weight: if simulated { "bold" } else { "regular" }, text-of)
 }
 
 // A warning about the evidence (simulated units, an ensemble shortfall), above the values.
-#let banner(body) = block(width: 100%, fill: rgb("#fff1e0"), stroke: 1.2pt + rgb("#e08a3c"),
-  inset: 5pt, radius: 2pt, text(8.5pt, weight: "bold", fill: rgb("#6b2400"), body))
+#let banner(body) = block(width: 100%, fill: warning-paper, stroke: 1.2pt + warning-rule,
+  inset: 5pt, radius: 2pt, text(8.5pt, weight: "bold", fill: warning-ink, body))
 
 // A measured value (a MeasuredValue view, or none) with its verdict badge and what it is.
 #let measured(value) = if value != none [#text(8.5pt, value.text) #verdict(value.verdict)#if value.basis != "" [ \ #basis(value.basis, value.simulated)]]

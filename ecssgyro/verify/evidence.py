@@ -25,6 +25,7 @@ from ecssgyro.verify.results import (
     Life,
     RequirementResult,
     VerdictCap,
+    evidence_kind_of,
 )
 
 __all__ = [
@@ -54,10 +55,7 @@ def ensemble_status(spec: Spec, campaign: Campaign) -> EnsembleStatus:
 def evidence_kind(campaign: Campaign, units: Collection[str]) -> EvidenceKind:
     """Whether the units that gave a requirement's values are hardware, FMM draws, or both."""
     simulated = {unit.serial for unit in campaign.units if unit.simulated}
-    drawn = [unit in simulated for unit in units]
-    if not any(drawn):
-        return "measured"
-    return "simulated" if all(drawn) else "measured and simulated"
+    return evidence_kind_of([unit in simulated for unit in units])
 
 
 def weigh_evidence(

@@ -8,6 +8,7 @@ time stamp: the same inputs give byte-identical JSON.
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
@@ -23,6 +24,13 @@ Verdict = Literal[
 
 #: What the test values of a verdict are: measured on hardware, drawn by the FMM, or both.
 EvidenceKind = Literal["measured", "simulated", "measured and simulated"]
+
+def evidence_kind_of(simulated: Collection[bool]) -> EvidenceKind:
+    """The kind of a set of units from whether each was drawn by the FMM."""
+    if not any(simulated):
+        return "measured"
+    return "simulated" if all(simulated) else "measured and simulated"
+
 
 #: The life a value stands for (5.1.2c): beginning of life, or end of life.
 Life = Literal["BOL", "EOL"]
@@ -190,11 +198,8 @@ class EnsembleStatus(ResultModel):
     @property
     def evidence_kind(self) -> EvidenceKind:
         """Whether the campaign's units are hardware, FMM draws, or both."""
-        if not self.simulated_units:
-            return "measured"
-        if len(self.simulated_units) == len(self.units):
-            return "simulated"
-        return "measured and simulated"
+        drawn = set(self.simulated_units)
+        return evidence_kind_of([unit in drawn for unit in self.units])
 
 
 class Source(ResultModel):
