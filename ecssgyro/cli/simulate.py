@@ -10,6 +10,7 @@ from typing import Literal, cast
 
 import typer
 
+from ecssgyro import __version__
 from ecssgyro.core.errors import UsageError
 
 
@@ -68,6 +69,9 @@ def register(app: typer.Typer) -> None:
             jobs=jobs,
             eol_allowances=load_allowances(eol_allowances) if eol_allowances else (),
             progress=_LongJob(Progress(sys.stderr, "simulate", "output samples")),
+            invocation=f"ecssgyro {__version__} simulate {model.name} --units {units} "
+            f"--first-unit {first_unit} --seed {seed} --case {case}"
+            + (f" --eol-allowances {eol_allowances.name}" if eol_allowances else ""),
         )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "

@@ -12,15 +12,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from pydantic import ValidationError
-
 from ecssgyro.core.errors import Location, UsageError
 from ecssgyro.report.evidence import banners, value_basis
 from ecssgyro.report.texts import value_with_uncertainty, verdict_words
 from ecssgyro.report.views import MeasuredValue
-from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, Results
-
-HINT = "give the results JSON that `ecssgyro verify SPEC CAMPAIGN -o results.json` wrote"
+from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, RequirementResult, read_results
 
 
 def measured_value(result: RequirementResult) -> MeasuredValue:
@@ -36,25 +32,6 @@ def measured_value(result: RequirementResult) -> MeasuredValue:
         simulated=result.measured is not None
         and result.evidence_kind in ("simulated", "measured and simulated"),
     )
-
-
-def read_results(path: Path) -> Results:
-    """The results JSON of `ecssgyro verify`, or a UsageError saying what is wrong with it."""
-    where = Location(str(path))
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise UsageError(f"{path} does not exist", hint=HINT) from None
-    except UnicodeDecodeError as error:
-        raise UsageError(f"not a results file: {error}", where=where, hint=HINT) from None
-    try:
-        return Results.model_validate_json(text)
-    except ValidationError as error:
-        first = error.errors()[0]
-        place = ".".join(str(part) for part in first["loc"]) or "the file"
-        raise UsageError(
-            f"not an ecssgyro results file: {place}: {first['msg']}", where=where, hint=HINT
-        ) from None
 
 
 @dataclass(frozen=True)

@@ -13,12 +13,12 @@ import openpyxl
 import pytest
 
 from ecssgyro.cli.verify import summary_table
-from ecssgyro.io.compliance import render
+from ecssgyro.io.formats import COMPLIANCE
 from ecssgyro.io.html import render_html
 from ecssgyro.io.pdf import render_pdf
 from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.evidence import banners
-from ecssgyro.report.matrix import matrix_view
+from ecssgyro.report.matrix import MatrixView, matrix_view
 from ecssgyro.report.measured import measured_value
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.results import EnsembleStatus, Measured, Results, VerdictCap
@@ -112,6 +112,11 @@ def test_each_matrix_value_says_what_it_is() -> None:
     measured = matrix_view(evidence_results(simulated=False))
     assert {row.id: row for row in measured.requirements}["R-NV"].basis == "measured, BOL"
     assert measured.value_heading == "Measured"
+
+
+def render(view: MatrixView, name: str) -> bytes:
+    """The compliance report of a view in the format `name`, as the command writes it."""
+    return COMPLIANCE.by_name[name].render(view)
 
 
 def _visible_text(page: str) -> str:
