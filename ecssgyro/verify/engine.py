@@ -9,13 +9,14 @@ EOL allowances, and rolls the verdicts up to every clause of the standard.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -43,6 +44,7 @@ from ecssgyro.verify.results import (
     Results,
     Source,
     UnitValue,
+    Verdict,
 )
 from ecssgyro.verify.statistics import assess
 from ecssgyro.verify.tasks import Outcome, RecordTask
@@ -208,25 +210,58 @@ def _collect(
 # --- requirements decided without records --------------------------------------------------
 
 
-def _base(requirement: Requirement, context: Context) -> dict[str, Any]:
-    spec = context.spec
-    methods = spec.resolved(requirement, "verification") or ["test"]
-    level = spec.resolved(requirement, "confidence_level")
-    return {
-        "id": requirement.id,
-        "clause": requirement.traced_clause,
-        "metric": requirement.metric,
-        "title": requirement.title or requirement.metric_info.title,
-        "methods": list(methods),
-        "limit": _limit_text(requirement),
-        "limit_si": requirement.limit.si if isinstance(requirement.limit, Quantity) else None,
-        "bound": requirement.metric_info.bound,
-        "performance_type": _text_or_none(spec.resolved(requirement, "performance_type")),
-        "statistical_interpretation": _text_or_none(
-            spec.resolved(requirement, "statistical_interpretation")
-        ),
-        "confidence_level": level if isinstance(level, float) else None,
-    }
+@dataclass(frozen=True)
+class _Identity:
+    """What every verdict on a requirement states about it, whatever decided it."""
+
+    id: str
+    clause: str
+    metric: str
+    title: str
+    methods: list[str]
+    limit: str | None
+    limit_si: float | None
+    bound: Literal["upper", "lower"]
+    performance_type: str | None
+    statistical_interpretation: str | None
+    confidence_level: float | None
+
+    def result(self, verdict: Verdict, justification: str, **found: Any) -> RequirementResult:
+        """The result of this requirement: its identity, the verdict and what was found."""
+        return RequirementResult(
+            id=self.id,
+            clause=self.clause,
+            metric=self.metric,
+            title=self.title,
+            methods=self.methods,
+            limit=self.limit,
+            limit_si=self.limit_si,
+            bound=self.bound,
+            performance_type=self.performance_type,
+            statistical_interpretation=self.statistical_interpretation,
+            confidence_level=self.confidence_level,
+            verdict=verdict,
+            justification=justification,
+            **found,
+        )
+
+
+def _identity(requirement: Requirement, context: Context) -> _Identity:
+    effective = context.spec.effective(requirement)
+    level = effective.confidence_level
+    return _Identity(
+        id=requirement.id,
+        clause=requirement.traced_clause,
+        metric=requirement.metric,
+        title=requirement.title or requirement.metric_info.title,
+        methods=list(effective.verification or ["test"]),
+        limit=_limit_text(requirement),
+        limit_si=requirement.limit.si if isinstance(requirement.limit, Quantity) else None,
+        bound=requirement.metric_info.bound,
+        performance_type=_text_or_none(effective.performance_type),
+        statistical_interpretation=_text_or_none(effective.statistical_interpretation),
+        confidence_level=level if isinstance(level, float) else None,
+    )
 
 
 def _text_or_none(value: Any) -> str | None:
@@ -236,7 +271,7 @@ def _text_or_none(value: Any) -> str | None:
 def _limit_text(requirement: Requirement) -> str | None:
     if isinstance(requirement.limit, Quantity):
         return requirement.limit.text
-    points = getattr(requirement, "points", None)
+    points = requirement.parameter("points")
     if isinstance(points, list):
         return f"template of {len(points)} points"
     return None
@@ -244,26 +279,24 @@ def _limit_text(requirement: Requirement) -> str | None:
 
 def _without_records(requirement: Requirement, context: Context) -> RequirementResult | None:
     spec = context.spec
-    base = _base(requirement, context)
+    base = _identity(requirement, context)
     tailoring = spec.tailoring_of(requirement.traced_clause)
     if tailoring is not None and tailoring.status == "not-applicable":
-        return RequirementResult(
-            **base,
+        return base.result(
             verdict="not-applicable",
             justification=f"clause {tailoring.clause} is tailored out: {tailoring.rationale}",
         )
     open_items = [
         name
         for name in ("limit", *requirement.metric_info.required)
-        if getattr(requirement, name, None) == TBS
+        if requirement.parameter(name) == TBS
     ]
     if open_items:
-        return RequirementResult(
-            **base,
+        return base.result(
             verdict="to-be-specified",
             justification=f"the spec still has {', '.join(open_items)} to be specified",
         )
-    phase = spec.resolved(requirement, "phase")
+    phase = spec.effective(requirement).phase
     if phase in ("warm-up", "start-up") and requirement.metric not in _PHASE_AWARE:
         return _by_documents(
             requirement,
@@ -271,9 +304,9 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
             f"this version verifies {requirement.metric} in the measurement phase only, not "
             f"over the {phase} phase",
         )
-    if requirement.metric not in PROCEDURES or "test" not in base["methods"]:
+    if requirement.metric not in PROCEDURES or "test" not in base.methods:
         reason = (
-            "verified by " + " and ".join(base["methods"]) + ", which needs a report"
+            "verified by " + " and ".join(base.methods) + ", which needs a report"
             if requirement.metric in PROCEDURES
             else "no test procedure in this version for "
             f"{_lower_first(requirement.metric_info.title)} ({requirement.metric})"
@@ -290,11 +323,10 @@ def _by_documents(
     `tested`: the reason is what the test records lack, which says all; otherwise it adds
     that no document was declared either.
     """
-    base = _base(requirement, context)
+    base = _identity(requirement, context)
     entries = [e for e in context.campaign.evidence if e.requirement == requirement.id]
     if not entries:
-        return RequirementResult(
-            **base,
+        return base.result(
             verdict="not-verified",
             justification=reason
             if tested
@@ -317,8 +349,7 @@ def _by_documents(
             try:
                 value = to_si(parse_quantity(entry.value or "", requirement.limit.dimension))
             except UnitError as error:
-                return RequirementResult(
-                    **base,
+                return base.result(
                     verdict="not-verified",
                     justification=f"declared value of {entry.document} unreadable: {error}",
                     documents=documents,
@@ -336,14 +367,14 @@ def _by_documents(
             documents=documents,
         )
     verdicts = {str(e.verdict).lower() for e in entries if e.verdict}
+    verdict: Verdict
     if verdicts and verdicts <= {"compliant", "c", "pass", "passed"}:
         verdict, why = "compliant", "declared compliant"
     elif verdicts & {"non-compliant", "nc", "fail", "failed"}:
         verdict, why = "non-compliant", "declared non-compliant"
     else:
         verdict, why = "not-verified", "the evidence declares neither a value nor a verdict"
-    return RequirementResult(
-        **base,
+    return base.result(
         verdict=verdict,
         justification=f"{why} by " + ", ".join(f"{d.document} issue {d.issue}" for d in documents),
         documents=documents,
@@ -365,9 +396,9 @@ def _evaluate(
     hashes: dict[str, str],
 ) -> RequirementResult:
     requirement = item.requirement
-    base = _base(requirement, context)
-    kind = judgement.performance_type or base["performance_type"] or "max"
-    interpretation = judgement.interpretation or base["statistical_interpretation"] or "temporal"
+    base = _identity(requirement, context)
+    kind = judgement.performance_type or base.performance_type or "max"
+    interpretation = judgement.interpretation or base.statistical_interpretation or "temporal"
     units = sorted(judgement.per_unit)
     series: list[np.ndarray[Any, np.dtype[np.float64]]] = []
     for unit in units:
@@ -405,7 +436,7 @@ def _evaluate(
     result = _verdict_result(
         requirement,
         context,
-        {**base, "performance_type": kind},
+        dataclasses.replace(base, performance_type=kind),
         value + basis.allowance,
         uncertainty,
         judgement.inconclusive,
@@ -437,7 +468,7 @@ def _evaluate(
 def _verdict_result(
     requirement: Requirement,
     context: Context,
-    base: dict[str, Any],
+    base: _Identity,
     value: float,
     uncertainty: float | None,
     inconclusive: bool,
@@ -452,11 +483,12 @@ def _verdict_result(
     ratio_of: str = "the template",
     per_unit: list[UnitValue] | None = None,
 ) -> RequirementResult:
-    limit = dimensionless if dimensionless is not None else base["limit_si"]
+    limit = dimensionless if dimensionless is not None else base.limit_si
     assert limit is not None
-    lower = base["bound"] == "lower"
+    lower = base.bound == "lower"
     margin = value - limit if lower else limit - value
     u = uncertainty or 0.0
+    verdict: Verdict
     if margin < 0:
         verdict = "non-compliant"
     elif inconclusive or margin < u:
@@ -464,7 +496,7 @@ def _verdict_result(
     else:
         verdict = "compliant"
     measured = _measured(value, uncertainty, requirement, dimensionless, ratio_of)
-    limit_text = ratio_of if dimensionless is not None else base["limit"]
+    limit_text = ratio_of if dimensionless is not None else base.limit
     relation = {
         "compliant": "meets",
         "partially-compliant": "meets, within its uncertainty,",
@@ -478,8 +510,7 @@ def _verdict_result(
         justification += ", but the test does not settle it"
     if note:
         justification += f" ({note})"
-    return RequirementResult(
-        **base,
+    return base.result(
         verdict=verdict,
         justification=justification,
         measured=measured,

@@ -127,7 +127,7 @@ def requirement_life(spec: Spec, requirement: Requirement) -> tuple[Life | None,
     no life for it (no condition set and no agreed EOL conditions)."""
     if requirement.metric in OVER_THE_LIFE:
         return "EOL", "a value over the life"
-    name = spec.resolved(requirement, "conditions")
+    name = spec.effective(requirement).conditions
     conditions = (spec.conditions or {}).get(name) if isinstance(name, str) else None
     if conditions is not None:
         return conditions.life, f"conditions '{name}'"
