@@ -60,6 +60,8 @@ def render_markdown(view: MatrixView) -> str:
         parts.append(
             f"- **{markdown_text(entry.label)}**: " + "; ".join(map(markdown_text, entry.lines))
         )
+    for banner in view.banners:
+        parts += ["", f"> **{markdown_text(banner)}**"]
     parts += [
         "",
         f"## Summary ({view.total} requirements)",
