@@ -10,11 +10,13 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
+from ecssgyro.report.evidence import banners, value_basis
+from ecssgyro.report.texts import margin_percent_text
 from ecssgyro.spec.loader import load_spec
-from ecssgyro.verify.analyses import Outcome, RecordTask
 from ecssgyro.verify.engine import verify
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, Results
+from ecssgyro.verify.tasks import Outcome, RecordTask
 
 
 def _progress(index: int, total: int, task: RecordTask, outcome: Outcome) -> None:
@@ -31,33 +33,24 @@ def _limit_cell(limit: str | None, bound: str | None) -> str:
     return f"{'>=' if bound == 'lower' else '<='} {limit}"
 
 
-def _margin_cell(percent: float | None) -> str:
-    """Whole percent, except that a margin short of 100 % or above 0 never rounds onto them."""
-    if percent is None:
-        return "-"
-    if 99.5 <= percent < 100.0:
-        return f"+{min(percent, 99.99):.2f} %"
-    if 0.0 < abs(percent) < 0.5:
-        return f"{percent:+.2g} %"
-    return f"{percent:+.0f} %"
-
-
 def summary_table(results: Results) -> str:
-    """One line per requirement: id, verdict, measured, limit, margin."""
-    rows = [("requirement", "verdict", "measured", "limit", "margin")]
+    """One line per requirement: id, verdict, value, what the value is, limit, margin; then the
+    warnings about the evidence (simulated units, ensemble shortfall, EOL not shown)."""
+    rows = [("requirement", "verdict", "value", "value is", "limit", "margin")]
     for result in results.requirements:
         rows.append(
             (
                 result.id,
                 VERDICT_ABBREVIATIONS[result.verdict],
                 result.measured.text if result.measured else "-",
+                value_basis(result) or "-",
                 _limit_cell(result.limit, result.bound),
-                _margin_cell(result.margin_percent),
+                margin_percent_text(result.margin_percent),
             )
         )
-    widths = [max(len(row[i]) for row in rows) for i in range(5)]
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     lines = [
-        "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True))
+        "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True)).rstrip()
         for row in rows
     ]
     counts = ", ".join(
@@ -65,6 +58,7 @@ def summary_table(results: Results) -> str:
         for verdict, count in results.summary.items()
         if count
     )
+    lines.extend(banners(results))
     lines.append(f"{len(results.requirements)} requirements: {counts}")
     return "\n".join(lines)
 

@@ -9,10 +9,10 @@ from pathlib import Path
 import pytest
 from scipy import stats
 
+from ecssgyro.core.tolerance import central_level
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.engine import verify
 from ecssgyro.verify.results import RequirementResult, Results
-from ecssgyro.verify.statistics import central_level
 from tests.verify.simulated import DEG_PER_H, run, simulate
 
 STATIC = {"static": "role: static\nsegments:\n  - {kind: static, duration: 1200 s}\n"}

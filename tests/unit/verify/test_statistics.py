@@ -9,18 +9,16 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from ecssgyro.errors import AnalysisError
-from ecssgyro.verify.statistics import (
-    assess,
+from ecssgyro.core.errors import AnalysisError
+from ecssgyro.core.tolerance import (
     bound_inflation,
     central_level,
     distribution_free_size,
     order_statistic,
-    performance_value,
     sigma_factor,
     tolerance_factor,
-    verdict,
 )
+from ecssgyro.verify.statistics import assess, performance_value, verdict
 
 #: One-sided normal tolerance factors k(n, p, gamma) as the published tables of the exact
 #: factors print them (Odeh and Owen; ISO 16269-6; the method of NIST/SEMATECH e-Handbook

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ecssgyro.verify.engine import _lower_first, _statistics_note
-from ecssgyro.verify.procedures import _article
+from ecssgyro.verify.procedures.base import article
 
 
 def test_statistics_note_in_words() -> None:
@@ -13,7 +13,7 @@ def test_statistics_note_in_words() -> None:
 
 
 def test_articles_and_titles_inside_sentences() -> None:
-    assert [_article(w) for w in ("irradiation", "mechanical", "thermal-vacuum")] == [
+    assert [article(w) for w in ("irradiation", "mechanical", "thermal-vacuum")] == [
         "an",
         "a",
         "a",
@@ -23,7 +23,8 @@ def test_articles_and_titles_inside_sentences() -> None:
 
 
 def test_verify_table_cells_show_the_limit_side_and_honest_margins() -> None:
-    from ecssgyro.cli.verify import _limit_cell, _margin_cell
+    from ecssgyro.cli.verify import _limit_cell
+    from ecssgyro.report.texts import margin_percent_text as _margin_cell
 
     assert _limit_cell("10 Hz", "lower") == ">= 10 Hz"
     assert _limit_cell("0.01 deg/h", "upper") == "<= 0.01 deg/h"
