@@ -54,7 +54,7 @@ test-slow: $(STAMP)
 	$(BIN)/python -m pytest -q -m slow
 
 schemas: $(STAMP)
-	$(BIN)/ecssgyro schema
+	$(BIN)/ecssgyro schema --force
 
 clean:
 	rm -rf $(VENV) build dist .pytest_cache .mypy_cache .ruff_cache

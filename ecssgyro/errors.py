@@ -61,3 +61,7 @@ class AnalysisError(EcssGyroError):
 
 class UsageError(EcssGyroError):
     """A command used in a way that cannot work (missing option, file exists, ...)."""
+
+
+class OutputError(EcssGyroError):
+    """A file or folder that cannot be written (exists, folder missing, disk full, ...)."""

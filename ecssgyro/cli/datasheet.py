@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
+from ecssgyro.core.files import write_atomically
 from ecssgyro.errors import UsageError
 from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.html import render_html
@@ -40,9 +41,9 @@ def datasheet(
     measured = None if results is None else measured_values(results, loaded.spec.document.id)
     view = datasheet_view(loaded, measured)
     if chosen == "html":
-        output.write_text(render_html("datasheet.html.j2", view), encoding="utf-8")
+        write_atomically(output, render_html("datasheet.html.j2", view), replace=force)
     else:
-        output.write_bytes(render_pdf("datasheet.typ", view))
+        write_atomically(output, render_pdf("datasheet.typ", view), replace=force)
     typer.echo(f"wrote {output}")
 
 

@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
+from ecssgyro.core.files import write_atomically
 from ecssgyro.errors import UsageError
 from ecssgyro.report.fmm_doc import fmm_doc_view
 from ecssgyro.report.html import render_html
@@ -55,9 +56,9 @@ def fmm_doc(
         issue=issue,
     )
     if chosen == "html":
-        output.write_text(render_html("fmm.html.j2", view), encoding="utf-8")
+        write_atomically(output, render_html("fmm.html.j2", view), replace=force)
     else:
-        output.write_bytes(render_pdf("fmm.typ", view))
+        write_atomically(output, render_pdf("fmm.typ", view), replace=force)
     typer.echo(f"wrote {output}")
 
 

@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
+from ecssgyro.core.files import write_atomically
 from ecssgyro.errors import UsageError
 from ecssgyro.spec.draft import PRESETS, draft_text
 
@@ -21,7 +22,7 @@ def init(
         choices = ", ".join(f"{name} ({what})" for name, what in PRESETS.items())
         raise UsageError(f"unknown preset '{preset}'", hint=f"use one of: {choices}")
     check_writable(output, force)
-    output.write_text(draft_text(preset), encoding="utf-8")
+    write_atomically(output, draft_text(preset), replace=force)
     typer.echo(f"wrote {output} ({PRESETS[preset]}); next: ecssgyro check {output}")
 
 

@@ -7,6 +7,7 @@ template is given and the record fails it.
 
 from __future__ import annotations
 
+import io
 import json
 import math
 import sys
@@ -21,6 +22,7 @@ from ecssgyro.analysis.noise_analysis import NoiseAnalysis, analyse_noise
 from ecssgyro.analysis.noise_fit import TERMS, TemplateCheck, Verdict, check_adev_template
 from ecssgyro.cli._output import check_writable
 from ecssgyro.cli._progress import Progress
+from ecssgyro.core.files import write_atomically
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 from ecssgyro.errors import UsageError
@@ -181,6 +183,8 @@ def plot_noise(
     template: tuple[np.ndarray[Any, np.dtype[np.float64]], np.ndarray[Any, np.dtype[np.float64]]]
     | None,
     title: str,
+    *,
+    replace: bool = False,
 ) -> None:
     """Log-log ADEV with its band, the fitted model, each term's asymptote and the template."""
     import matplotlib
@@ -254,8 +258,10 @@ def plot_noise(
     top = float(np.max(band.high)) * scale
     axes.set_ylim(low_limit, top * 3.0 if math.isfinite(top) else None)
     figure.tight_layout()
-    figure.savefig(path)
+    image = io.BytesIO()
+    figure.savefig(image, format=path.suffix.lower().lstrip("."))
     pyplot.close(figure)
+    write_atomically(path, image.getvalue(), replace=replace)
 
 
 def noise(
@@ -376,7 +382,7 @@ def noise(
             )
         typer.echo(text)
     if plot is not None:
-        plot_noise(analysis, plot, template, f"{record_path.name} ({record.column})")
+        plot_noise(analysis, plot, template, f"{record_path.name} ({record.column})", replace=force)
     return 1 if check is not None and check.verdict is Verdict.FAIL else 0
 
 

@@ -30,7 +30,7 @@ def report(
             f"unknown report format '{chosen}'", hint="use --format " + ", ".join(FORMATS)
         )
     check_writable(output, force, inputs=(results,))
-    write_report(read_results(results), chosen, output)
+    write_report(read_results(results), chosen, output, replace=force)
     typer.echo(f"wrote {output}")
 
 

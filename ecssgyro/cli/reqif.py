@@ -11,6 +11,7 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
+from ecssgyro.core.files import write_atomically
 from ecssgyro.report.reqif_export import export_reqif
 from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
 from ecssgyro.spec.loader import load_spec
@@ -28,7 +29,7 @@ def export_reqif_command(
     """Write the spec's requirements as ReqIF 1.0 (stable identifiers between exports)."""
     check_writable(output, force, inputs=(spec,))
     loaded = load_spec(spec)
-    output.write_bytes(export_reqif(loaded.spec))
+    write_atomically(output, export_reqif(loaded.spec), replace=force)
     typer.echo(f"wrote {output} ({len(loaded.spec.requirements)} requirements)")
 
 
@@ -41,7 +42,7 @@ def import_reqif_command(
     """Write a spec skeleton (document and requirements) from a ReqIF file."""
     check_writable(output, force, inputs=(reqif_file,))
     data = read_reqif(reqif_file)
-    output.write_text(skeleton_yaml(data, reqif_file), encoding="utf-8")
+    write_atomically(output, skeleton_yaml(data, reqif_file), replace=force)
     count = len(data["requirements"])
     typer.echo(f"wrote {output} ({count} requirements); next: ecssgyro check {output}")
 

@@ -9,6 +9,8 @@ from typing import Any
 
 import typer
 
+from ecssgyro.core.files import write_atomically
+from ecssgyro.errors import UsageError
 from ecssgyro.spec.model import Spec
 
 
@@ -44,12 +46,28 @@ def render(schema: dict[str, Any]) -> str:
 
 def schema(
     directory: Path = typer.Option(Path("schemas"), "-o", "--output", help="Directory to write."),
+    force: bool = typer.Option(False, "--force", help="Replace schema files that differ."),
 ) -> None:
     """Write the JSON Schemas (spec, ...) into a directory, `schemas/` by default."""
-    directory.mkdir(parents=True, exist_ok=True)
-    for name, make in schemas().items():
-        target = directory / name
-        target.write_text(render(make()), encoding="utf-8")
+    if directory.exists() and not directory.is_dir():
+        raise UsageError(f"{directory} is a file, not a folder", hint="give -o a folder")
+    texts = {directory / name: render(make()) for name, make in schemas().items()}
+    stale = [t for t, text in texts.items() if t.exists() and t.read_bytes() != text.encode()]
+    if stale and not force:
+        raise UsageError(
+            f"{stale[0]} exists with other content; not overwriting it"
+            + (f" (and {len(stale) - 1} more)" if len(stale) > 1 else ""),
+            hint="add --force to replace the schema files, or choose another -o folder",
+        )
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UsageError(f"cannot create folder {directory}: {error.strerror}") from None
+    for target, text in texts.items():
+        if target.exists() and target.read_bytes() == text.encode():
+            typer.echo(f"unchanged {target}")
+            continue
+        write_atomically(target, text, replace=True)
         typer.echo(f"wrote {target}")
 
 

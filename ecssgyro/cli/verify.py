@@ -10,6 +10,8 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
+from ecssgyro.core.files import write_atomically
+from ecssgyro.data.campaign import load_campaign
 from ecssgyro.errors import UsageError
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.analyses import Outcome, RecordTask
@@ -84,13 +86,15 @@ def verify_command(
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
     check_writable(output, force, inputs=(spec, campaign))
+    check_writable(output, force, inputs=load_campaign(campaign).files(campaign))
     loaded = load_spec(spec)
     results = verify(
         loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
     )
-    output.write_text(
+    write_atomically(
+        output,
         json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
-        encoding="utf-8",
+        replace=force,
     )
     typer.echo(summary_table(results))
     typer.echo(f"results: {output}")

@@ -12,14 +12,17 @@ The simulator writes it; the verification engine reads it.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
 
+from ecssgyro.errors import EcssGyroError
 from ecssgyro.spec.loader import load_model
 from ecssgyro.spec.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
+from ecssgyro.units import si_value
 
 #: What a record serves to verify; the FMM's profiles carry the same roles.
 Role = Literal[
@@ -146,6 +149,14 @@ class CampaignRecord(_Strict):
     processing: Literal["raw", "filtered"] = Field(description="Raw or anti-aliasing filtered.")
     compensated: bool = Field(description="Compensated output (5.2k).")
     sample_rate: str = Field(description="Output sampling frequency, with unit.")
+    duration: TimeQ | None = Field(
+        None, description="Record length, samples x sample interval; checked against the file."
+    )
+    sha256: str | None = Field(
+        None,
+        pattern=r"^[0-9a-f]{64}$",
+        description="SHA-256 of the record file's bytes; verify refuses a file that differs.",
+    )
     orientation: Orientation = Field(description="Orientation at the start.")
     applied_rates: list[RateQ] = Field(
         default_factory=list, description="Distinct table rates applied during the record."
@@ -153,6 +164,25 @@ class CampaignRecord(_Strict):
     stimulus: str | None = Field(None, description="Stimulation applied, as text.")
     segments: list[SegmentSummary] = Field(default_factory=list, description="Motion segments.")
     conditions: Conditions = Field(description="Temperature, environment and events.")
+
+    @field_validator("sample_rate")
+    @classmethod
+    def _a_frequency(cls, text: str) -> str:
+        try:
+            value = si_value(text, "frequency")
+        except EcssGyroError as error:
+            raise ValueError(f"sample_rate: {error.message} (hint: write e.g. '100 Hz')") from None
+        if not (math.isfinite(value) and value > 0.0):
+            raise ValueError(f"sample_rate {text} is not a positive frequency")
+        return text
+
+    def declared_end(self) -> float | None:
+        """The record length the campaign states, s: `duration`, else the segments' end."""
+        if self.duration is not None:
+            return self.duration.si
+        if self.segments:
+            return max(s.start.si + s.duration.si for s in self.segments)
+        return None
 
 
 class Evidence(_Strict):
@@ -217,10 +247,48 @@ class Campaign(_Strict):
         default_factory=list, description="Declared anti-aliasing filters (5.4.10.2)."
     )
 
+    @field_validator("records")
+    @classmethod
+    def _records_of_listed_units(
+        cls, records: list[CampaignRecord], info: ValidationInfo
+    ) -> list[CampaignRecord]:
+        """Each record belongs to a listed unit, and no file counts twice (once per unit)."""
+        serials = {unit.serial for unit in info.data.get("units", [])}
+        files: dict[str, int] = {}
+        hashes: dict[str, int] = {}
+        for index, record in enumerate(records):
+            if serials and record.unit not in serials:
+                raise ValueError(
+                    f"records[{index}] ({record.file}) is of unit '{record.unit}', which is not "
+                    f"among the units ({', '.join(sorted(serials))}) (hint: add the unit to "
+                    "units, or correct the serial)"
+                )
+            for key, seen, what in ((record.file, files, "file"), (record.sha256, hashes, "data")):
+                if key is None:
+                    continue
+                if key in seen:
+                    first = records[seen[key]]
+                    raise ValueError(
+                        f"records[{index}] ({record.file}, unit {record.unit}) has the same "
+                        f"{what} as records[{seen[key]}] ({first.file}, unit {first.unit}) "
+                        "(hint: list each record once; one unit's files are not another's)"
+                    )
+                seen[key] = index
+        return records
+
+    def files(self, campaign_file: Path) -> list[Path]:
+        """Every file the campaign names (records and their alternates): inputs to protect."""
+        names = [n for record in self.records for n in (record.file, *record.alternates)]
+        return [_resolve(name, campaign_file) for name in names]
+
     def record_path(self, record: CampaignRecord, campaign_file: Path) -> Path:
         """A record's file, resolved against the campaign file's folder."""
-        path = Path(record.file)
-        return path if path.is_absolute() else campaign_file.parent / path
+        return _resolve(record.file, campaign_file)
+
+
+def _resolve(name: str, campaign_file: Path) -> Path:
+    path = Path(name)
+    return path if path.is_absolute() else campaign_file.parent / path
 
 
 def load_campaign(path: str | Path) -> Campaign:

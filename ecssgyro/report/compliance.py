@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pydantic
 
+from ecssgyro.core.files import write_atomically
 from ecssgyro.errors import Location, UsageError
 from ecssgyro.report.html import render_html
 from ecssgyro.report.markdown import render_markdown
@@ -73,6 +74,7 @@ def render(view: MatrixView, chosen: str) -> bytes:
     raise UsageError(f"unknown report format '{chosen}'", hint="use " + ", ".join(FORMATS))
 
 
-def write_report(results: Results, chosen: str, output: Path) -> None:
-    """Write the compliance report of `results` to `output` in format `chosen`."""
-    output.write_bytes(render(matrix_view(results), chosen))
+def write_report(results: Results, chosen: str, output: Path, *, replace: bool = False) -> None:
+    """Write the compliance report of `results` to `output` in format `chosen`, all at once;
+    an existing `output` only with `replace`."""
+    write_atomically(output, render(matrix_view(results), chosen), replace=replace)

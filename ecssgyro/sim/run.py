@@ -8,6 +8,7 @@ describes them all. The same inputs and seed give byte-identical files.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -18,6 +19,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ecssgyro import __version__
+from ecssgyro.core.files import sha256_of, staged_folder, write_atomically
 from ecssgyro.data.campaign import (
     Campaign,
     CampaignRecord,
@@ -136,8 +138,15 @@ def _events(profile: Profile) -> list[str]:
 
 
 def _record_entry(
-    model: GyroModel, profile: Profile, serial: str, axis_index: int, path: str, files: list[str]
+    model: GyroModel,
+    profile: Profile,
+    serial: str,
+    axis_index: int,
+    path: str,
+    files: list[str],
+    facts: dict[str, str],
 ) -> CampaignRecord:
+    """The campaign entry of one written record; `facts` holds its duration and SHA-256."""
     axis = model.axes[axis_index]
     direction = np.array(axis.direction)
     srf_x, srf_y = srf_basis(direction)
@@ -166,6 +175,7 @@ def _record_entry(
             "processing": path,
             "compensated": model.compensation.enabled,
             "sample_rate": model.output.sample_rate.text,
+            **facts,
             "orientation": Orientation(
                 input_axis=_vector(orientation.matrix() @ direction),
                 table_axis=_vector(direction_vector(first.table_axis)),
@@ -267,8 +277,12 @@ def _write_records(
         files.sort(key=lambda f: formats.index(f.suffix.lstrip(".")))
         written += files
         relative = [f.relative_to(out_dir).as_posix() for f in files]
+        facts = {
+            "duration": f"{rows / model.output.sample_rate.si:.12g} s",
+            "sha256": sha256_of(files[0]),
+        }
         entries.append(
-            _record_entry(model, profile, unit.serial, names.index(axis), path, relative)
+            _record_entry(model, profile, unit.serial, names.index(axis), path, relative, facts)
         )
     return entries, written, rows * len(writers)
 
@@ -388,7 +402,6 @@ def simulate_campaign(
     previous = _previous_campaign(campaign_file, site.latitude.si) if append else None
     if previous is None:
         check_output_dir(out_dir, force)
-    out_dir.mkdir(parents=True, exist_ok=True)
 
     records: list[CampaignRecord] = list(previous.records) if previous else []
     written: list[Path] = []
@@ -411,46 +424,64 @@ def simulate_campaign(
         if progress is not None:
             progress(done, total)
 
-    samples = 0
-    options: _Options = (seed, case, formats, chunk)
-    if jobs > 1 and len(drawn) > 1:
-        work = partial(_write_unit_from_files, model_path, profile_paths)
-        numbers = [unit.number for unit in drawn]
-        with ProcessPoolExecutor(max_workers=min(jobs, len(drawn))) as pool:
-            runs = pool.map(work, numbers, [out_dir] * len(drawn), [options] * len(drawn))
-            results = []
-            for result in runs:
-                results.append(result)
-                advance(result[2])
+    # A new campaign is written into a hidden folder beside out_dir that takes its place at
+    # the end; killed half-way, out_dir holds no campaign.yaml over a mix of records.
+    # Appending adds new serials' folders, and campaign.yaml is replaced last, all at once.
+    destination: contextlib.AbstractContextManager[Path]
+    if previous is None:
+        destination = staged_folder(out_dir, marker="campaign.yaml")
     else:
-        results = [_write_unit(model, profiles, unit, out_dir, options, advance) for unit in drawn]
-    for unit, (entries, files, count) in zip(drawn, results, strict=True):
-        campaign_units.append(
-            CampaignUnit(serial=unit.serial, model=model.name, simulated=True, truth=unit.truth())
+        destination = contextlib.nullcontext(out_dir)
+    with destination as target:
+        samples = 0
+        options: _Options = (seed, case, formats, chunk)
+        if jobs > 1 and len(drawn) > 1:
+            work = partial(_write_unit_from_files, model_path, profile_paths)
+            numbers = [unit.number for unit in drawn]
+            with ProcessPoolExecutor(max_workers=min(jobs, len(drawn))) as pool:
+                runs = pool.map(work, numbers, [target] * len(drawn), [options] * len(drawn))
+                results = []
+                for result in runs:
+                    results.append(result)
+                    advance(result[2])
+        else:
+            results = [
+                _write_unit(model, profiles, unit, target, options, advance) for unit in drawn
+            ]
+        for unit, (entries, files, count) in zip(drawn, results, strict=True):
+            campaign_units.append(
+                CampaignUnit(
+                    serial=unit.serial, model=model.name, simulated=True, truth=unit.truth()
+                )
+            )
+            records += entries
+            written += files
+            samples += count
+        generator = f"ecssgyro {__version__} simulate {model_path.name} --units {units} " + (
+            f"--first-unit {first_unit} --seed {seed} --case {case}"
         )
-        records += entries
-        written += files
-        samples += count
-    generator = f"ecssgyro {__version__} simulate {model_path.name} --units {units} " + (
-        f"--first-unit {first_unit} --seed {seed} --case {case}"
-    )
-    description = f"{units} unit(s) of '{model.name}' through {len(profiles)} profile(s)."
-    campaign = Campaign(
-        campaign=previous.campaign if previous else f"{model.name}: simulated campaign",
-        description=f"{previous.description} {description}" if previous else description,
-        generator=f"{previous.generator}; {generator}" if previous else generator,
-        site=previous.site
-        if previous
-        else CampaignSite.model_validate(
-            {"name": site.name, "latitude": site.latitude.text, "earth_rate": site.earth_rate.text}
-        ),
-        units=campaign_units,
-        records=records,
-        evidence=previous.evidence if previous else [],
-        eol_allowances=previous.eol_allowances if previous else [],
-        filters=_declared_filters(model),
-    )
-    campaign_file.write_text(dump_campaign(campaign), encoding="utf-8")
+        description = f"{units} unit(s) of '{model.name}' through {len(profiles)} profile(s)."
+        campaign = Campaign(
+            campaign=previous.campaign if previous else f"{model.name}: simulated campaign",
+            description=f"{previous.description} {description}" if previous else description,
+            generator=f"{previous.generator}; {generator}" if previous else generator,
+            site=previous.site
+            if previous
+            else CampaignSite.model_validate(
+                {
+                    "name": site.name,
+                    "latitude": site.latitude.text,
+                    "earth_rate": site.earth_rate.text,
+                }
+            ),
+            units=campaign_units,
+            records=records,
+            evidence=previous.evidence if previous else [],
+            eol_allowances=previous.eol_allowances if previous else [],
+            filters=_declared_filters(model),
+        )
+        write_atomically(target / "campaign.yaml", dump_campaign(campaign), replace=True)
+    written = [out_dir / path.relative_to(target) for path in written]
     return SimulationSummary(
         campaign_file, tuple(written), tuple(u.serial for u in campaign_units), samples
     )

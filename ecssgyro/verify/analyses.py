@@ -8,7 +8,6 @@ SI floats, lists and the estimators' frozen dataclasses, all picklable.
 
 from __future__ import annotations
 
-import hashlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
@@ -22,6 +21,7 @@ from ecssgyro.analysis.frequency import output_bandwidth, sine_response
 from ecssgyro.analysis.noise_analysis import analyse_noise
 from ecssgyro.analysis.output_health import data_quantisation, health_statistics
 from ecssgyro.analysis.scale_factor import RunMean, run_mean
+from ecssgyro.data.declared import Declared, check_bytes, check_contents
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 from ecssgyro.data.runs import rate_and_time, rate_runs, valid_mask
@@ -48,29 +48,32 @@ class Outcome:
     values: dict[str, Any] | None
     problem: str | None = None
     unreadable: bool = False
-    """The record file itself cannot be read (missing column, bad cell, unknown unit)."""
+    """The record file itself cannot be read (missing column, bad cell, unknown unit), or is
+    not the record its campaign entry describes."""
     hint: str | None = None
+    sha256: str | None = None
+    """SHA-256 of the bytes analysed, when the task was checked against its campaign entry."""
 
 
-def run_task(task: RecordTask) -> Outcome:
-    """Run one task; bad data becomes a `problem` string, never an exception in a worker."""
+def run_task(task: RecordTask, declared: Declared | None = None) -> Outcome:
+    """Run one task; bad data becomes a `problem` string, never an exception in a worker.
+
+    With `declared` (the campaign's entry), the file is first checked against it: bytes,
+    output type, sampling rate and length; a mismatch is an unreadable record."""
+    digest = None
     try:
+        if declared is not None:
+            digest = check_bytes(Path(task.path), declared)
         record = read_record(task.path)
+        if declared is not None:
+            check_contents(record, declared)
     except EcssGyroError as error:
         where = f"{error.where}: " if error.where else ""
         return Outcome(task, None, where + error.message, unreadable=True, hint=error.hint)
     try:
-        return Outcome(task, analyses_by_name()[task.analysis](record, task))
+        return Outcome(task, analyses_by_name()[task.analysis](record, task), sha256=digest)
     except EcssGyroError as error:
-        return Outcome(task, None, str(error))
-
-
-def sha256_of(path: Path) -> str:
-    digest = hashlib.sha256()
-    with path.open("rb") as handle:
-        for block in iter(lambda: handle.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
+        return Outcome(task, None, str(error), sha256=digest)
 
 
 def _noise(record: Record, task: RecordTask) -> dict[str, Any]:

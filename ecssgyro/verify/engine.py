@@ -20,14 +20,16 @@ from typing import Any
 import numpy as np
 
 from ecssgyro import __version__
+from ecssgyro.core.files import sha256_of
 from ecssgyro.data.campaign import CampaignRecord, load_campaign
+from ecssgyro.data.declared import Declared, declared_of
 from ecssgyro.errors import AnalysisError, EcssGyroError, RecordError, UnitError
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Requirement
 from ecssgyro.spec.quantities import TBS, Quantity
 from ecssgyro.standard import catalogue
 from ecssgyro.units import from_si, parse_quantity, to_si
-from ecssgyro.verify.analyses import Outcome, RecordTask, run_task, sha256_of
+from ecssgyro.verify.analyses import Outcome, RecordTask, run_task
 from ecssgyro.verify.judging import Judgement, allowances_for
 from ecssgyro.verify.procedures import Context, NotVerifiable, Procedure
 from ecssgyro.verify.registry import PROCEDURES
@@ -105,7 +107,10 @@ def verify(
             continue
         pending.append(_Pending(requirement, procedure, plan))
     _check_files_exist(pending, campaign_path)
-    outcomes = _run([task for item in pending for _, task in item.plan], jobs, executor, progress)
+    declared = {
+        task: declared_of(record, campaign_path) for item in pending for record, task in item.plan
+    }
+    outcomes = _run(declared, jobs, executor, progress)
     _check_readable(outcomes)
     hashes: dict[str, str] = {}
     for item in pending:
@@ -117,7 +122,8 @@ def verify(
                 item.requirement, context, str(reason), tested=True
             )
             continue
-        results[item.requirement.id] = _evaluate(item, judgement, context, pairs, hashes)
+        result = _evaluate(item, judgement, context, pairs, hashes)
+        results[item.requirement.id] = _with_missing_evidence(result, pairs)
     ordered = [results[r.id] for r in chosen]
     summary = {verdict: 0 for verdict in VERDICT_ORDER}
     for result in ordered:
@@ -170,21 +176,23 @@ def _check_readable(outcomes: dict[RecordTask, Outcome]) -> None:
 
 
 def _run(
-    tasks: Iterable[RecordTask],
+    tasks: dict[RecordTask, Declared],
     jobs: int,
     executor: Executor | None,
     progress: Progress | None,
 ) -> dict[RecordTask, Outcome]:
-    """Each distinct task once, in parallel when asked; results keyed by task."""
-    unique = list(dict.fromkeys(tasks))
+    """Each distinct task once, its file checked against its campaign entry first, in
+    parallel when asked; results keyed by task."""
+    unique = list(tasks)
+    claims = [tasks[task] for task in unique]
     done: dict[RecordTask, Outcome] = {}
     if executor is None and jobs > 1 and len(unique) > 1:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
-            return _collect(pool.map(run_task, unique), unique, progress)
+            return _collect(pool.map(run_task, unique, claims), unique, progress)
     if executor is not None:
-        return _collect(executor.map(run_task, unique), unique, progress)
+        return _collect(executor.map(run_task, unique, claims), unique, progress)
     for index, task in enumerate(unique, start=1):
-        done[task] = run_task(task)
+        done[task] = run_task(task, tasks[task])
         if progress is not None:
             progress(index, len(unique), task, done[task])
     return done
@@ -343,6 +351,38 @@ def _by_documents(
         verdict=verdict,
         justification=f"{why} by " + ", ".join(f"{d.document} issue {d.issue}" for d in documents),
         documents=documents,
+    )
+
+
+def _with_missing_evidence(
+    result: RequirementResult, pairs: Sequence[tuple[CampaignRecord, Outcome]]
+) -> RequirementResult:
+    """A verdict rests on every record its procedure asked for, or says which it lacks.
+
+    A non-compliance shown by the records analysed stands (more records cannot undo it); a
+    compliant or partially compliant verdict on part of the records becomes not verified,
+    naming each record that gave no analysis and why."""
+    missing = sorted(
+        {
+            (record.file, outcome.problem or "")
+            for record, outcome in pairs
+            if outcome.values is None
+        }
+    )
+    if not missing:
+        return result
+    lacking = "; ".join(f"{file}: {problem}" for file, problem in missing)
+    count = len({record.file for record, _ in pairs})
+    if result.verdict == "non-compliant":
+        return result.model_copy(
+            update={"justification": f"{result.justification}; not analysed: {lacking}"}
+        )
+    return result.model_copy(
+        update={
+            "verdict": "not-verified",
+            "justification": f"{len(missing)} of the {count} records the procedure needs gave no "
+            f"analysis ({lacking}); on the others alone: {result.justification}",
+        }
     )
 
 
@@ -574,14 +614,16 @@ def _record_evidence(
 ) -> list[RecordEvidence]:
     evidence = []
     for record, outcome in pairs:
+        if outcome.values is None:
+            continue  # not evidence: the verdict names it as missing
         path = context.campaign.record_path(record, context.campaign_path)
         key = str(path)
-        if key not in hashes:
+        if outcome.sha256 is not None:
+            hashes[key] = outcome.sha256
+        elif key not in hashes:
             hashes[key] = sha256_of(path)
         parameters: dict[str, Any] = dict(outcome.task.parameters)
         parameters.update(judgement.parameters)
-        if outcome.problem:
-            parameters["problem"] = outcome.problem
         evidence.append(
             RecordEvidence(
                 file=record.file,

@@ -178,11 +178,18 @@ def test_any_concurrent_futures_executor_runs_the_record_analyses(
     assert again.requirement("ARW-LOOSE") == results.requirement("ARW-LOOSE")
 
 
-def _copy_campaign(campaign: Path, tmp_path: Path) -> Path:
+def _copy_campaign(campaign: Path, tmp_path: Path, *, hashes: bool = True) -> Path:
+    """A copy to damage; without `hashes`, as a measured campaign with no SHA-256 per record,
+    so that the reader (not the hash check) meets the damage."""
+    import re
     import shutil
 
     target = tmp_path / "campaign"
     shutil.copytree(campaign.parent, target)
+    if not hashes:
+        text = (target / "campaign.yaml").read_text(encoding="utf-8")
+        text = re.sub(r"\n *sha256: [0-9a-f]{64}", "", text)
+        (target / "campaign.yaml").write_text(text, encoding="utf-8")
     return target / "campaign.yaml"
 
 
@@ -193,7 +200,7 @@ def _snapshot(folder: Path) -> dict[str, bytes]:
 def test_a_missing_record_file_is_one_clear_error_and_nothing_is_written(
     spec_file: Path, campaign: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    copy = _copy_campaign(campaign, tmp_path)
+    copy = _copy_campaign(campaign, tmp_path, hashes=False)
     victim = sorted((copy.parent / "records").rglob("static*Z_raw.npz"))[0]
     victim.unlink()
     before = _snapshot(copy.parent)
@@ -209,7 +216,7 @@ def test_an_unreadable_record_is_one_clear_error_naming_the_column(
 ) -> None:
     import numpy as np
 
-    copy = _copy_campaign(campaign, tmp_path)
+    copy = _copy_campaign(campaign, tmp_path, hashes=False)
     victim = sorted((copy.parent / "records").rglob("static*Z_raw.npz"))[0]
     with np.load(victim) as data:
         columns = {k: data[k] for k in data.files}

@@ -70,8 +70,12 @@ def test_bandwidth_of_the_filtered_output_is_the_filter_cut_off(results: Results
 
 def test_quantisation_reads_the_named_output_and_finds_its_lsb(results: Results) -> None:
     found = results.requirement("Q-FILTERED")
-    assert found.verdict == "compliant"
-    assert all(f.endswith("_filtered.npz") for f in _files(results, "Q-FILTERED"))
+    # X's filtered output shows its LSB; Y's and Z's show no step, so the verdict cannot rest
+    # on all three axes and says which records it lacks (issue 17, class 1)
+    assert found.verdict == "not-verified"
+    assert "static_Y_filtered.npz" in found.justification
+    assert "static_Z_filtered.npz" in found.justification
+    assert _files(results, "Q-FILTERED") == ["records/A120-001/static_X_filtered.npz"]
     assert found.measured is not None
     assert found.measured.si == pytest.approx(0.01 * ARCSEC, rel=1e-6)
 
