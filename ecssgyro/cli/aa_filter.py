@@ -15,7 +15,6 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
-import yaml
 
 from ecssgyro.analysis.frequency import (
     AnalogFilter,
@@ -25,6 +24,7 @@ from ecssgyro.analysis.frequency import (
     check_declared_filter,
 )
 from ecssgyro.errors import AnalysisError, Location, SpecError, UnitError, UsageError
+from ecssgyro.spec.loader import read_yaml
 from ecssgyro.units import si_value
 
 EXAMPLE = """\
@@ -43,23 +43,9 @@ class _Document:
 
     def __init__(self, path: Path) -> None:
         self.path = path
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise UsageError(
-                f"cannot read '{path}': {exc.strerror}", hint="check the path"
-            ) from None
-        try:
-            self.root = yaml.compose(text)
-            self.data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            where = (
-                Location(str(path), mark.line + 1, mark.column + 1) if mark else Location(str(path))
-            )
-            raise SpecError(
-                f"not valid YAML: {getattr(exc, 'problem', exc)}", where=where
-            ) from None
+        document = read_yaml(path)  # the one bounded, position-keeping YAML reader
+        self.data = document.data
+        self.source = document.source
         if not isinstance(self.data, dict):
             raise SpecError(
                 "a filter declaration is a mapping", where=Location(str(path)), hint=EXAMPLE
@@ -67,19 +53,7 @@ class _Document:
 
     def where(self, *keys: str) -> Location:
         """Location of the value at `keys`, or of the deepest parent found."""
-        node = self.root
-        for key in keys:
-            if not isinstance(node, yaml.MappingNode):
-                break
-            for key_node, value_node in node.value:
-                if key_node.value == key:
-                    node = value_node
-                    break
-            else:
-                break
-        if node is None:
-            return Location(str(self.path))
-        return Location(str(self.path), node.start_mark.line + 1, node.start_mark.column + 1)
+        return self.source.where(keys)
 
     def error(self, message: str, *keys: str, hint: str | None = None) -> SpecError:
         return SpecError(message, where=self.where(*keys), hint=hint)

@@ -89,7 +89,8 @@ def read_yaml(path: Path | str) -> YamlDocument:
     path = Path(path)
     name = str(path)
     try:
-        raw = path.read_bytes()
+        with path.open("rb") as handle:
+            raw = handle.read(MAX_BYTES + 1)  # bounded: /dev/zero or a huge file stops here
     except FileNotFoundError:
         raise SpecError(f"no such file: {name}", hint="check the path") from None
     except IsADirectoryError:
@@ -107,7 +108,7 @@ def parse_yaml(raw: bytes | str, name: str = "<string>") -> YamlDocument:
     """Parse YAML text (bytes or str) into data and a source map."""
     if len(raw) > MAX_BYTES:
         raise SpecError(
-            f"{name} is {len(raw)} bytes; an input file is at most {MAX_BYTES} bytes",
+            f"{name} is larger than the limit: an input file is at most {MAX_BYTES} bytes",
             where=Location(name),
             hint="split the file or remove embedded data",
         )
@@ -167,22 +168,49 @@ def parse_yaml(raw: bytes | str, name: str = "<string>") -> YamlDocument:
 
 
 def _check_shape(text: str, name: str) -> None:
-    """Refuse deep nesting before any recursive code sees it."""
+    """Refuse deep nesting and too many values while scanning, before any recursive or
+    slow code sees the document. The scan uses libyaml's parser when PyYAML has it (about
+    thirty times faster); where libyaml stops on an error, PyYAML's own parser scans again,
+    so the limits and the syntax message are the same either way."""
+    try:
+        _scan(text, name, _FAST_PARSER)
+    except yaml.YAMLError:
+        if _FAST_PARSER is yaml.SafeLoader:
+            raise
+        _scan(text, name, yaml.SafeLoader)
+
+
+def _scan(text: str, name: str, loader: Any) -> None:
     depth = 0
-    for event in yaml.parse(text, Loader=yaml.SafeLoader):
+    values = 0
+    for event in yaml.parse(text, Loader=loader):
         if isinstance(event, yaml.CollectionStartEvent):
             depth += 1
             if depth > MAX_DEPTH:
-                mark = event.start_mark
                 raise SpecError(
-                    f"YAML nested more than {MAX_DEPTH} levels deep",
-                    where=Location(name, mark.line + 1, mark.column + 1)
-                    if mark
-                    else Location(name),
+                    f"YAML nested more than {MAX_DEPTH} levels deep (the limit)",
+                    where=_event_location(event, name),
                     hint="no ecssgyro file needs such nesting; check for runaway brackets",
                 )
         elif isinstance(event, yaml.CollectionEndEvent):
             depth -= 1
+        if isinstance(event, yaml.NodeEvent):
+            values += 1
+            if values > MAX_NODES:
+                raise SpecError(
+                    f"YAML holds more than {MAX_NODES} values (the limit)",
+                    where=_event_location(event, name),
+                    hint="an ecssgyro file lists requirements and settings, not data; put "
+                    "long series in a record file",
+                )
+
+
+def _event_location(event: yaml.Event, name: str) -> Location:
+    mark = event.start_mark
+    return Location(name, mark.line + 1, mark.column + 1) if mark else Location(name)
+
+
+_FAST_PARSER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def _check_expansion(root: yaml.Node, name: str) -> None:

@@ -110,7 +110,7 @@ def test_template_override(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
         ),
         ("sampling_frequency: 1 kHz\n", "'filter_frequency' is missing"),
         ("- 1\n- 2\n", "is a mapping"),
-        ("a: [1, 2\n", "not valid YAML"),
+        ("a: [1, 2\n", "YAML syntax"),
     ],
 )
 def test_bad_declarations_exit_2(
@@ -123,4 +123,4 @@ def test_bad_declarations_exit_2(
 
 def test_missing_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["aa-filter", str(tmp_path / "none.yaml")]) == 2
-    assert "cannot read" in capsys.readouterr().err
+    assert "no such file" in capsys.readouterr().err
