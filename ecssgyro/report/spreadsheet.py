@@ -12,6 +12,8 @@ from __future__ import annotations
 import csv
 import datetime as dt
 import io
+import re
+import zipfile
 from collections.abc import Sequence
 from typing import Any
 
@@ -73,7 +75,30 @@ def render_xlsx(tables: Sequence[Table]) -> bytes:
         _write_sheet(workbook, table)
     buffer = io.BytesIO()
     workbook.save(buffer)
-    return buffer.getvalue()
+    return _pinned(buffer.getvalue())
+
+
+_ZIP_DATE = (1980, 1, 1, 0, 0, 0)
+_MODIFIED = re.compile(rb"(<dcterms:modified[^>]*>)[^<]*(</dcterms:modified>)")
+
+
+def _pinned(package: bytes) -> bytes:
+    """The workbook with its clock readings fixed: openpyxl stamps docProps `modified` and
+    every zip entry with the time of saving, whatever the properties say, so the same results
+    would give a different file each run. Entries keep their order and compression."""
+    stamp = WORKBOOK_DATE.strftime("%Y-%m-%dT%H:%M:%SZ").encode()
+    source = zipfile.ZipFile(io.BytesIO(package))
+    output = io.BytesIO()
+    with zipfile.ZipFile(output, "w") as target:
+        for entry in source.infolist():
+            data = source.read(entry)
+            if entry.filename == "docProps/core.xml":
+                data = _MODIFIED.sub(rb"\g<1>" + stamp + rb"\g<2>", data)
+            pinned = zipfile.ZipInfo(entry.filename, date_time=_ZIP_DATE)
+            pinned.compress_type = entry.compress_type
+            pinned.external_attr = entry.external_attr
+            target.writestr(pinned, data)
+    return output.getvalue()
 
 
 def _write_sheet(workbook: Workbook, table: Table) -> None:
