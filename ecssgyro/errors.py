@@ -40,7 +40,27 @@ class EcssGyroError(Exception):
 
     def __str__(self) -> str:
         text = f"{self.where}: {self.message}" if self.where else self.message
-        return f"{text} (hint: {self.hint})" if self.hint else text
+        text = f"{text} (hint: {self.hint})" if self.hint else text
+        return printable(text[:MAX_MESSAGE]) + ("..." if len(text) > MAX_MESSAGE else "")
+
+
+#: The longest error message shown; what a hostile file puts in one is cut here.
+MAX_MESSAGE = 2000
+
+
+def printable(text: str) -> str:
+    """Text safe on a terminal: control characters (escape sequences) shown escaped."""
+    return "".join(c if c.isprintable() or c in "\n\t" else repr(c)[1:-1] for c in text)
+
+
+def excerpt(text: object, limit: int = 40) -> str:
+    """Text from a user's file quoted in a message: escaped, and at most `limit` characters,
+    so a 20 MB column name or a line of a stranger's file is never echoed whole."""
+    whole = str(text)
+    shown = printable(whole[: limit + 1])
+    if len(whole) > limit or len(shown) > limit:
+        return f"'{shown[:limit]}...' ({len(whole)} characters)"
+    return f"'{shown}'"
 
 
 class UnitError(EcssGyroError):

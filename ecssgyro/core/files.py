@@ -37,6 +37,22 @@ def same_file(a: Path, b: Path) -> bool:
         return False
 
 
+def confined(folder: Path, name: str) -> Path | None:
+    """`name` resolved inside `folder`, or None when it leaves it: an absolute path, a `..`
+    that climbs out, or a symbolic link pointing elsewhere. Files a document names are read
+    only from the document's own folder, so a document received from outside cannot carry
+    other local files out in what the tool writes."""
+    relative = Path(name)
+    if relative.is_absolute() or relative.drive:
+        return None
+    path = folder / relative
+    try:
+        inside = path.resolve().is_relative_to(folder.resolve())
+    except (OSError, RuntimeError):  # a symlink loop
+        return None
+    return path if inside else None
+
+
 def check_target(path: Path, *, replace: bool) -> None:
     """Refuse a target that cannot be a file: a folder, a path under a file, a missing folder,
     or an existing file when replacing was not asked for."""

@@ -19,7 +19,8 @@ from typing import Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
 
-from ecssgyro.errors import EcssGyroError
+from ecssgyro.core.files import confined
+from ecssgyro.errors import EcssGyroError, Location, RecordError, excerpt
 from ecssgyro.spec.loader import load_model
 from ecssgyro.spec.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
 from ecssgyro.units import si_value
@@ -165,6 +166,16 @@ class CampaignRecord(_Strict):
     segments: list[SegmentSummary] = Field(default_factory=list, description="Motion segments.")
     conditions: Conditions = Field(description="Temperature, environment and events.")
 
+    @field_validator("file")
+    @classmethod
+    def _relative_inside(cls, name: str) -> str:
+        if Path(name).is_absolute() or ".." in Path(name).parts:
+            raise ValueError(
+                f"record file {excerpt(name)} is not a path inside the campaign's folder "
+                "(hint: name it relative to the campaign file, without '..')"
+            )
+        return name
+
     @field_validator("sample_rate")
     @classmethod
     def _a_frequency(cls, text: str) -> str:
@@ -287,8 +298,16 @@ class Campaign(_Strict):
 
 
 def _resolve(name: str, campaign_file: Path) -> Path:
-    path = Path(name)
-    return path if path.is_absolute() else campaign_file.parent / path
+    """A file the campaign names, inside the campaign's folder (symbolic links resolved)."""
+    path = confined(campaign_file.parent, name)
+    if path is None:
+        raise RecordError(
+            f"record file {excerpt(name)} is outside the campaign's folder",
+            where=Location(str(campaign_file)),
+            hint="keep the records in the campaign file's folder or below it, named by "
+            "relative paths",
+        )
+    return path
 
 
 def load_campaign(path: str | Path) -> Campaign:

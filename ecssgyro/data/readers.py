@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import re
+import zipfile
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,7 +29,7 @@ from ecssgyro.data.record import (
     check_time_axis,
     unwrap_counter,
 )
-from ecssgyro.errors import Location, RecordError, UnitError
+from ecssgyro.errors import Location, RecordError, UnitError, excerpt
 from ecssgyro.units import DIMENSIONS, parse_unit, si_value, ureg
 
 __all__ = ["read_record"]
@@ -95,14 +96,14 @@ class _Table:
     def row_words(self, row: int, column: _Column | None = None) -> str:
         """'row 12, column rate[deg/h]' for messages."""
         text = f"row {row + 1}" if self._locate_row is not None else f"sample {row}"
-        return text + (f", column '{column.header}'" if column is not None else "")
+        return text + (f", column {excerpt(column.header)}" if column is not None else "")
 
 
 def _parse_header(header: str, position: int, where: Location) -> _Column:
     match = _HEADER.match(header)
     if match is None:
         raise RecordError(
-            f"column header '{header}' is not of the form name[unit]",
+            f"column header {excerpt(header)} is not of the form name[unit]",
             where=where,
             hint="write e.g. time[s], rate[deg/h]",
         )
@@ -223,7 +224,8 @@ def _named_table(path: Path, names: list[str], fetch: Callable[[str], npt.NDArra
         array = fetch(column.header)
         if array.ndim != 1:
             raise RecordError(
-                f"array '{column.header}' has shape {array.shape}; one dimension is expected",
+                f"array {excerpt(column.header)} has shape {array.shape}; one dimension is "
+                "expected",
                 where=Location(str(path)),
                 hint="store one 1-D array per column",
             )
@@ -233,8 +235,61 @@ def _named_table(path: Path, names: list[str], fetch: Callable[[str], npt.NDArra
 
 
 def _npz_table(path: Path) -> _Table:
-    archive = np.load(path, allow_pickle=False)
-    return _named_table(path, list(archive.files), lambda name: np.asarray(archive[name]))
+    try:
+        archive = np.load(path, allow_pickle=False)
+        names = list(archive.files)
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
+        raise _unreadable(path, "an NPZ archive", error) from None
+
+    def fetch(name: str) -> npt.NDArray[Any]:
+        _check_npz_member(archive, name, path)
+        try:
+            return np.asarray(archive[name])
+        except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as error:
+            raise _unreadable(path, f"array {excerpt(name)}", error) from None
+
+    return _named_table(path, names, fetch)
+
+
+def _check_npz_member(archive: Any, name: str, path: Path) -> None:
+    """Refuse an array whose header claims more data than its entry holds, or Python objects,
+    before numpy allocates what the header claims (a header can claim terabytes)."""
+    try:
+        info = archive.zip.getinfo(f"{name}.npy")
+        with archive.zip.open(info) as member:
+            version = np.lib.format.read_magic(member)
+            read = (
+                np.lib.format.read_array_header_1_0
+                if version == (1, 0)
+                else np.lib.format.read_array_header_2_0
+            )
+            shape, _, dtype = read(member)
+            header = member.tell()
+    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as error:
+        raise _unreadable(path, f"array {excerpt(name)}", error) from None
+    if dtype.hasobject:
+        raise RecordError(
+            f"array {excerpt(name)} holds Python objects, not numbers",
+            where=Location(str(path)),
+            hint="store numeric arrays; ecssgyro never unpickles a record",
+        )
+    claimed = math.prod(shape) * dtype.itemsize
+    if claimed > info.file_size - header:
+        raise RecordError(
+            f"array {excerpt(name)} claims {math.prod(shape)} values, but its entry holds "
+            f"{info.file_size - header} bytes",
+            where=Location(str(path)),
+            hint="the file is truncated or damaged; write it again",
+        )
+
+
+def _unreadable(path: Path, what: str, error: BaseException) -> RecordError:
+    reason = str(error).split(". ")[0] or type(error).__name__
+    return RecordError(
+        f"cannot read {what}: {excerpt(reason, 80)}",
+        where=Location(str(path)),
+        hint="the file is damaged, truncated or not of its format; write it again",
+    )
 
 
 def _hdf5_table(path: Path) -> _Table:
@@ -299,11 +354,13 @@ def _affine_to_si(
     try:
         unit = parse_unit(unit_text)
     except UnitError as exc:
-        raise RecordError(f"column '{header}': {exc.message}", where=where, hint=exc.hint) from None
+        raise RecordError(
+            f"column {excerpt(header)}: {exc.message}", where=where, hint=exc.hint
+        ) from None
     expected = DIMENSIONS[dimension]
     if ureg.Quantity(1.0, unit).dimensionality != expected.dimensionality:
         raise RecordError(
-            f"column '{header}': unit '{unit_text}' is not {_article(dimension)}",
+            f"column {excerpt(header)}: unit {excerpt(unit_text)} is not {_article(dimension)}",
             where=where,
             hint=f"write e.g. {_example_unit(dimension)}",
         )
@@ -351,7 +408,7 @@ def _check_finite(table: _Table, column: _Column, values: npt.NDArray[Any]) -> N
 def _numeric(table: _Table, column: _Column, unit: str | None, dimension: str) -> FloatArray:
     if unit is None:
         raise RecordError(
-            f"column '{column.header}' has no unit",
+            f"column {excerpt(column.header)} has no unit",
             where=Location(str(table.path)),
             hint=f"write it in the header, e.g. {column.name}[{_example_unit(dimension)}]",
         )
@@ -359,7 +416,7 @@ def _numeric(table: _Table, column: _Column, unit: str | None, dimension: str) -
     raw = table.load(column)
     if raw.dtype.kind not in "fiu":
         raise RecordError(
-            f"column '{column.header}' is not numeric ({raw.dtype})",
+            f"column {excerpt(column.header)} is not numeric ({raw.dtype})",
             where=Location(str(table.path)),
         )
     _check_finite(table, column, raw)
@@ -414,9 +471,9 @@ def _choose_output(table: _Table, column: str | None) -> _Column:
     if column is not None:
         found = table.find(column)
         if found is None:
-            names = ", ".join(c.header for c in table.columns)
+            names = ", ".join(excerpt(c.header) for c in table.columns[:12])
             raise RecordError(
-                f"no column '{column}' in the record (it has: {names})",
+                f"no column {excerpt(column)} in the record (it has: {names})",
                 where=Location(str(table.path)),
                 hint="give --column with one of these names",
             )
@@ -428,7 +485,7 @@ def _choose_output(table: _Table, column: str | None) -> _Column:
         others = [c for c in table.columns if c.name not in _KNOWN]
         if len(others) == 1:
             return others[0]
-        names = ", ".join(c.header for c in table.columns)
+        names = ", ".join(excerpt(c.header) for c in table.columns[:12])
         raise RecordError(
             "the record has no output column rate, increment or cumulated_increment"
             f" (it has: {names})",
@@ -447,14 +504,15 @@ def _output_dimension(unit_text: str, header: str, path: Path) -> str:
         unit = parse_unit(unit_text)
     except UnitError as exc:
         raise RecordError(
-            f"column '{header}': {exc.message}", where=Location(str(path)), hint=exc.hint
+            f"column {excerpt(header)}: {exc.message}", where=Location(str(path)), hint=exc.hint
         ) from None
     dims = ureg.Quantity(1.0, unit).dimensionality
     for name in ("angular rate", "angle"):
         if dims == DIMENSIONS[name].dimensionality:
             return name
     raise RecordError(
-        f"column '{header}': unit '{unit_text}' is neither an angular rate nor an angle",
+        f"column {excerpt(header)}: unit {excerpt(unit_text)} is neither an angular rate "
+        "nor an angle",
         where=Location(str(path)),
         hint="write e.g. rate[deg/h] or increment[arcsec]",
     )
@@ -539,7 +597,7 @@ def read_record(
     output_unit = unit or output_column.unit
     if output_unit is None:
         raise RecordError(
-            f"the output column '{output_column.header}' has no unit",
+            f"the output column {excerpt(output_column.header)} has no unit",
             where=Location(str(path)),
             hint="give --unit, e.g. --unit deg/h, or write rate[deg/h] in the header",
         )

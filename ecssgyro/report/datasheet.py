@@ -329,7 +329,7 @@ def _image(loaded: LoadedSpec, field: str, name: str) -> Image | None:
     if not path:
         return None
     where = loaded.source.where(("product", field))
-    return Image.read(loaded.path.parent / path, name, where)
+    return Image.read(loaded.path.parent, path, name, where)
 
 
 def _check_measured(spec: Spec, measured: Mapping[str, MeasuredValue]) -> None:

@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import base64
 import dataclasses
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from ecssgyro import __version__
-from ecssgyro.errors import Location, SpecError
+from ecssgyro.core.files import confined
+from ecssgyro.errors import Location, SpecError, excerpt
 from ecssgyro.spec.model import Document
 
 #: Image files a report can carry, by suffix.
@@ -65,29 +67,58 @@ class Image:
         return f"data:{self.media_type};base64,{base64.b64encode(self.data).decode('ascii')}"
 
     @classmethod
-    def read(cls, path: Path, name: str, where: Location) -> Image:
-        """Read an image a spec points to; a missing or unknown file is a SpecError there."""
+    def read(cls, folder: Path, written: str, name: str, where: Location) -> Image:
+        """Read an image a spec names, `written` relative to the spec's `folder` and inside it,
+        whose bytes are of the image type its suffix says; anything else is a SpecError."""
+        path = confined(folder, written)
+        if path is None:
+            raise SpecError(
+                f"image {excerpt(written)} is outside the spec's folder",
+                where=where,
+                hint="copy the image next to the spec and give its path relative to the spec",
+            )
         media_type = IMAGE_TYPES.get(path.suffix.lower())
         if media_type is None:
             raise SpecError(
-                f"image '{path.name}' is not PNG, JPEG or SVG",
+                f"image {excerpt(path.name)} is not PNG, JPEG or SVG",
                 where=where,
                 hint="convert it to .png, .jpg or .svg",
             )
         if not path.is_file():
             raise SpecError(
-                f"image file {path} does not exist",
+                f"image file {excerpt(written)} does not exist",
                 where=where,
                 hint="give the path relative to the spec file",
             )
-        data = path.read_bytes()
+        with path.open("rb") as handle:
+            data = handle.read(MAX_IMAGE_BYTES + 1)
         if len(data) > MAX_IMAGE_BYTES:
             raise SpecError(
-                f"image {path.name} is larger than {MAX_IMAGE_BYTES // 1_000_000} MB",
+                f"image {excerpt(path.name)} is larger than {MAX_IMAGE_BYTES // 1_000_000} MB",
                 where=where,
                 hint="scale it down: a data sheet photograph needs about 1000 pixels",
             )
+        if not _has_signature(data, media_type):
+            raise SpecError(
+                f"{excerpt(path.name)} does not hold {media_type} data",
+                where=where,
+                hint="give an image file whose contents match its suffix",
+            )
         return cls(name=f"{name}{path.suffix.lower()}", media_type=media_type, data=data)
+
+
+_SIGNATURES = {"image/png": (b"\x89PNG\r\n\x1a\n",), "image/jpeg": (b"\xff\xd8\xff",)}
+_SVG_START = re.compile(
+    rb"^(?:\xef\xbb\xbf)?\s*(?:<\?xml[^>]*>\s*)?(?:<!--.*?-->\s*)*(?:<!DOCTYPE[^>]*>\s*)?<svg[\s>]",
+    re.S,
+)
+
+
+def _has_signature(data: bytes, media_type: str) -> bool:
+    """The first bytes say the type: PNG and JPEG magic numbers, an <svg> root for SVG."""
+    if media_type == "image/svg+xml":
+        return _SVG_START.match(data[:4096]) is not None
+    return data.startswith(_SIGNATURES[media_type])
 
 
 @dataclass(frozen=True)
