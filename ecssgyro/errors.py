@@ -41,11 +41,16 @@ class EcssGyroError(Exception):
     def __str__(self) -> str:
         text = f"{self.where}: {self.message}" if self.where else self.message
         text = f"{text} (hint: {self.hint})" if self.hint else text
-        return printable(text[:MAX_MESSAGE]) + ("..." if len(text) > MAX_MESSAGE else "")
+        return shown_safely(text)
 
 
 #: The longest error message shown; what a hostile file puts in one is cut here.
 MAX_MESSAGE = 2000
+
+
+def shown_safely(text: str) -> str:
+    """A message as the terminal may show it: escaped, and cut at MAX_MESSAGE characters."""
+    return printable(text[:MAX_MESSAGE]) + ("..." if len(text) > MAX_MESSAGE else "")
 
 
 def printable(text: str) -> str:

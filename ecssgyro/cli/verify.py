@@ -12,7 +12,7 @@ import typer
 from ecssgyro.cli._output import check_writable
 from ecssgyro.core.files import write_atomically
 from ecssgyro.data.campaign import load_campaign
-from ecssgyro.errors import UsageError
+from ecssgyro.errors import UsageError, printable
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.analyses import Outcome, RecordTask
 from ecssgyro.verify.engine import verify
@@ -96,7 +96,7 @@ def verify_command(
         json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
         replace=force,
     )
-    typer.echo(summary_table(results))
+    typer.echo(printable(summary_table(results)))
     typer.echo(f"results: {output}")
     passed = all(r.verdict in ("compliant", "not-applicable") for r in results.requirements)
     return 0 if passed else 1

@@ -70,11 +70,13 @@ class _Table:
         columns: list[_Column],
         load: Callable[[_Column], npt.NDArray[Any]],
         locate_row: Callable[[int], Location] | None = None,
+        close: Callable[[], None] = lambda: None,
     ) -> None:
         self.path = path
         self.columns = columns
         self._load = load
         self._locate_row = locate_row
+        self.close = close
 
     def find(self, name: str) -> _Column | None:
         for column in self.columns:
@@ -217,7 +219,12 @@ def _csv_table(path: Path) -> _Table:
 # --- NPY, NPZ, HDF5 -----------------------------------------------------------------------
 
 
-def _named_table(path: Path, names: list[str], fetch: Callable[[str], npt.NDArray[Any]]) -> _Table:
+def _named_table(
+    path: Path,
+    names: list[str],
+    fetch: Callable[[str], npt.NDArray[Any]],
+    close: Callable[[], None] = lambda: None,
+) -> _Table:
     columns = [_parse_header(name, i, Location(str(path))) for i, name in enumerate(names)]
 
     def load(column: _Column) -> npt.NDArray[Any]:
@@ -231,15 +238,22 @@ def _named_table(path: Path, names: list[str], fetch: Callable[[str], npt.NDArra
             )
         return array
 
-    return _Table(path, columns, load)
+    return _Table(path, columns, load, close=close)
 
 
 def _npz_table(path: Path) -> _Table:
+    handle = path.open("rb")  # numpy leaves its own handle open when the zip is damaged
     try:
-        archive = np.load(path, allow_pickle=False)
+        archive = np.load(handle, allow_pickle=False)
         names = list(archive.files)
     except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
+        handle.close()
         raise _unreadable(path, "an NPZ archive", error) from None
+    if not isinstance(archive, np.lib.npyio.NpzFile):  # a .npy behind an .npz suffix
+        handle.close()
+        raise RecordError(
+            "not an NPZ archive", where=Location(str(path)), hint="give a file saved by savez"
+        )
 
     def fetch(name: str) -> npt.NDArray[Any]:
         _check_npz_member(archive, name, path)
@@ -248,7 +262,15 @@ def _npz_table(path: Path) -> _Table:
         except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as error:
             raise _unreadable(path, f"array {excerpt(name)}", error) from None
 
-    return _named_table(path, names, fetch)
+    def close() -> None:
+        archive.close()
+        handle.close()
+
+    try:
+        return _named_table(path, names, fetch, close)
+    except RecordError:
+        close()
+        raise
 
 
 def _check_npz_member(archive: Any, name: str, path: Path) -> None:
@@ -328,8 +350,13 @@ def _hdf5_table(path: Path) -> _Table:
 def _npy_table(path: Path, column: str | None) -> _Table:
     try:
         array = np.load(path, mmap_mode="r", allow_pickle=False)
-    except ValueError as exc:
-        raise RecordError(f"cannot read .npy file: {exc}", where=Location(str(path))) from None
+    except (ValueError, EOFError, OSError) as error:
+        raise _unreadable(path, "the .npy file", error) from None
+    if not isinstance(array, np.ndarray):  # an archive behind a .npy suffix
+        array.close()
+        raise RecordError(
+            "not an NPY array", where=Location(str(path)), hint="give a file saved by numpy.save"
+        )
     if array.dtype.names:
         fields = list(array.dtype.names)
         return _named_table(path, fields, lambda name: array[name])
@@ -593,6 +620,22 @@ def read_record(
             f"record file '{path}' not found", where=Location(str(path)), hint="check the path"
         )
     table = _table(path, column)
+    try:
+        return _record_from(table, path, column, unit, sample_rate, counter_modulus, max_jitter)
+    finally:
+        table.close()
+
+
+def _record_from(
+    table: _Table,
+    path: Path,
+    column: str | None,
+    unit: str | None,
+    sample_rate: float | str | None,
+    counter_modulus: float | None,
+    max_jitter: float,
+) -> Record:
+    """The record of an open table (see `read_record`)."""
     output_column = _choose_output(table, column)
     output_unit = unit or output_column.unit
     if output_unit is None:

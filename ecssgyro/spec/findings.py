@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any, Literal
 
+from ecssgyro.errors import shown_safely
+
 Severity = Literal["error", "warning", "info"]
 SEVERITY_ORDER: dict[str, int] = {"error": 0, "warning": 1, "info": 2}
 
@@ -32,4 +34,4 @@ class Finding:
         where = ":".join(str(p) for p in (self.file, self.line, self.column) if p is not None)
         clause = f" [{self.clause}]" if self.clause else ""
         hint = f" (hint: {self.hint})" if self.hint else ""
-        return f"{where}: {self.severity} {self.code}{clause}: {self.message}{hint}"
+        return shown_safely(f"{where}: {self.severity} {self.code}{clause}: {self.message}{hint}")
