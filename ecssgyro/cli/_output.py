@@ -6,8 +6,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 from pathlib import Path
 
+from ecssgyro.core.errors import UsageError
 from ecssgyro.core.files import check_target, same_file
-from ecssgyro.errors import UsageError
 
 
 def check_writable(path: Path, force: bool, *, inputs: Iterable[Path] = ()) -> None:

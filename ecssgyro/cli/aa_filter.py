@@ -23,9 +23,9 @@ from ecssgyro.analysis.frequency import (
     DigitalFilter,
     check_declared_filter,
 )
-from ecssgyro.errors import AnalysisError, Location, SpecError, UnitError, UsageError
-from ecssgyro.spec.loader import read_yaml
-from ecssgyro.units import si_value
+from ecssgyro.core.errors import AnalysisError, Location, SpecError, UnitError, UsageError
+from ecssgyro.core.units import si_value
+from ecssgyro.core.yaml import read_yaml
 
 EXAMPLE = """\
 sampling_frequency: 1000 Hz

@@ -9,8 +9,8 @@ from typing import Any
 
 import typer
 
+from ecssgyro.core.errors import UsageError
 from ecssgyro.core.files import write_atomically
-from ecssgyro.errors import UsageError
 from ecssgyro.spec.model import Spec
 
 

@@ -10,13 +10,13 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
+from ecssgyro.core.errors import UsageError, printable
 from ecssgyro.core.files import write_atomically
 from ecssgyro.data.campaign import load_campaign
-from ecssgyro.errors import UsageError, printable
 from ecssgyro.spec.loader import load_spec
-from ecssgyro.verify.analyses import Outcome, RecordTask
 from ecssgyro.verify.engine import verify
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, Results
+from ecssgyro.verify.tasks import Outcome, RecordTask
 
 
 def _progress(index: int, total: int, task: RecordTask, outcome: Outcome) -> None:

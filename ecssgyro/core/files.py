@@ -1,4 +1,4 @@
-"""Writing files so that a reader never sees half of one, and hashing what was read.
+"""Writing files so that a reader never sees half of one; reading only inside a folder.
 
 Every file ecssgyro writes goes through `write_atomically`: the bytes go to a temporary file
 in the target's folder, are flushed to disk, and the temporary file then takes the target's
@@ -10,23 +10,13 @@ file at once cannot both succeed. `staged_folder` does the same for a whole fold
 from __future__ import annotations
 
 import contextlib
-import hashlib
 import os
 import shutil
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
-from ecssgyro.errors import OutputError
-
-
-def sha256_of(path: Path | str) -> str:
-    """SHA-256 of a file's bytes, read in blocks (records can be gigabytes)."""
-    digest = hashlib.sha256()
-    with Path(path).open("rb") as handle:
-        for block in iter(lambda: handle.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
+from ecssgyro.core.errors import OutputError
 
 
 def same_file(a: Path, b: Path) -> bool:

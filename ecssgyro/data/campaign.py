@@ -19,11 +19,11 @@ from typing import Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
 
+from ecssgyro.core.errors import EcssGyroError, Location, RecordError, excerpt
 from ecssgyro.core.files import confined
-from ecssgyro.errors import EcssGyroError, Location, RecordError, excerpt
-from ecssgyro.spec.loader import load_model
-from ecssgyro.spec.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
-from ecssgyro.units import si_value
+from ecssgyro.core.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
+from ecssgyro.core.units import si_value
+from ecssgyro.core.yaml import load_model
 
 #: What a record serves to verify; the FMM's profiles carry the same roles.
 Role = Literal[

@@ -11,11 +11,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ecssgyro.core.files import sha256_of
+from ecssgyro.core.errors import Location, RecordError
+from ecssgyro.core.units import si_value
 from ecssgyro.data.campaign import CampaignRecord
+from ecssgyro.data.digest import sha256_of
 from ecssgyro.data.record import Record
-from ecssgyro.errors import Location, RecordError
-from ecssgyro.units import si_value
 
 #: Tolerated relative difference of the stated sampling rate and length from the file's.
 RATE_TOLERANCE = 0.001

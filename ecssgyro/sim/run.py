@@ -19,7 +19,9 @@ import numpy as np
 import numpy.typing as npt
 
 from ecssgyro import __version__
-from ecssgyro.core.files import sha256_of, staged_folder, write_atomically
+from ecssgyro.core.errors import UsageError
+from ecssgyro.core.files import staged_folder, write_atomically
+from ecssgyro.core.yaml import load_model
 from ecssgyro.data.campaign import (
     Campaign,
     CampaignRecord,
@@ -32,7 +34,7 @@ from ecssgyro.data.campaign import (
     dump_campaign,
     load_campaign,
 )
-from ecssgyro.errors import UsageError
+from ecssgyro.data.digest import sha256_of
 from ecssgyro.sim.chain import srf_basis
 from ecssgyro.sim.engine import make_grid, simulate_chunks
 from ecssgyro.sim.ensemble import UnitParameters, draw_unit
@@ -48,7 +50,6 @@ from ecssgyro.sim.profiles import (
 )
 from ecssgyro.sim.quantities import Case
 from ecssgyro.sim.records import RecordWriter, columns
-from ecssgyro.spec.loader import load_model
 
 FORMATS = ("csv", "npz")
 

@@ -10,12 +10,13 @@ from pathlib import Path
 import pytest
 
 from ecssgyro.cli.app import main
+from ecssgyro.core.errors import SpecError
 from ecssgyro.data.campaign import load_campaign
-from ecssgyro.errors import SpecError
-from ecssgyro.report.spreadsheet import render_xlsx
+from ecssgyro.io.xlsx import render_xlsx
 from ecssgyro.report.tables import Column, Table
 from ecssgyro.sim.run import load_gyro_model, load_profile
-from ecssgyro.spec.loader import MAX_BYTES, MAX_NODES, load_spec
+from ecssgyro.core.yaml import MAX_BYTES, MAX_NODES
+from ecssgyro.spec.loader import load_spec
 
 READERS: dict[str, Callable[[Path], object]] = {
     "spec": load_spec,

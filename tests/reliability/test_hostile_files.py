@@ -16,8 +16,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from ecssgyro.cli.app import main
+from ecssgyro.core.errors import MAX_MESSAGE, RecordError, SpecError
 from ecssgyro.data.readers import read_record
-from ecssgyro.errors import MAX_MESSAGE, RecordError, SpecError
 from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.spec.loader import load_spec
 from tests.reliability.conftest import Copier

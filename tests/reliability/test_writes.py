@@ -14,8 +14,8 @@ from hypothesis import strategies as st
 
 from ecssgyro.cli.app import main
 from ecssgyro.core import files
+from ecssgyro.core.errors import OutputError
 from ecssgyro.core.files import write_atomically
-from ecssgyro.errors import OutputError
 from ecssgyro.sim import run as sim_run
 from tests.reliability.conftest import FMM, Copier, snapshot
 
