@@ -60,6 +60,12 @@ class YamlDocument:
     source: SourceMap
 
 
+def literal_choices(expected: str) -> list[str]:
+    """The allowed values pydantic lists for a Literal: "'a', 'b' or 'c'" or "1 or 2"."""
+    found = re.findall(r"'([^']*)'|([^\s,']+)", expected)
+    return [quoted or bare for quoted, bare in found if (quoted or bare) != "or"]
+
+
 def format_path(path: PathKey) -> str:
     """('requirements', 3, 'limit') -> 'requirements[3].limit'."""
     text = ""
@@ -373,7 +379,7 @@ def load_model(file: str | Path, model: type[ModelT], kind: str, schema: str) ->
             hint = f"write one of: {context.get('expected_tags')}"
             where = document.source.where(path)
         elif detail["type"] == "literal_error":
-            expected = re.findall(r"'([^']*)'", str(context.get("expected", "")))
+            expected = literal_choices(str(context.get("expected", "")))
             close = difflib.get_close_matches(str(detail.get("input")), expected, n=1)
             message = f"'{detail.get('input')}' is not one of {', '.join(expected)}"
             hint = f"did you mean '{close[0]}'?" if close else None

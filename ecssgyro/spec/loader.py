@@ -17,7 +17,15 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from ecssgyro.core.errors import Location, SpecError
-from ecssgyro.core.yaml import PathKey, SourceMap, YamlDocument, data_path, format_path, read_yaml
+from ecssgyro.core.yaml import (
+    PathKey,
+    SourceMap,
+    YamlDocument,
+    data_path,
+    format_path,
+    literal_choices,
+    read_yaml,
+)
 from ecssgyro.spec.findings import Finding
 from ecssgyro.spec.model import REQUIREMENT_CLASSES, Spec
 from ecssgyro.standard.metrics import METRICS_BY_NAME
@@ -139,7 +147,7 @@ def _finding_from_error(error: Any, data: Any, source: SourceMap) -> Finding:
         message = "requirement without 'metric'"
         hint = "add 'metric:', e.g. 'metric: bias.compensated' (see `ecssgyro clauses --metrics`)"
     elif kind == "literal_error":
-        expected = re.findall(r"'([^']*)'", str(error.get("ctx", {}).get("expected", "")))
+        expected = literal_choices(str(error.get("ctx", {}).get("expected", "")))
         given = error.get("input")
         close = difflib.get_close_matches(str(given), expected, n=1, cutoff=0.5)
         message = f"'{given}' is not one of {', '.join(expected)}"

@@ -12,6 +12,7 @@ Each rule is a function from a `Review` to findings; `RULES` lists them in readi
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import math
 import re
@@ -19,6 +20,8 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from fnmatch import fnmatchcase
 from typing import Any
+
+from pydantic import BaseModel
 
 from ecssgyro.core.quantities import TBS, Quantity, is_given
 from ecssgyro.core.yaml import PathKey, format_path
@@ -663,6 +666,76 @@ def start_up_within_warm_up(review: Review) -> Iterator[Finding]:
                 )
 
 
+# --- values no gyro or test can have -------------------------------------------------------
+
+#: Quantities that are durations or frequencies of a test or of the unit: never zero or less.
+_POSITIVE_DIMENSIONS = ("time", "frequency")
+
+
+def _quantities(node: Any, path: PathKey) -> Iterator[tuple[PathKey, Quantity]]:
+    """Every Quantity of a spec with the path its YAML keys give (aliases as written)."""
+    if isinstance(node, Quantity):
+        yield path, node
+    elif isinstance(node, BaseModel):
+        for name, info in type(node).model_fields.items():
+            yield from _quantities(getattr(node, name), (*path, info.alias or name))
+    elif dataclasses.is_dataclass(node) and not isinstance(node, type):
+        for item in dataclasses.fields(node):
+            yield from _quantities(getattr(node, item.name), (*path, item.name))
+    elif isinstance(node, list | tuple):
+        for index, item in enumerate(node):
+            yield from _quantities(item, (*path, index))
+    elif isinstance(node, dict):
+        for key, item in node.items():
+            yield from _quantities(item, (*path, key))
+
+
+def _impossible(path: PathKey, quantity: Quantity) -> tuple[str, str] | None:
+    """(what is wrong, how to fix it) for a value no unit or test can have, else None."""
+    if not math.isfinite(quantity.si):
+        return f"'{quantity.text}' is not a finite number", "write a finite value with its unit"
+    if quantity.dimension == "temperature" and quantity.si < 0.0:
+        return f"{quantity.text} is below absolute zero", "check the value and its unit"
+    if path[0] == "requirements" and path[-1] == "limit" and quantity.si <= 0.0:
+        return (
+            f"a limit of {quantity.text}: the measured magnitude is never below zero, so the "
+            "limit can never be met (or is always met)",
+            "write the limit as a positive magnitude",
+        )
+    if quantity.dimension in _POSITIVE_DIMENSIONS and quantity.si <= 0.0:
+        return f"{quantity.text} is not a positive {quantity.dimension}", "write a positive value"
+    if "deadband" in str(path[-1]) and quantity.si < 0.0:
+        return f"a negative deadband ({quantity.text})", "a deadband is a positive width"
+    return None
+
+
+def impossible_values(review: Review) -> Iterator[Finding]:
+    """Values no gyro or test can have: non-finite numbers, temperatures below 0 K,
+    non-positive limits, durations and frequencies, negative deadbands, and transformation
+    matrices with a non-finite entry or a row of zeros (an axis that senses nothing)."""
+    for path, quantity in _quantities(review.spec, ()):
+        wrong = _impossible(path, quantity)
+        if wrong is not None:
+            yield review.finding(
+                "error",
+                "VALUE-IMPOSSIBLE",
+                f"{format_path(path)}: {wrong[0]}",
+                path=path,
+                hint=wrong[1],
+            )
+    matrix = getattr(review.spec.configuration, "transformation_matrix", None)
+    if isinstance(matrix, list):
+        for row_index, row in enumerate(matrix):
+            if not all(math.isfinite(value) for value in row) or not any(row):
+                yield review.finding(
+                    "error",
+                    "VALUE-IMPOSSIBLE",
+                    f"transformation matrix row {row_index + 1} {row} is not a direction",
+                    path=("configuration", "transformation_matrix", row_index),
+                    hint="each row is the unit vector of one sensing axis",
+                )
+
+
 RULES: tuple[Rule, ...] = (
     completeness,
     tbs_values,
@@ -675,6 +748,7 @@ RULES: tuple[Rule, ...] = (
     bias_time_within_allan,
     quantisation,
     start_up_within_warm_up,
+    impossible_values,
 )
 
 #: Every code a rule can give, for the documentation and the broken-spec test.
@@ -702,4 +776,5 @@ FINDING_CODES: tuple[str, ...] = (
     "CONS-QUANTISATION-NOISE",
     "CONS-REGISTER-SIZE",
     "CONS-STARTUP-WARMUP",
+    "VALUE-IMPOSSIBLE",
 )

@@ -268,6 +268,14 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
             verdict="to-be-specified",
             justification=f"the spec still has {', '.join(open_items)} to be specified",
         )
+    limit = requirement.limit
+    if isinstance(limit, Quantity) and not (math.isfinite(limit.si) and limit.si > 0.0):
+        return RequirementResult(
+            **base,
+            verdict="not-verified",
+            justification=f"a limit of {limit.text} cannot be met or missed by a magnitude; "
+            "`ecssgyro check` lists it (VALUE-IMPOSSIBLE)",
+        )
     phase = spec.resolved(requirement, "phase")
     if phase in ("warm-up", "start-up") and requirement.metric not in _PHASE_AWARE:
         return _by_documents(

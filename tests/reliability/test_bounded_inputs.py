@@ -11,11 +11,11 @@ import pytest
 
 from ecssgyro.cli.app import main
 from ecssgyro.core.errors import SpecError
+from ecssgyro.core.yaml import MAX_BYTES, MAX_NODES
 from ecssgyro.data.campaign import load_campaign
 from ecssgyro.io.xlsx import render_xlsx
 from ecssgyro.report.tables import Column, Table
 from ecssgyro.sim.run import load_gyro_model, load_profile
-from ecssgyro.core.yaml import MAX_BYTES, MAX_NODES
 from ecssgyro.spec.loader import load_spec
 
 READERS: dict[str, Callable[[Path], object]] = {

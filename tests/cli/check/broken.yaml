@@ -90,6 +90,10 @@ requirements:
     metric: warm-up.duration
     limit: 10 s
     verification: [test]
+  - id: BR-150
+    metric: warm-up.duration
+    limit: -10 s  # expect: VALUE-IMPOSSIBLE
+    verification: [test]
 tailoring:
   - {clause: 9.9.9z, status: not-applicable, rationale: no such clause}  # expect: TAILORING-UNKNOWN-CLAUSE
   - {clause: 5.4.13.1a, status: not-applicable, rationale: no stimulation}
