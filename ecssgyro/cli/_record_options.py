@@ -15,8 +15,8 @@ import typer
 from ecssgyro.analysis.earth import unit_vector
 from ecssgyro.analysis.scale_factor import RateRun
 from ecssgyro.core.arrays import FloatArray
-from ecssgyro.core.errors import AnalysisError, UsageError
-from ecssgyro.core.units import from_si, si_value
+from ecssgyro.core.errors import AnalysisError, UnitError, UsageError
+from ecssgyro.core.units import from_si, parse_quantity, si_value
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 
@@ -75,6 +75,24 @@ def load(path: Path, column: str | None, unit: str | None, sample_rate: str | No
 def turning(runs: list[RateRun]) -> list[RateRun]:
     """The runs at a non-zero table rate: static rests cannot be cut to whole revolutions."""
     return [run for run in runs if run.table_rate != 0.0]
+
+
+def out_unit(text: str, dimension: str) -> str:
+    """An --out-unit of the dimension printed: 'degC' for a rate is refused, not -273.15."""
+    try:
+        parse_quantity(f"1 {text}", dimension)
+    except UnitError as error:
+        raise UsageError(
+            f"--out-unit {text}: {error.message}", hint=f"give a unit of {dimension}"
+        ) from None
+    return text
+
+
+def finite_nonzero(value: float, option: str) -> float:
+    """A plain-number option that divides: finite and not zero."""
+    if not math.isfinite(value) or value == 0.0:
+        raise UsageError(f"{option} {value}: a finite, non-zero number is needed")
+    return value
 
 
 def in_unit(value: float, unit: str) -> float:

@@ -35,6 +35,9 @@ filter:
   order: 2
   cutoff: 102 Hz"""
 
+#: Highest filter order evaluated: far above any gyro's, far below numeric overflow.
+MAX_ORDER = 20
+
 _DB = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*dB\s*$")
 
 
@@ -98,6 +101,8 @@ class _Document:
         value = section.get(keys[-1], default)
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise self.error(f"'{'.'.join(keys)}' must be a plain number", *keys)
+        if not math.isfinite(value):
+            raise self.error(f"'{'.'.join(keys)}' must be a finite number", *keys)
         return float(value)
 
     def numbers(self, section: dict[str, Any], keys: tuple[str, ...]) -> tuple[float, ...]:
@@ -106,6 +111,14 @@ class _Document:
             raise self.error(f"'{'.'.join(keys)}' must be a non-empty list of numbers", *keys)
         if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
             raise self.error(f"'{'.'.join(keys)}' must hold numbers only", *keys)
+        if not all(math.isfinite(v) for v in value):
+            raise self.error(f"'{'.'.join(keys)}' must hold finite numbers only", *keys)
+        if len(value) > MAX_ORDER + 1:
+            raise self.error(
+                f"'{'.'.join(keys)}' has {len(value)} coefficients; at most {MAX_ORDER + 1}",
+                *keys,
+                hint="an anti-aliasing filter of such an order is not a gyro's",
+            )
         return tuple(float(v) for v in value)
 
     def roots(self, section: dict[str, Any], keys: tuple[str, ...]) -> tuple[complex, ...]:
@@ -141,9 +154,15 @@ def load_filter(path: Path) -> tuple[DigitalFilter | AnalogFilter, AntiAliasingT
     kind = str(spec.get("kind", "")).lower()
     declared: DigitalFilter | AnalogFilter
     if kind == "digital":
-        declared = DigitalFilter(
-            doc.numbers(spec, ("filter", "b")), doc.numbers(spec, ("filter", "a")), fs, delay
-        )
+        denominator = doc.numbers(spec, ("filter", "a"))
+        if denominator[0] == 0.0:
+            raise doc.error(
+                "'filter.a' starts with 0: the filter's output is undefined",
+                "filter",
+                "a",
+                hint="a[0] is the coefficient of the current output, usually 1",
+            )
+        declared = DigitalFilter(doc.numbers(spec, ("filter", "b")), denominator, fs, delay)
     elif kind == "analog":
         unit = str(spec.get("unit", "rad/s"))
         if unit not in ("rad/s", "Hz"):
@@ -162,8 +181,10 @@ def load_filter(path: Path) -> tuple[DigitalFilter | AnalogFilter, AntiAliasingT
         declared = AnalogFilter(zeros, poles, gain, delay, f"analog zpk ({len(poles)} poles)")
     elif kind == "butterworth":
         order = spec.get("order")
-        if not isinstance(order, int) or isinstance(order, bool) or order < 1:
-            raise doc.error("'filter.order' must be a positive integer", "filter", "order")
+        if not isinstance(order, int) or isinstance(order, bool) or not 1 <= order <= MAX_ORDER:
+            raise doc.error(
+                f"'filter.order' must be an integer from 1 to {MAX_ORDER}", "filter", "order"
+            )
         cutoff = doc.quantity(spec, ("filter", "cutoff"), "frequency")
         declared = AnalogFilter.butterworth(order, cutoff, delay)
     else:

@@ -67,6 +67,7 @@ def register(app: typer.Typer) -> None:
     ) -> int:
         """Bias of a static record over T, Earth rate removed (5.4.2.3.1)."""
         opts.check_format(output_format)
+        opts.out_unit(unit, "angular rate")
         phi = opts.latitude(latitude)
         direction = opts.axis(axis)
         limit = si_value(criterion, "angular rate") if criterion else None

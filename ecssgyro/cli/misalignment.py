@@ -72,6 +72,8 @@ def register(app: typer.Typer) -> None:
     ) -> int:
         """Misalignment projections and half-cone value (5.4.5.3, 3.2.27 note 3)."""
         opts.check_format(output_format)
+        opts.out_unit(unit, "angle")
+        opts.finite_nonzero(scale_factor, "--scale-factor")
         phi = opts.latitude(latitude)
         # Over whole revolutions only the Earth rate along the table axis stays (note 1).
         along_table = earth_rate_on_axis(opts.axis(table_axis), phi).estimate

@@ -57,6 +57,7 @@ def register(app: typer.Typer) -> None:
     ) -> int:
         """Scale factor, its error in ppm and the non-linearity (5.4.4.3)."""
         opts.check_format(output_format)
+        opts.finite_nonzero(sf0, "--sf0")
         phi = opts.latitude(latitude)
         direction = opts.axis(axis)
         limit = si_value(criterion, "ratio") if criterion else None
