@@ -23,8 +23,9 @@ from reqif.models.error_handling import ReqIFXMLParsingError, ReqIFZParsingError
 from reqif.parser import ReqIFParser, ReqIFZParser
 from reqif.reqif_bundle import ReqIFBundle
 
-from ecssgyro.core.errors import Location, SpecError
+from ecssgyro.core.errors import Location, SpecError, excerpt
 from ecssgyro.core.quantities import TBS
+from ecssgyro.core.yaml import MAX_DEPTH, parse_yaml
 from ecssgyro.io.reqif import model as names
 from ecssgyro.spec.model import default_clause
 from ecssgyro.standard.metrics import METRICS_BY_NAME
@@ -60,11 +61,23 @@ def _definitions(bundle: ReqIFBundle) -> tuple[dict[str, str], dict[str, str]]:
     return attributes, types
 
 
+#: The longest attribute value imported: a requirement's text, never a data dump.
+MAX_VALUE_CHARS = 100_000
+
+
 def _values(attributes: Any, names_by_id: dict[str, str]) -> dict[str, str]:
-    return {
-        names_by_id.get(attribute.definition_ref, attribute.definition_ref): _text_of(attribute)
-        for attribute in attributes or []
-    }
+    values = {}
+    for attribute in attributes or []:
+        name = names_by_id.get(attribute.definition_ref, attribute.definition_ref)
+        text = _text_of(attribute)
+        if len(text) > MAX_VALUE_CHARS:
+            raise SpecError(
+                f"attribute {excerpt(name)} holds {len(text)} characters; an imported value "
+                f"is at most {MAX_VALUE_CHARS}",
+                hint="shorten the value in the requirements tool, or leave it out of the export",
+            )
+        values[name] = text
+    return values
 
 
 def _objects_in_order(bundle: ReqIFBundle) -> Iterator[Any]:
@@ -146,8 +159,14 @@ def _requirement(
     if values.get(names.PARAMETERS):
         try:
             parameters = json.loads(values[names.PARAMETERS])
-        except json.JSONDecodeError:
+        except (json.JSONDecodeError, RecursionError):
             parameters = None
+        if isinstance(parameters, dict) and _nesting(parameters) > MAX_DEPTH:
+            raise SpecError(
+                f"requirement {requirement['id']}: {names.PARAMETERS} is nested more than "
+                f"{MAX_DEPTH} levels deep",
+                hint="a requirement's parameters are a flat mapping of quantities",
+            )
         if not isinstance(parameters, dict):
             raise SpecError(
                 f"requirement {requirement['id']}: {names.PARAMETERS} is not a JSON object",
@@ -160,6 +179,19 @@ def _requirement(
     if clause and clause != default:
         requirement["clause"] = clause
     return requirement
+
+
+def _nesting(value: Any) -> int:
+    """How deep lists and mappings nest in JSON data, counted without recursion."""
+    deepest, stack = 0, [(value, 1)]
+    while stack:
+        item, depth = stack.pop()
+        if isinstance(item, dict | list):
+            deepest = max(deepest, depth)
+            if depth <= MAX_DEPTH:  # deeper than the limit is all the answer needs
+                children = item.values() if isinstance(item, dict) else item
+                stack.extend((child, depth + 1) for child in children)
+    return deepest
 
 
 #: Limits of a .reqifz archive: its members are read whole.
@@ -247,5 +279,14 @@ def skeleton_yaml(data: dict[str, Any], source: Path) -> str:
         "# requirements. Conditions, timing, outputs and the other sections are not part of a\n"
         "# ReqIF export; `ecssgyro check` lists what is still to be written.\n"
     )
-    body = yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100)
-    return comment + body
+    text = comment + yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100)
+    try:
+        parse_yaml(text, source.name)  # the limits every spec is read under
+    except SpecError as error:
+        raise SpecError(
+            f"the imported spec would be refused when read: {error.message}",
+            where=Location(str(source)),
+            hint="the ReqIF carries more, or deeper, data than a spec holds; trim it in the "
+            "requirements tool",
+        ) from None
+    return text
