@@ -7,15 +7,11 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.core.errors import UsageError
 from ecssgyro.core.files import write_atomically
-from ecssgyro.io.html import render_html
-from ecssgyro.io.pdf import render_pdf
+from ecssgyro.io.formats import DATASHEET
 from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.measured import measured_values
 from ecssgyro.spec.loader import load_spec
-
-FORMATS = ("html", "pdf")
 
 
 def datasheet(
@@ -32,18 +28,13 @@ def datasheet(
     ),
 ) -> None:
     """Write the data sheet of Figure B-1: product facts, EOL performance, special features."""
-    chosen = format or output.suffix.lstrip(".").lower()
-    if chosen not in FORMATS:
-        raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
+    chosen = DATASHEET.choose(format, output)
     inputs = (spec,) if results is None else (spec, results)
     check_writable(output, force, inputs=inputs)
     loaded = load_spec(spec)
     measured = None if results is None else measured_values(results, loaded.spec.document.id)
     view = datasheet_view(loaded, measured)
-    if chosen == "html":
-        write_atomically(output, render_html("datasheet.html.j2", view), replace=force)
-    else:
-        write_atomically(output, render_pdf("datasheet.typ", view), replace=force)
+    write_atomically(output, chosen.render(view), replace=force)
     typer.echo(f"wrote {output}")
 
 

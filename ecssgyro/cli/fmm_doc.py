@@ -10,12 +10,9 @@ import typer
 from ecssgyro.cli._output import check_writable
 from ecssgyro.core.errors import UsageError
 from ecssgyro.core.files import write_atomically
-from ecssgyro.io.html import render_html
-from ecssgyro.io.pdf import render_pdf
+from ecssgyro.io.formats import FMM_DESCRIPTION
 from ecssgyro.report.fmm_doc import fmm_doc_view
 from ecssgyro.sim.run import load_gyro_model, load_profile
-
-FORMATS = ("html", "pdf")
 
 
 def fmm_doc(
@@ -40,9 +37,7 @@ def fmm_doc(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Describe an FMM as the DRD of Annex A asks, with its expected outputs simulated."""
-    chosen = (format or output.suffix.lstrip(".")).lower()
-    if chosen not in FORMATS:
-        raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
+    chosen = FMM_DESCRIPTION.choose(format, output)
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
     check_writable(output, force, inputs=(model,) + ((profile,) if profile is not None else ()))
@@ -55,10 +50,7 @@ def fmm_doc(
         document_id=document_id,
         issue=issue,
     )
-    if chosen == "html":
-        write_atomically(output, render_html("fmm.html.j2", view), replace=force)
-    else:
-        write_atomically(output, render_pdf("fmm.typ", view), replace=force)
+    write_atomically(output, chosen.render(view), replace=force)
     typer.echo(f"wrote {output}")
 
 

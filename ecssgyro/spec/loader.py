@@ -54,7 +54,7 @@ def validate_spec(document: YamlDocument) -> tuple[Spec | None, list[Finding]]:
                 "error",
                 "SCHEMA",
                 "a spec is a YAML mapping with a 'document' section",
-                hint="start from `ecssgyro init -o spec.yaml`",
+                hint="start from a draft spec, as the init command writes it",
                 file=where.file,
                 line=where.line,
                 column=where.column,
@@ -137,15 +137,11 @@ def _finding_from_error(error: Any, data: Any, source: SourceMap) -> Finding:
         tag = str(error.get("ctx", {}).get("tag", ""))
         close = difflib.get_close_matches(tag, list(METRICS_BY_NAME), n=1, cutoff=0.5)
         message = f"unknown metric '{tag}'"
-        hint = (
-            f"did you mean '{close[0]}'?"
-            if close
-            else "list the metrics with `ecssgyro clauses --metrics`"
-        )
+        hint = f"did you mean '{close[0]}'?" if close else "the clauses command lists the metrics"
         path = (*path, "metric")
     elif kind == "union_tag_not_found":
         message = "requirement without 'metric'"
-        hint = "add 'metric:', e.g. 'metric: bias.compensated' (see `ecssgyro clauses --metrics`)"
+        hint = "add 'metric:', e.g. 'metric: bias.compensated' (the clauses command lists them)"
     elif kind == "literal_error":
         expected = literal_choices(str(error.get("ctx", {}).get("expected", "")))
         given = error.get("input")
