@@ -343,8 +343,23 @@ def _hdf5_table(path: Path) -> _Table:
                 paths[name] = name
 
     paths: dict[str, str] = {}
-    handle.visititems(collect)
-    return _named_table(path, names, lambda name: np.asarray(handle[paths[name]][()]))
+    try:
+        handle.visititems(collect)
+    except (OSError, KeyError, ValueError, TypeError, RuntimeError) as error:
+        handle.close()
+        raise _unreadable(path, "the HDF5 file", error) from None
+
+    def fetch(name: str) -> npt.NDArray[Any]:
+        try:
+            return np.asarray(handle[paths[name]][()])
+        except (OSError, KeyError, ValueError, TypeError, RuntimeError) as error:
+            raise _unreadable(path, f"dataset {excerpt(name)}", error) from None
+
+    try:
+        return _named_table(path, names, fetch, handle.close)
+    except RecordError:
+        handle.close()
+        raise
 
 
 def _npy_table(path: Path, column: str | None) -> _Table:
