@@ -42,11 +42,10 @@ _DB = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*dB\s*$")
 
 
 class _Document:
-    """The YAML data with the node tree beside it, to point errors at file:line:column."""
+    """The filter declaration, read by the one YAML reader, with the position of each value."""
 
     def __init__(self, path: Path) -> None:
-        self.path = path
-        document = read_yaml(path)  # the one bounded, position-keeping YAML reader
+        document = read_yaml(path)
         self.data = document.data
         self.source = document.source
         if not isinstance(self.data, dict):
@@ -55,7 +54,7 @@ class _Document:
             )
 
     def where(self, *keys: str) -> Location:
-        """Location of the value at `keys`, or of the deepest parent found."""
+        """Location of the value at `keys`, or of the deepest parent written."""
         return self.source.where(keys)
 
     def error(self, message: str, *keys: str, hint: str | None = None) -> SpecError:

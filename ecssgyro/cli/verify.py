@@ -13,6 +13,7 @@ from ecssgyro.cli._output import check_writable
 from ecssgyro.core.errors import UsageError, printable
 from ecssgyro.core.files import write_atomically
 from ecssgyro.data.campaign import load_campaign
+from ecssgyro.report.evidence import banners, value_basis
 from ecssgyro.report.texts import margin_percent_text
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.verify.engine import verify
@@ -35,21 +36,23 @@ def _limit_cell(limit: str | None, bound: str | None) -> str:
 
 
 def summary_table(results: Results) -> str:
-    """One line per requirement: id, verdict, measured, limit, margin."""
-    rows = [("requirement", "verdict", "measured", "limit", "margin")]
+    """One line per requirement: id, verdict, value, what the value is, limit, margin; then the
+    warnings about the evidence (simulated units, ensemble shortfall, EOL not shown)."""
+    rows = [("requirement", "verdict", "value", "value is", "limit", "margin")]
     for result in results.requirements:
         rows.append(
             (
                 result.id,
                 VERDICT_ABBREVIATIONS[result.verdict],
                 result.measured.text if result.measured else "-",
+                value_basis(result) or "-",
                 _limit_cell(result.limit, result.bound),
                 margin_percent_text(result.margin_percent),
             )
         )
-    widths = [max(len(row[i]) for row in rows) for i in range(5)]
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     lines = [
-        "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True))
+        "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True)).rstrip()
         for row in rows
     ]
     counts = ", ".join(
@@ -57,6 +60,7 @@ def summary_table(results: Results) -> str:
         for verdict, count in results.summary.items()
         if count
     )
+    lines.extend(banners(results))
     lines.append(f"{len(results.requirements)} requirements: {counts}")
     return "\n".join(lines)
 

@@ -8,6 +8,7 @@ time stamp: the same inputs give byte-identical JSON.
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from pathlib import Path
 from typing import Any, Literal
 
@@ -23,6 +24,20 @@ Verdict = Literal[
     "not-verified",
     "to-be-specified",
 ]
+
+#: What the test values of a verdict are: measured on hardware, drawn by the FMM, or both.
+EvidenceKind = Literal["measured", "simulated", "measured and simulated"]
+
+
+def evidence_kind_of(simulated: Collection[bool]) -> EvidenceKind:
+    """The kind of a set of units from whether each was drawn by the FMM."""
+    if not any(simulated):
+        return "measured"
+    return "simulated" if all(simulated) else "measured and simulated"
+
+
+#: The life a value stands for (5.1.2c): beginning of life, or end of life.
+Life = Literal["BOL", "EOL"]
 
 #: Short forms used in tables (ECSS-E-ST-10-02 compliance words, plus the open states).
 VERDICT_ABBREVIATIONS: dict[str, str] = {
@@ -64,6 +79,7 @@ class UnitValue(ResultModel):
     unit: str = Field(description="Unit serial.")
     value: Measured = Field(description="Its value.")
     records: list[str] = Field(default_factory=list, description="Record files used.")
+    simulated: bool = Field(False, description="True when the unit was drawn by the FMM.")
 
 
 class RecordEvidence(ResultModel):
@@ -89,6 +105,16 @@ class DocumentEvidence(ResultModel):
     declared: str | None = Field(None, description="Declared value or verdict.")
 
 
+class VerdictCap(ResultModel):
+    """A limit the evidence puts on a verdict, and why."""
+
+    cause: Literal["ensemble", "eol-allowance"] = Field(
+        description="ensemble: fewer units than agreed (at most PC); eol-allowance: an EOL "
+        "requirement on BOL values without declared allowance (not verified)."
+    )
+    reason: str = Field(description="The reason, as the justification gives it.")
+
+
 class RequirementResult(ResultModel):
     """The verdict on one requirement, with the values and evidence behind it."""
 
@@ -111,6 +137,26 @@ class RequirementResult(ResultModel):
     statistical_interpretation: str | None = Field(None, description="temporal, ensemble, mixed.")
     confidence_level: float | None = Field(None, description="Confidence level, as a fraction.")
     eol_allowance: Measured | None = Field(None, description="EOL allowances added, if any.")
+    life: Life | None = Field(
+        None,
+        description="Life the measured value stands for: EOL (measured at EOL, or BOL plus the "
+        "declared allowances) or BOL (a BOL requirement, or shown for information when an EOL "
+        "requirement lacks its allowance).",
+    )
+    evidence_kind: EvidenceKind | None = Field(
+        None, description="Whether the test values were measured, simulated by the FMM, or both."
+    )
+    ensemble_units: int | None = Field(
+        None, description="Number of units whose values entered the verdict."
+    )
+    caps: list[VerdictCap] = Field(
+        default_factory=list,
+        description="What holds the verdict below what the values alone give: fewer units "
+        "than the agreed ensemble (5.1.2b), an EOL allowance not declared (5.1.2c).",
+    )
+    uncapped_verdict: Verdict | None = Field(
+        None, description="The verdict the values alone give, when a cap lowered it."
+    )
     worst_unit: str | None = Field(None, description="Serial of the worst-case unit (5.1.2a).")
     per_unit: list[UnitValue] = Field(default_factory=list, description="Value of each unit.")
     records: list[RecordEvidence] = Field(default_factory=list, description="Test evidence.")
@@ -136,6 +182,30 @@ class ClauseStatus(ResultModel):
     note: str | None = Field(None, description="Tailoring rationale or why the status.")
 
 
+class EnsembleStatus(ResultModel):
+    """The campaign's units against the statistical ensemble the spec agrees (5.1.2b)."""
+
+    agreed_sensors: int | None = Field(
+        None, description="Number of sensors the spec agrees; none when it gives no number."
+    )
+    description: str | None = Field(None, description="The spec's description of the ensemble.")
+    units: list[str] = Field(default_factory=list, description="Serials of the campaign's units.")
+    simulated_units: list[str] = Field(
+        default_factory=list, description="Serials of the units drawn by the FMM."
+    )
+
+    @property
+    def shortfall(self) -> bool:
+        """Fewer units in the campaign than the spec agrees."""
+        return self.agreed_sensors is not None and len(self.units) < self.agreed_sensors
+
+    @property
+    def evidence_kind(self) -> EvidenceKind:
+        """Whether the campaign's units are hardware, FMM draws, or both."""
+        drawn = set(self.simulated_units)
+        return evidence_kind_of([unit in drawn for unit in self.units])
+
+
 class Source(ResultModel):
     """An input file the results trace back to."""
 
@@ -155,6 +225,11 @@ class Results(ResultModel):
     standard: str = Field("ECSS-E-ST-60-21C", description="Standard verified against.")
     spec: Source = Field(description="The procurement spec.")
     campaign: Source = Field(description="The test campaign.")
+    ensemble: EnsembleStatus | None = Field(
+        None,
+        description="The campaign's units against the agreed ensemble, and which are simulated "
+        "(none in results of versions before it was recorded).",
+    )
     summary: dict[str, int] = Field(description="Number of requirements per verdict.")
     requirements: list[RequirementResult] = Field(description="One result per requirement.")
     clauses: list[ClauseStatus] = Field(description="One status per clause of the standard.")

@@ -33,12 +33,11 @@ from typing import Any
 
 import numpy as np
 
-from ecssgyro.analysis.common import regress_sensitivity
 from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithPeriod
 from ecssgyro.verify.judging import Judgement, add_value, allowances_for
 from ecssgyro.verify.procedures.alignment import (
     AlignmentProcedure,
@@ -59,11 +58,11 @@ from ecssgyro.verify.procedures.base import (
     usable,
 )
 from ecssgyro.verify.procedures.bias import BiasOverT
-from ecssgyro.verify.procedures.thermal import range_width
+from ecssgyro.verify.procedures.thermal import RangeCoverage, scalar_change, temperature_range
 
 
 def _period(requirement: Requirement) -> float:
-    period = getattr(requirement, "period", None)
+    period = requirement.period if isinstance(requirement, WithPeriod) else None
     return period.si if isinstance(period, Quantity) else 0.0
 
 
@@ -99,8 +98,116 @@ def _by_output(
     return groups
 
 
+def require_span(
+    role: str, span: float, period: float, records: list[CampaignRecord], clause: str
+) -> None:
+    """Not verifiable when no series spans the period; undated records are told to be dated."""
+    if span >= period:
+        return
+    dated = all(r.conditions.elapsed is not None for r in records)
+    raise NotVerifiable(
+        f"the {role} records span {_span_text(span)}, less than the {_span_text(period)} "
+        "period of the stability"
+        + (
+            ""
+            if dated
+            else "; date the records repeated over the period in the campaign "
+            "(records[].conditions.elapsed)"
+        )
+        + f" ({clause})"
+    )
+
+
 def _span_text(seconds: float) -> str:
     return f"{seconds / 86400:.3g} day" if seconds >= 86400 else f"{seconds:.4g} s"
+
+
+# --- bias stability (5.4.2.2.4b, 5.4.2.3.2f) ---------------------------------------------
+
+
+def periodic_series(records: list[CampaignRecord]) -> list[list[CampaignRecord]]:
+    """The records whose estimates form one series over time, per unit axis and output: the
+    dated records together (they can be placed against each other, days apart), each undated
+    record on its own."""
+    series: list[list[CampaignRecord]] = []
+    for group in _by_output(records).values():
+        dated = [r for r in group if r.conditions.elapsed is not None]
+        if dated:
+            series.append(dated)
+        series.extend([r] for r in group if r.conditions.elapsed is None)
+    return series
+
+
+class BiasStability(Procedure):
+    """Periodic bias estimates over the whole period, across records and days (5.4.2.3.2f).
+
+    The bias is estimated over every window of T of the stabilised static records; the
+    estimates of one unit axis, over all its dated records, are centred on their common
+    mean, so a drift from one record to the next stays in the values and the engine applies
+    the performance type to them as to any series over time.
+    """
+
+    clause = "5.4.2.3.2f"
+    kernel = "bias.bias_per_window over every stabilised static record of the period"
+
+    def __init__(self) -> None:
+        self.series: list[list[CampaignRecord]] = []
+        """The records of each series over time, chosen by `plan`."""
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        records = [r for r in context.records("static") if r.conditions.start == "measurement"]
+        if not records:
+            raise NotVerifiable(
+                "no static record started in measurement mode (a stabilised unit) to estimate "
+                "the bias periodically from (5.4.2.3.2f)"
+            )
+        period = _period(requirement)
+        series = periodic_series(records)
+        spans = [covered_span(s) for s in series]
+        require_span("static", max(spans), period, records, "5.4.2.3.2f")
+        chosen = [r for s, span in zip(series, spans, strict=True) if span >= period for r in s]
+        self.series = [s for s, span in zip(series, spans, strict=True) if span >= period]
+        return bias_tasks(chosen, context, BiasOverT(None)._window(requirement))
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        found = {record.file: values for record, values in usable(outcomes)}
+        judgement = Judgement({}, kernel=self.kernel, interpretation="temporal")
+        counts, spans, window = [], [], 0.0
+        for series in self.series:
+            estimates: list[float] = []
+            sigmas: list[float] = []
+            for record in series:
+                values = found.get(record.file)
+                if values is None or not values["estimates"]:
+                    continue
+                estimates.extend(values["estimates"])
+                sigmas.extend(values["uncertainties"])
+                window = values["window"]
+                judgement.records.setdefault(record.unit, []).append(record.file)
+            if len(estimates) < 2:
+                continue
+            mean = float(np.mean(estimates))
+            for estimate, sigma in zip(estimates, sigmas, strict=True):
+                add_value(judgement, series[0].unit, float(estimate) - mean, float(sigma))
+            counts.append(len(estimates))
+            spans.append(covered_span(series))
+        if not judgement.per_unit:
+            raise NotVerifiable(
+                "no unit axis has two bias estimates over the period: the static records are "
+                "shorter than two observation times T (5.4.2.3.2f)"
+            )
+        judgement.parameters = {"T_s": window, "period_s": _period(requirement)}
+        # the performance type applies over each unit's time series (5.4.2.3.2f), not
+        # across the units at one window (one unit would give a peak to peak of 0)
+        judgement.note = (
+            f"departures of the bias over each window of T = {window:g} s from the mean of "
+            f"all of one axis's estimates, {min(counts)} to {max(counts)} estimates per axis "
+            f"over {_span_text(min(spans))} to {_span_text(max(spans))}"
+        )
+        return judgement
+
+
+# --- scale factor stability (5.4.4.2.4a, 5.4.4.3l) ---------------------------------------
 
 
 def periodic_groups(runs: list[RunMean]) -> list[list[RunMean]]:
@@ -135,19 +242,7 @@ class ScaleFactorStability(Procedure):
         period = _period(requirement)
         # a compensated and an uncompensated output of one axis are two scale factors
         spans = {key: covered_span(group) for key, group in _by_output(records).items()}
-        if max(spans.values()) < period:
-            dated = all(r.conditions.elapsed is not None for r in records)
-            raise NotVerifiable(
-                f"the motion-table records span {_span_text(max(spans.values()))}, less than "
-                f"the {_span_text(period)} period of the stability"
-                + (
-                    ""
-                    if dated
-                    else "; date the records repeated over the period in the campaign "
-                    "(records[].conditions.elapsed)"
-                )
-                + " (5.4.4.3l)"
-            )
+        require_span("motion-table", max(spans.values()), period, records, "5.4.4.3l")
         chosen = [r for r in records if spans[_output_key(r)] >= period]
         return run_tasks(chosen, context)
 
@@ -285,7 +380,7 @@ class AlignmentStability(_AlignmentOverLevels):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         levels, files = self.by_level(outcomes)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        peak = context.spec.resolved(requirement, "performance_type") == "peak-to-peak"
+        peak = context.spec.effective(requirement).performance_type == "peak-to-peak"
         if self.relative:
             for (unit, _a, _b), found in sorted(self.relative_by_level(levels).items()):
                 if len(found) < 2:
@@ -340,7 +435,7 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
         return " at constant temperature"
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
-        range_width(requirement)
+        temperature_range(requirement)
         plan = super().plan(requirement, context)
         levels = {(r.unit, r.axis, r.conditions.temperature.si) for r, _ in plan}
         per_axis: dict[tuple[str, str], int] = {}
@@ -363,77 +458,59 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
         return {key: float(np.mean(v)) for key, v in found.items()}
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        width = range_width(requirement)
+        band = temperature_range(requirement)
         levels, files = self.by_level(outcomes)
         temperatures = self._temperatures(outcomes)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        spans = []
-        try:
-            if self.relative:
-                for (unit, a, b), found in sorted(self.relative_by_level(levels).items()):
-                    if len(found) < 2:
-                        continue
-                    temps = [
-                        float(np.mean([temperatures[(unit, a, lv)], temperatures[(unit, b, lv)]]))
-                        for lv in found
-                    ]
-                    fit = regress_sensitivity(
-                        temps,
-                        [e for e, _ in found.values()],
-                        [s for _, s in found.values()],
-                        quantity="temperature",
-                        must_contain="the test must measure the alignment at two temperatures",
-                    )
-                    add_value(judgement, unit, fit.estimate * width, fit.uncertainty * width)
-                    spans.append(float(np.ptp(temps)))
-            else:
-                for (unit, axis), axis_levels in sorted(levels.items()):
-                    if len(axis_levels) < 2:
-                        continue
-                    temps = [temperatures[(unit, axis, lv)] for lv in axis_levels]
-                    slope, sigma = _vector_slope(temps, list(axis_levels.values()))
-                    add_value(judgement, unit, slope * width, sigma * width)
-                    spans.append(float(np.ptp(temps)))
-        except EcssGyroError as error:
-            raise NotVerifiable(str(error)) from None
+        coverage = RangeCoverage(band)
+        if self.relative:
+            for (unit, a, b), found in sorted(self.relative_by_level(levels).items()):
+                if len(found) < 2:
+                    continue
+                names = list(found)
+                temps = [
+                    float(np.mean([temperatures[(unit, a, lv)], temperatures[(unit, b, lv)]]))
+                    for lv in names
+                ]
+                inside = coverage.inside(f"{unit} {a}-{b}", temps, "are measured")
+                change, sigma = scalar_change(
+                    [found[names[i]][0] for i in inside], [found[names[i]][1] for i in inside]
+                )
+                add_value(judgement, unit, change, sigma)
+        else:
+            for (unit, axis), axis_levels in sorted(levels.items()):
+                if len(axis_levels) < 2:
+                    continue
+                names = list(axis_levels)
+                temps = [temperatures[(unit, axis, lv)] for lv in names]
+                inside = coverage.inside(f"{unit} {axis}", temps, "is measured")
+                chosen = [axis_levels[names[i]] for i in inside]
+                sigma = max(e.half_cone_uncertainty for e in chosen) * math.sqrt(2.0)
+                widest = max(
+                    angle_between(first.axis, second.axis)
+                    for i, first in enumerate(chosen)
+                    for second in chosen[i + 1 :]
+                )
+                add_value(judgement, unit, widest, sigma)
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no unit axis has alignment estimates at two temperature levels (5.4.5.3e)"
             )
-        judgement.parameters = {"temperature_range_K": width}
+        judgement.parameters = {"temperature_range_K": band[1] - band[0]}
         judgement.note = (
-            "slope of each axis pair's angle error over temperature times the range width"
+            "largest change of each axis pair's angle error between two temperature levels "
+            "inside the range"
             if self.relative
-            else "slope of the misalignment vector over temperature times the range width"
+            else "largest angle between the axis estimated at two temperature levels inside "
+            "the range"
         )
-        if min(spans) < 0.5 * width:
-            judgement.inconclusive = True
-            judgement.note += "; the levels span less than half the range: extrapolated"
+        coverage.apply(judgement)
         if not self.relative:
             judgement.performance_type = "max"
         return judgement
 
 
-def _vector_slope(temperatures: list[float], estimates: list[AxisEstimate]) -> tuple[float, float]:
-    """|d m / d T| (rad/K) with its 1-sigma: each component of m regressed on temperature."""
-    slopes, variances = [], []
-    for component in range(3):
-        fit = regress_sensitivity(
-            temperatures,
-            [float(e.vector[component]) for e in estimates],
-            [math.sqrt(max(float(e.covariance[component, component]), 1e-30)) for e in estimates],
-            quantity="temperature",
-            must_contain="the test must measure the alignment at two temperatures",
-        )
-        slopes.append(fit.estimate)
-        variances.append(fit.uncertainty**2)
-    slope = np.array(slopes)
-    norm = float(np.linalg.norm(slope))
-    if norm == 0.0:
-        return 0.0, math.sqrt(sum(variances))
-    direction = slope / norm
-    return norm, math.sqrt(float(np.sum(direction**2 * np.array(variances))))
-
+# --- maximum bias over life (5.4.2.2.4a) -------------------------------------------------
 
 _LIFE_ROLES = ("static", "environment", "thermal-plateau")
 
@@ -499,6 +576,7 @@ class BiasMaxOverLife(Procedure):
 
 
 PROCEDURES: dict[str, Any] = {
+    "bias.stability": BiasStability,
     "scale-factor.stability": ScaleFactorStability,
     "misalignment.stability.absolute": lambda: AlignmentStability(relative=False),
     "misalignment.stability.relative": lambda: AlignmentStability(relative=True),

@@ -3,29 +3,32 @@
 
 Thermal records are cut into plateaus and ramps by the slope of the gyro's own temperature
 measurement, in windows of 60 s: under 0.1 K/min is a plateau (its first 120 s dropped, so
-that the unit is stabilised inside), over 0.3 K/min a ramp. The bias of each plateau,
-regressed on its mean temperature, gives the thermal sensitivity; the requirement's value
-is that slope across the required temperature range (signed, so that the engine applies
-the performance type to the ensemble of axes and units). The bias of each ramp, with the
+that the unit is stabilised inside), over 0.3 K/min a ramp. The bias of each plateau at its
+mean temperature gives the thermal variation; its slope over temperature is drawn in the
+report. The bias of each ramp, with the
 plateau slope removed, regressed on the ramp's temperature slope, gives the gradient
 sensitivity, from rising and falling ramps both. Motion-table runs on several plateaus give
-one scale factor per temperature and their slope.
+one scale factor per temperature.
 
+A variation over a temperature range (5.4.2.2.5a, 5.4.4.2.5a, 5.4.5.2.5) is the largest
+change between two levels measured inside the range, not a slope times the range width: a
+curve that rises and falls back over the range has a small slope and a large change. Levels
+that stop short of the range's ends leave the change beyond them unmeasured, and say so.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from ecssgyro.analysis.common import regress_sensitivity
 from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
-from ecssgyro.analysis.scale_factor import thermal_sensitivity as sf_thermal_sensitivity
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Range
-from ecssgyro.spec.model import Requirement
+from ecssgyro.spec.model import Requirement, WithTemperatureRange
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -50,13 +53,81 @@ _PARAMETERS = (
 
 #: Temperatures closer than this belong to one plateau when grouping scale factor runs (K).
 _SAME_PLATEAU = 2.0
+#: Levels that stop short of a range end by more than this fraction of the width leave the
+#: change beyond them unmeasured; levels beyond an end by at most as much still count.
+_COVERAGE = 0.1
 
 
-def range_width(requirement: Requirement) -> float:
-    band = getattr(requirement, "temperature_range", None)
+def temperature_range(requirement: Requirement) -> tuple[float, float]:
+    """(lowest, highest) temperature of the requirement's range, K."""
+    band = requirement.temperature_range if isinstance(requirement, WithTemperatureRange) else None
     if not isinstance(band, Range):
         raise NotVerifiable("the requirement gives no temperature range")
-    return abs(band.high.si - band.low.si)
+    low, high = sorted((band.low.si, band.high.si))
+    return low, high
+
+
+def levels_in_range(temperatures: list[float], band: tuple[float, float], what: str) -> list[int]:
+    """Indices of the levels inside the range, or beyond an end by at most a tenth of its
+    width: the gyro's own temperature runs above the environment's by its self-heating, so
+    a plateau set at the end of the range reads a few kelvin past it (the change then spans a
+    little more than the range: the safe side)."""
+    low, high = band
+    slack = _COVERAGE * (high - low)
+    inside = [i for i, t in enumerate(temperatures) if low - slack <= t <= high + slack]
+    if len(inside) < 2:
+        raise NotVerifiable(
+            f"{what} at {len(inside)} temperature(s) inside the range {_celsius(low)} to "
+            f"{_celsius(high)}: the variation over the range needs two at least"
+        )
+    return inside
+
+
+def scalar_change(values: list[float], sigmas: list[float]) -> tuple[float, float]:
+    """Largest change between two levels (highest less lowest) and its 1-sigma."""
+    high, low = int(np.argmax(values)), int(np.argmin(values))
+    return values[high] - values[low], math.hypot(sigmas[high], sigmas[low])
+
+
+def short_of_range(temperatures: list[float], band: tuple[float, float]) -> bool:
+    low, high = band
+    margin = _COVERAGE * (high - low)
+    return min(temperatures) > low + margin or max(temperatures) < high - margin
+
+
+@dataclass
+class RangeCoverage:
+    """Which series (unit axes, axis pairs) were measured over the whole range: those whose
+    levels stop short of an end leave the change beyond them unmeasured."""
+
+    band: tuple[float, float]
+    short: list[str] = field(default_factory=list)
+    spans: list[tuple[float, float]] = field(default_factory=list)
+
+    def inside(self, name: str, temperatures: list[float], what: str) -> list[int]:
+        """Indices of the series' levels inside the range (two at least), noted for `apply`."""
+        chosen = levels_in_range(temperatures, self.band, f"{name} {what}")
+        used = [temperatures[i] for i in chosen]
+        self.spans.append((min(used), max(used)))
+        if short_of_range(used, self.band):
+            self.short.append(name)
+        return chosen
+
+    def apply(self, judgement: Judgement) -> None:
+        """At best partially compliant, and why, when a series stops short of the range."""
+        if not self.short:
+            return
+        low, high = self.band
+        judgement.inconclusive = True
+        judgement.note += (
+            f"; the levels of {', '.join(self.short)} stop short of the range {_celsius(low)} "
+            f"to {_celsius(high)} (tested {_celsius(min(s[0] for s in self.spans))} to "
+            f"{_celsius(max(s[1] for s in self.spans))}): the change beyond them is not measured"
+        )
+
+
+def _celsius(kelvin: float) -> str:
+    return f"{kelvin - 273.15:g} degC"
 
 
 class _Thermal(Procedure):
@@ -116,34 +187,32 @@ def _plateau_slope(plateaus: list[dict[str, float]]) -> tuple[float, float, floa
 
 
 class BiasThermalSensitivity(_Thermal):
-    """Bias change across the required temperature range, from plateaus (5.4.2.2.5a)."""
+    """Largest bias change between plateaus inside the required range (5.4.2.2.5a)."""
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        width = range_width(requirement)
+        band = temperature_range(requirement)
         data, files = self._gather(outcomes, "plateaus")
         judgement = Judgement({}, kernel=self.kernel, records=files)
         plot: dict[str, Any] = {"kind": "thermal", "series": []}
-        narrow = []
+        coverage = RangeCoverage(band)
         for (unit, axis), plateaus in sorted(data.items()):
-            try:
-                slope, sigma, span = _plateau_slope(plateaus)
-            except EcssGyroError as error:
-                raise NotVerifiable(f"{unit} axis {axis}: {error}") from None
-            add_value(judgement, unit, slope * width, sigma * width)
+            temperatures = [p["temperature"] for p in plateaus]
+            inside = coverage.inside(f"{unit} {axis}", temperatures, "has plateaus")
+            change, sigma = scalar_change(
+                [plateaus[i]["bias"] for i in inside], [plateaus[i]["uncertainty"] for i in inside]
+            )
+            add_value(judgement, unit, change, sigma)
+            slope, _, _ = _plateau_slope(plateaus)
             plot["series"].append(
                 {"unit": unit, "axis": axis, "slope": slope, "plateaus": plateaus}
             )
-            if span < 0.5 * width:
-                narrow.append(f"{unit} {axis}")
         judgement.plot = plot
-        judgement.parameters = dict(_PARAMETERS) | {"temperature_range_K": width}
-        judgement.note = "plateau bias slope times the width of the required range"
-        if narrow:
-            judgement.inconclusive = True
-            judgement.note += (
-                f"; the plateaus of {', '.join(narrow)} span less than half the range: "
-                "the slope is extrapolated"
-            )
+        judgement.parameters = dict(_PARAMETERS) | {"temperature_range_K": band[1] - band[0]}
+        judgement.note = (
+            "largest change of the plateau bias between two plateaus inside the range "
+            "(highest less lowest)"
+        )
+        coverage.apply(judgement)
         return judgement
 
 
@@ -191,20 +260,20 @@ class BiasGradientSensitivity(_Thermal):
 
 
 class ScaleFactorThermalSensitivity(_Thermal):
-    """Scale factor change across the required range, from runs on plateaus (5.4.4.2.5a)."""
+    """Largest scale factor change between plateaus inside the required range (5.4.4.2.5a)."""
 
     clause = "5.4.4.2.5a"
-    kernel = "scale_factor.fit_scale_factor per plateau, thermal_sensitivity"
+    kernel = "scale_factor.fit_scale_factor per plateau, largest change"
     scale_factor = True
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        width = range_width(requirement)
+        band = temperature_range(requirement)
         data, files = self._gather(outcomes, "runs")
         judgement = Judgement({}, kernel=self.kernel, records=files)
+        coverage = RangeCoverage(band)
         for (unit, axis), runs in sorted(data.items()):
-            levels = _by_temperature(runs)
             fits, temperatures = [], []
-            for level in levels:
+            for level in _by_temperature(runs):
                 try:
                     fits.append(fit_scale_factor(level))
                 except EcssGyroError:
@@ -212,17 +281,20 @@ class ScaleFactorThermalSensitivity(_Thermal):
                 temperatures.append(float(np.mean([r.temperature for r in level])))
             if len(fits) < 2:
                 continue
-            try:
-                found = sf_thermal_sensitivity(temperatures, fits)
-            except EcssGyroError as error:
-                raise NotVerifiable(f"{unit} axis {axis}: {error}") from None
-            add_value(judgement, unit, found.estimate * width, found.uncertainty * width)
+            inside = coverage.inside(f"{unit} {axis}", temperatures, "has scale factors")
+            change, sigma = scalar_change(
+                [fits[i].error for i in inside], [fits[i].error_uncertainty for i in inside]
+            )
+            add_value(judgement, unit, change, sigma)
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no unit axis has motion-table runs at opposite rates on two temperature "
                 "plateaus at least (5.4.4.2.5)"
             )
-        judgement.note = "slope of the scale factor error over temperature times the range width"
+        judgement.note = (
+            "largest change of the scale factor error between two plateaus inside the range"
+        )
+        coverage.apply(judgement)
         return judgement
 
 
