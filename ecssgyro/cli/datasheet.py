@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import check_writable
+from ecssgyro.core.files import write_atomically
 from ecssgyro.io.formats import DATASHEET
 from ecssgyro.report.datasheet import datasheet_view
 from ecssgyro.report.measured import measured_values
@@ -37,7 +38,7 @@ def datasheet(
         found.values if found else None,
         banners=found.banners if found else (),
     )
-    output.write_bytes(chosen.render(view))
+    write_atomically(output, chosen.render(view), replace=force)
     typer.echo(f"wrote {output}")
 
 

@@ -9,6 +9,7 @@ import typer
 
 from ecssgyro.cli._output import check_writable
 from ecssgyro.core.errors import UsageError
+from ecssgyro.core.files import write_atomically
 from ecssgyro.io.formats import FMM_DESCRIPTION
 from ecssgyro.report.fmm_doc import fmm_doc_view
 from ecssgyro.sim.run import load_gyro_model, load_profile
@@ -49,7 +50,7 @@ def fmm_doc(
         document_id=document_id,
         issue=issue,
     )
-    output.write_bytes(chosen.render(view))
+    write_atomically(output, chosen.render(view), replace=force)
     typer.echo(f"wrote {output}")
 
 

@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
+from ecssgyro.core.files import write_atomically
 from ecssgyro.io.formats import COMPLIANCE
 from ecssgyro.report.matrix import matrix_view
 from ecssgyro.verify.results import read_results
@@ -25,7 +26,7 @@ def report(
     """Write the compliance matrix, VCD and traceability of a verification."""
     chosen = COMPLIANCE.choose(format, output)
     check_writable(output, force, inputs=(results,))
-    output.write_bytes(chosen.render(matrix_view(read_results(results))))
+    write_atomically(output, chosen.render(matrix_view(read_results(results))), replace=force)
     typer.echo(f"wrote {output}")
 
 

@@ -10,7 +10,9 @@ from typing import Annotated
 import typer
 
 from ecssgyro.cli._output import check_writable
-from ecssgyro.core.errors import UsageError
+from ecssgyro.core.errors import UsageError, printable
+from ecssgyro.core.files import write_atomically
+from ecssgyro.data.campaign import load_campaign
 from ecssgyro.report.evidence import banners, value_basis
 from ecssgyro.report.texts import margin_percent_text
 from ecssgyro.spec.loader import load_spec
@@ -78,15 +80,17 @@ def verify_command(
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
     check_writable(output, force, inputs=(spec, campaign))
+    check_writable(output, force, inputs=load_campaign(campaign).files(campaign))
     loaded = load_spec(spec)
     results = verify(
         loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
     )
-    output.write_text(
+    write_atomically(
+        output,
         json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
-        encoding="utf-8",
+        replace=force,
     )
-    typer.echo(summary_table(results))
+    typer.echo(printable(summary_table(results)))
     typer.echo(f"results: {output}")
     passed = all(r.verdict in ("compliant", "not-applicable") for r in results.requirements)
     return 0 if passed else 1

@@ -49,7 +49,32 @@ class EcssGyroError(Exception):
 
     def __str__(self) -> str:
         text = f"{self.where}: {self.message}" if self.where else self.message
-        return f"{text} (hint: {self.hint})" if self.hint else text
+        text = f"{text} (hint: {self.hint})" if self.hint else text
+        return shown_safely(text)
+
+
+#: The longest error message shown; what a hostile file puts in one is cut here.
+MAX_MESSAGE = 2000
+
+
+def shown_safely(text: str) -> str:
+    """A message as the terminal may show it: escaped, and cut at MAX_MESSAGE characters."""
+    return printable(text[:MAX_MESSAGE]) + ("..." if len(text) > MAX_MESSAGE else "")
+
+
+def printable(text: str) -> str:
+    """Text safe on a terminal: control characters (escape sequences) shown escaped."""
+    return "".join(c if c.isprintable() or c in "\n\t" else repr(c)[1:-1] for c in text)
+
+
+def excerpt(text: object, limit: int = 40) -> str:
+    """Text from a user's file quoted in a message: escaped, and at most `limit` characters,
+    so a 20 MB column name or a line of a stranger's file is never echoed whole."""
+    whole = str(text)
+    shown = printable(whole[: limit + 1])
+    if len(whole) > limit or len(shown) > limit:
+        return f"'{shown[:limit]}...' ({len(whole)} characters)"
+    return f"'{shown}'"
 
 
 class UnitError(EcssGyroError):
@@ -70,3 +95,7 @@ class AnalysisError(EcssGyroError):
 
 class UsageError(EcssGyroError):
     """A command used in a way that cannot work (missing option, file exists, ...)."""
+
+
+class OutputError(EcssGyroError):
+    """A file or folder that cannot be written (exists, folder missing, disk full, ...)."""

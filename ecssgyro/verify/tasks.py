@@ -30,5 +30,8 @@ class Outcome:
     values: dict[str, Any] | None
     problem: str | None = None
     unreadable: bool = False
-    """The record file itself cannot be read (missing column, bad cell, unknown unit)."""
+    """The record file itself cannot be read (missing column, bad cell, unknown unit), or is
+    not the record its campaign entry describes."""
     hint: str | None = None
+    sha256: str | None = None
+    """SHA-256 of the bytes analysed, when the task was checked against its campaign entry."""

@@ -7,9 +7,11 @@ The table imports its families, never the reverse: a family imports only `verify
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 from ecssgyro.core.errors import EcssGyroError
+from ecssgyro.data.declared import Declared, check_bytes, check_contents
 from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses import (
@@ -46,14 +48,22 @@ ANALYSES: dict[str, Analysis] = {
 }
 
 
-def run_task(task: RecordTask) -> Outcome:
-    """Run one task; bad data becomes a `problem` string, never an exception in a worker."""
+def run_task(task: RecordTask, declared: Declared | None = None) -> Outcome:
+    """Run one task; bad data becomes a `problem` string, never an exception in a worker.
+
+    With `declared` (the campaign's entry), the file is first checked against it: bytes,
+    output type, sampling rate and length; a mismatch is an unreadable record."""
+    digest = None
     try:
+        if declared is not None:
+            digest = check_bytes(Path(task.path), declared)
         record = read_record(task.path)
+        if declared is not None:
+            check_contents(record, declared)
     except EcssGyroError as error:
         where = f"{error.where}: " if error.where else ""
         return Outcome(task, None, where + error.message, unreadable=True, hint=error.hint)
     try:
-        return Outcome(task, ANALYSES[task.analysis](record, task))
+        return Outcome(task, ANALYSES[task.analysis](record, task), sha256=digest)
     except EcssGyroError as error:
-        return Outcome(task, None, str(error))
+        return Outcome(task, None, str(error), sha256=digest)
