@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: demo test test-slow lint typecheck schemas clean
+.PHONY: demo test test-slow lint typecheck schemas clean schema-clients
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -47,7 +47,17 @@ lint: $(STAMP)
 typecheck: $(STAMP)
 	$(BIN)/mypy --strict ecssgyro
 
-test: lint typecheck
+# The editors' schema clients (ajv, yaml-language-server) from npm, for tests/clients; where
+# npm is missing their tests skip and say what to install.
+NODE_CLIENTS := tests/clients/node_modules/.package-lock.json
+$(NODE_CLIENTS): tests/clients/package.json tests/clients/package-lock.json
+	@if command -v npm >/dev/null 2>&1; then \
+		npm ci --prefix tests/clients --no-audit --no-fund --silent; \
+	else echo "npm not found: the ajv and yaml-language-server tests will skip"; fi
+
+schema-clients: $(NODE_CLIENTS)
+
+test: lint typecheck schema-clients
 	$(BIN)/python -m pytest -q
 
 test-slow: $(STAMP)
@@ -57,4 +67,4 @@ schemas: $(STAMP)
 	$(BIN)/ecssgyro schema
 
 clean:
-	rm -rf $(VENV) build dist .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) build dist .pytest_cache .mypy_cache .ruff_cache tests/clients/node_modules

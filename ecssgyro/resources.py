@@ -1,7 +1,8 @@
-"""Files shipped beside the code: templates and example specs.
+"""Files shipped beside the code: templates, example specs and JSON Schemas.
 
 In an editable install they are read from the project's top-level folders; in a wheel they
-are packaged under ``ecssgyro/_templates`` and ``ecssgyro/_specs`` (pyproject force-include).
+are packaged side by side under ``ecssgyro/_files/`` (pyproject force-include), so that the
+example specs' relative ``$schema`` lines resolve there too.
 """
 
 from __future__ import annotations
@@ -12,8 +13,8 @@ _PACKAGE = Path(__file__).resolve().parent
 
 
 def resource_dir(name: str) -> Path:
-    """The folder `templates` or `specs`, wherever this installation keeps it."""
-    packaged = _PACKAGE / f"_{name}"
+    """The folder `templates`, `specs` or `schemas`, wherever this installation keeps it."""
+    packaged = _PACKAGE / "_files" / name
     if packaged.is_dir():
         return packaged
     return _PACKAGE.parent / name

@@ -9,6 +9,7 @@ caught at the boundary. Inside the package quantities are SI floats (rad, s, K).
 
 from __future__ import annotations
 
+import functools
 import importlib.resources
 import math
 import re
@@ -231,3 +232,56 @@ def format_quantity(value_si: float, unit: str, digits: int = 4) -> str:
 DEG_PER_HOUR = math.pi / 180.0 / 3600.0
 #: The Earth's sidereal rotation rate (DESIGN.md), rad/s.
 EARTH_RATE = 7.292115e-5
+
+
+#: Dimensions measured in one unit, not a product or quotient: their units can be listed.
+_LISTED_DIMENSIONS = (
+    "angle",
+    "time",
+    "frequency",
+    "ratio",
+    "temperature",
+    "temperature difference",
+    "acceleration",
+    "magnetic flux density",
+    "radiation dose",
+    "power",
+    "voltage",
+    "mass",
+    "length",
+    "data",
+)
+#: Spellings `_normalise_unit` accepts that are not names in pint's registry.
+_EXTRA_SPELLINGS = {"angle": ("°",), "temperature": ("°C", "°F"), "ratio": ("%",)}
+_NUMBER_PATTERN = r"[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?"
+_PLAIN_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+@functools.cache
+def unit_pattern(dimension: str) -> str:
+    """An ECMA-262 pattern (the JSON Schema dialect) of a number and a unit of `dimension`.
+
+    For a dimension of single units it lists the unit names pint knows for it, with any prefix
+    and a plural s, so an editor flags ``5 deg`` where a time is asked; a compound dimension
+    (``deg/h/sqrt(h)``) can only be required to have a unit after the number. A ratio may be
+    a bare number.
+    """
+    if dimension not in _LISTED_DIMENSIONS:
+        return rf"^\s*{_NUMBER_PATTERN}\s*[^\s0-9.].*$"
+    wanted = DIMENSIONS[dimension].dimensionality
+    names = set(_EXTRA_SPELLINGS.get(dimension, ()))
+    for name in ureg._units:
+        if not _PLAIN_NAME.match(name):
+            continue
+        try:
+            if ureg.Unit(name).dimensionality == wanted:
+                names.add(name)
+        except (pint.errors.PintError, ValueError, KeyError):
+            continue
+    if dimension in ("temperature", "temperature difference"):
+        names |= {"delta_" + name for name in ("degC", "degF", "celsius", "fahrenheit")}
+    prefixes = sorted((p for p in ureg._prefixes if p and _PLAIN_NAME.match(p)), key=len)
+    units = "|".join(sorted(names, key=lambda n: (-len(n), n)))
+    unit = rf"(?:{'|'.join(reversed(prefixes))})?(?:{units})s?"
+    optional = "?" if dimension == "ratio" else ""
+    return rf"^\s*{_NUMBER_PATTERN}(?:\s*{unit}){optional}\s*$"

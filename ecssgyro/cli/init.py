@@ -21,7 +21,7 @@ def init(
         choices = ", ".join(f"{name} ({what})" for name, what in PRESETS.items())
         raise UsageError(f"unknown preset '{preset}'", hint=f"use one of: {choices}")
     check_writable(output, force)
-    output.write_text(draft_text(preset), encoding="utf-8")
+    output.write_text(draft_text(preset, output), encoding="utf-8")
     typer.echo(f"wrote {output} ({PRESETS[preset]}); next: ecssgyro check {output}")
 
 

@@ -9,12 +9,14 @@ exactly what is left to specify.
 from __future__ import annotations
 
 import typing
+from pathlib import Path
 from typing import Any
 
 import yaml
 from pydantic import BaseModel
 
 from ecssgyro.resources import resource_dir
+from ecssgyro.schemas import modeline
 from ecssgyro.spec.metrics import METRICS_BY_NAME
 from ecssgyro.spec.model import Conditions, Defaults, Spec
 from ecssgyro.spec.quantities import TBS
@@ -29,6 +31,7 @@ PRESETS: dict[str, str] = {
 }
 _EXAMPLE_FILES = {"fog-geo": "fog-geo-3axis.yaml", "mems-leo": "mems-leo-smallsat.yaml"}
 _CONDITION_SET = "operational"
+_MODELINE_START = "# yaml-language-server:"
 _SECTION_ORDER = (
     "ecssgyro",
     "document",
@@ -47,13 +50,21 @@ _SECTION_ORDER = (
 )
 
 
-def draft_text(preset: str = "blank") -> str:
-    """The YAML text `ecssgyro init` writes for a preset."""
+def draft_text(preset: str = "blank", target: Path | None = None) -> str:
+    """The YAML text `ecssgyro init` writes for a preset.
+
+    Its first line binds the file to the spec schema by a path that resolves from `target`
+    (the file to be written; the current folder when None), see `ecssgyro.schemas.modeline`.
+    """
     if preset in _EXAMPLE_FILES:
-        return (resource_dir("specs") / _EXAMPLE_FILES[preset]).read_text(encoding="utf-8")
-    if preset != "blank":
+        text = (resource_dir("specs") / _EXAMPLE_FILES[preset]).read_text(encoding="utf-8")
+    elif preset == "blank":
+        text = _blank()
+    else:
         raise KeyError(preset)
-    return _blank()
+    body = text.split("\n", 1)[1] if text.startswith(_MODELINE_START) else text
+    line = modeline(target if target is not None else Path("draft.yaml"), "spec.schema.json")
+    return f"{line}\n{body}"
 
 
 def _blank() -> str:
@@ -90,8 +101,6 @@ def _blank() -> str:
     _fill_required(Spec, data)
     ordered = {key: data[key] for key in _SECTION_ORDER if key in data}
     lines = [
-        "# yaml-language-server: $schema=https://ecssgyro.example/schemas/spec.schema.json",
-        "#",
         "# Draft gyro procurement spec written by `ecssgyro init`. Every item ECSS-E-ST-60-21C",
         "# leaves to the customer is present and marked TBS. Replace each TBS with a value, or",
         "# tailor the clause out under `tailoring:` with a rationale, then run `ecssgyro check`.",

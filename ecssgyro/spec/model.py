@@ -103,7 +103,9 @@ class Ensemble(SpecModel):
     description: str | ToBeSpecified = Field(
         description="What populates the ensemble: sensors, observations and conditions."
     )
-    sensors: int | ToBeSpecified | None = Field(None, ge=1, description="Number of sensors.")
+    sensors: Annotated[int, Field(ge=1)] | ToBeSpecified | None = Field(
+        None, description="Number of sensors."
+    )
     eol: EndOfLife | ToBeSpecified | None = _text("EOL conditions agreed with the supplier.")
 
 
@@ -315,11 +317,27 @@ class PsdPoint(SpecModel):
     psd: RatePsdQ = Field(description="Largest rate PSD at that frequency.")
 
 
+#: The forms `_fr_multiple` reads, for the JSON Schema.
+_FR_MULTIPLE = r"^\s*(?:0|static|dc|Fr\s*/\s*[0-9.]+|[0-9.]*\s*\*?\s*Fr)\s*$"
+
+
+
+def _number_or_fr_text(schema: dict[str, Any]) -> None:
+    """`at` is read from a number or a text such as 'Fr/16'; its schema says both."""
+    del schema["type"], schema["minimum"]
+    schema["anyOf"] = [
+        {"type": "number", "minimum": 0},
+        {"type": "string", "pattern": _FR_MULTIPLE},
+    ]
+
+
 class FilterPoint(SpecModel):
     """One point of an anti-aliasing template (5.4.10.2), at a multiple of Fr."""
 
     at: float = Field(
-        ge=0, description="Frequency as a multiple of Fr: 0 static, 0.0625 for Fr/16."
+        ge=0,
+        description="Frequency as a multiple of Fr: 0 static, 0.0625 or 'Fr/16', '6.25 Fr'.",
+        json_schema_extra=lambda schema: _number_or_fr_text(schema),
     )
     min_gain: Decibels | None = _text("Least gain at that frequency, e.g. '-3 dB'.")
     max_gain: Decibels | None = _text("Largest gain at that frequency, e.g. '-14 dB'.")

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias
 from pydantic import PlainSerializer, PlainValidator, WithJsonSchema
 
 from ecssgyro.errors import UnitError
-from ecssgyro.units import DIMENSIONS, parse_quantity, to_si
+from ecssgyro.units import DIMENSIONS, parse_quantity, to_si, unit_pattern
 
 #: The marker of a value the customer has not specified yet.
 TBS: Literal["TBS"] = "TBS"
@@ -67,18 +67,37 @@ def _serialise(value: Quantity | str) -> str:
     return value.text if isinstance(value, Quantity) else value
 
 
-def _schema(dimensions: tuple[str, ...], allow_tbs: bool) -> dict[str, Any]:
-    examples = [DIMENSIONS[d].example for d in dimensions]
+@dataclass(frozen=True)
+class _QuantitySchema:
+    """The JSON Schema of a quantity field, built when a schema is asked for, not at import.
+
+    The unit patterns scan pint's registry; `ecssgyro check` never needs them.
+    """
+
+    dimensions: tuple[str, ...]
+    allow_tbs: bool
+
+    def __get_pydantic_json_schema__(self, _core: Any, _handler: Any) -> dict[str, Any]:
+        return quantity_json_schema(self.dimensions, self.allow_tbs)
+
+
+def quantity_json_schema(dimensions: tuple[str, ...], allow_tbs: bool) -> dict[str, Any]:
+    """A number and a unit of one of `dimensions` (a bare number for a ratio), or TBS."""
     text = " or ".join(f"{d} (e.g. '{DIMENSIONS[d].example}')" for d in dimensions)
-    schema: dict[str, Any] = {
-        "type": "string",
-        "description": f"A {text}: a number and a unit."
-        + (" 'TBS' while to be specified." if allow_tbs else ""),
-        "examples": examples,
-    }
+    description = f"A {text}: a number and a unit." + (
+        " 'TBS' while to be specified." if allow_tbs else ""
+    )
+    alternatives: list[dict[str, Any]] = [
+        {"type": "string", "pattern": unit_pattern(d), "examples": [DIMENSIONS[d].example]}
+        for d in dimensions
+    ]
+    if "ratio" in dimensions:
+        alternatives.append({"type": "number"})
     if allow_tbs:
-        schema = {"anyOf": [schema, {"const": "TBS"}], "description": schema["description"]}
-    return schema
+        alternatives.append({"const": "TBS"})
+    if len(alternatives) == 1:
+        return {**alternatives[0], "description": description}
+    return {"anyOf": alternatives, "description": description}
 
 
 def quantity(*dimensions: str, tbs: bool = True) -> Any:
@@ -91,7 +110,7 @@ def quantity(*dimensions: str, tbs: bool = True) -> Any:
         value_type,
         PlainValidator(_reader(dimensions, tbs)),
         PlainSerializer(_serialise, return_type=str),
-        WithJsonSchema(_schema(dimensions, tbs)),
+        _QuantitySchema(tuple(dimensions), tbs),
     ]
 
 
@@ -133,21 +152,33 @@ def _range_reader(dimension: str, allow_tbs: bool) -> Any:
 def quantity_range(dimension: str, tbs: bool = True) -> Any:
     """The Annotated type of a [low, high] range of `dimension`."""
     value_type = (Range | ToBeSpecified) if tbs else Range
-    example = DIMENSIONS[dimension].example
-    item = {"type": ["string", "number"]}
-    schema: dict[str, Any] = {
-        "description": f"A {dimension} range [low, high], e.g. ['-{example}', '{example}']",
-        "anyOf": [
-            {"type": "array", "items": item, "minItems": 2, "maxItems": 2},
-            {"type": "string"},
-        ],
-    }
     return Annotated[
         value_type,
         PlainValidator(_range_reader(dimension, tbs)),
         PlainSerializer(lambda r: r if isinstance(r, str) else [r.low.text, r.high.text]),
-        WithJsonSchema(schema),
+        _RangeSchema(dimension, tbs),
     ]
+
+
+@dataclass(frozen=True)
+class _RangeSchema:
+    """The JSON Schema of a [low, high] range, built when asked for (see `_QuantitySchema`)."""
+
+    dimension: str
+    allow_tbs: bool
+
+    def __get_pydantic_json_schema__(self, _core: Any, _handler: Any) -> dict[str, Any]:
+        example = DIMENSIONS[self.dimension].example
+        item = quantity_json_schema((self.dimension,), allow_tbs=False)
+        return {
+            "description": f"A {self.dimension} range [low, high], "
+            f"e.g. ['-{example}', '{example}'], or the text 'low .. high'",
+            "anyOf": [
+                {"type": "array", "items": item, "minItems": 2, "maxItems": 2},
+                {"type": "string", "pattern": r"^.+\.\..+$"},
+                *([{"const": "TBS"}] if self.allow_tbs else []),
+            ],
+        }
 
 
 _DECIBEL = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*dB\s*$")

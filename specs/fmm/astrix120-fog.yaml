@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-model.schema.json
 # FMM of an Astrix-120-class three-axis fibre optic gyro (figures of DESIGN.md: ARW
 # 0.002 deg/sqrt(h), bias 0.01 deg/h, scale factor 100 ppm). Values without a public source
 # (timing, temperature sensitivities, start-up) are plausible placeholders, marked "assumed".

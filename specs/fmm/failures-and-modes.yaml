@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-profile.schema.json
 # Mode changes, stimulation in test mode, reset and injected failures.
 name: failures-modes
 role: failure

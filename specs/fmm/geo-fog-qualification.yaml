@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-model.schema.json
 # FMM of the unit the GEO spec (specs/fog-geo-3axis.yaml) procures: an Astrix-120-class
 # three-axis fibre optic gyro with compensated increment output at the spec's 50 Hz and its
 # 12 Hz anti-aliasing filter. Noise, bias and scale factor follow the data-sheet figures of

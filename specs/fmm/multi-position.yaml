@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-profile.schema.json
 # Six static positions, each reference axis up then down, for bias and misalignment.
 name: six-position
 role: multi-position

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-profile.schema.json
 # Motion table about the local vertical, Z up: rate steps over whole revolutions, both signs.
 name: sf-steps
 role: motion-table

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-profile.schema.json
 # Bandwidth: sinusoids and a sweep of the table rate about Z up (5.4.9.2).
 name: sine-sweep
 role: sine

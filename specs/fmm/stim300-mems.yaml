@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-model.schema.json
 # FMM of a STIM300-class MEMS gyro module (figures of DESIGN.md: ARW 0.15 deg/sqrt(h), bias
 # instability 0.5 deg/h, scale factor 500 ppm, non-linearity 25-50 ppm, misalignment 1 mrad).
 # Terms without a public source (thermal, timing, start-up) are assumed placeholders.

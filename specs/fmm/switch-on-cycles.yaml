@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-profile.schema.json
 # Three switch-on cycles with off periods: start-up, warm-up, bias repeatability.
 name: switch-on-cycles
 role: switch-on

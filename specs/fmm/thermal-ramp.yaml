@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-profile.schema.json
 # Thermal plateau at 20 degC, ramp to 50 degC at 1 degC/min, plateau, ramp back down.
 name: thermal-ramp
 role: thermal-ramp

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-profile.schema.json
 # Static record after the vibration test: bias, SF and alignment shifted by their repeatability.
 name: static-after-vibration
 role: environment

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/fmm-profile.schema.json
 # Static record before the vibration test.
 name: static-before-vibration
 role: environment

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: motion table on a 60 degC plateau, Z axis up (X east, Z up):
 # across the table, the two other axes give one of the two orientations each that the
 # misalignment needs; with the 20 degC mountings, the alignment at three temperature

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: deadband staircase, table axis horizontal towards east with Z along it
 # (X up, Z east), so that Z sees no Earth rate: constant table rates of 0, +-0.01 and
 # +-0.02 deg/h, the limit of the spec's deadband and twice it (5.4.4.3i). Steps of 1800 s

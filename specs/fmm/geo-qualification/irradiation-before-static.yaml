@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: 1 h static before the Co-60 total dose test, X east, Z up:
 # the bias before the environment.
 name: irradiation-before-static

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: motion table before the Co-60 total dose test, Y axis up
 # (X west, Z north): scale factor of Y, one misalignment orientation of the two others.
 name: irradiation-before-table-y

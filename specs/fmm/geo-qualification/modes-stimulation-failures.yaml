@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: test mode with a staircase of constant stimulation windows (5.4.13),
 # then injected failures, a reset and the programmable mode. Static, X east, Z up.
 name: modes-stimulation-failures

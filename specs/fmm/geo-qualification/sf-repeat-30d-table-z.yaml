@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: the scale factor of Z measured again 30 days after sf-table-z (X east,
 # Z up), one pair of steps at +-10 deg/s: with the dated motion-table records in between it
 # gives the periodic estimates of the scale factor stability over 30 days (5.4.4.3l).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: motion table about the local vertical, X axis up (X up, Z east):
 # rate steps of both signs over whole revolutions. Along the table, X gives the scale
 # factor and its non-linearity; across it, the two other axes give one of the two

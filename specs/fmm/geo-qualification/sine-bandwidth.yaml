@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: bandwidth (5.4.9.2), Z up along the table: table-rate sines of
 # 1 deg/s from 1 Hz to 20 Hz, 10 s each, bracketing the spec's 10 Hz bandwidth and the
 # 12 Hz anti-aliasing filter frequency.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: three switch-ons, each on for 1 h and followed by 1 h off (the spec's
 # on and off durations), Z up along the table axis. After each switch-on 3300 s static
 # (start-up, warm-up, stabilised bias), then rate steps over whole revolutions (scale

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: thermal test over the spec's operating range, Z up along the table.
 # Plateaus of 4100 s at 20, -20 and 60 degC (3000 s static for the bias, then rate steps
 # over whole revolutions for the scale factor), joined by ramps at 1 degC/min down, up

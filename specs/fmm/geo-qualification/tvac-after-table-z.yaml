@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: motion table after the thermal vacuum cycles, Z axis up
 # (X east, Z up): scale factor of Z, one misalignment orientation of the two others.
 name: tvac-after-table-z

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: 1 h static after the random vibration and shock, X east, Z up:
 # the bias after the environment.
 # The FMM applies its environment repeatabilities to 'after' records.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: motion table after the random vibration and shock, Y axis up
 # (X west, Z north): scale factor of Y, one misalignment orientation of the two others.
 name: vibration-after-table-y

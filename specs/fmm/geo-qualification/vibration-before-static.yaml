@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: 1 h static before the random vibration and shock, X east, Z up:
 # the bias before the environment.
 name: vibration-before-static

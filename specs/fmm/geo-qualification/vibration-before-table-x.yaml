@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/fmm-profile.schema.json
 # GEO qualification: motion table before the random vibration and shock, X axis up
 # (X up, Z east): scale factor of X, one misalignment orientation of the two others.
 name: vibration-before-table-x
