@@ -262,9 +262,9 @@ def unit_pattern(dimension: str) -> str:
     """An ECMA-262 pattern (the JSON Schema dialect) of a number and a unit of `dimension`.
 
     For a dimension of single units it lists the unit names pint knows for it, with any prefix
-    and a plural s, so an editor flags ``5 deg`` where a time is asked; a compound dimension
-    (``deg/h/sqrt(h)``) can only be required to have a unit after the number. A ratio may be
-    a bare number.
+    and a plural s after a name, so an editor flags ``5 deg`` where a time is asked; a compound
+    dimension (``deg/h/sqrt(h)``) can only be required to have a unit after the number. A
+    ratio may be a bare number.
     """
     if dimension not in _LISTED_DIMENSIONS:
         return rf"^\s*{_NUMBER_PATTERN}\s*[^\s0-9.].*$"
@@ -281,7 +281,9 @@ def unit_pattern(dimension: str) -> str:
     if dimension in ("temperature", "temperature difference"):
         names |= {"delta_" + name for name in ("degC", "degF", "celsius", "fahrenheit")}
     prefixes = sorted((p for p in ureg._prefixes if p and _PLAIN_NAME.match(p)), key=len)
-    units = "|".join(sorted(names, key=lambda n: (-len(n), n)))
-    unit = rf"(?:{'|'.join(reversed(prefixes))})?(?:{units})s?"
+    # A plural s only after a written-out name: 'ms' is a millisecond, not metres.
+    words = "|".join(sorted((n for n in names if len(n) > 3), key=lambda n: (-len(n), n)))
+    symbols = "|".join(sorted((n for n in names if len(n) <= 3), key=lambda n: (-len(n), n)))
+    unit = rf"(?:{'|'.join(reversed(prefixes))})?(?:(?:{words})s?|{symbols})"
     optional = "?" if dimension == "ratio" else ""
     return rf"^\s*{_NUMBER_PATTERN}(?:\s*{unit}){optional}\s*$"

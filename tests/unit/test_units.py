@@ -3,11 +3,19 @@
 from __future__ import annotations
 
 import math
+import re
 
 import pytest
 
 from ecssgyro.errors import UnitError
-from ecssgyro.units import DIMENSIONS, format_quantity, from_si, parse_quantity, si_value
+from ecssgyro.units import (
+    DIMENSIONS,
+    format_quantity,
+    from_si,
+    parse_quantity,
+    si_value,
+    unit_pattern,
+)
 
 DEG = math.pi / 180
 
@@ -77,3 +85,29 @@ def test_every_dimension_example_parses_as_its_dimension() -> None:
 )
 def test_mass_derived_units_are_si_in_kilograms(text: str, dimension: str, expected: float) -> None:
     assert si_value(text, dimension) == pytest.approx(expected, rel=1e-12)
+
+
+def test_unit_patterns_accept_each_dimensions_example_and_a_bare_number_only_as_a_ratio() -> None:
+    for name, dimension in DIMENSIONS.items():
+        pattern = re.compile(unit_pattern(name))
+        assert pattern.match(dimension.example), (name, dimension.example)
+        assert bool(pattern.match("12.5")) == (name == "ratio"), name
+        assert not pattern.match("deg/h"), name
+
+
+@pytest.mark.parametrize(
+    "name", ["angle", "time", "frequency", "temperature", "acceleration", "voltage", "length"]
+)
+def test_unit_patterns_of_single_units_refuse_another_dimension(name: str) -> None:
+    pattern = re.compile(unit_pattern(name))
+    for other in DIMENSIONS.values():
+        if other.dimensionality != DIMENSIONS[name].dimensionality:
+            assert not pattern.match(other.example), (name, other.example)
+    for text in ("15 year", "2 hours", "10 ms", "20 °C", "-3 mrad", "0.5 g0"):
+        matched = bool(pattern.match(text))
+        try:
+            parse_quantity(text, name)
+        except UnitError:
+            assert not matched, (name, text)
+        else:
+            assert matched, (name, text)
