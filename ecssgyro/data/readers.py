@@ -11,6 +11,8 @@ non-uniform sampling) are reported with their position and never interpolated aw
 
 from __future__ import annotations
 
+import codecs
+import csv
 import math
 import re
 from collections.abc import Callable, Iterator
@@ -111,27 +113,96 @@ def _parse_header(header: str, position: int, where: Location) -> _Column:
 
 
 # --- CSV ---------------------------------------------------------------------------------
+#
+# Read as Excel writes it: "CSV UTF-8" starts with a byte-order mark, headers may be quoted,
+# and in locales with a decimal comma the columns are separated by ';' (or a tab) and the
+# values read 0,01. A `sep=;` first line, which Excel honours, declares the delimiter. What
+# cannot be read unambiguously (UTF-16, a Windows code page, a decimal comma between comma
+# delimiters) is refused with the way to save the file instead.
+
+_DELIMITERS = (",", ";", "\t")
+_ENCODING = "utf-8-sig"  # reads plain UTF-8 as well, and drops Excel's byte-order mark
 
 
-def _csv_layout(path: Path) -> tuple[int, str, list[str]]:
-    """Line number of the header (1-based), the delimiter and the header cells."""
-    with path.open("r", encoding="utf-8", errors="replace") as handle:
-        for number, line in enumerate(handle, start=1):
-            stripped = line.strip()
-            if not stripped or stripped.startswith("#"):
-                continue
-            delimiter = next((d for d in (",", ";", "\t") if d in stripped), ",")
-            return number, delimiter, [cell.strip() for cell in stripped.split(delimiter)]
-    raise RecordError(
-        "the CSV file has no header row",
-        where=Location(str(path)),
-        hint="add e.g. time[s],rate[deg/h]",
+@dataclass(frozen=True)
+class _CsvLayout:
+    header_line: int  # 1-based line number of the header row
+    delimiter: str
+    decimal_comma: bool
+    headers: list[str]
+
+
+def _csv_refusal(path: Path, message: str, line: int | None = None) -> RecordError:
+    return RecordError(
+        message,
+        where=Location(str(path), line),
+        hint="save it from Excel as 'CSV UTF-8 (Comma delimited)', or as UTF-8 text",
     )
+
+
+def _csv_layout(path: Path) -> _CsvLayout:
+    """Where the header is, how cells are separated, and whether values use a decimal comma."""
+    with path.open("rb") as raw:
+        start = raw.read(4)
+    if start.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
+        raise _csv_refusal(path, "the CSV file is UTF-16 text (Excel's 'Unicode Text')")
+    declared: str | None = None
+    header: tuple[int, str] | None = None
+    with path.open("r", encoding=_ENCODING, newline="") as handle:
+        try:
+            for number, line in enumerate(handle, start=1):
+                stripped = line.strip()
+                if not stripped or stripped.startswith("#"):
+                    continue
+                if header is None and declared is None and stripped.lower().startswith("sep="):
+                    declared = stripped[4:5] or ","
+                    continue
+                if header is None:
+                    header = (number, stripped)
+                    continue
+                return _layout_from(path, header, declared, stripped)
+        except UnicodeDecodeError as exc:
+            raise _csv_refusal(
+                path,
+                f"the CSV file is not UTF-8 text (byte {exc.start} of a line: "
+                "Excel's plain 'CSV' writes the Windows code page)",
+            ) from None
+    if header is None:
+        raise RecordError(
+            "the CSV file has no header row",
+            where=Location(str(path)),
+            hint="add e.g. time[s],rate[deg/h]",
+        )
+    return _layout_from(path, header, declared, None)
+
+
+def _layout_from(
+    path: Path, header: tuple[int, str], declared: str | None, first_row: str | None
+) -> _CsvLayout:
+    number, text = header
+    if declared is not None:
+        delimiter = declared
+    else:
+        counts = {d: text.count(d) for d in _DELIMITERS}
+        delimiter = max(_DELIMITERS, key=lambda d: counts[d]) if any(counts.values()) else ","
+    headers = [cell.strip() for cell in next(csv.reader([text], delimiter=delimiter))]
+    decimal_comma = delimiter != "," and first_row is not None and "," in first_row
+    if delimiter == "," and first_row is not None:
+        cells = next(csv.reader([first_row], delimiter=","))
+        if len(cells) > len(headers) and len(headers) > 1:
+            raise RecordError(
+                f"row 1 has {len(cells)} cells, the header has {len(headers)}: "
+                "are the values written with a decimal comma?",
+                where=Location(str(path), number + 1),
+                hint="with a decimal comma, separate the columns with ';' "
+                "(Excel does so in such locales)",
+            )
+    return _CsvLayout(number, delimiter, decimal_comma, headers)
 
 
 def _data_lines(path: Path, header_line: int) -> Iterator[tuple[int, str]]:
     """(line number, text) of each data line after the header; the slow path for messages."""
-    with path.open("r", encoding="utf-8", errors="replace") as handle:
+    with path.open("r", encoding=_ENCODING, errors="replace") as handle:
         for number, line in enumerate(handle, start=1):
             if number <= header_line:
                 continue
@@ -140,12 +211,19 @@ def _data_lines(path: Path, header_line: int) -> Iterator[tuple[int, str]]:
                 yield number, stripped
 
 
-def _csv_first_bad_cell(
-    path: Path, header_line: int, delimiter: str, headers: list[str]
-) -> RecordError:
+def _number_lines(path: Path, layout: _CsvLayout) -> Iterator[str]:
+    """The data lines with a decimal comma turned into a point, for numpy's parser."""
+    with path.open("r", encoding=_ENCODING) as handle:
+        for number, line in enumerate(handle, start=1):
+            if number > layout.header_line:
+                yield line.replace(",", ".")
+
+
+def _csv_first_bad_cell(path: Path, layout: _CsvLayout) -> RecordError:
     """Find the first cell numpy could not read and say where it is, in one line."""
-    for row, (number, text) in enumerate(_data_lines(path, header_line)):
-        cells = text.split(delimiter)
+    headers = layout.headers
+    for row, (number, text) in enumerate(_data_lines(path, layout.header_line)):
+        cells = next(csv.reader([text], delimiter=layout.delimiter))
         if len(cells) != len(headers):
             missing = len(cells) < len(headers)
             return RecordError(
@@ -163,40 +241,43 @@ def _csv_first_bad_cell(
                     hint="fill the cell or cut the record before this row",
                 )
             try:
-                float(value)
+                float(value.replace(",", ".") if layout.decimal_comma else value)
             except ValueError:
                 return RecordError(
                     f"row {row + 1}, column '{headers[position]}': '{value}' is not a number",
                     where=Location(str(path), number, position + 1),
-                    hint="write plain numbers; units belong in the header, e.g. rate[deg/h]",
+                    hint="write plain numbers, without thousands separators; "
+                    "units belong in the header, e.g. rate[deg/h]",
                 )
     return RecordError("the CSV file cannot be read as numbers", where=Location(str(path)))
 
 
 def _csv_table(path: Path) -> _Table:
-    header_line, delimiter, headers = _csv_layout(path)
+    layout = _csv_layout(path)
     columns = [
-        _parse_header(header, i, Location(str(path), header_line, i + 1))
-        for i, header in enumerate(headers)
+        _parse_header(header, i, Location(str(path), layout.header_line, i + 1))
+        for i, header in enumerate(layout.headers)
     ]
     loaded: dict[int, npt.NDArray[np.float64]] = {}
 
     def load_all() -> None:
+        source: Any = _number_lines(path, layout) if layout.decimal_comma else path
         try:
             data = np.loadtxt(
-                path,
-                delimiter=delimiter,
+                source,
+                delimiter=layout.delimiter,
                 comments="#",
-                skiprows=header_line,
+                skiprows=0 if layout.decimal_comma else layout.header_line,
                 dtype=np.float64,
                 ndmin=2,
-                encoding="utf-8",
+                encoding=_ENCODING,
+                quotechar='"',
             )
         except ValueError:
-            raise _csv_first_bad_cell(path, header_line, delimiter, headers) from None
-        if data.shape[1] != len(headers):
-            raise _csv_first_bad_cell(path, header_line, delimiter, headers)
-        for i in range(len(headers)):
+            raise _csv_first_bad_cell(path, layout) from None
+        if data.shape[1] != len(layout.headers):
+            raise _csv_first_bad_cell(path, layout)
+        for i in range(len(layout.headers)):
             loaded[i] = np.ascontiguousarray(data[:, i])
 
     def load(column: _Column) -> npt.NDArray[np.float64]:
@@ -205,7 +286,7 @@ def _csv_table(path: Path) -> _Table:
         return loaded[column.position]
 
     def locate_row(row: int) -> Location:
-        for index, (number, _) in enumerate(_data_lines(path, header_line)):
+        for index, (number, _) in enumerate(_data_lines(path, layout.header_line)):
             if index == row:
                 return Location(str(path), number)
         return Location(str(path))

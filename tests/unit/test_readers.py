@@ -287,3 +287,57 @@ def test_record_slice_keeps_time_and_series() -> None:
     assert part.temperature is not None and part.temperature.size == 4
     with pytest.raises(RecordError):
         record.slice(5, 20)
+
+
+# --- CSV as Excel writes it ---------------------------------------------------------------
+
+EXCEL_ROWS = [(0.0, 1.5), (0.1, 2.5), (0.2, -3.25)]
+
+
+def _excel(path: Path, text: str, encoding: str = "utf-8") -> Path:
+    path.write_bytes(text.replace("\n", "\r\n").encode(encoding))
+    return path
+
+
+def _assert_excel_rows(record: Record) -> None:
+    assert record.sample_interval == pytest.approx(0.1)
+    np.testing.assert_allclose(record.output, [r for _, r in EXCEL_ROWS] * np.array(DEG_H))
+
+
+@pytest.mark.parametrize(
+    ("name", "text"),
+    [
+        ("csv-utf8-bom", "\ufefftime[s],rate[deg/h]\n0,1.5\n0.1,2.5\n0.2,-3.25\n"),
+        ("quoted", '"time[s]","rate[deg/h]"\n"0","1.5"\n"0.1","2.5"\n"0.2","-3.25"\n'),
+        ("semicolon-decimal-comma", "\ufefftime[s];rate[deg/h]\n0;1,5\n0,1;2,5\n0,2;-3,25\n"),
+        ("tab-decimal-comma", "time[s]\trate[deg/h]\n0\t1,5\n0,1\t2,5\n0,2\t-3,25\n"),
+        ("sep-line", "sep=;\ntime[s];rate[deg/h]\n0;1.5\n0.1;2.5\n0.2;-3.25\n"),
+        ("quoted-semicolon", '"time[s]";"rate[deg/h]"\n0;"1,5"\n0,1;"2,5"\n0,2;"-3,25"\n'),
+    ],
+)
+def test_csv_variants_excel_writes_are_read(tmp_path: Path, name: str, text: str) -> None:
+    _assert_excel_rows(read_record(_excel(tmp_path / f"{name}.csv", text)))
+
+
+def test_csv_decimal_comma_between_comma_delimiters_is_refused(tmp_path: Path) -> None:
+    error = error_of(_excel(tmp_path / "r.csv", "time[s],rate[deg/h]\n0,1,5\n0,1,2,5\n"))
+    assert "decimal comma" in error.message and "';'" in (error.hint or "")
+    assert str(error.where).endswith("r.csv:2")
+
+
+def test_csv_utf16_is_refused_with_how_to_save(tmp_path: Path) -> None:
+    path = _excel(tmp_path / "r.csv", "\ufefftime[s]\trate[deg/h]\n0\t1\n", encoding="utf-16-le")
+    error = error_of(path)
+    assert "UTF-16" in error.message and "CSV UTF-8" in (error.hint or "")
+
+
+def test_csv_in_a_windows_code_page_is_refused_with_how_to_save(tmp_path: Path) -> None:
+    path = _excel(tmp_path / "r.csv", "time[s];temperature[°C];rate[deg/h]\n0;20;1\n", "cp1252")
+    error = error_of(path)
+    assert "not UTF-8" in error.message and "CSV UTF-8" in (error.hint or "")
+
+
+def test_csv_thousands_separator_names_the_cell(tmp_path: Path) -> None:
+    error = error_of(_excel(tmp_path / "r.csv", "time[s];rate[deg/h]\n0;1.234,5\n0,1;2\n"))
+    assert "row 1, column 'rate[deg/h]': '1.234,5' is not a number" in error.message
+    assert str(error.where).endswith("r.csv:2:2")
