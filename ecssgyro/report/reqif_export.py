@@ -10,9 +10,11 @@ schema validates it (tests/unit/test_reqif.py).
 from __future__ import annotations
 
 import json
+import os
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from datetime import UTC, datetime
 from typing import Any
 
 from ecssgyro import __version__
@@ -21,6 +23,7 @@ from ecssgyro.report.reqif_model import REQIF_NAMESPACE, identifier
 from ecssgyro.report.texts import conditions_text, specified_text
 from ecssgyro.spec.model import Requirement, Spec
 from ecssgyro.spec.quantities import TBS, is_given
+from ecssgyro.standard import catalogue
 
 #: Requirement fields that have an attribute of their own; the rest go to ECSS.Parameters.
 _OWN_ATTRIBUTES = {
@@ -37,6 +40,9 @@ _OWN_ATTRIBUTES = {
     "rationale",
 }
 
+#: A value: text for STRING, XHTML and DATE attributes, the chosen words of an ENUMERATION.
+Value = str | tuple[str, ...]
+
 
 @dataclass(frozen=True)
 class ObjectRecord:
@@ -45,7 +51,7 @@ class ObjectRecord:
     identifier: str
     type_name: str
     long_name: str
-    values: dict[str, str]
+    values: dict[str, Value]
 
 
 def _q(tag: str) -> str:
@@ -61,10 +67,22 @@ def _sub(parent: ET.Element, tag: str, text: str | None = None, **attributes: st
     return element
 
 
+def document_date(spec: Spec) -> str:
+    """The date of the document: its own, else SOURCE_DATE_EPOCH, else today (UTC).
+
+    A spec with a date always exports the same file; one without is dated when it is
+    exported, never with a placeholder.
+    """
+    if spec.document.date:
+        return spec.document.date[:10]
+    epoch = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
+    moment = datetime.fromtimestamp(int(epoch), tz=UTC) if epoch.isdigit() else datetime.now(tz=UTC)
+    return moment.date().isoformat()
+
+
 def last_change(spec: Spec) -> str:
-    """The document date as an xsd:dateTime: the same spec issue always exports the same file."""
-    date = spec.document.date or "1970-01-01"
-    return f"{date[:10]}T00:00:00Z"
+    """The document date as an xsd:dateTime, the LAST-CHANGE of every element."""
+    return f"{document_date(spec)}T00:00:00Z"
 
 
 def requirement_text(spec: Spec, requirement: Requirement) -> str:
@@ -83,11 +101,13 @@ def _effective(spec: Spec, requirement: Requirement, attribute: str) -> str:
         return TBS  # still to be specified: the importer writes it back as TBS
     if not is_given(value):
         return ""
-    if isinstance(value, list):
-        return ", ".join(value)
     if attribute == "confidence_level" and isinstance(value, float):
         return f"{100 * value:g} %"
     return str(value)
+
+
+def _json(data: Any) -> str:
+    return json.dumps(data, ensure_ascii=False, sort_keys=True) if data else ""
 
 
 def parameters_json(requirement: Requirement) -> str:
@@ -97,8 +117,12 @@ def parameters_json(requirement: Requirement) -> str:
     return json.dumps(rest, ensure_ascii=False, sort_keys=True)
 
 
-def requirement_record(spec: Spec, requirement: Requirement) -> ObjectRecord:
-    values = {
+def requirement_record(
+    spec: Spec, requirement: Requirement, verdict: str | None = None
+) -> ObjectRecord:
+    verification = spec.resolved(requirement, "verification") or []
+    performance = _effective(spec, requirement, "performance_type")
+    values: dict[str, Value] = {
         names.FOREIGN_ID: requirement.id,
         names.NAME: requirement.title or requirement.metric_info.title,
         names.TEXT: requirement_text(spec, requirement),
@@ -107,37 +131,91 @@ def requirement_record(spec: Spec, requirement: Requirement) -> ObjectRecord:
         names.LIMIT: requirement.limit.text
         if hasattr(requirement.limit, "text")
         else str(requirement.limit or ""),
-        names.VERIFICATION: _effective(spec, requirement, "verification"),
-        names.PERFORMANCE_TYPE: _effective(spec, requirement, "performance_type"),
+        names.VERIFICATION: tuple(verification),
+        names.PERFORMANCE_TYPE: (performance,) if performance else (),
         names.CONFIDENCE_LEVEL: _effective(spec, requirement, "confidence_level"),
         names.INTERPRETATION: _effective(spec, requirement, "statistical_interpretation"),
         names.RATIONALE: requirement.rationale or "",
+        names.CONDITIONS: _effective(spec, requirement, "conditions"),
+        names.VERDICT: (verdict,) if verdict else (),
         names.PARAMETERS: parameters_json(requirement),
     }
     return ObjectRecord(
         identifier=identifier(spec.document.id, "requirement", requirement.id),
         type_name=names.REQUIREMENT_TYPE,
         long_name=requirement.id,
-        values={key: value for key, value in values.items() if value != ""},
+        values={key: value for key, value in values.items() if value not in ("", ())},
     )
 
 
-def chapters(spec: Spec) -> list[tuple[ObjectRecord, list[ObjectRecord]]]:
+def _heading(spec: Spec, number: int, chapter: str) -> ObjectRecord:
+    return ObjectRecord(
+        identifier=identifier(spec.document.id, "heading", chapter),
+        type_name=names.HEADING_TYPE,
+        long_name=chapter,
+        values={names.FOREIGN_ID: f"{spec.document.id}-H{number}", names.CHAPTER_NAME: chapter},
+    )
+
+
+def chapters(
+    spec: Spec, verdicts: Mapping[str, str] | None = None
+) -> list[tuple[ObjectRecord, list[ObjectRecord]]]:
     """Heading objects, one per metric family in the order the spec first uses it."""
     grouped: dict[str, list[ObjectRecord]] = {}
     for requirement in spec.requirements:
         chapter = names.CHAPTERS.get(requirement.metric_info.family, "Other requirements")
-        grouped.setdefault(chapter, []).append(requirement_record(spec, requirement))
-    result = []
-    for number, (chapter, records) in enumerate(grouped.items(), start=1):
-        heading = ObjectRecord(
-            identifier=identifier(spec.document.id, "heading", chapter),
-            type_name=names.HEADING_TYPE,
-            long_name=chapter,
-            values={names.FOREIGN_ID: f"{spec.document.id}-H{number}", names.CHAPTER_NAME: chapter},
+        verdict = (verdicts or {}).get(requirement.id)
+        grouped.setdefault(chapter, []).append(requirement_record(spec, requirement, verdict))
+    return [
+        (_heading(spec, number, chapter), records)
+        for number, (chapter, records) in enumerate(grouped.items(), start=1)
+    ]
+
+
+def clause_records(spec: Spec) -> list[ObjectRecord]:
+    """One object per clause the requirements trace to, in the order of first use."""
+    records: dict[str, ObjectRecord] = {}
+    for requirement in spec.requirements:
+        clause_id = requirement.traced_clause
+        if clause_id in records:
+            continue
+        clause = catalogue().get(clause_id)
+        values: dict[str, Value] = {
+            names.FOREIGN_ID: clause_id,
+            names.NAME: clause.title if clause else clause_id,
+        }
+        if clause is not None and clause.summary:
+            values[names.TEXT] = clause.summary
+        records[clause_id] = ObjectRecord(
+            identifier=identifier(spec.document.id, "clause", clause_id),
+            type_name=names.CLAUSE_TYPE,
+            long_name=clause_id,
+            values=values,
         )
-        result.append((heading, records))
-    return result
+    return list(records.values())
+
+
+def specification_values(spec: Spec) -> dict[str, Value]:
+    """The document, its defaults and its condition sets: what requirements refer to."""
+    document = spec.document
+    rest = document.model_dump(
+        mode="json", exclude_none=True, exclude={"id", "issue", "title", "date"}
+    )
+    values: dict[str, Value] = {
+        names.DOCUMENT_ID: document.id,
+        names.ISSUE: document.issue,
+        names.NAME: document.title or document.id,
+        names.DATE: f"{document.date[:10]}T00:00:00Z" if document.date else "",
+        names.DOCUMENT: _json(rest),
+        names.DEFAULTS: _json(spec.defaults.model_dump(mode="json", exclude_none=True)),
+        names.CONDITION_SETS: _json(
+            {
+                name: conditions.model_dump(mode="json", by_alias=True, exclude_none=True)
+                for name, conditions in (spec.conditions or {}).items()
+            }
+        ),
+    }
+    return {key: value for key, value in values.items() if value != ""}
 
 
 def attribute_id(attribute: str, owner: str = "") -> str:
@@ -146,6 +224,49 @@ def attribute_id(attribute: str, owner: str = "") -> str:
 
 def type_id(type_name: str) -> str:
     return identifier("ecssgyro", "type", type_name)
+
+
+def enum_value_id(datatype: str, word: str) -> str:
+    return identifier("ecssgyro", "enum-value", datatype, word)
+
+
+def _datatypes(parent: ET.Element, changed: str) -> None:
+    datatypes = _sub(parent, "DATATYPES")
+    common = {"LAST_CHANGE": changed}
+    _sub(
+        datatypes,
+        "DATATYPE-DEFINITION-STRING",
+        IDENTIFIER=type_id("String"),
+        LONG_NAME="String",
+        MAX_LENGTH="32000",
+        **common,
+    )
+    for tag, name in (("XHTML", "XHTML"), ("DATE", "Date")):
+        _sub(
+            datatypes,
+            f"DATATYPE-DEFINITION-{tag}",
+            IDENTIFIER=type_id(name),
+            LONG_NAME=name,
+            **common,
+        )
+    for name, words in names.ENUMERATIONS.items():
+        enumeration = _sub(
+            datatypes,
+            "DATATYPE-DEFINITION-ENUMERATION",
+            IDENTIFIER=type_id(name),
+            LONG_NAME=name,
+            **common,
+        )
+        values = _sub(enumeration, "SPECIFIED-VALUES")
+        for key, word in enumerate(words):
+            value = _sub(
+                values, "ENUM-VALUE", IDENTIFIER=enum_value_id(name, word), LONG_NAME=word, **common
+            )
+            _sub(_sub(value, "PROPERTIES"), "EMBEDDED-VALUE", KEY=str(key), OTHER_CONTENT=word)
+
+
+def _kind(attribute: str) -> names.AttributeKind:
+    return names.ATTRIBUTE_KINDS.get(attribute, names.STRING_KIND)
 
 
 def _spec_type(
@@ -160,23 +281,47 @@ def _spec_type(
     )
     definitions = _sub(element, "SPEC-ATTRIBUTES")
     for attribute in attributes:
+        kind = _kind(attribute)
+        extra = {"MULTI_VALUED": "true" if kind.multi_valued else "false"}
         definition = _sub(
             definitions,
-            "ATTRIBUTE-DEFINITION-STRING",
+            f"ATTRIBUTE-DEFINITION-{kind.tag}",
             IDENTIFIER=attribute_id(attribute, type_name),
             LAST_CHANGE=changed,
             LONG_NAME=attribute,
+            **(extra if kind.tag == "ENUMERATION" else {}),
         )
-        _sub(_sub(definition, "TYPE"), "DATATYPE-DEFINITION-STRING-REF", type_id("String"))
+        _sub(
+            _sub(definition, "TYPE"), f"DATATYPE-DEFINITION-{kind.tag}-REF", type_id(kind.datatype)
+        )
 
 
-def _values(parent: ET.Element, type_name: str, values: dict[str, str]) -> None:
+def _xhtml(parent: ET.Element, text: str) -> None:
+    """Text as an XHTML div, a line break for each new line (ET escapes the text)."""
+    div = ET.SubElement(parent, f"{{{names.XHTML_NAMESPACE}}}div")
+    lines = text.split("\n")
+    div.text = lines[0]
+    for line in lines[1:]:
+        ET.SubElement(div, f"{{{names.XHTML_NAMESPACE}}}br").tail = line
+
+
+def _values(parent: ET.Element, type_name: str, values: dict[str, Value]) -> None:
     container = _sub(parent, "VALUES")
     for name, value in values.items():
-        attribute = _sub(container, "ATTRIBUTE-VALUE-STRING", THE_VALUE=value)
+        kind = _kind(name)
+        if kind.tag == "ENUMERATION":
+            attribute = _sub(container, "ATTRIBUTE-VALUE-ENUMERATION")
+            chosen = _sub(attribute, "VALUES")
+            for word in value if isinstance(value, tuple) else (value,):
+                _sub(chosen, "ENUM-VALUE-REF", enum_value_id(kind.datatype, word))
+        elif kind.tag == "XHTML":
+            attribute = _sub(container, "ATTRIBUTE-VALUE-XHTML")
+            _xhtml(_sub(attribute, "THE-VALUE"), str(value))
+        else:
+            attribute = _sub(container, f"ATTRIBUTE-VALUE-{kind.tag}", THE_VALUE=str(value))
         _sub(
             _sub(attribute, "DEFINITION"),
-            "ATTRIBUTE-DEFINITION-STRING-REF",
+            f"ATTRIBUTE-DEFINITION-{kind.tag}-REF",
             attribute_id(name, type_name),
         )
 
@@ -206,8 +351,28 @@ def _hierarchy(
     return element
 
 
-def export_reqif(spec: Spec) -> bytes:
-    """The spec's requirements as a ReqIF 1.0 document (UTF-8 bytes)."""
+def _relations(parent: ET.Element, spec: Spec, changed: str) -> None:
+    """A SPEC-RELATION from every requirement to the clause it traces to."""
+    relations = _sub(parent, "SPEC-RELATIONS")
+    for requirement in spec.requirements:
+        source = identifier(spec.document.id, "requirement", requirement.id)
+        target = identifier(spec.document.id, "clause", requirement.traced_clause)
+        relation = _sub(
+            relations,
+            "SPEC-RELATION",
+            IDENTIFIER=identifier(spec.document.id, "relation", requirement.id),
+            LAST_CHANGE=changed,
+        )
+        _sub(_sub(relation, "SOURCE"), "SPEC-OBJECT-REF", source)
+        _sub(_sub(relation, "TARGET"), "SPEC-OBJECT-REF", target)
+        _sub(_sub(relation, "TYPE"), "SPEC-RELATION-TYPE-REF", type_id(names.TRACES_TO_TYPE))
+
+
+def export_reqif(spec: Spec, verdicts: Mapping[str, str] | None = None) -> bytes:
+    """The spec's requirements as a ReqIF 1.0 document (UTF-8 bytes).
+
+    `verdicts` (requirement id -> verdict word, from a results file) fills ECSS.Verdict.
+    """
     ET.register_namespace("", REQIF_NAMESPACE)
     ET.register_namespace("xhtml", names.XHTML_NAMESPACE)
     changed = last_change(spec)
@@ -225,18 +390,12 @@ def export_reqif(spec: Spec) -> bytes:
     _sub(header, "TITLE", document.title or document.id)
 
     content = _sub(_sub(root, "CORE-CONTENT"), "REQ-IF-CONTENT")
-    _sub(
-        _sub(content, "DATATYPES"),
-        "DATATYPE-DEFINITION-STRING",
-        IDENTIFIER=type_id("String"),
-        LAST_CHANGE=changed,
-        LONG_NAME="String",
-        MAX_LENGTH="32000",
-    )
+    _datatypes(content, changed)
     types = _sub(content, "SPEC-TYPES")
     object_types = (
         (names.REQUIREMENT_TYPE, names.REQUIREMENT_ATTRIBUTES),
         (names.HEADING_TYPE, names.HEADING_ATTRIBUTES),
+        (names.CLAUSE_TYPE, names.CLAUSE_ATTRIBUTES),
     )
     for type_name, attributes in object_types:
         _spec_type(types, "SPEC-OBJECT-TYPE", type_name, attributes, changed)
@@ -247,12 +406,17 @@ def export_reqif(spec: Spec) -> bytes:
         names.SPECIFICATION_ATTRIBUTES,
         changed,
     )
+    _spec_type(types, "SPEC-RELATION-TYPE", names.TRACES_TO_TYPE, (), changed)
 
-    groups = chapters(spec)
+    groups = chapters(spec, verdicts)
+    clauses = clause_records(spec)
+    if clauses:
+        groups.append((_heading(spec, len(groups) + 1, names.CLAUSES_CHAPTER), clauses))
     objects = _sub(content, "SPEC-OBJECTS")
     for heading, records in groups:
         for record in (heading, *records):
             _object(objects, record, changed)
+    _relations(content, spec, changed)
 
     specification = _sub(
         _sub(content, "SPECIFICATIONS"),
@@ -262,15 +426,7 @@ def export_reqif(spec: Spec) -> bytes:
         LONG_NAME=document.title or document.id,
     )
     _sub(_sub(specification, "TYPE"), "SPECIFICATION-TYPE-REF", type_id(names.SPECIFICATION_TYPE))
-    _values(
-        specification,
-        names.SPECIFICATION_TYPE,
-        {
-            names.DOCUMENT_ID: document.id,
-            names.ISSUE: document.issue,
-            names.NAME: document.title or document.id,
-        },
-    )
+    _values(specification, names.SPECIFICATION_TYPE, specification_values(spec))
     children = _sub(specification, "CHILDREN")
     for heading, records in groups:
         chapter = _hierarchy(children, document.id, heading, changed)

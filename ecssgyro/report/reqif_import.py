@@ -1,10 +1,11 @@
 """Read a ReqIF file back into a spec skeleton: the document and its requirements.
 
-A file that ecssgyro exported comes back whole: every requirement with its id, metric, clause,
-limit, verification and parameters. A file from another tool (a DOORS module) comes back as
+A file that ecssgyro exported comes back whole: the document with its date, the defaults
+and condition sets, every requirement with its id, metric, clause, limit, conditions,
+verification and parameters. A file from another tool (a DOORS module) comes back as
 free-text `statement` requirements keyed by ReqIF.ForeignID, with ReqIF.Text as their text,
-for the author to turn into measurable ones. The other sections of a spec (conditions,
-timing, ...) are not in a ReqIF export; `ecssgyro check` lists what is still to be written.
+for the author to turn into measurable ones. The other sections of a spec (timing,
+outputs, ...) are not in a ReqIF export; `ecssgyro check` lists what is still to be written.
 """
 
 from __future__ import annotations
@@ -32,17 +33,34 @@ from ecssgyro.spec.quantities import TBS
 _ID = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
 
 
-def _text_of(attribute: Any) -> str:
-    """A string attribute's value as written, or the plain text of an XHTML one."""
+_LINE_BREAK = re.compile(r"<(?:\w+:)?br\s*/?>")
+
+
+def _text_of(attribute: Any, enum_words: dict[str, str]) -> str:
+    """An attribute's value as text: a string as written, an enumeration's words joined by
+    commas, a date's day, the plain text of XHTML (a line break for each ``<br/>``)."""
     value = attribute.value
+    kind = getattr(attribute.attribute_type, "name", "")
     if isinstance(value, list):
-        return ", ".join(str(item) for item in value)
-    if getattr(attribute.attribute_type, "name", "") != "XHTML":
+        return ", ".join(enum_words.get(str(item), str(item)) for item in value)
+    if kind == "DATE":
+        return str(value)[:10]
+    if kind != "XHTML":
         return str(value)
-    markup = attribute.value_stripped_xhtml or str(value)
+    markup = _LINE_BREAK.sub("\n", attribute.value_stripped_xhtml or str(value))
     with contextlib.suppress(ET.ParseError):
         markup = "".join(ET.fromstring(f"<root>{markup}</root>").itertext())
-    return " ".join(markup.split())
+    return "\n".join(" ".join(line.split()) for line in markup.strip().split("\n"))
+
+
+def _enum_words(bundle: ReqIFBundle) -> dict[str, str]:
+    """Enumeration value id -> its word (the embedded value's text, else its long name)."""
+    content = bundle.core_content.req_if_content if bundle.core_content else None
+    words: dict[str, str] = {}
+    for datatype in (content.data_types if content else None) or []:
+        for value in getattr(datatype, "values", None) or []:
+            words[value.identifier] = value.other_content or value.long_name or value.key or ""
+    return words
 
 
 def _definitions(bundle: ReqIFBundle) -> tuple[dict[str, str], dict[str, str]]:
@@ -60,9 +78,11 @@ def _definitions(bundle: ReqIFBundle) -> tuple[dict[str, str], dict[str, str]]:
     return attributes, types
 
 
-def _values(attributes: Any, names_by_id: dict[str, str]) -> dict[str, str]:
+def _values(attributes: Any, names_by_id: dict[str, str], words: dict[str, str]) -> dict[str, str]:
     return {
-        names_by_id.get(attribute.definition_ref, attribute.definition_ref): _text_of(attribute)
+        names_by_id.get(attribute.definition_ref, attribute.definition_ref): _text_of(
+            attribute, words
+        )
         for attribute in attributes or []
     }
 
@@ -83,16 +103,40 @@ def _objects_in_order(bundle: ReqIFBundle) -> Iterator[Any]:
             yield spec_object
 
 
-def _document(bundle: ReqIFBundle, names_by_id: dict[str, str], source: Path) -> dict[str, str]:
+def _specification_values(bundle: ReqIFBundle) -> dict[str, str]:
     content = bundle.core_content.req_if_content if bundle.core_content else None
     specifications = (content.specifications if content else None) or []
-    values = _values(specifications[0].values, names_by_id) if specifications else {}
+    if not specifications:
+        return {}
+    return _values(specifications[0].values, _definitions(bundle)[0], _enum_words(bundle))
+
+
+def _json_object(values: dict[str, str], attribute: str, owner: str = "") -> dict[str, Any]:
+    """A JSON object ecssgyro wrote into an attribute, or a SpecError that names it."""
+    if not values.get(attribute):
+        return {}
+    try:
+        data = json.loads(values[attribute])
+    except json.JSONDecodeError:
+        data = None
+    if not isinstance(data, dict):
+        raise SpecError(
+            f"{owner}{attribute} is not a JSON object",
+            hint="export the spec again with ecssgyro export reqif",
+        )
+    return data
+
+
+def _document(values: dict[str, str], bundle: ReqIFBundle, source: Path) -> dict[str, Any]:
     header = bundle.req_if_header
     title = values.get(names.NAME) or (header.title if header else None) or ""
     document_id = values.get(names.DOCUMENT_ID) or _safe_id(source.stem, set())
-    document = {"id": document_id, "issue": values.get(names.ISSUE) or "1"}
+    document: dict[str, Any] = {"id": document_id, "issue": values.get(names.ISSUE) or "1"}
     if title and title != document_id:
         document["title"] = title
+    document.update(_json_object(values, names.DOCUMENT))
+    if values.get(names.DATE):
+        document["date"] = values[names.DATE]
     return document
 
 
@@ -117,7 +161,11 @@ _DEFAULTABLE = {
 
 
 def _requirement(
-    values: dict[str, str], taken: set[str], fallback_id: str, open_defaults: set[str]
+    values: dict[str, str],
+    taken: set[str],
+    fallback_id: str,
+    open_defaults: set[str],
+    default_conditions: str | None,
 ) -> dict[str, Any]:
     """One requirement's data; attributes exported as TBS go to `open_defaults` instead."""
     metric_name = values.get(names.METRIC, "")
@@ -141,19 +189,12 @@ def _requirement(
             open_defaults.add(key)  # a requirement cannot say TBS; the defaults can
         elif values.get(attribute):
             requirement[key] = values[attribute]
+    if values.get(names.CONDITIONS) and values[names.CONDITIONS] != default_conditions:
+        requirement["conditions"] = values[names.CONDITIONS]
     if values.get(names.VERIFICATION):
         requirement["verification"] = [m.strip() for m in values[names.VERIFICATION].split(",")]
-    if values.get(names.PARAMETERS):
-        try:
-            parameters = json.loads(values[names.PARAMETERS])
-        except json.JSONDecodeError:
-            parameters = None
-        if not isinstance(parameters, dict):
-            raise SpecError(
-                f"requirement {requirement['id']}: {names.PARAMETERS} is not a JSON object",
-                hint="export the spec again with ecssgyro export reqif",
-            )
-        requirement.update({k: v for k, v in parameters.items() if k not in requirement})
+    parameters = _json_object(values, names.PARAMETERS, f"requirement {requirement['id']}: ")
+    requirement.update({k: v for k, v in parameters.items() if k not in requirement})
     clause = values.get(names.CLAUSE)
     phase = requirement.get("phase")
     default = default_clause(metric.name, metric.clause, phase if isinstance(phase, str) else None)
@@ -215,27 +256,36 @@ def _bundles(path: Path) -> list[ReqIFBundle]:
 def read_reqif(path: Path) -> dict[str, Any]:
     """The spec skeleton (plain data) of a ReqIF file or archive."""
     bundles = _bundles(path)
+    first = _specification_values(bundles[0])
+    defaults = _json_object(first, names.DEFAULTS)
+    condition_sets = _json_object(first, names.CONDITION_SETS)
     requirements: list[dict[str, Any]] = []
     taken: set[str] = set()
     open_defaults: set[str] = set()
     for bundle in bundles:
         attribute_names, type_names = _definitions(bundle)
+        words = _enum_words(bundle)
         for spec_object in _objects_in_order(bundle):
             type_name = type_names.get(spec_object.spec_object_type, "")
-            values = _values(spec_object.attributes, attribute_names)
+            values = _values(spec_object.attributes, attribute_names, words)
             is_heading = type_name == names.HEADING_TYPE or (
                 names.CHAPTER_NAME in values and not values.get(names.TEXT)
             )
-            if is_heading or not (values.get(names.METRIC) or values.get(names.TEXT)):
+            if is_heading or type_name == names.CLAUSE_TYPE:
+                continue  # chapters and the standard's clauses are not requirements
+            if not (values.get(names.METRIC) or values.get(names.TEXT)):
                 continue
-            requirement = _requirement(values, taken, spec_object.identifier, open_defaults)
+            requirement = _requirement(
+                values, taken, spec_object.identifier, open_defaults, defaults.get("conditions")
+            )
             requirements.append(requirement)
-    data: dict[str, Any] = {
-        "ecssgyro": 1,
-        "document": _document(bundles[0], _definitions(bundles[0])[0], path),
-    }
-    if open_defaults:
-        data["defaults"] = {key: TBS for key in sorted(open_defaults)}
+    data: dict[str, Any] = {"ecssgyro": 1, "document": _document(first, bundles[0], path)}
+    for key in sorted(open_defaults):
+        defaults.setdefault(key, TBS)
+    if defaults:
+        data["defaults"] = defaults
+    if condition_sets:
+        data["conditions"] = condition_sets
     data["requirements"] = requirements
     return data
 
@@ -244,8 +294,8 @@ def skeleton_yaml(data: dict[str, Any], source: Path) -> str:
     """The skeleton as YAML, with a comment saying where it came from and what is missing."""
     comment = (
         f"# Imported from {source.name} by `ecssgyro import reqif`: the document and its\n"
-        "# requirements. Conditions, timing, outputs and the other sections are not part of a\n"
-        "# ReqIF export; `ecssgyro check` lists what is still to be written.\n"
+        "# requirements, defaults and condition sets. Timing, outputs and the other sections are\n"
+        "# not part of a ReqIF export; `ecssgyro check` lists what is still to be written.\n"
     )
     body = yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100)
     return comment + body

@@ -1,8 +1,12 @@
 """What an ecssgyro ReqIF file holds: its types, attribute names and stable identifiers.
 
 DOORS and Polarion map four standard attributes on import (ReqIF.ForeignID, ReqIF.Name,
-ReqIF.Text, ReqIF.ChapterName); the ECSS.* attributes carry what a requirement needs to come
-back into a spec (clause, metric, limit, verification, the other parameters as JSON).
+ReqIF.Text, ReqIF.ChapterName); ReqIF.Text is XHTML, as those tools write it, so a ``≤``
+or ``√`` arrives as itself. The ECSS.* attributes carry what a requirement needs to come
+back into a spec (clause, metric, limit, conditions, verification, the other parameters as
+JSON); verification method, performance type and verdict are enumerations a requirements
+tool can filter on. The clauses requirements trace to are objects of their own, with a
+SPEC-RELATION from each requirement to its clause.
 Identifiers are UUID5 of the document id and the requirement id, so exporting the same spec
 twice gives the same identifiers and a requirements tool updates objects instead of
 duplicating them.
@@ -11,6 +15,11 @@ duplicating them.
 from __future__ import annotations
 
 import uuid
+from dataclasses import dataclass
+from typing import get_args
+
+from ecssgyro.spec.model import PerformanceType, VerificationMethod
+from ecssgyro.verify.results import Verdict
 
 #: The XML namespace of ReqIF 1.0 (OMG formal/2011-04-02).
 REQIF_NAMESPACE = "http://www.omg.org/spec/ReqIF/20110401/reqif.xsd"
@@ -33,12 +42,23 @@ CONFIDENCE_LEVEL = "ECSS.ConfidenceLevel"
 INTERPRETATION = "ECSS.StatisticalInterpretation"
 RATIONALE = "ECSS.Rationale"
 PARAMETERS = "ECSS.Parameters"
+CONDITIONS = "ECSS.Conditions"
+VERDICT = "ECSS.Verdict"
 DOCUMENT_ID = "ECSS.DocumentId"
 ISSUE = "ECSS.Issue"
+DATE = "ECSS.Date"
+DOCUMENT = "ECSS.Document"
+DEFAULTS = "ECSS.Defaults"
+CONDITION_SETS = "ECSS.ConditionSets"
 
 REQUIREMENT_TYPE = "Requirement"
 HEADING_TYPE = "Heading"
+CLAUSE_TYPE = "Clause"
 SPECIFICATION_TYPE = "Specification"
+#: The one relation: requirement (source) traces to clause (target). StrictDoc reads a
+#: relation type named "Parent" as its plain parent link.
+TRACES_TO_TYPE = "Parent"
+CLAUSES_CHAPTER = "ECSS-E-ST-60-21C clauses traced"
 
 #: Attributes of each object type, in the order they are written.
 REQUIREMENT_ATTRIBUTES = (
@@ -53,10 +73,40 @@ REQUIREMENT_ATTRIBUTES = (
     CONFIDENCE_LEVEL,
     INTERPRETATION,
     RATIONALE,
+    CONDITIONS,
+    VERDICT,
     PARAMETERS,
 )
 HEADING_ATTRIBUTES = (FOREIGN_ID, CHAPTER_NAME)
-SPECIFICATION_ATTRIBUTES = (DOCUMENT_ID, ISSUE, NAME)
+CLAUSE_ATTRIBUTES = (FOREIGN_ID, NAME, TEXT)
+SPECIFICATION_ATTRIBUTES = (DOCUMENT_ID, ISSUE, NAME, DATE, DOCUMENT, DEFAULTS, CONDITION_SETS)
+
+
+@dataclass(frozen=True)
+class AttributeKind:
+    """How an attribute is typed in ReqIF: STRING, XHTML, DATE or ENUMERATION of a datatype."""
+
+    tag: str
+    datatype: str
+    multi_valued: bool = False
+
+
+STRING_KIND = AttributeKind("STRING", "String")
+#: Attributes that are not plain strings; every other one is `STRING_KIND`.
+ATTRIBUTE_KINDS: dict[str, AttributeKind] = {
+    TEXT: AttributeKind("XHTML", "XHTML"),
+    DATE: AttributeKind("DATE", "Date"),
+    VERIFICATION: AttributeKind("ENUMERATION", "VerificationMethod", multi_valued=True),
+    PERFORMANCE_TYPE: AttributeKind("ENUMERATION", "PerformanceType"),
+    VERDICT: AttributeKind("ENUMERATION", "Verdict"),
+}
+
+#: The values of each enumeration datatype (a performance type may still be TBS).
+ENUMERATIONS: dict[str, tuple[str, ...]] = {
+    "VerificationMethod": get_args(VerificationMethod),
+    "PerformanceType": (*get_args(PerformanceType), "TBS"),
+    "Verdict": get_args(Verdict),
+}
 
 #: Chapters of the export, one per metric family, named after the clauses they cover.
 CHAPTERS: dict[str, str] = {

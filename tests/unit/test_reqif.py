@@ -99,11 +99,20 @@ def test_header_identifiers_and_last_change(tmp_path: Path) -> None:
     for element in identified:
         if not element.tag.endswith("REQ-IF-HEADER"):  # the header has no LAST-CHANGE
             assert element.get("LAST-CHANGE") == "2026-12-01T00:00:00Z", element.tag
-    long_names = {e.get("LONG-NAME") for e in tree.iterfind(".//r:ATTRIBUTE-DEFINITION-STRING", NS)}
-    standard = {"ReqIF.ForeignID", "ReqIF.Text", "ReqIF.Name", "ReqIF.ChapterName"}
-    assert (
-        standard | {"ECSS.Clause", "ECSS.Metric", "ECSS.Limit", "ECSS.Verification"} <= long_names
-    )
+    kinds = {
+        e.get("LONG-NAME"): e.tag.rsplit("}", 1)[1].removeprefix("ATTRIBUTE-DEFINITION-")
+        for e in tree.iter()
+        if e.tag.split("}")[-1].startswith("ATTRIBUTE-DEFINITION-") and e.get("LONG-NAME")
+    }
+    assert {k: kinds[k] for k in ("ReqIF.ForeignID", "ReqIF.Name", "ReqIF.ChapterName")} == {
+        "ReqIF.ForeignID": "STRING",
+        "ReqIF.Name": "STRING",
+        "ReqIF.ChapterName": "STRING",
+    }
+    assert kinds["ReqIF.Text"] == "XHTML" and kinds["ECSS.Date"] == "DATE"
+    for enumerated in ("ECSS.Verification", "ECSS.PerformanceType", "ECSS.Verdict"):
+        assert kinds[enumerated] == "ENUMERATION"
+    assert {"ECSS.Clause", "ECSS.Metric", "ECSS.Limit", "ECSS.Conditions"} <= set(kinds)
 
 
 def test_the_reqif_package_reads_the_export(tmp_path: Path) -> None:
@@ -113,7 +122,9 @@ def test_the_reqif_package_reads_the_export(tmp_path: Path) -> None:
     objects = bundle.core_content.req_if_content.spec_objects
     chapters = {CHAPTERS[r.metric_info.family] for r in spec.requirements}
     assert len(chapters) == 10
-    assert len(objects) == len(spec.requirements) + len(chapters)  # one heading per chapter
+    clauses = {r.traced_clause for r in spec.requirements}
+    # one heading per chapter and one for the clauses, one object per traced clause
+    assert len(objects) == len(spec.requirements) + len(chapters) + 1 + len(clauses)
 
 
 def test_identifiers_are_stable_between_exports(tmp_path: Path) -> None:
@@ -164,6 +175,91 @@ def test_round_trip_keeps_ids_metrics_clauses_limits(spec: Path, tmp_path: Path)
     assert imported.document.id == original.document.id
     assert imported.document.issue == original.document.issue
     assert requirement_facts(imported) == requirement_facts(original)
+
+
+def sections(spec: Spec) -> dict[str, Any]:
+    """The spec-level parts a round trip keeps: document (with its date), defaults, conditions."""
+    dumped = spec.model_dump(mode="json", by_alias=True, exclude_none=True)
+    return {key: dumped.get(key) for key in ("document", "defaults", "conditions")}
+
+
+@pytest.mark.parametrize("spec", EXAMPLES, ids=lambda p: p.name)
+def test_round_trip_keeps_conditions_defaults_and_the_document_date(
+    spec: Path, tmp_path: Path
+) -> None:
+    original = load_spec(spec).spec
+    reqif_file = exported(spec, tmp_path)
+    back = tmp_path / "back.yaml"
+    back.write_text(skeleton_yaml(read_reqif(reqif_file), reqif_file), encoding="utf-8")
+    imported = load_spec(back).spec
+    assert original.document.date and sections(imported) == sections(original)
+    by_id = {r.id: r for r in imported.requirements}
+    for requirement in original.requirements:
+        assert imported.resolved(by_id[requirement.id], "conditions") == original.resolved(
+            requirement, "conditions"
+        )
+
+
+def _texts(path: Path) -> list[str]:
+    tree = ET.parse(path)
+    return [
+        "".join(value.itertext()).strip()
+        for value in tree.iterfind(".//r:ATTRIBUTE-VALUE-XHTML/r:THE-VALUE", NS)
+    ]
+
+
+def test_requirement_text_is_xhtml_with_its_symbols(tmp_path: Path) -> None:
+    path = exported(SPECS / "fog-geo-3axis.yaml", tmp_path)
+    tree = ET.parse(path)
+    divs = tree.findall(".//r:THE-VALUE/{http://www.w3.org/1999/xhtml}div", NS)
+    assert len(divs) > 64
+    texts = _texts(path)
+    assert any(t.startswith("Angular random walk N: ≤ ") and "deg/sqrt(h)" in t for t in texts)
+
+
+def test_every_requirement_relates_to_its_clause_object(tmp_path: Path) -> None:
+    spec = load_spec(SPECS / "fog-geo-3axis.yaml").spec
+    bundle = ReqIFParser.parse(str(exported(SPECS / "fog-geo-3axis.yaml", tmp_path)))
+    content = bundle.core_content.req_if_content
+    foreign = {}
+    for spec_object in content.spec_objects:
+        for attribute in spec_object.attributes:
+            definition = bundle.lookup.get_spec_type_by_ref(spec_object.spec_object_type)
+            if definition.attribute_map[attribute.definition_ref].long_name == "ReqIF.ForeignID":
+                foreign[spec_object.identifier] = attribute.value
+    pairs = {(foreign[r.source], foreign[r.target]) for r in content.spec_relations}
+    assert pairs == {(r.id, r.traced_clause) for r in spec.requirements}
+
+
+def test_verdicts_are_an_enumeration_of_the_results_words(tmp_path: Path) -> None:
+    spec = load_spec(SPECS / "fog-geo-3axis.yaml").spec
+    verdicts = {spec.requirements[0].id: "non-compliant", spec.requirements[1].id: "compliant"}
+    path = tmp_path / "v.reqif"
+    path.write_bytes(export_reqif(spec, verdicts))
+    bundle = ReqIFParser.parse(str(path))
+    words = {
+        value.identifier: value.long_name
+        for datatype in bundle.core_content.req_if_content.data_types
+        for value in (getattr(datatype, "values", None) or [])
+    }
+    chosen = [
+        [words[ref] for ref in attribute.value]
+        for spec_object in bundle.core_content.req_if_content.spec_objects
+        for attribute in spec_object.attributes
+        if isinstance(attribute.value, list)
+        and words.get(attribute.value[0], "").endswith("compliant")
+    ]
+    assert chosen == [["non-compliant"], ["compliant"]]
+
+
+def test_a_spec_without_a_date_is_dated_by_source_date_epoch(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    undated = edited_spec(tmp_path, lambda d: d["document"].pop("date"))
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1790000000")  # 2026-09-21
+    tree = ET.parse(exported(undated, tmp_path))
+    assert tree.findtext(".//r:CREATION-TIME", namespaces=NS) == "2026-09-21T00:00:00Z"
+    assert "date" not in read_reqif(exported(undated, tmp_path))["document"]
 
 
 def test_round_trip_of_a_draft_keeps_its_tbs_limits(tmp_path: Path) -> None:
