@@ -23,12 +23,20 @@ import_app = typer.Typer(help="Import a spec from another tool's format.", no_ar
 def export_reqif_command(
     spec: Path = typer.Argument(..., help="The spec YAML file."),
     output: Path = typer.Option(..., "-o", "--output", help="The .reqif file to write."),
+    results: Path | None = typer.Option(
+        None, "--results", help="Results JSON of `ecssgyro verify`: fills ECSS.Verdict."
+    ),
     force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
 ) -> None:
     """Write the spec's requirements as ReqIF 1.0 (stable identifiers between exports)."""
     check_writable(output, force, inputs=(spec,))
     loaded = load_spec(spec)
-    output.write_bytes(export_reqif(loaded.spec))
+    verdicts = None
+    if results is not None:
+        from ecssgyro.report.compliance import read_results
+
+        verdicts = {r.id: r.verdict for r in read_results(results).requirements}
+    output.write_bytes(export_reqif(loaded.spec, verdicts))
     typer.echo(f"wrote {output} ({len(loaded.spec.requirements)} requirements)")
 
 

@@ -76,3 +76,22 @@ def test_export_reports_a_broken_spec_at_its_line(
     )
     assert main(["export", "reqif", str(spec), "-o", str(tmp_path / "x.reqif")]) == 2
     assert f"{spec}:6:" in capsys.readouterr().err
+
+
+def test_export_with_results_carries_each_verdict(tmp_path: Path) -> None:
+    import json
+
+    from ecssgyro.report.reqif_export import enum_value_id
+    from tests.unit.matrix_helpers import make_results
+
+    results = make_results()
+    first = results.requirements[0].model_copy(update={"id": "MRS-B-01"})
+    results = results.model_copy(update={"requirements": [first]})
+    results_file = tmp_path / "results.json"
+    results_file.write_text(json.dumps(results.model_dump(mode="json")), encoding="utf-8")
+    reqif_file = tmp_path / "mems.reqif"
+    assert (
+        main(["export", "reqif", MEMS, "-o", str(reqif_file), "--results", str(results_file)]) == 0
+    )
+    text = reqif_file.read_text(encoding="utf-8")
+    assert text.count(f"<ENUM-VALUE-REF>{enum_value_id('Verdict', first.verdict)}<") == 1
