@@ -257,6 +257,11 @@ _NUMBER_PATTERN = r"[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?"
 _PLAIN_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
 
+def _defined_as_written(name: str) -> bool:
+    """A unit of pint's definitions, not a prefixed one the registry cached once parsed."""
+    return any(prefix == "" and suffix == "" for prefix, _, suffix in ureg.parse_unit_name(name))
+
+
 @functools.cache
 def unit_pattern(dimension: str) -> str:
     """An ECMA-262 pattern (the JSON Schema dialect) of a number and a unit of `dimension`.
@@ -271,7 +276,7 @@ def unit_pattern(dimension: str) -> str:
     wanted = DIMENSIONS[dimension].dimensionality
     names = set(_EXTRA_SPELLINGS.get(dimension, ()))
     for name in ureg._units:
-        if not _PLAIN_NAME.match(name):
+        if not _PLAIN_NAME.match(name) or not _defined_as_written(name):
             continue
         try:
             if ureg.Unit(name).dimensionality == wanted:

@@ -111,3 +111,12 @@ def test_unit_patterns_of_single_units_refuse_another_dimension(name: str) -> No
             assert not matched, (name, text)
         else:
             assert matched, (name, text)
+
+
+def test_unit_patterns_do_not_depend_on_what_was_parsed_before() -> None:
+    unit_pattern.cache_clear()
+    before = unit_pattern("time")
+    for text in ("10 ms", "3 us", "2 ks"):
+        parse_quantity(text, "time")  # pint caches the prefixed units it meets
+    unit_pattern.cache_clear()
+    assert unit_pattern("time") == before
