@@ -1,59 +1,63 @@
-"""`ecssgyro check SPEC`: schema errors, gaps, inconsistencies and wording, at their lines."""
+"""`ecssgyro check SPEC...`: schema errors, gaps, inconsistencies and wording, at their lines.
+
+Several files and glob patterns (``'specs/**/*.yaml'``, expanded here as well, for shells and
+CI steps that do not) are checked in one run; ``--format`` gives the findings as text, JSON,
+SARIF or JUnit XML on standard output.
+"""
 
 from __future__ import annotations
 
-import json
+import glob
 from pathlib import Path
-from typing import Literal
 
 import typer
 
-from ecssgyro.spec.check import CheckResult, check_file
+from ecssgyro.errors import EcssGyroError, UsageError
+from ecssgyro.io.findings import FORMATS
 
-OutputFormat = Literal["text", "json"]
+_GLOB_CHARACTERS = set("*?[")
+
+
+def expand(patterns: list[str]) -> list[Path]:
+    """The files named or matched, in the order given, each once."""
+    files: dict[Path, None] = {}
+    for pattern in patterns:
+        if _GLOB_CHARACTERS & set(pattern) and not Path(pattern).exists():
+            matches = sorted(glob.glob(pattern, recursive=True))
+            if not matches:
+                raise UsageError(f"no file matches '{pattern}'", hint="check the pattern")
+            files.update((Path(match), None) for match in matches)
+        else:
+            files[Path(pattern)] = None
+    return list(files)
 
 
 def check(
-    spec: Path = typer.Argument(..., help="The spec YAML file to check."),
-    format: str = typer.Option("text", "--format", help="text or json."),
-) -> None:
-    """Check a procurement spec against ECSS-E-ST-60-21C; exit 1 when there is an error."""
-    if format not in ("text", "json"):
-        raise typer.BadParameter("use text or json", param_hint="--format")
-    result = check_file(spec)
-    if format == "json":
-        typer.echo(json.dumps(as_json(result), indent=2))
-    else:
-        for finding in result.findings:
-            typer.echo(str(finding))
-        typer.echo(summary_line(result))
-    raise typer.Exit(0 if result.ok else 1)
+    specs: list[str] = typer.Argument(..., help="Spec YAML files or glob patterns."),
+    format: str = typer.Option("text", "--format", help=f"{', '.join(FORMATS)}."),
+) -> int:
+    """Check procurement specs against ECSS-E-ST-60-21C; exit 1 when there is an error."""
+    if format not in FORMATS:
+        raise typer.BadParameter(f"use one of {', '.join(FORMATS)}", param_hint="--format")
+    from ecssgyro.io.findings import render
+    from ecssgyro.spec.check import CheckResult, check_file
 
-
-def summary_line(result: CheckResult) -> str:
-    counts = {s: result.count(s) for s in ("error", "warning", "info")}
-    words = ", ".join(f"{n} {s}{'s' if n != 1 else ''}" for s, n in counts.items())
-    verdict = "ok" if result.ok else "not ok"
-    requirements = len(result.spec.requirements) if result.spec is not None else 0
-    return f"{result.path}: {verdict}: {words} ({requirements} requirements)"
-
-
-def as_json(result: CheckResult) -> dict[str, object]:
-    by_code: dict[str, int] = {}
-    for finding in result.findings:
-        by_code[finding.code] = by_code.get(finding.code, 0) + 1
-    return {
-        "findings": [finding.as_json() for finding in result.findings],
-        "summary": {
-            "file": str(result.path),
-            "ok": result.ok,
-            "errors": result.count("error"),
-            "warnings": result.count("warning"),
-            "infos": result.count("info"),
-            "requirements": len(result.spec.requirements) if result.spec is not None else 0,
-            "by_code": dict(sorted(by_code.items())),
-        },
-    }
+    files = expand(specs)
+    results: list[CheckResult] = []
+    unreadable: list[EcssGyroError] = []
+    for path in files:
+        try:
+            results.append(check_file(path))
+        except EcssGyroError as error:
+            if len(files) == 1:
+                raise
+            unreadable.append(error)
+            typer.echo(f"error: {error}", err=True)
+    if results:
+        typer.echo(render(results, format), nl=False)
+    if unreadable:
+        return 2
+    return 0 if all(result.ok for result in results) else 1
 
 
 def register(app: typer.Typer) -> None:

@@ -1,0 +1,1 @@
+"""File formats the tool writes for other programs: one module per format family."""
