@@ -1,14 +1,22 @@
-"""The one rule for files a command writes: never replace an existing file unless asked."""
+"""The rules for files a command writes: never replace one unless asked; ``-`` is stdout."""
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
+import typer
+
 from ecssgyro.errors import UsageError
+
+#: The file name that means standard output, as in most command-line tools.
+STDOUT = Path("-")
 
 
 def check_writable(path: Path, force: bool, *, inputs: tuple[Path, ...] = ()) -> None:
     """Refuse to overwrite without --force, and never overwrite one of the command's inputs."""
+    if path == STDOUT:
+        return
     for source in inputs:
         if path.exists() and source.exists() and path.resolve() == source.resolve():
             raise UsageError(
@@ -22,3 +30,42 @@ def check_writable(path: Path, force: bool, *, inputs: tuple[Path, ...] = ()) ->
         )
     if not path.parent.exists():
         raise UsageError(f"folder {path.parent} does not exist", hint="create it first")
+
+
+def write_output(path: Path, content: str | bytes) -> None:
+    """Write a command's result to `path`, or to standard output when it is ``-``."""
+    if path == STDOUT:
+        if isinstance(content, bytes):
+            sys.stdout.flush()
+            sys.stdout.buffer.write(content)
+            sys.stdout.buffer.flush()
+        else:
+            sys.stdout.write(content)
+            sys.stdout.flush()
+    elif isinstance(content, bytes):
+        path.write_bytes(content)
+    else:
+        path.write_text(content, encoding="utf-8")
+
+
+def say(text: str, output: Path) -> None:
+    """A message about the run: on stderr while stdout carries the output itself."""
+    typer.echo(text, err=output == STDOUT)
+
+
+def announce_written(output: Path, detail: str = "") -> None:
+    """'wrote FILE (detail)'; nothing when the output went to stdout, which shows itself."""
+    if output != STDOUT:
+        typer.echo(f"wrote {output}" + (f" ({detail})" if detail else ""))
+
+
+def output_format(output: Path, given: str | None, formats: tuple[str, ...]) -> str:
+    """The format asked with --format, else the output file's suffix (stdout has none)."""
+    if given is None and output == STDOUT:
+        raise UsageError("writing to stdout needs --format", hint=f"add --format {formats[0]}")
+    chosen = (given or output.suffix.lstrip(".")).lower()
+    if chosen == "markdown":
+        chosen = "md"
+    if chosen not in formats:
+        raise UsageError(f"unknown format '{chosen}'", hint="use --format " + ", ".join(formats))
+    return chosen

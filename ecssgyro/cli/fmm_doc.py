@@ -7,19 +7,17 @@ from typing import Annotated
 
 import typer
 
-from ecssgyro.cli._output import check_writable
+from ecssgyro.cli._output import announce_written, check_writable, output_format, write_output
 from ecssgyro.errors import UsageError
-from ecssgyro.report.fmm_doc import fmm_doc_view
-from ecssgyro.report.html import render_html
-from ecssgyro.report.pdf import render_pdf
-from ecssgyro.sim.run import load_gyro_model, load_profile
 
 FORMATS = ("html", "pdf")
 
 
 def fmm_doc(
     model: Annotated[Path, typer.Argument(help="The FMM model YAML.")],
-    output: Annotated[Path, typer.Option("-o", "--output", help="The file to write.")],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="The file to write; - for stdout.")
+    ],
     format: Annotated[
         str | None, typer.Option("--format", help="html or pdf; by default the suffix decides.")
     ] = None,
@@ -39,12 +37,15 @@ def fmm_doc(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Describe an FMM as the DRD of Annex A asks, with its expected outputs simulated."""
-    chosen = (format or output.suffix.lstrip(".")).lower()
-    if chosen not in FORMATS:
-        raise UsageError(f"unknown format '{chosen}'", hint="use --format html or --format pdf")
+    chosen = output_format(output, format, FORMATS)
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
     check_writable(output, force, inputs=(model,) + ((profile,) if profile is not None else ()))
+    from ecssgyro.report.fmm_doc import fmm_doc_view
+    from ecssgyro.report.html import render_html
+    from ecssgyro.report.pdf import render_pdf
+    from ecssgyro.sim.run import load_gyro_model, load_profile
+
     view = fmm_doc_view(
         load_gyro_model(model),
         model,
@@ -55,10 +56,10 @@ def fmm_doc(
         issue=issue,
     )
     if chosen == "html":
-        output.write_text(render_html("fmm.html.j2", view), encoding="utf-8")
+        write_output(output, render_html("fmm.html.j2", view))
     else:
-        output.write_bytes(render_pdf("fmm.typ", view))
-    typer.echo(f"wrote {output}")
+        write_output(output, render_pdf("fmm.typ", view))
+    announce_written(output)
 
 
 def register(app: typer.Typer) -> None:

@@ -7,14 +7,15 @@ from typing import Annotated
 
 import typer
 
-from ecssgyro.cli._output import check_writable
-from ecssgyro.errors import UsageError
-from ecssgyro.report.compliance import FORMATS, read_results, write_report
+from ecssgyro.cli._output import announce_written, check_writable, output_format, write_output
+from ecssgyro.report import COMPLIANCE_FORMATS
 
 
 def report(
     results: Annotated[Path, typer.Argument(help="Results JSON written by `ecssgyro verify`.")],
-    output: Annotated[Path, typer.Option("-o", "--output", help="The file to write.")],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="The file to write; - for stdout.")
+    ],
     format: Annotated[
         str | None,
         typer.Option("--format", help="html, pdf, xlsx, csv or md; by default the suffix decides."),
@@ -22,16 +23,12 @@ def report(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Write the compliance matrix, VCD and traceability of a verification."""
-    chosen = (format or output.suffix.lstrip(".")).lower()
-    if chosen == "markdown":
-        chosen = "md"
-    if chosen not in FORMATS:
-        raise UsageError(
-            f"unknown report format '{chosen}'", hint="use --format " + ", ".join(FORMATS)
-        )
+    chosen = output_format(output, format, COMPLIANCE_FORMATS)
     check_writable(output, force, inputs=(results,))
-    write_report(read_results(results), chosen, output)
-    typer.echo(f"wrote {output}")
+    from ecssgyro.report.compliance import read_results, render_report
+
+    write_output(output, render_report(read_results(results), chosen))
+    announce_written(output)
 
 
 def register(app: typer.Typer) -> None:

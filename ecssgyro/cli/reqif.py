@@ -10,10 +10,7 @@ from pathlib import Path
 
 import typer
 
-from ecssgyro.cli._output import check_writable
-from ecssgyro.report.reqif_export import export_reqif
-from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
-from ecssgyro.spec.loader import load_spec
+from ecssgyro.cli._output import STDOUT, announce_written, check_writable, write_output
 
 export_app = typer.Typer(help="Export a spec to another tool's format.", no_args_is_help=True)
 import_app = typer.Typer(help="Import a spec from another tool's format.", no_args_is_help=True)
@@ -22,7 +19,9 @@ import_app = typer.Typer(help="Import a spec from another tool's format.", no_ar
 @export_app.command("reqif")
 def export_reqif_command(
     spec: Path = typer.Argument(..., help="The spec YAML file."),
-    output: Path = typer.Option(..., "-o", "--output", help="The .reqif file to write."),
+    output: Path = typer.Option(
+        ..., "-o", "--output", help="The .reqif file to write; - for stdout."
+    ),
     results: Path | None = typer.Option(
         None, "--results", help="Results JSON of `ecssgyro verify`: fills ECSS.Verdict."
     ),
@@ -30,28 +29,36 @@ def export_reqif_command(
 ) -> None:
     """Write the spec's requirements as ReqIF 1.0 (stable identifiers between exports)."""
     check_writable(output, force, inputs=(spec,))
+    from ecssgyro.report.reqif_export import export_reqif
+    from ecssgyro.spec.loader import load_spec
+
     loaded = load_spec(spec)
     verdicts = None
     if results is not None:
         from ecssgyro.report.compliance import read_results
 
         verdicts = {r.id: r.verdict for r in read_results(results).requirements}
-    output.write_bytes(export_reqif(loaded.spec, verdicts))
-    typer.echo(f"wrote {output} ({len(loaded.spec.requirements)} requirements)")
+    write_output(output, export_reqif(loaded.spec, verdicts))
+    announce_written(output, f"{len(loaded.spec.requirements)} requirements")
 
 
 @import_app.command("reqif")
 def import_reqif_command(
     reqif_file: Path = typer.Argument(..., help="The .reqif file (or .reqifz archive) to read."),
-    output: Path = typer.Option(..., "-o", "--output", help="The spec YAML file to write."),
+    output: Path = typer.Option(
+        ..., "-o", "--output", help="The spec YAML file to write; - for stdout."
+    ),
     force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
 ) -> None:
     """Write a spec skeleton (document and requirements) from a ReqIF file."""
     check_writable(output, force, inputs=(reqif_file,))
+    from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
+
     data = read_reqif(reqif_file)
-    output.write_text(skeleton_yaml(data, reqif_file), encoding="utf-8")
-    count = len(data["requirements"])
-    typer.echo(f"wrote {output} ({count} requirements); next: ecssgyro check {output}")
+    write_output(output, skeleton_yaml(data, reqif_file))
+    if output != STDOUT:
+        count = len(data["requirements"])
+        typer.echo(f"wrote {output} ({count} requirements); next: ecssgyro check {output}")
 
 
 def register(app: typer.Typer) -> None:

@@ -37,6 +37,7 @@ def register(app: typer.Typer) -> None:
             1, "--first-unit", help="Number of the first unit (keys its draws and serial)."
         ),
         jobs: int = typer.Option(1, "--jobs", help="Units simulated in parallel processes."),
+        quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress on stderr."),
     ) -> None:
         """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
         from ecssgyro.cli._progress import Progress
@@ -59,7 +60,9 @@ def register(app: typer.Typer) -> None:
             append=append,
             first_unit=first_unit,
             jobs=jobs,
-            progress=_LongJob(Progress(sys.stderr, "simulate", "output samples")),
+            progress=None
+            if quiet
+            else _LongJob(Progress(sys.stderr, "simulate", "output samples")),
         )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "

@@ -5,16 +5,16 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ecssgyro.cli._output import check_writable
+from ecssgyro.cli._output import STDOUT, check_writable, say, write_output
 from ecssgyro.errors import UsageError
-from ecssgyro.spec.loader import load_spec
-from ecssgyro.verify.analyses import Outcome, RecordTask
-from ecssgyro.verify.engine import verify
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, Results
+
+if TYPE_CHECKING:
+    from ecssgyro.verify.analyses import Outcome, RecordTask
 
 
 def _progress(index: int, total: int, task: RecordTask, outcome: Outcome) -> None:
@@ -72,28 +72,33 @@ def summary_table(results: Results) -> str:
 def verify_command(
     spec: Annotated[Path, typer.Argument(help="The procurement spec YAML.")],
     campaign: Annotated[Path, typer.Argument(help="The test campaign YAML.")],
-    output: Annotated[Path, typer.Option("-o", "--output", help="Results JSON to write.")],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="Results JSON to write; - for stdout.")
+    ],
     only: Annotated[
         list[str] | None, typer.Option("--only", help="Verify only this requirement id (repeat).")
     ] = None,
     jobs: Annotated[int, typer.Option("--jobs", help="Records analysed in parallel.")] = 1,
     force: Annotated[bool, typer.Option("--force", help="Overwrite the results file.")] = False,
-    quiet: Annotated[bool, typer.Option("--quiet", help="No progress on stderr.")] = False,
+    quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress on stderr.")] = False,
 ) -> int:
     """Verify a spec against a campaign; exit 1 unless every requirement is compliant or NA."""
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
     check_writable(output, force, inputs=(spec, campaign))
+    from ecssgyro.spec.loader import load_spec
+    from ecssgyro.verify.engine import verify
+
     loaded = load_spec(spec)
     results = verify(
         loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
     )
-    output.write_text(
-        json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
-        encoding="utf-8",
+    write_output(
+        output, json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n"
     )
-    typer.echo(summary_table(results))
-    typer.echo(f"results: {output}")
+    say(summary_table(results), output)
+    if output != STDOUT:
+        typer.echo(f"results: {output}")
     passed = all(r.verdict in ("compliant", "not-applicable") for r in results.requirements)
     return 0 if passed else 1
 

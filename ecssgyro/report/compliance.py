@@ -7,6 +7,7 @@ from pathlib import Path
 import pydantic
 
 from ecssgyro.errors import Location, UsageError
+from ecssgyro.report import COMPLIANCE_FORMATS
 from ecssgyro.report.html import render_html
 from ecssgyro.report.markdown import render_markdown
 from ecssgyro.report.matrix import MatrixView, matrix_view
@@ -24,7 +25,7 @@ from ecssgyro.report.tables import (
 )
 from ecssgyro.verify.results import Results
 
-FORMATS = ("html", "pdf", "xlsx", "csv", "md")
+FORMATS = COMPLIANCE_FORMATS
 
 
 def read_results(path: Path) -> Results:
@@ -73,6 +74,6 @@ def render(view: MatrixView, chosen: str) -> bytes:
     raise UsageError(f"unknown report format '{chosen}'", hint="use " + ", ".join(FORMATS))
 
 
-def write_report(results: Results, chosen: str, output: Path) -> None:
-    """Write the compliance report of `results` to `output` in format `chosen`."""
-    output.write_bytes(render(matrix_view(results), chosen))
+def render_report(results: Results, chosen: str) -> bytes:
+    """The compliance report of `results` in format `chosen`, as the file's bytes."""
+    return render(matrix_view(results), chosen)

@@ -321,7 +321,6 @@ class PsdPoint(SpecModel):
 _FR_MULTIPLE = r"^\s*(?:0|static|dc|Fr\s*/\s*[0-9.]+|[0-9.]*\s*\*?\s*Fr)\s*$"
 
 
-
 def _number_or_fr_text(schema: dict[str, Any]) -> None:
     """`at` is read from a number or a text such as 'Fr/16'; its schema says both."""
     del schema["type"], schema["minimum"]

@@ -40,7 +40,7 @@ def test_unknown_format(
     results_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     assert main(["report", str(results_file), "-o", str(tmp_path / "m.docx")]) == 2
-    assert "unknown report format 'docx'" in capsys.readouterr().err
+    assert "unknown format 'docx'" in capsys.readouterr().err
 
 
 def test_a_file_that_is_not_results(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
