@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
 
 #: The file name that means standard output, as in most command-line tools.
 STDOUT = Path("-")
@@ -57,15 +57,3 @@ def announce_written(output: Path, detail: str = "") -> None:
     """'wrote FILE (detail)'; nothing when the output went to stdout, which shows itself."""
     if output != STDOUT:
         typer.echo(f"wrote {output}" + (f" ({detail})" if detail else ""))
-
-
-def output_format(output: Path, given: str | None, formats: tuple[str, ...]) -> str:
-    """The format asked with --format, else the output file's suffix (stdout has none)."""
-    if given is None and output == STDOUT:
-        raise UsageError("writing to stdout needs --format", hint=f"add --format {formats[0]}")
-    chosen = (given or output.suffix.lstrip(".")).lower()
-    if chosen == "markdown":
-        chosen = "md"
-    if chosen not in formats:
-        raise UsageError(f"unknown format '{chosen}'", hint="use --format " + ", ".join(formats))
-    return chosen

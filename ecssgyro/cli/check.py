@@ -12,7 +12,7 @@ from pathlib import Path
 
 import typer
 
-from ecssgyro.errors import EcssGyroError, UsageError
+from ecssgyro.core.errors import EcssGyroError, UsageError
 from ecssgyro.io.findings import FORMATS
 
 _GLOB_CHARACTERS = set("*?[")

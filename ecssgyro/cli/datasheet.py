@@ -6,9 +6,7 @@ from pathlib import Path
 
 import typer
 
-from ecssgyro.cli._output import announce_written, check_writable, output_format, write_output
-
-FORMATS = ("html", "pdf")
+from ecssgyro.cli._output import announce_written, check_writable, write_output
 
 
 def datasheet(
@@ -25,22 +23,18 @@ def datasheet(
     ),
 ) -> None:
     """Write the data sheet of Figure B-1: product facts, EOL performance, special features."""
-    chosen = output_format(output, format, FORMATS)
-    inputs = (spec,) if results is None else (spec, results)
-    check_writable(output, force, inputs=inputs)
+    from ecssgyro.io.formats import DATASHEET
     from ecssgyro.report.datasheet import datasheet_view
-    from ecssgyro.report.html import render_html
     from ecssgyro.report.measured import measured_values
-    from ecssgyro.report.pdf import render_pdf
     from ecssgyro.spec.loader import load_spec
 
+    chosen = DATASHEET.choose(format, output)
+    inputs = (spec,) if results is None else (spec, results)
+    check_writable(output, force, inputs=inputs)
     loaded = load_spec(spec)
     measured = None if results is None else measured_values(results, loaded.spec.document.id)
     view = datasheet_view(loaded, measured)
-    if chosen == "html":
-        write_output(output, render_html("datasheet.html.j2", view))
-    else:
-        write_output(output, render_pdf("datasheet.typ", view))
+    write_output(output, chosen.render(view))
     announce_written(output)
 
 

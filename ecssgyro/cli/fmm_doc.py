@@ -7,10 +7,8 @@ from typing import Annotated
 
 import typer
 
-from ecssgyro.cli._output import announce_written, check_writable, output_format, write_output
-from ecssgyro.errors import UsageError
-
-FORMATS = ("html", "pdf")
+from ecssgyro.cli._output import announce_written, check_writable, write_output
+from ecssgyro.core.errors import UsageError
 
 
 def fmm_doc(
@@ -37,13 +35,13 @@ def fmm_doc(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Describe an FMM as the DRD of Annex A asks, with its expected outputs simulated."""
-    chosen = output_format(output, format, FORMATS)
+    from ecssgyro.io.formats import FMM_DESCRIPTION
+
+    chosen = FMM_DESCRIPTION.choose(format, output)
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
     check_writable(output, force, inputs=(model,) + ((profile,) if profile is not None else ()))
     from ecssgyro.report.fmm_doc import fmm_doc_view
-    from ecssgyro.report.html import render_html
-    from ecssgyro.report.pdf import render_pdf
     from ecssgyro.sim.run import load_gyro_model, load_profile
 
     view = fmm_doc_view(
@@ -55,10 +53,7 @@ def fmm_doc(
         document_id=document_id,
         issue=issue,
     )
-    if chosen == "html":
-        write_output(output, render_html("fmm.html.j2", view))
-    else:
-        write_output(output, render_pdf("fmm.typ", view))
+    write_output(output, chosen.render(view))
     announce_written(output)
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from ecssgyro.cli._output import STDOUT, check_writable, write_output
-from ecssgyro.errors import UsageError
+from ecssgyro.core.errors import UsageError
 
 
 def init(

@@ -7,8 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ecssgyro.cli._output import announce_written, check_writable, output_format, write_output
-from ecssgyro.report import COMPLIANCE_FORMATS
+from ecssgyro.cli._output import announce_written, check_writable, write_output
 
 
 def report(
@@ -23,11 +22,13 @@ def report(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Write the compliance matrix, VCD and traceability of a verification."""
-    chosen = output_format(output, format, COMPLIANCE_FORMATS)
-    check_writable(output, force, inputs=(results,))
-    from ecssgyro.report.compliance import read_results, render_report
+    from ecssgyro.io.formats import COMPLIANCE
+    from ecssgyro.report.matrix import matrix_view
+    from ecssgyro.verify.results import read_results
 
-    write_output(output, render_report(read_results(results), chosen))
+    chosen = COMPLIANCE.choose(format, output)
+    check_writable(output, force, inputs=(results,))
+    write_output(output, chosen.render(matrix_view(read_results(results))))
     announce_written(output)
 
 

@@ -29,13 +29,13 @@ def export_reqif_command(
 ) -> None:
     """Write the spec's requirements as ReqIF 1.0 (stable identifiers between exports)."""
     check_writable(output, force, inputs=(spec,))
-    from ecssgyro.report.reqif_export import export_reqif
+    from ecssgyro.io.reqif.export import export_reqif
     from ecssgyro.spec.loader import load_spec
 
     loaded = load_spec(spec)
     verdicts = None
     if results is not None:
-        from ecssgyro.report.compliance import read_results
+        from ecssgyro.verify.results import read_results
 
         verdicts = {r.id: r.verdict for r in read_results(results).requirements}
     write_output(output, export_reqif(loaded.spec, verdicts))
@@ -52,7 +52,7 @@ def import_reqif_command(
 ) -> None:
     """Write a spec skeleton (document and requirements) from a ReqIF file."""
     check_writable(output, force, inputs=(reqif_file,))
-    from ecssgyro.report.reqif_import import read_reqif, skeleton_yaml
+    from ecssgyro.io.reqif.importer import read_reqif, skeleton_yaml
 
     data = read_reqif(reqif_file)
     write_output(output, skeleton_yaml(data, reqif_file))

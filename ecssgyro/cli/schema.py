@@ -2,11 +2,30 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import typer
 
-from ecssgyro.schemas import render, schema_makers
+from ecssgyro.core.jsonschema import finish, render
+
+
+def schema_makers() -> dict[str, Callable[[], dict[str, Any]]]:
+    """File name -> schema maker; one entry per file format the tool reads or writes."""
+    from ecssgyro.sim import schema as sim_schema
+    from ecssgyro.spec.model import Spec
+    from ecssgyro.verify.results import Results
+
+    return {
+        "spec.schema.json": lambda: finish(
+            Spec.model_json_schema(by_alias=True), "ecssgyro procurement spec (ECSS-E-ST-60-21C)"
+        ),
+        "results.schema.json": lambda: finish(
+            Results.model_json_schema(), "ecssgyro verification results"
+        ),
+        **sim_schema.schemas(),
+    }
 
 
 def schema(

@@ -10,7 +10,8 @@ from typing import Literal, cast
 
 import typer
 
-from ecssgyro.errors import UsageError
+from ecssgyro import __version__
+from ecssgyro.core.errors import UsageError
 
 
 def register(app: typer.Typer) -> None:
@@ -63,6 +64,8 @@ def register(app: typer.Typer) -> None:
             progress=None
             if quiet
             else _LongJob(Progress(sys.stderr, "simulate", "output samples")),
+            invocation=f"ecssgyro {__version__} simulate {model.name} --units {units} "
+            f"--first-unit {first_unit} --seed {seed} --case {case}",
         )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "

@@ -11,8 +11,8 @@ from typing import Any
 
 from pydantic import BaseModel
 
+from ecssgyro.core.jsonschema import finish
 from ecssgyro.data.campaign import Campaign
-from ecssgyro.schemas import finish
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import Profile
 

@@ -15,12 +15,12 @@ from typing import Any
 import yaml
 from pydantic import BaseModel
 
-from ecssgyro.resources import resource_dir
-from ecssgyro.schemas import modeline
-from ecssgyro.spec.metrics import METRICS_BY_NAME
+from ecssgyro.core.jsonschema import modeline
+from ecssgyro.core.quantities import TBS
+from ecssgyro.core.resources import resource_dir
 from ecssgyro.spec.model import Conditions, Defaults, Spec
-from ecssgyro.spec.quantities import TBS
 from ecssgyro.standard import Clause, Reference, catalogue
+from ecssgyro.standard.metrics import METRICS_BY_NAME
 
 #: Presets of `ecssgyro init`: the blank draft and the bundled example specs.
 PRESETS: dict[str, str] = {
@@ -54,7 +54,7 @@ def draft_text(preset: str = "blank", target: Path | None = None) -> str:
     """The YAML text `ecssgyro init` writes for a preset.
 
     Its first line binds the file to the spec schema by a path that resolves from `target`
-    (the file to be written; the current folder when None), see `ecssgyro.schemas.modeline`.
+    (the file to be written; the current folder when None), see `ecssgyro.core.jsonschema.modeline`.
     """
     if preset in _EXAMPLE_FILES:
         text = (resource_dir("specs") / _EXAMPLE_FILES[preset]).read_text(encoding="utf-8")

@@ -55,7 +55,7 @@ def test_report_to_stdout_needs_a_format(
     results = tmp_path / "results.json"
     results.write_text(json.dumps(make_results().model_dump(mode="json")), encoding="utf-8")
     assert main(["report", str(results), "-o", "-"]) == 2
-    assert "writing to stdout needs --format" in capsys.readouterr().err
+    assert "to standard output needs its format named" in capsys.readouterr().err
     assert main(["report", str(results), "-o", "-", "--format", "md"]) == 0
     captured = capsys.readouterr()
     assert captured.out.startswith("#") and "wrote" not in captured.out + captured.err

@@ -81,7 +81,7 @@ def test_export_reports_a_broken_spec_at_its_line(
 def test_export_with_results_carries_each_verdict(tmp_path: Path) -> None:
     import json
 
-    from ecssgyro.report.reqif_export import enum_value_id
+    from ecssgyro.io.reqif.export import enum_value_id
     from tests.unit.matrix_helpers import make_results
 
     results = make_results()

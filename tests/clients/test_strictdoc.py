@@ -15,7 +15,7 @@ from typing import Any
 
 import pytest
 
-from ecssgyro.report.reqif_export import export_reqif, requirement_text
+from ecssgyro.io.reqif.export import export_reqif, requirement_text
 from ecssgyro.spec.loader import load_spec
 from tests.conftest import SPECS
 
@@ -75,7 +75,7 @@ def test_strictdoc_keeps_ids_texts_symbols_enumerations_and_relations(
 
 
 def _in_chapter_order(spec: Any) -> list[Any]:
-    from ecssgyro.report.reqif_model import CHAPTERS
+    from ecssgyro.io.reqif.model import CHAPTERS
 
     chapters: dict[str, list[Any]] = {}
     for requirement in spec.requirements:

@@ -7,8 +7,8 @@ import re
 
 import pytest
 
-from ecssgyro.errors import UnitError
-from ecssgyro.units import (
+from ecssgyro.core.errors import UnitError
+from ecssgyro.core.units import (
     DIMENSIONS,
     format_quantity,
     from_si,
