@@ -27,6 +27,7 @@ import numpy.typing as npt
 from scipy import special, stats
 
 from ecssgyro.analysis import _kernels
+from ecssgyro.analysis.tau_grid import TauGrid as TauGrid  # re-exported: callers import it here
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
 
@@ -46,19 +47,6 @@ class Variant(StrEnum):
     HADAMARD = "hadamard"
     """Overlapping Hadamard deviation."""
     HADAMARD_NON_OVERLAPPING = "hadamard-non-overlapping"
-
-
-class TauGrid(StrEnum):
-    """How the averaging times are spread."""
-
-    OCTAVE = "octave"
-    """m = 1, 2, 4, 8, ..."""
-    DECADE = "decade"
-    """m = 1, 2, 4, 10, 20, 40, ... (the 1-2-4 decade grid of the time and frequency tools)."""
-    ALL = "all"
-    """Every m from 1 up."""
-    DENSE = "dense"
-    """Log-spaced, `per_decade` points per decade, rounded to distinct integers."""
 
 
 # Differencing order d of the phase (Greenhall-Riley), and whether unmodified/overlapping.

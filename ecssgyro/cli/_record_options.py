@@ -7,18 +7,16 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 
-from ecssgyro.analysis.earth import unit_vector
-from ecssgyro.analysis.scale_factor import RateRun
-from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError, UsageError
-from ecssgyro.core.units import from_si, si_value
-from ecssgyro.data.readers import read_record
-from ecssgyro.data.record import Record
+
+if TYPE_CHECKING:
+    from ecssgyro.analysis.scale_factor import RateRun
+    from ecssgyro.core.arrays import FloatArray
+    from ecssgyro.data.record import Record
 
 FORMATS = ("text", "json")
 
@@ -39,6 +37,8 @@ def check_format(output_format: str) -> None:
 
 def latitude(text: str) -> float:
     """The site latitude in rad from e.g. '43.6deg'."""
+    from ecssgyro.core.units import si_value
+
     value = si_value(text, "angle")
     if not -math.pi / 2 <= value <= math.pi / 2:
         raise UsageError(
@@ -49,6 +49,11 @@ def latitude(text: str) -> float:
 
 def axis(text: str) -> FloatArray:
     """An ENU axis: a name (up, north, ...), 'E,N,U' components, or 'az=..,el=..'."""
+    import numpy as np
+
+    from ecssgyro.analysis.earth import unit_vector
+    from ecssgyro.core.units import si_value
+
     spec = text.strip().lower()
     try:
         if spec.startswith("az"):
@@ -69,6 +74,8 @@ def axis(text: str) -> FloatArray:
 
 
 def load(path: Path, column: str | None, unit: str | None, sample_rate: str | None) -> Record:
+    from ecssgyro.data.readers import read_record
+
     return read_record(path, column=column, unit=unit, sample_rate=sample_rate)
 
 
@@ -78,6 +85,8 @@ def turning(runs: list[RateRun]) -> list[RateRun]:
 
 
 def in_unit(value: float, unit: str) -> float:
+    from ecssgyro.core.units import from_si
+
     return from_si(value, unit)
 
 

@@ -12,20 +12,20 @@ import json
 import math
 import re
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 import yaml
 
-from ecssgyro.analysis.frequency import (
-    AnalogFilter,
-    AntiAliasingCheck,
-    AntiAliasingTemplate,
-    DigitalFilter,
-    check_declared_filter,
-)
 from ecssgyro.core.errors import AnalysisError, Location, SpecError, UnitError, UsageError
-from ecssgyro.core.units import si_value
+
+if TYPE_CHECKING:
+    from ecssgyro.analysis.frequency import (
+        AnalogFilter,
+        AntiAliasingCheck,
+        AntiAliasingTemplate,
+        DigitalFilter,
+    )
 
 EXAMPLE = """\
 sampling_frequency: 1000 Hz
@@ -95,6 +95,8 @@ class _Document:
         return value
 
     def quantity(self, section: dict[str, Any], keys: tuple[str, ...], dimension: str) -> float:
+        from ecssgyro.core.units import si_value
+
         value = section.get(keys[-1])
         if value is None:
             raise self.error(f"'{'.'.join(keys)}' is missing", *keys[:-1], hint=EXAMPLE)
@@ -156,6 +158,8 @@ class _Document:
 
 def load_filter(path: Path) -> tuple[DigitalFilter | AnalogFilter, AntiAliasingTemplate]:
     """Read the declaration into a filter and its template (SI inside)."""
+    from ecssgyro.analysis.frequency import AnalogFilter, AntiAliasingTemplate, DigitalFilter
+
     doc = _Document(path)
     top = doc.data
     fs = doc.quantity(top, ("sampling_frequency",), "frequency")
@@ -313,6 +317,8 @@ def register(app: typer.Typer) -> None:
         output_format: Annotated[str, typer.Option("--format", help="text or json.")] = "text",
     ) -> int:
         """Check a declared anti-aliasing filter against the template of 5.4.10.2."""
+        from ecssgyro.analysis.frequency import check_declared_filter
+
         if output_format not in ("text", "json"):
             raise UsageError(f"unknown format '{output_format}'", hint="use --format text or json")
         declared, template = load_filter(filter_file)

@@ -27,6 +27,8 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
     context_settings={"help_option_names": ["-h", "--help"]},
+    # Plain help: rich's formatter costs a quarter of a second to import on every --help.
+    rich_markup_mode=None,
 )
 
 _state = {"debug": False}

@@ -5,22 +5,15 @@ minimum and, with --window, one estimate per window and their spread."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 
-from ecssgyro.analysis.bias import (
-    advised_observation_time,
-    bias_per_window,
-    estimate_bias,
-)
-from ecssgyro.analysis.common import NoiseCheck
-from ecssgyro.analysis.earth import earth_rate_on_axis
-from ecssgyro.analysis.runs import rate_and_time, valid_mask
 from ecssgyro.cli import _record_options as opts
 from ecssgyro.core.errors import AnalysisError
-from ecssgyro.core.units import si_value
+
+if TYPE_CHECKING:
+    from ecssgyro.analysis.common import NoiseCheck
 
 
 def _noise(check: NoiseCheck | None, unit: str) -> dict[str, Any] | None:
@@ -66,6 +59,13 @@ def register(app: typer.Typer) -> None:
         output_format: opts.Format = "text",
     ) -> int:
         """Bias of a static record over T, Earth rate removed (5.4.2.3.1)."""
+        import numpy as np
+
+        from ecssgyro.analysis.bias import advised_observation_time, bias_per_window, estimate_bias
+        from ecssgyro.analysis.earth import earth_rate_on_axis
+        from ecssgyro.analysis.runs import rate_and_time, valid_mask
+        from ecssgyro.core.units import si_value
+
         opts.check_format(output_format)
         phi = opts.latitude(latitude)
         direction = opts.axis(axis)

@@ -5,12 +5,13 @@ from __future__ import annotations
 import json
 from collections import Counter
 from enum import StrEnum
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from ecssgyro.standard import Catalogue, Clause, catalogue
-from ecssgyro.standard.metrics import METRICS, Metric
+if TYPE_CHECKING:
+    from ecssgyro.standard import Catalogue, Clause
+    from ecssgyro.standard.metrics import Metric
 
 
 class OutputFormat(StrEnum):
@@ -104,6 +105,8 @@ def _metric_json(metric: Metric) -> dict[str, Any]:
 
 
 def _print_metrics(grep: str | None, output: OutputFormat) -> None:
+    from ecssgyro.standard.metrics import METRICS
+
     needle = (grep or "").lower()
     chosen = [m for m in METRICS if needle in f"{m.name} {m.clause} {m.title}".lower()]
     if output is OutputFormat.json:
@@ -144,6 +147,8 @@ def clauses_command(
     ] = False,
 ) -> None:
     """List the clauses of ECSS-E-ST-60-21C: id, who acts, verbal form and our own title."""
+    from ecssgyro.standard import catalogue
+
     if show_metrics:
         _print_metrics(grep, output)
         return

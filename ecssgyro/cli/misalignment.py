@@ -12,17 +12,16 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from ecssgyro.analysis.earth import earth_rate_on_axis
-from ecssgyro.analysis.misalignment import AxisProjection, misalignment
-from ecssgyro.analysis.runs import rate_runs
-from ecssgyro.analysis.scale_factor import RateRun
 from ecssgyro.cli import _record_options as opts
 from ecssgyro.core.errors import UsageError
-from ecssgyro.core.units import from_si, si_value
+
+if TYPE_CHECKING:
+    from ecssgyro.analysis.misalignment import AxisProjection
+    from ecssgyro.analysis.scale_factor import RateRun
 
 
 def _split(records: list[str]) -> tuple[list[Path], list[Path]]:
@@ -42,6 +41,8 @@ def _split(records: list[str]) -> tuple[list[Path], list[Path]]:
 
 
 def _projection(p: AxisProjection, unit: str) -> dict[str, Any]:
+    from ecssgyro.core.units import from_si
+
     return {"value": from_si(p.estimate, unit), "uncertainty": from_si(p.uncertainty, unit)}
 
 
@@ -71,6 +72,10 @@ def register(app: typer.Typer) -> None:
         output_format: opts.Format = "text",
     ) -> int:
         """Misalignment projections and half-cone value (5.4.5.3, 3.2.27 note 3)."""
+        from ecssgyro.analysis.earth import earth_rate_on_axis
+        from ecssgyro.analysis.misalignment import misalignment
+        from ecssgyro.core.units import from_si, si_value
+
         opts.check_format(output_format)
         phi = opts.latitude(latitude)
         # Over whole revolutions only the Earth rate along the table axis stays (note 1).
@@ -79,6 +84,8 @@ def register(app: typer.Typer) -> None:
         settle_s = si_value(settle, "time")
 
         def runs_of(paths: list[Path]) -> list[RateRun]:
+            from ecssgyro.analysis.runs import rate_runs
+
             runs: list[RateRun] = []
             for path in paths:
                 record = opts.load(path, column, None, None)

@@ -11,20 +11,21 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 
-from ecssgyro.analysis.allan import TauGrid
-from ecssgyro.analysis.noise_analysis import NoiseAnalysis, analyse_noise
-from ecssgyro.analysis.noise_fit import TERMS, TemplateCheck, Verdict, check_adev_template
+from ecssgyro.analysis.tau_grid import TauGrid
 from ecssgyro.cli._output import check_writable
 from ecssgyro.cli._progress import Progress
 from ecssgyro.core.errors import UsageError
-from ecssgyro.core.units import from_si, si_value
-from ecssgyro.data.readers import read_record
-from ecssgyro.data.record import Record
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ecssgyro.analysis.noise_analysis import NoiseAnalysis
+    from ecssgyro.analysis.noise_fit import TemplateCheck
+    from ecssgyro.data.record import Record
 
 #: Report units of the deviation and of each coefficient (deg/h family; Q in arcsec).
 RATE_UNIT = "deg/h"
@@ -51,6 +52,10 @@ def parse_template(
     text: str,
 ) -> tuple[np.ndarray[Any, np.dtype[np.float64]], np.ndarray[Any, np.dtype[np.float64]]]:
     """``'1s=0.1deg/h, 100s=0.01deg/h'`` -> tau (s) and maximum ADEV (rad/s) arrays."""
+    import numpy as np
+
+    from ecssgyro.core.units import si_value
+
     taus: list[float] = []
     limits: list[float] = []
     for item in text.split(","):
@@ -69,6 +74,9 @@ def parse_template(
 
 
 def _coefficient_json(analysis: NoiseAnalysis) -> dict[str, Any]:
+    from ecssgyro.analysis.noise_fit import TERMS
+    from ecssgyro.core.units import from_si
+
     out: dict[str, Any] = {}
     for name in TERMS:
         c = analysis.model.coefficients[name]
@@ -84,6 +92,8 @@ def _coefficient_json(analysis: NoiseAnalysis) -> dict[str, Any]:
 
 
 def _as_json(analysis: NoiseAnalysis, check: TemplateCheck | None) -> str:
+    from ecssgyro.core.units import from_si
+
     scale = from_si(1.0, RATE_UNIT)
     document: dict[str, Any] = {
         "tau_s": analysis.adev.tau.tolist(),
@@ -124,6 +134,9 @@ def _coefficient_row(label: str, value: str, interval: str, slope: str, unit: st
 
 
 def _as_text(record: Record, analysis: NoiseAnalysis, check: TemplateCheck | None) -> str:
+    from ecssgyro.analysis.noise_fit import TERMS, Verdict
+    from ecssgyro.core.units import from_si
+
     adev, model, band = analysis.adev, analysis.model, analysis.band
     scale = from_si(1.0, RATE_UNIT)
     source = "fitted model" if analysis.noise_identification == "model" else "lag-1 autocorrelation"
@@ -184,6 +197,10 @@ def plot_noise(
 ) -> None:
     """Log-log ADEV with its band, the fitted model, each term's asymptote and the template."""
     import matplotlib
+    import numpy as np
+
+    from ecssgyro.analysis.noise_fit import TERMS
+    from ecssgyro.core.units import from_si
 
     matplotlib.use("Agg")
     from matplotlib import pyplot
@@ -304,6 +321,11 @@ def noise(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing plot.")] = False,
 ) -> int:
     """Allan deviation, Q N B K R with intervals, and an optional ADEV template check (5.4.3)."""
+    from ecssgyro.analysis.noise_analysis import analyse_noise
+    from ecssgyro.analysis.noise_fit import Verdict, check_adev_template
+    from ecssgyro.core.units import from_si, si_value
+    from ecssgyro.data.readers import read_record
+
     if output_format not in ("text", "json"):
         raise UsageError(
             f"unknown format '{output_format}'", hint="use --format text or --format json"

@@ -12,8 +12,12 @@ import typer
 
 from ecssgyro.cli._output import STDOUT, announce_written, check_writable, write_output
 
-export_app = typer.Typer(help="Export a spec to another tool's format.", no_args_is_help=True)
-import_app = typer.Typer(help="Import a spec from another tool's format.", no_args_is_help=True)
+export_app = typer.Typer(
+    help="Export a spec to another tool's format.", no_args_is_help=True, rich_markup_mode=None
+)
+import_app = typer.Typer(
+    help="Import a spec from another tool's format.", no_args_is_help=True, rich_markup_mode=None
+)
 
 
 @export_app.command("reqif")

@@ -10,23 +10,15 @@ column, never by the gyro time tag (5.4.4.3d-e).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 
-from ecssgyro.analysis.earth import earth_rate_on_axis
-from ecssgyro.analysis.runs import rate_runs
-from ecssgyro.analysis.scale_factor import (
-    PPM,
-    RateRun,
-    asymmetry,
-    fit_scale_factor,
-    nonlinearity_over,
-)
 from ecssgyro.cli import _record_options as opts
 from ecssgyro.core.errors import AnalysisError
-from ecssgyro.core.units import si_value
+
+if TYPE_CHECKING:
+    from ecssgyro.analysis.scale_factor import RateRun
 
 
 def register(app: typer.Typer) -> None:
@@ -56,6 +48,18 @@ def register(app: typer.Typer) -> None:
         output_format: opts.Format = "text",
     ) -> int:
         """Scale factor, its error in ppm and the non-linearity (5.4.4.3)."""
+        import numpy as np
+
+        from ecssgyro.analysis.earth import earth_rate_on_axis
+        from ecssgyro.analysis.runs import rate_runs
+        from ecssgyro.analysis.scale_factor import (
+            PPM,
+            asymmetry,
+            fit_scale_factor,
+            nonlinearity_over,
+        )
+        from ecssgyro.core.units import si_value
+
         opts.check_format(output_format)
         phi = opts.latitude(latitude)
         direction = opts.axis(axis)

@@ -11,8 +11,9 @@ import typer
 
 from ecssgyro.cli._output import STDOUT, check_writable, say, write_output
 from ecssgyro.core.errors import UsageError
-from ecssgyro.report.texts import margin_percent_text
-from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, Results
+
+if TYPE_CHECKING:
+    from ecssgyro.verify.results import Results
 
 if TYPE_CHECKING:
     from ecssgyro.verify.tasks import Outcome, RecordTask
@@ -34,6 +35,9 @@ def _limit_cell(limit: str | None, bound: str | None) -> str:
 
 def summary_table(results: Results) -> str:
     """One line per requirement: id, verdict, measured, limit, margin."""
+    from ecssgyro.report.texts import margin_percent_text
+    from ecssgyro.verify.results import VERDICT_ABBREVIATIONS
+
     rows = [("requirement", "verdict", "measured", "limit", "margin")]
     for result in results.requirements:
         rows.append(

@@ -66,3 +66,32 @@ def test_help_lists_every_command_in_order() -> None:
         p for name, p in zip(COMMANDS, positions, strict=True) if name not in ("export", "import")
     ]
     assert commands == sorted(commands)
+
+
+#: Also kept out of every --help: the unit registry, the spec model, rich's help formatter.
+HELP_HEAVY = (*HEAVY, "pint", "numpy", "rich", "ecssgyro.spec.model", "ecssgyro.core.units")
+
+HELP_PROBE = f"""
+import sys
+from ecssgyro.cli.app import main
+code = main(sys.argv[1:])
+loaded = sorted(name for name in sys.modules if name.split(".")[0] in {HELP_HEAVY!r}
+                or name in {HELP_HEAVY!r})
+print("LOADED", " ".join(loaded), "EXIT", code)
+"""
+
+
+def test_every_help_loads_nothing_heavy() -> None:
+    """`ecssgyro --help` and each `COMMAND --help` import only the command line itself."""
+    from ecssgyro.cli.commands import COMMANDS
+
+    for argv in (["--help"], *([name, "--help"] for name in dict.fromkeys(COMMANDS))):
+        out = subprocess.run(
+            [sys.executable, "-c", HELP_PROBE, *argv],
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            check=True,
+        ).stdout
+        line = next(text for text in out.splitlines() if text.startswith("LOADED"))
+        assert line.split()[1:-2] == [], (argv, line)
