@@ -63,7 +63,7 @@ def test_strictdoc_keeps_ids_texts_symbols_enumerations_and_relations(
         assert node["ECSS_METRIC"] == requirement.metric
         assert node["RELATIONS"] == [{"TYPE": "Parent", "VALUE": requirement.traced_clause}]
         assert requirement.traced_clause in clauses
-        methods = spec.resolved(requirement, "verification") or []
+        methods = spec.effective(requirement).verification or []
         assert node.get("ECSS_VERIFICATION", "") == ", ".join(methods)
     assert sum("≤" in n["STATEMENT"] for n in requirements.values()) > 30
     first = requirements[spec.requirements[0].id]

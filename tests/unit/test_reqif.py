@@ -195,8 +195,9 @@ def test_round_trip_keeps_conditions_defaults_and_the_document_date(
     assert original.document.date and sections(imported) == sections(original)
     by_id = {r.id: r for r in imported.requirements}
     for requirement in original.requirements:
-        assert imported.resolved(by_id[requirement.id], "conditions") == original.resolved(
-            requirement, "conditions"
+        assert (
+            imported.effective(by_id[requirement.id]).conditions
+            == original.effective(requirement).conditions
         )
 
 
