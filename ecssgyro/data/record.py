@@ -76,6 +76,15 @@ class Record:
     column: str = field(default="")
 
     def __post_init__(self) -> None:
+        # 'rate' from a caller is the enum member: the kernels compare kinds by identity, and a
+        # plain string would be read as an increment (an ADEV 1/dt too large).
+        try:
+            object.__setattr__(self, "kind", OutputKind(self.kind))
+        except ValueError:
+            kinds = ", ".join(kind.value for kind in OutputKind)
+            raise RecordError(
+                f"{self.source}: unknown output kind {self.kind!r}", hint=kinds
+            ) from None
         if not (math.isfinite(self.sample_interval) and self.sample_interval > 0.0):
             raise RecordError(
                 f"{self.source}: sample interval {self.sample_interval!r} s is not positive",
