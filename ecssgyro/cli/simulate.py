@@ -39,9 +39,16 @@ def register(app: typer.Typer) -> None:
         ),
         jobs: int = typer.Option(1, "--jobs", help="Units simulated in parallel processes."),
         quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress on stderr."),
+        eol_allowances: Path | None = typer.Option(
+            None,
+            "--eol-allowances",
+            help="YAML of the supplier's declared EOL allowances (eol_allowances: [...]) "
+            "for the campaign to carry (5.1.2c).",
+        ),
     ) -> None:
         """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
         from ecssgyro.cli._progress import Progress
+        from ecssgyro.data.campaign import load_allowances
         from ecssgyro.sim.run import FORMATS, simulate_campaign
 
         if case not in ("ensemble", "nominal", "worst-case"):
@@ -61,11 +68,13 @@ def register(app: typer.Typer) -> None:
             append=append,
             first_unit=first_unit,
             jobs=jobs,
+            eol_allowances=load_allowances(eol_allowances) if eol_allowances else (),
             progress=None
             if quiet
             else _LongJob(Progress(sys.stderr, "simulate", "output samples")),
             invocation=f"ecssgyro {__version__} simulate {model.name} --units {units} "
-            f"--first-unit {first_unit} --seed {seed} --case {case}",
+            f"--first-unit {first_unit} --seed {seed} --case {case}"
+            + (f" --eol-allowances {eol_allowances.name}" if eol_allowances else ""),
         )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "

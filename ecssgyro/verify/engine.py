@@ -30,7 +30,8 @@ from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Requirement
 from ecssgyro.standard import catalogue
 from ecssgyro.verify.analyses import run_task
-from ecssgyro.verify.judging import Judgement, allowances_for
+from ecssgyro.verify.evidence import ensemble_status, life_basis, weigh_evidence
+from ecssgyro.verify.judging import Judgement
 from ecssgyro.verify.procedures.base import Context, NotVerifiable, Procedure
 from ecssgyro.verify.registry import PROCEDURES
 from ecssgyro.verify.results import (
@@ -137,6 +138,7 @@ def verify(
         campaign=Source(
             path=str(campaign_path), sha256=sha256_of(campaign_path), id=campaign.campaign
         ),
+        ensemble=ensemble_status(spec, campaign),
         summary=summary,
         requirements=ordered,
         clauses=_clause_statuses(loaded, ordered),
@@ -302,7 +304,9 @@ def _without_records(requirement: Requirement, context: Context) -> RequirementR
             f"this version verifies {requirement.metric} in the measurement phase only, not "
             f"over the {phase} phase",
         )
-    if requirement.metric not in PROCEDURES or "test" not in base.methods:
+    if requirement.metric not in PROCEDURES or not set(base.methods) & set(
+        PROCEDURES[requirement.metric]().methods
+    ):
         reason = (
             "verified by " + " and ".join(base.methods) + ", which needs a report"
             if requirement.metric in PROCEDURES
@@ -422,24 +426,27 @@ def _evaluate(
         notes.append(_statistics_note(kind, interpretation, assessment.method))
     worst_unit = units[worst_index]
     uncertainty = judgement.uncertainty.get(worst_unit)
-    allowance = (
-        0.0
-        if judgement.dimensionless_limit is not None
-        else _eol_allowance(requirement, context, notes)
+    basis = life_basis(
+        requirement,
+        context.spec,
+        context.campaign,
+        units,
+        dimensionless=judgement.dimensionless_limit is not None,
     )
+    notes.extend(basis.notes)
     evidence = _record_evidence(item, pairs, judgement, context, hashes)
     result = _verdict_result(
         requirement,
         context,
         dataclasses.replace(base, performance_type=kind),
-        value + allowance,
+        value + basis.allowance,
         uncertainty,
         judgement.inconclusive,
         "; ".join(notes),
         worst_unit=worst_unit,
         records=evidence,
         plot=judgement.plot,
-        eol=allowance or None,
+        eol=basis.allowance if basis.life == "EOL" and basis.notes else None,
         dimensionless=judgement.dimensionless_limit,
         ratio_of=judgement.ratio_of,
         per_unit=[
@@ -457,7 +464,7 @@ def _evaluate(
             for unit, s in zip(units, series, strict=True)
         ],
     )
-    return result
+    return weigh_evidence(result, basis, units, context.spec, context.campaign)
 
 
 def _verdict_result(
@@ -577,25 +584,6 @@ def _statistics_note(kind: str, interpretation: str, method: str) -> str:
     words = _KIND_WORDS.get(kind, f"{kind} bound")
     note = f"{words} {_OVER.get(interpretation, interpretation)}"
     return note if method in _PLAIN_METHODS else f"{note}, {method}"
-
-
-def _eol_allowance(requirement: Requirement, context: Context, notes: list[str]) -> float:
-    """Declared ageing and radiation allowances, when the requirement holds at EOL (5.1.2c)."""
-    spec = context.spec
-    name = spec.effective(requirement).conditions
-    conditions = (spec.conditions or {}).get(name) if isinstance(name, str) else None
-    if conditions is not None and conditions.life != "EOL":
-        return 0.0
-    total = 0.0
-    if not isinstance(requirement.limit, Quantity):
-        return 0.0
-    for allowance in allowances_for(requirement.metric, context.campaign.eol_allowances):
-        try:
-            total += to_si(parse_quantity(allowance.value, requirement.limit.dimension))
-        except UnitError:
-            continue
-        notes.append(f"EOL: + {allowance.value} {allowance.kind} ({allowance.analysis})")
-    return total
 
 
 def _record_evidence(

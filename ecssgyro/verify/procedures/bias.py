@@ -1,5 +1,6 @@
-"""Bias procedures (5.4.2): bias over T, compensated or not, its stability, and its
-repeatability across environments.
+"""Bias procedures (5.4.2): bias over T, compensated or not, with the noise check of
+5.4.2.3.2b note 1, and its repeatability across environments (the stability over a period
+is in `stability`, with the other periodic estimates).
 """
 
 from __future__ import annotations
@@ -8,9 +9,10 @@ from typing import Any
 
 import numpy as np
 
+from ecssgyro.analysis.common import noise_check
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement, WithObservationTime, WithPeriod
+from ecssgyro.spec.model import Requirement, WithObservationTime
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
@@ -20,7 +22,6 @@ from ecssgyro.verify.procedures.base import (
     Plan,
     Procedure,
     bias_tasks,
-    collect_value,
     usable,
 )
 from ecssgyro.verify.procedures.switch_on import cycles_of, plan_cycles, spec_limit
@@ -32,9 +33,8 @@ class BiasOverT(Procedure):
     clause = "5.4.2.3.1"
     kernel = "bias.bias_per_window"
 
-    def __init__(self, compensated: bool | None, stability: bool = False):
+    def __init__(self, compensated: bool | None):
         self.compensated = compensated
-        self.stability = stability
 
     def _window(self, requirement: Requirement) -> float:
         observation = (
@@ -51,40 +51,48 @@ class BiasOverT(Procedure):
         if not records:
             which = {True: "compensated", False: "uncompensated", None: "any"}[self.compensated]
             raise NotVerifiable(f"no static record with {which} output in the campaign")
-        window = self._window(requirement)
-        if self.stability:
-            period = requirement.period if isinstance(requirement, WithPeriod) else None
-            covered = max((r.segments[0].duration.si for r in records if r.segments), default=0.0)
-            if isinstance(period, Quantity) and covered < period.si:
-                raise NotVerifiable(
-                    f"the static records last {covered:g} s, shorter than the {period} over "
-                    "which the stability is asked (5.4.2.3.2f)"
-                )
-        return bias_tasks(records, context, window)
+        return bias_tasks(records, context, self._window(requirement))
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
         for record, values in usable(outcomes):
             if not values["estimates"]:
                 continue
-            estimates = np.asarray(values["estimates"], dtype=np.float64)
-            if self.stability:
-                # stability of each axis: deviations from that record's own mean bias
-                estimates = estimates - estimates.mean()
-            for estimate in estimates:
-                collect_value(judgement, record, float(estimate))
-            judgement.uncertainty[record.unit] = max(values["uncertainties"])
+            for estimate, sigma in zip(values["estimates"], values["uncertainties"], strict=True):
+                add_value(judgement, record.unit, float(estimate), float(sigma))
+            judgement.records.setdefault(record.unit, []).append(record.file)
             judgement.parameters = {"T_s": values["window"]}
         if not judgement.per_unit:
             raise NotVerifiable("every static record is shorter than the observation time T")
-        if self.stability:
-            # the performance type applies over each unit's time series (5.4.2.3.2f), not
-            # across the units at one window (one unit would give a peak to peak of 0)
-            judgement.interpretation = "temporal"
-            judgement.note = (
-                "bias stability: deviations of the periodic estimates from each unit's mean"
-            )
+        check_bias_noise(judgement, requirement)
         return judgement
+
+
+def check_bias_noise(judgement: Judgement, requirement: Requirement) -> None:
+    """5.4.2.3.2b note 1, with the requirement's limit as the bias test criterion: the noise
+    part of the estimates (their largest uncertainty) must be under a third of it, ideally
+    a tenth; over a third, the estimates cannot settle the verdict (at best partially
+    compliant) and T or the test is to be lengthened."""
+    if not isinstance(requirement.limit, Quantity) or not judgement.uncertainty:
+        return
+    check = noise_check(max(judgement.uncertainty.values()), requirement.limit.si)
+    assert check is not None
+    ratio = f"{check.ratio:.2g} of the criterion {requirement.limit}"
+    if check.below_tenth:
+        words = f"noise part of the estimates under a tenth ({ratio}, 5.4.2.3.2b note 1)"
+    elif check.below_third:
+        words = (
+            f"noise part of the estimates under a third but not a tenth ({ratio}, "
+            "5.4.2.3.2b note 1: a tenth is the ideal)"
+        )
+    else:
+        judgement.inconclusive = True
+        words = (
+            f"noise part of the estimates not under a third ({ratio}): 5.4.2.3.2b note 1 "
+            "asks at least a third, so the test does not settle the verdict; a longer T "
+            "or a quieter test is needed"
+        )
+    judgement.note = "; ".join(n for n in (judgement.note, words) if n)
 
 
 class BiasRepeatabilityEnvironment(Procedure):
@@ -186,13 +194,13 @@ class PhaseAwareBias(Procedure):
                 + ("; ".join(sorted(set(problems))) or "no switch-on")
             )
         judgement.note = "bias per window of T from switch-on to the end of the warm-up phase"
+        check_bias_noise(judgement, requirement)
         return judgement
 
 
 PROCEDURES: dict[str, Any] = {
     "bias.compensated": lambda: PhaseAwareBias(True),
     "bias.uncompensated": lambda: PhaseAwareBias(False),
-    "bias.stability": lambda: BiasOverT(None, stability=True),
     **{
         f"bias.repeatability.{environment}": (lambda e=environment: BiasRepeatabilityEnvironment(e))
         for environment in ("mechanical", "thermal-vacuum", "irradiation")

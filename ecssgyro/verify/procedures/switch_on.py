@@ -3,22 +3,30 @@ switch-on repeatabilities of bias and scale factor (5.4.2.3.2d, 5.4.4.3j).
 
 They read the power cycles of switch-on and start-up records, dated by the campaign's
 events ('1800 s: power_on', reference time). Full performance, which ends the warm-up, is
-read as the bias settling within the spec's bias limit over its observation time T; the
-stabilised estimates of a cycle are taken after the spec's warm-up duration.
-
+read as each measurement-phase performance of the spec that a static record shows (the bias
+over T, the ARW) and names those it cannot show (`FullPerformance`); the stabilised
+estimates of a cycle are taken after the spec's warm-up duration, and the repeatability
+compares the one before each switch-off with the one after the next switch-on.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from itertools import pairwise
 from typing import Any
 
-import numpy as np
-
-from ecssgyro.core.quantities import Quantity
+from ecssgyro.core.quantities import Quantity, Range
+from ecssgyro.core.units import from_si
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.spec.model import Requirement, WithAbsoluteError, WithObservationTime, WithOffDuration
-from ecssgyro.verify.analyses.switch_on import cycle_parameters
+from ecssgyro.spec.model import (
+    Requirement,
+    WithAbsoluteError,
+    WithObservationTime,
+    WithOffDuration,
+    WithOnDuration,
+)
+from ecssgyro.verify.analyses.switch_on import cycle_parameters, cycle_spans
 from ecssgyro.verify.judging import Judgement, add_value, timed_events
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -30,6 +38,7 @@ from ecssgyro.verify.procedures.base import (
     table_earth_rate,
     usable,
 )
+from ecssgyro.verify.procedures.thermal import short_of_range
 from ecssgyro.verify.tasks import RecordTask
 
 _CYCLE_ROLES = ("switch-on", "start-up")
@@ -49,22 +58,57 @@ def spec_limit(context: Context, metric: str) -> Quantity | None:
     return None
 
 
-def full_performance(context: Context, compensated: bool) -> tuple[float, float] | None:
-    """(bias tolerance, window T) that define full performance, from the spec's bias limit."""
-    metric = "bias.compensated" if compensated else "bias.uncompensated"
+@dataclass(frozen=True)
+class FullPerformance:
+    """What ends the warm-up (4.4.1a): each measurement-phase performance the spec names
+    among those 5.4.8.2b lists, read on the windows of T after a switch-on where a static
+    record shows it (the bias over T, the ARW), named where it cannot (scale factor,
+    misalignment: they need a turning table or several orientations)."""
+
+    bias_tolerance: float
+    window: float
+    arw_limit: float = 0.0
+    """0 when the spec gives no ARW."""
+    unobserved: tuple[str, ...] = ()
+    """Requirements on performances the switch-on records cannot follow, as 'id (metric)'."""
+
+
+_NOT_ON_A_STATIC_RECORD = (
+    "scale-factor.compensated",
+    "scale-factor.uncompensated",
+    "misalignment.absolute",
+    "misalignment.relative",
+)
+
+
+def full_performance(context: Context, compensated: bool) -> FullPerformance | None:
+    """The full performance from the spec's measurement-phase requirements; None without a
+    bias value over T (the one the warm-up is timed on)."""
+    bias_metric = "bias.compensated" if compensated else "bias.uncompensated"
+    bias: tuple[float, float] | None = None
+    arw = 0.0
+    unobserved = []
     for requirement in context.spec.requirements:
+        if context.spec.effective(requirement).phase not in (None, "measurement"):
+            continue
+        limit = requirement.limit if isinstance(requirement.limit, Quantity) else None
         observation = (
             requirement.observation_time
             if isinstance(requirement, WithObservationTime)
             else None
         )
-        if (
-            requirement.metric == metric
-            and isinstance(requirement.limit, Quantity)
-            and isinstance(observation, Quantity)
+        if requirement.metric == bias_metric and limit and isinstance(observation, Quantity):
+            if bias is None or limit.si < bias[0]:
+                bias = (limit.si, observation.si)
+        elif requirement.metric == "noise.arw" and limit:
+            arw = limit.si if not arw else min(arw, limit.si)
+        elif requirement.metric in _NOT_ON_A_STATIC_RECORD and requirement.metric != (
+            "scale-factor.uncompensated" if compensated else "scale-factor.compensated"
         ):
-            return requirement.limit.si, observation.si
-    return None
+            unobserved.append(f"{requirement.id} ({requirement.metric})")
+    if bias is None:
+        return None
+    return FullPerformance(bias[0], bias[1], arw, tuple(unobserved))
 
 
 def plan_cycles(
@@ -76,6 +120,7 @@ def plan_cycles(
     settle: float = 0.0,
     scale_factor: bool = False,
     warm_window: float = 0.0,
+    noise_limit: float = 0.0,
     what: str,
 ) -> Plan:
     """A 'cycles' task for every switch-on or start-up record with enough switch-ons."""
@@ -95,6 +140,7 @@ def plan_cycles(
                 ("tolerance", tolerance),
                 ("scale_factor", float(scale_factor)),
                 ("warm_window", warm_window),
+                ("noise_limit", noise_limit),
                 *cycle_parameters(
                     ons, offs, on_at_start=on_at_start, switched_on_at_start=switched
                 ),
@@ -113,8 +159,76 @@ def cycles_of(outcomes: Outcomes) -> list[tuple[CampaignRecord, dict[str, Any]]]
     return [(record, cycle) for record, values in usable(outcomes) for cycle in values["cycles"]]
 
 
+def _operational_ranges(
+    requirement: Requirement, context: Context
+) -> tuple[float | None, tuple[float, float] | None]:
+    """(largest input rate, (low, high) temperature) of the requirement's condition set, in
+    SI; None for what the spec does not name."""
+    name = context.spec.effective(requirement).conditions
+    sets = context.spec.conditions or {}
+    conditions = sets.get(name) if isinstance(name, str) else None
+    if conditions is None:
+        return None, None
+    rate = conditions.input_range
+    band = conditions.temperature_range
+    temperatures = None
+    if isinstance(band, Range):
+        low, high = sorted((band.low.si, band.high.si))
+        temperatures = (low, high)
+    return rate.si if isinstance(rate, Quantity) else None, temperatures
+
+
+def start_up_coverage(
+    requirement: Requirement,
+    context: Context,
+    rates: list[float],
+    temperatures: list[float],
+) -> tuple[str, bool]:
+    """What the start-ups cover of the operational input range and temperatures the clause
+    asks (5.4.7.3a), and whether that falls short."""
+    input_range, band = _operational_ranges(requirement, context)
+    if input_range is None and band is None:
+        return (
+            "; the spec names no operational input range or temperature range for it, so "
+            "the coverage of 5.4.7.3a is not checked",
+            False,
+        )
+    parts, short = [], False
+    largest = max((abs(r) for r in rates), default=0.0)
+    if input_range is not None:
+        covered = largest >= (1 - _RANGE_SLACK) * input_range
+        short = short or not covered
+        parts.append(
+            f"table rates up to {from_si(largest, 'deg/s'):.3g} deg/s of the "
+            f"{from_si(input_range, 'deg/s'):.3g} deg/s input range"
+        )
+    if band is not None:
+        if temperatures:
+            covered = not short_of_range(temperatures, band)
+            parts.append(
+                f"unit temperatures {min(temperatures) - 273.15:.1f} to "
+                f"{max(temperatures) - 273.15:.1f} degC of {band[0] - 273.15:g} to "
+                f"{band[1] - 273.15:g} degC"
+            )
+        else:
+            covered = False
+            parts.append("no temperature recorded")
+        short = short or not covered
+    return (
+        "; start-ups at "
+        + " and ".join(parts)
+        + (": the operational range the clause covers is not shown (5.4.7.3a)" if short else ""),
+        short,
+    )
+
+
+#: A tested rate within this fraction of the input range's end covers it.
+_RANGE_SLACK = 0.1
+
+
 class StartUp(Procedure):
-    """Switch-on to first valid output, and the rate error then (4.3.1a, 5.4.7.2a)."""
+    """Switch-on to first valid output, and the rate error then (4.3.1a, 5.4.7.2a), over
+    the operational input range and temperatures the spec names (5.4.7.3a)."""
 
     clause = "5.4.7.3a"
     kernel = "first valid sample after each switch-on (timing.start_up)"
@@ -133,11 +247,19 @@ class StartUp(Procedure):
             requirement.absolute_error if isinstance(requirement, WithAbsoluteError) else None
         )
         ratio = requirement.limit.si if isinstance(requirement.limit, Quantity) else math.inf
+        rates, temperatures, on_gyro_time = [], [], set()
         for record, cycle in cycles_of(outcomes):
             found = cycle.get("start_up")
             if found is None:
                 continue
             judgement.records.setdefault(record.unit, []).append(record.file)
+            rates.append(found.get("table_rate", 0.0))
+            measured = found.get("temperature")
+            temperatures.append(
+                measured if measured is not None else record.conditions.temperature.si
+            )
+            if found.get("time_base") == "gyro":
+                on_gyro_time.add(record.file)
             if not self.rate_error:
                 add_value(judgement, record.unit, found["duration"], found["uncertainty"])
                 continue
@@ -161,7 +283,16 @@ class StartUp(Procedure):
                 "absolute error)"
             )
         else:
-            judgement.note = "switch-on to first valid sample, reference time"
+            judgement.note = "switch-on to first valid sample"
+        judgement.note += (
+            f", timed on the gyro's own time tags in {len(on_gyro_time)} record(s) without "
+            "the external reference time (reference_time column)"
+            if on_gyro_time
+            else ", timed on the external reference time"
+        )
+        coverage, short = start_up_coverage(requirement, context, rates, temperatures)
+        judgement.note += coverage
+        judgement.inconclusive = judgement.inconclusive or short
         return judgement
 
 
@@ -169,10 +300,12 @@ class WarmUp(Procedure):
     """Switch-on to full performance, and the drift integrated over it (4.4.1a, 5.4.8.2a)."""
 
     clause = "5.4.8.3a"
-    kernel = "timing.warm_up: window means of T settle within the bias limit"
+    kernel = "timing.warm_up: windows of T settle within the bias (and ARW) limits"
 
     def __init__(self, drift: bool):
         self.drift = drift
+        self.performance = FullPerformance(0.0, 0.0)
+        """What ends the warm-up, read from the spec by `plan`."""
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         compensated = all(r.compensated for role in _CYCLE_ROLES for r in context.records(role))
@@ -183,12 +316,13 @@ class WarmUp(Procedure):
                 f"full performance is read as the bias settling within the spec's {which} "
                 "limit over its observation time, but the spec has no such requirement"
             )
-        tolerance, window = performance
+        self.performance = performance
         return plan_cycles(
             context,
             minimum_switch_ons=1,
-            window=window,
-            tolerance=tolerance,
+            window=performance.window,
+            tolerance=performance.bias_tolerance,
+            noise_limit=performance.arw_limit,
             what="the warm-up is timed from a switch-on",
         )
 
@@ -218,9 +352,33 @@ class WarmUp(Procedure):
         judgement.note = (
             "drift integrated from switch-on to the end of the warm-up, bias included"
             if self.drift
-            else "switch-on to the first window after which the bias stays within the limit"
-        ) + _resolution_note(plot["cycles"], self.drift)
+            else "switch-on to the end of the warm-up"
+        ) + self._performance_note(plot["cycles"])
+        judgement.note += _resolution_note(plot["cycles"], self.drift)
+        if self.performance.unobserved:
+            judgement.inconclusive = True
+            judgement.note += (
+                "; the switch-on records do not follow "
+                + ", ".join(self.performance.unobserved)
+                + ": whether those reach full performance by then is not shown"
+            )
         return judgement
+
+    def _performance_note(self, cycles: list[dict[str, Any]]) -> str:
+        """What full performance was read as, and which part of it came last."""
+        performance = self.performance
+        note = (
+            f" (full performance: the bias within {_rate_text(performance.bias_tolerance)} of "
+            f"its stabilised value over windows of T = {performance.window:g} s"
+        )
+        if performance.arw_limit:
+            by_noise = sum(1 for c in cycles if c.get("decided_by") == "noise")
+            arw = from_si(performance.arw_limit, "deg/sqrt(h)")
+            note += (
+                f", and the ARW of each window under {arw:.3g} deg/sqrt(h); the noise came "
+                f"last in {by_noise} of {len(cycles)} switch-ons"
+            )
+        return note + ")"
 
 
 def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
@@ -248,18 +406,76 @@ def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
     return note
 
 
-class SwitchOnRepeatability(Procedure):
-    """Spread of the stabilised estimates from one switch-on to the next (5.4.2.3.2d, 5.4.4.3j).
+@dataclass(frozen=True)
+class SwitchOff:
+    """One switch-off followed by a switch-on: the pair of cycles the repeatability compares."""
 
-    Each axis's estimates are centred on that axis's mean, so pooling the axes of a unit
-    compares like with like; a peak-to-peak over the pooled deviations is conservative.
+    before: int
+    """Index of the cycle that ends at the switch-off."""
+    on_time: float
+    """How long that cycle was on, s (from the record start when it began switched on)."""
+    off_time: float
+    """From the switch-off to the next switch-on, s."""
+
+
+def switch_offs(cycles: list[tuple[float, float, bool]]) -> list[SwitchOff]:
+    """The switch-offs of a record's cycles (start, end, starts at a switch-on), each one
+    followed by the next cycle's switch-on."""
+    found = []
+    for index, ((start, end, _), (following, _, switched_on)) in enumerate(pairwise(cycles)):
+        if switched_on and following > end:
+            found.append(SwitchOff(index, end - start, following - end))
+    return found
+
+
+def _durations_text(offs: list[SwitchOff]) -> str:
+    on = sorted({round(o.on_time) for o in offs})
+    off = sorted({round(o.off_time) for o in offs})
+    return f"on {', '.join(f'{v:g}' for v in on)} s and off {', '.join(f'{v:g}' for v in off)} s"
+
+
+#: A cycle matches the asked on or off duration from this fraction of it on (a table's or a
+#: power supply's timing is not exact to the second).
+_DURATION_TOLERANCE = 0.01
+
+
+class SwitchOnRepeatability(Procedure):
+    """Change of the stabilised estimate from before a switch-off to after the next switch-on
+    (5.4.2.3.2d, 5.4.4.3j): the bias of the last window of T before the switch-off against
+    that of the first window of T after the warm-up; the scale factor of the two cycles.
+
+    Only switch-offs whose on and off durations reach the requirement's are compared; the
+    note says what the records held when they differ.
     """
 
     clause = "5.4.2.3.2d"
-    kernel = "stabilised estimate per switch-on cycle, after the warm-up"
+    kernel = "stabilised estimate before each switch-off and after the next switch-on"
 
     def __init__(self, kind: str):
         self.kind = kind  # "bias" or "scale_factor"
+
+    @staticmethod
+    def _durations(requirement: Requirement) -> tuple[Quantity | None, Quantity | None]:
+        """The on and off durations the requirement asks (5.4.2.2.3a note)."""
+        on = requirement.on_duration if isinstance(requirement, WithOnDuration) else None
+        off = requirement.off_duration if isinstance(requirement, WithOffDuration) else None
+        return (
+            on if isinstance(on, Quantity) else None,
+            off if isinstance(off, Quantity) else None,
+        )
+
+    def _asked(self, requirement: Requirement) -> tuple[float, float]:
+        on, off = self._durations(requirement)
+        return (on.si if on else 0.0, off.si if off else 0.0)
+
+    def _asked_text(self, requirement: Requirement) -> str:
+        on, off = self._durations(requirement)
+        return f"on {on or 'not given'} and off {off or 'not given'}"
+
+    def _matches(self, requirement: Requirement, off: SwitchOff) -> bool:
+        on_asked, off_asked = self._asked(requirement)
+        keep = 1.0 - _DURATION_TOLERANCE
+        return off.on_time >= keep * on_asked and off.off_time >= keep * off_asked
 
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         settle_limit = spec_limit(context, "warm-up.duration")
@@ -272,60 +488,91 @@ class SwitchOnRepeatability(Procedure):
         window = observation.si if isinstance(observation, Quantity) else 0.0
         plans = plan_cycles(
             context,
-            minimum_switch_ons=2 if self.kind == "bias" else 1,
+            minimum_switch_ons=1,
             window=window,
             settle=settle,
             scale_factor=self.kind == "scale_factor",
-            what="the repeatability compares estimates from two switch-ons at least",
+            what="the repeatability compares the estimates before a switch-off and after the "
+            "next switch-on",
         )
-        off = requirement.off_duration if isinstance(requirement, WithOffDuration) else None
-        if isinstance(off, Quantity):
-            longest = 0.0
-            for record, _ in plans:
-                ons, offs, _, _ = _switch_ons(record)
-                gaps = [min((t for t in ons if t > o), default=math.inf) - o for o in offs]
-                longest = max([longest, *[g for g in gaps if math.isfinite(g)]])
-            if longest < off.si:
-                raise NotVerifiable(
-                    f"the records switch the unit off for {longest:g} s at most, shorter than "
-                    f"the {off} off duration the requirement asks (5.4.2.3.2d.2)"
-                )
+        offs = [
+            o
+            for _, task in plans
+            for o in switch_offs(cycle_spans(task, math.inf))  # the events alone date them
+        ]
+        if not offs:
+            raise NotVerifiable(
+                "no record switches the unit off and on again: the repeatability compares the "
+                "estimate before a switch-off with the one after the next switch-on (5.4.2.3.2d)"
+            )
+        if not any(self._matches(requirement, o) for o in offs):
+            raise NotVerifiable(
+                f"the records' switch-off cycles are {_durations_text(offs)}, shorter than the "
+                f"{self._asked_text(requirement)} the requirement asks (5.4.2.3.2d.2): repeat "
+                "the cycles with those durations"
+            )
         return plans
 
+    def _estimate(self, cycle: dict[str, Any], key: str) -> tuple[float, float] | None:
+        found = cycle.get(key)
+        if found is None:
+            return None
+        value = found["estimate"] if self.kind == "bias" else found["error"]
+        return float(value), float(found["uncertainty"])
+
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        estimates: dict[tuple[str, str], list[tuple[float, float]]] = {}
-        files: dict[str, list[str]] = {}
-        for record, cycle in cycles_of(outcomes):
-            found = cycle.get(self.kind)
-            if found is None:
-                continue
-            value = found["estimate"] if self.kind == "bias" else found["error"]
-            estimates.setdefault((record.unit, record.axis), []).append(
-                (value, found["uncertainty"])
-            )
-            files.setdefault(record.unit, []).append(record.file)
-        judgement = Judgement({}, kernel=self.kernel, records=files)
+        after_key = "bias_after_on" if self.kind == "bias" else self.kind
+        judgement = Judgement({}, kernel=self.kernel)
         plot: dict[str, Any] = {"kind": "switch-on", "series": []}
-        for (unit, axis), pairs in sorted(estimates.items()):
-            if len(pairs) < 2:
-                continue
-            values = np.array([v for v, _ in pairs])
-            sigmas = np.array([s for _, s in pairs])
-            for deviation, sigma in zip(values - values.mean(), sigmas, strict=True):
-                add_value(judgement, unit, float(deviation), float(sigma))
-            plot["series"].append({"unit": unit, "axis": axis, "estimates": values.tolist()})
+        compared: list[SwitchOff] = []
+        skipped: list[SwitchOff] = []
+        for record, values in usable(outcomes):
+            cycles = values["cycles"]
+            spans = [(c["start"], c["end"], c["switch_on"]) for c in cycles]
+            changes = []
+            for off in switch_offs(spans):
+                if not self._matches(requirement, off):
+                    skipped.append(off)
+                    continue
+                before = self._estimate(cycles[off.before], self.kind)
+                after = self._estimate(cycles[off.before + 1], after_key)
+                if before is None or after is None:
+                    continue
+                change = after[0] - before[0]
+                add_value(judgement, record.unit, change, math.hypot(before[1], after[1]))
+                changes.append(change)
+                compared.append(off)
+            if changes:
+                judgement.records.setdefault(record.unit, []).append(record.file)
+                plot["series"].append(
+                    {"unit": record.unit, "axis": record.axis, "changes": changes}
+                )
         if not judgement.per_unit:
             what = "bias" if self.kind == "bias" else "scale factor (runs at opposite rates)"
             raise NotVerifiable(
-                f"no unit axis has a stabilised {what} estimate after two switch-ons: the "
-                "cycles are too short after the warm-up, or hold no such runs (5.4.2.3.2d)"
+                f"no switch-off has a stabilised {what} estimate before it and after the next "
+                "switch-on: the cycles are too short after the warm-up, or hold no such runs "
+                "(5.4.2.3.2d)"
             )
         judgement.plot = plot
         settle = dict(outcomes[0][1].task.parameters)["settle"]
-        judgement.note = (
-            f"deviation of each switch-on's estimate from the axis mean, {settle:g} s after "
-            "switch-on" + ("" if settle else " (the spec gives no warm-up duration to skip)")
+        what = (
+            "bias of the last window before each switch-off against the first window after "
+            "the next switch-on's warm-up"
+            if self.kind == "bias"
+            else "scale factor of the cycle before each switch-off against that of the next"
         )
+        judgement.note = (
+            f"change of the {what} ({settle:g} s after switch-on"
+            + ("" if settle else ", the spec gives no warm-up duration to skip")
+            + f"), {len(compared)} switch-off(s) of {_durations_text(compared)}"
+            + f" (asked: {self._asked_text(requirement)})"
+        )
+        if skipped:
+            judgement.note += (
+                f"; {len(skipped)} switch-off(s) of {_durations_text(skipped)} are shorter "
+                "than asked and left out"
+            )
         return judgement
 
 
@@ -337,3 +584,7 @@ PROCEDURES: dict[str, Any] = {
     "bias.repeatability.switch-on": lambda: SwitchOnRepeatability("bias"),
     "scale-factor.repeatability.switch-on": lambda: SwitchOnRepeatability("scale_factor"),
 }
+
+
+def _rate_text(rate: float) -> str:
+    return f"{from_si(rate, 'deg/h'):.3g} deg/h"
