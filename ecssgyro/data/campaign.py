@@ -239,7 +239,9 @@ def load_campaign(path: str | Path) -> Campaign:
 
 def load_allowances(path: str | Path) -> list[EolAllowance]:
     """Read a file of declared EOL allowances; errors name file:line:column."""
-    declared = load_model(path, DeclaredAllowances, "an EOL allowance file", "campaign.schema.json")
+    declared = load_model(
+        path, DeclaredAllowances, "an EOL allowance file", "eol-allowances.schema.json"
+    )
     return declared.eol_allowances
 
 

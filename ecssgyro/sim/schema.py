@@ -12,7 +12,7 @@ from typing import Any
 from pydantic import BaseModel
 
 from ecssgyro.core.jsonschema import finish
-from ecssgyro.data.campaign import Campaign
+from ecssgyro.data.campaign import Campaign, DeclaredAllowances
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import Profile
 
@@ -42,4 +42,7 @@ def schemas() -> dict[str, Callable[[], dict[str, Any]]]:
         "fmm-model.schema.json": model_json_schema,
         "fmm-profile.schema.json": profile_json_schema,
         "campaign.schema.json": campaign_json_schema,
+        "eol-allowances.schema.json": lambda: _schema(
+            DeclaredAllowances, "ecssgyro declared EOL allowances"
+        ),
     }

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/eol-allowances.schema.json
 # EOL allowances (5.1.2c) the supplier of the GEO FOG declares for `make demo`: what ageing
 # and radiation add to each performance measured at BOL over the 15.5-year life of the spec.
 # The FMM draws BOL units, so the simulated campaign carries these (`ecssgyro simulate
