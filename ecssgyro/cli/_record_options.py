@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from ecssgyro.core.errors import AnalysisError, UsageError
+from ecssgyro.core.errors import AnalysisError, UnitError, UsageError
 
 if TYPE_CHECKING:
     from ecssgyro.analysis.scale_factor import RateRun
@@ -82,6 +82,26 @@ def load(path: Path, column: str | None, unit: str | None, sample_rate: str | No
 def turning(runs: list[RateRun]) -> list[RateRun]:
     """The runs at a non-zero table rate: static rests cannot be cut to whole revolutions."""
     return [run for run in runs if run.table_rate != 0.0]
+
+
+def out_unit(text: str, dimension: str) -> str:
+    """An --out-unit of the dimension printed: 'degC' for a rate is refused, not -273.15."""
+    from ecssgyro.core.units import parse_quantity
+
+    try:
+        parse_quantity(f"1 {text}", dimension)
+    except UnitError as error:
+        raise UsageError(
+            f"--out-unit {text}: {error.message}", hint=f"give a unit of {dimension}"
+        ) from None
+    return text
+
+
+def finite_nonzero(value: float, option: str) -> float:
+    """A plain-number option that divides: finite and not zero."""
+    if not math.isfinite(value) or value == 0.0:
+        raise UsageError(f"{option} {value}: a finite, non-zero number is needed")
+    return value
 
 
 def in_unit(value: float, unit: str) -> float:

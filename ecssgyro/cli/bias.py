@@ -67,6 +67,7 @@ def register(app: typer.Typer) -> None:
         from ecssgyro.core.units import si_value
 
         opts.check_format(output_format)
+        opts.out_unit(unit, "angular rate")
         phi = opts.latitude(latitude)
         direction = opts.axis(axis)
         limit = si_value(criterion, "angular rate") if criterion else None

@@ -38,7 +38,7 @@ def datasheet(
         found.values if found else None,
         banners=found.banners if found else (),
     )
-    write_output(output, chosen.render(view))
+    write_output(output, chosen.render(view), replace=force)
     announce_written(output)
 
 

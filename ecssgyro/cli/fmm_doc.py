@@ -53,7 +53,7 @@ def fmm_doc(
         document_id=document_id,
         issue=issue,
     )
-    write_output(output, chosen.render(view))
+    write_output(output, chosen.render(view), replace=force)
     announce_written(output)
 
 

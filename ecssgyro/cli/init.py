@@ -24,7 +24,8 @@ def init(
         choices = ", ".join(f"{name} ({what})" for name, what in PRESETS.items())
         raise UsageError(f"unknown preset '{preset}'", hint=f"use one of: {choices}")
     check_writable(output, force)
-    write_output(output, draft_text(preset, Path("draft.yaml") if output == STDOUT else output))
+    text = draft_text(preset, Path("draft.yaml") if output == STDOUT else output)
+    write_output(output, text, replace=force)
     if output != STDOUT:
         typer.echo(f"wrote {output} ({PRESETS[preset]}); next: ecssgyro check {output}")
 

@@ -77,6 +77,8 @@ def register(app: typer.Typer) -> None:
         from ecssgyro.core.units import from_si, si_value
 
         opts.check_format(output_format)
+        opts.out_unit(unit, "angle")
+        opts.finite_nonzero(scale_factor, "--scale-factor")
         phi = opts.latitude(latitude)
         # Over whole revolutions only the Earth rate along the table axis stays (note 1).
         along_table = earth_rate_on_axis(opts.axis(table_axis), phi).estimate

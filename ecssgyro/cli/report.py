@@ -28,7 +28,7 @@ def report(
 
     chosen = COMPLIANCE.choose(format, output)
     check_writable(output, force, inputs=(results,))
-    write_output(output, chosen.render(matrix_view(read_results(results))))
+    write_output(output, chosen.render(matrix_view(read_results(results))), replace=force)
     announce_written(output)
 
 

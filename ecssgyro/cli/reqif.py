@@ -42,7 +42,7 @@ def export_reqif_command(
         from ecssgyro.verify.results import read_results
 
         verdicts = {r.id: r.verdict for r in read_results(results).requirements}
-    write_output(output, export_reqif(loaded.spec, verdicts))
+    write_output(output, export_reqif(loaded.spec, verdicts), replace=force)
     announce_written(output, f"{len(loaded.spec.requirements)} requirements")
 
 
@@ -59,7 +59,7 @@ def import_reqif_command(
     from ecssgyro.io.reqif.importer import read_reqif, skeleton_yaml
 
     data = read_reqif(reqif_file)
-    write_output(output, skeleton_yaml(data, reqif_file))
+    write_output(output, skeleton_yaml(data, reqif_file), replace=force)
     if output != STDOUT:
         count = len(data["requirements"])
         typer.echo(f"wrote {output} ({count} requirements); next: ecssgyro check {output}")

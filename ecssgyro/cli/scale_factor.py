@@ -61,6 +61,7 @@ def register(app: typer.Typer) -> None:
         from ecssgyro.core.units import si_value
 
         opts.check_format(output_format)
+        opts.finite_nonzero(sf0, "--sf0")
         phi = opts.latitude(latitude)
         direction = opts.axis(axis)
         limit = si_value(criterion, "ratio") if criterion else None

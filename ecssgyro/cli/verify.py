@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from ecssgyro.cli._output import STDOUT, check_writable, say, write_output
-from ecssgyro.core.errors import UsageError
+from ecssgyro.core.errors import UsageError, printable
 
 if TYPE_CHECKING:
     from ecssgyro.verify.results import Results
@@ -82,17 +82,21 @@ def verify_command(
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
     check_writable(output, force, inputs=(spec, campaign))
+    from ecssgyro.data.campaign import load_campaign
     from ecssgyro.spec.loader import load_spec
     from ecssgyro.verify.engine import verify
 
+    check_writable(output, force, inputs=load_campaign(campaign).files(campaign))
     loaded = load_spec(spec)
     results = verify(
         loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
     )
     write_output(
-        output, json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n"
+        output,
+        json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
+        replace=force,
     )
-    say(summary_table(results), output)
+    say(printable(summary_table(results)), output)
     if output != STDOUT:
         typer.echo(f"results: {output}")
     passed = all(r.verdict in ("compliant", "not-applicable") for r in results.requirements)

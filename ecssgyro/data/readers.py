@@ -15,6 +15,7 @@ import codecs
 import csv
 import math
 import re
+import zipfile
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,7 +25,7 @@ import numpy as np
 import numpy.typing as npt
 
 from ecssgyro.core.arrays import FloatArray
-from ecssgyro.core.errors import Location, RecordError, UnitError
+from ecssgyro.core.errors import Location, RecordError, UnitError, excerpt
 from ecssgyro.core.units import DIMENSIONS, parse_unit, si_value, ureg
 from ecssgyro.data.record import (
     OutputKind,
@@ -71,11 +72,13 @@ class _Table:
         columns: list[_Column],
         load: Callable[[_Column], npt.NDArray[Any]],
         locate_row: Callable[[int], Location] | None = None,
+        close: Callable[[], None] = lambda: None,
     ) -> None:
         self.path = path
         self.columns = columns
         self._load = load
         self._locate_row = locate_row
+        self.close = close
 
     def find(self, name: str) -> _Column | None:
         for column in self.columns:
@@ -97,14 +100,14 @@ class _Table:
     def row_words(self, row: int, column: _Column | None = None) -> str:
         """'row 12, column rate[deg/h]' for messages."""
         text = f"row {row + 1}" if self._locate_row is not None else f"sample {row}"
-        return text + (f", column '{column.header}'" if column is not None else "")
+        return text + (f", column {excerpt(column.header)}" if column is not None else "")
 
 
 def _parse_header(header: str, position: int, where: Location) -> _Column:
     match = _HEADER.match(header)
     if match is None:
         raise RecordError(
-            f"column header '{header}' is not of the form name[unit]",
+            f"column header {excerpt(header)} is not of the form name[unit]",
             where=where,
             hint="write e.g. time[s], rate[deg/h]",
         )
@@ -297,25 +300,99 @@ def _csv_table(path: Path) -> _Table:
 # --- NPY, NPZ, HDF5 -----------------------------------------------------------------------
 
 
-def _named_table(path: Path, names: list[str], fetch: Callable[[str], npt.NDArray[Any]]) -> _Table:
+def _named_table(
+    path: Path,
+    names: list[str],
+    fetch: Callable[[str], npt.NDArray[Any]],
+    close: Callable[[], None] = lambda: None,
+) -> _Table:
     columns = [_parse_header(name, i, Location(str(path))) for i, name in enumerate(names)]
 
     def load(column: _Column) -> npt.NDArray[Any]:
         array = fetch(column.header)
         if array.ndim != 1:
             raise RecordError(
-                f"array '{column.header}' has shape {array.shape}; one dimension is expected",
+                f"array {excerpt(column.header)} has shape {array.shape}; one dimension is "
+                "expected",
                 where=Location(str(path)),
                 hint="store one 1-D array per column",
             )
         return array
 
-    return _Table(path, columns, load)
+    return _Table(path, columns, load, close=close)
 
 
 def _npz_table(path: Path) -> _Table:
-    archive = np.load(path, allow_pickle=False)
-    return _named_table(path, list(archive.files), lambda name: np.asarray(archive[name]))
+    handle = path.open("rb")  # numpy leaves its own handle open when the zip is damaged
+    try:
+        archive = np.load(handle, allow_pickle=False)
+        names = list(archive.files)
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
+        handle.close()
+        raise _unreadable(path, "an NPZ archive", error) from None
+    if not isinstance(archive, np.lib.npyio.NpzFile):  # a .npy behind an .npz suffix
+        handle.close()
+        raise RecordError(
+            "not an NPZ archive", where=Location(str(path)), hint="give a file saved by savez"
+        )
+
+    def fetch(name: str) -> npt.NDArray[Any]:
+        _check_npz_member(archive, name, path)
+        try:
+            return np.asarray(archive[name])
+        except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as error:
+            raise _unreadable(path, f"array {excerpt(name)}", error) from None
+
+    def close() -> None:
+        archive.close()
+        handle.close()
+
+    try:
+        return _named_table(path, names, fetch, close)
+    except RecordError:
+        close()
+        raise
+
+
+def _check_npz_member(archive: Any, name: str, path: Path) -> None:
+    """Refuse an array whose header claims more data than its entry holds, or Python objects,
+    before numpy allocates what the header claims (a header can claim terabytes)."""
+    try:
+        info = archive.zip.getinfo(f"{name}.npy")
+        with archive.zip.open(info) as member:
+            version = np.lib.format.read_magic(member)
+            read = (
+                np.lib.format.read_array_header_1_0
+                if version == (1, 0)
+                else np.lib.format.read_array_header_2_0
+            )
+            shape, _, dtype = read(member)
+            header = member.tell()
+    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as error:
+        raise _unreadable(path, f"array {excerpt(name)}", error) from None
+    if dtype.hasobject:
+        raise RecordError(
+            f"array {excerpt(name)} holds Python objects, not numbers",
+            where=Location(str(path)),
+            hint="store numeric arrays; ecssgyro never unpickles a record",
+        )
+    claimed = math.prod(shape) * dtype.itemsize
+    if claimed > info.file_size - header:
+        raise RecordError(
+            f"array {excerpt(name)} claims {math.prod(shape)} values, but its entry holds "
+            f"{info.file_size - header} bytes",
+            where=Location(str(path)),
+            hint="the file is truncated or damaged; write it again",
+        )
+
+
+def _unreadable(path: Path, what: str, error: BaseException) -> RecordError:
+    reason = str(error).split(". ")[0] or type(error).__name__
+    return RecordError(
+        f"cannot read {what}: {excerpt(reason, 80)}",
+        where=Location(str(path)),
+        hint="the file is damaged, truncated or not of its format; write it again",
+    )
 
 
 def _hdf5_table(path: Path) -> _Table:
@@ -347,15 +424,35 @@ def _hdf5_table(path: Path) -> _Table:
                 paths[name] = name
 
     paths: dict[str, str] = {}
-    handle.visititems(collect)
-    return _named_table(path, names, lambda name: np.asarray(handle[paths[name]][()]))
+    try:
+        handle.visititems(collect)
+    except (OSError, KeyError, ValueError, TypeError, RuntimeError) as error:
+        handle.close()
+        raise _unreadable(path, "the HDF5 file", error) from None
+
+    def fetch(name: str) -> npt.NDArray[Any]:
+        try:
+            return np.asarray(handle[paths[name]][()])
+        except (OSError, KeyError, ValueError, TypeError, RuntimeError) as error:
+            raise _unreadable(path, f"dataset {excerpt(name)}", error) from None
+
+    try:
+        return _named_table(path, names, fetch, handle.close)
+    except RecordError:
+        handle.close()
+        raise
 
 
 def _npy_table(path: Path, column: str | None) -> _Table:
     try:
         array = np.load(path, mmap_mode="r", allow_pickle=False)
-    except ValueError as exc:
-        raise RecordError(f"cannot read .npy file: {exc}", where=Location(str(path))) from None
+    except (ValueError, EOFError, OSError) as error:
+        raise _unreadable(path, "the .npy file", error) from None
+    if not isinstance(array, np.ndarray):  # an archive behind a .npy suffix
+        array.close()
+        raise RecordError(
+            "not an NPY array", where=Location(str(path)), hint="give a file saved by numpy.save"
+        )
     if array.dtype.names:
         fields = list(array.dtype.names)
         return _named_table(path, fields, lambda name: array[name])
@@ -380,11 +477,13 @@ def _affine_to_si(
     try:
         unit = parse_unit(unit_text)
     except UnitError as exc:
-        raise RecordError(f"column '{header}': {exc.message}", where=where, hint=exc.hint) from None
+        raise RecordError(
+            f"column {excerpt(header)}: {exc.message}", where=where, hint=exc.hint
+        ) from None
     expected = DIMENSIONS[dimension]
     if ureg.Quantity(1.0, unit).dimensionality != expected.dimensionality:
         raise RecordError(
-            f"column '{header}': unit '{unit_text}' is not {_article(dimension)}",
+            f"column {excerpt(header)}: unit {excerpt(unit_text)} is not {_article(dimension)}",
             where=where,
             hint=f"write e.g. {_example_unit(dimension)}",
         )
@@ -432,7 +531,7 @@ def _check_finite(table: _Table, column: _Column, values: npt.NDArray[Any]) -> N
 def _numeric(table: _Table, column: _Column, unit: str | None, dimension: str) -> FloatArray:
     if unit is None:
         raise RecordError(
-            f"column '{column.header}' has no unit",
+            f"column {excerpt(column.header)} has no unit",
             where=Location(str(table.path)),
             hint=f"write it in the header, e.g. {column.name}[{_example_unit(dimension)}]",
         )
@@ -440,7 +539,7 @@ def _numeric(table: _Table, column: _Column, unit: str | None, dimension: str) -
     raw = table.load(column)
     if raw.dtype.kind not in "fiu":
         raise RecordError(
-            f"column '{column.header}' is not numeric ({raw.dtype})",
+            f"column {excerpt(column.header)} is not numeric ({raw.dtype})",
             where=Location(str(table.path)),
         )
     _check_finite(table, column, raw)
@@ -495,9 +594,9 @@ def _choose_output(table: _Table, column: str | None) -> _Column:
     if column is not None:
         found = table.find(column)
         if found is None:
-            names = ", ".join(c.header for c in table.columns)
+            names = ", ".join(excerpt(c.header) for c in table.columns[:12])
             raise RecordError(
-                f"no column '{column}' in the record (it has: {names})",
+                f"no column {excerpt(column)} in the record (it has: {names})",
                 where=Location(str(table.path)),
                 hint="choose one of these names as the output column",
                 setting="column",
@@ -510,7 +609,7 @@ def _choose_output(table: _Table, column: str | None) -> _Column:
         others = [c for c in table.columns if c.name not in _KNOWN]
         if len(others) == 1:
             return others[0]
-        names = ", ".join(c.header for c in table.columns)
+        names = ", ".join(excerpt(c.header) for c in table.columns[:12])
         raise RecordError(
             "the record has no output column rate, increment or cumulated_increment"
             f" (it has: {names})",
@@ -531,14 +630,15 @@ def _output_dimension(unit_text: str, header: str, path: Path) -> str:
         unit = parse_unit(unit_text)
     except UnitError as exc:
         raise RecordError(
-            f"column '{header}': {exc.message}", where=Location(str(path)), hint=exc.hint
+            f"column {excerpt(header)}: {exc.message}", where=Location(str(path)), hint=exc.hint
         ) from None
     dims = ureg.Quantity(1.0, unit).dimensionality
     for name in ("angular rate", "angle"):
         if dims == DIMENSIONS[name].dimensionality:
             return name
     raise RecordError(
-        f"column '{header}': unit '{unit_text}' is neither an angular rate nor an angle",
+        f"column {excerpt(header)}: unit {excerpt(unit_text)} is neither an angular rate "
+        "nor an angle",
         where=Location(str(path)),
         hint="write e.g. rate[deg/h] or increment[arcsec]",
     )
@@ -623,11 +723,27 @@ def read_record(
             f"record file '{path}' not found", where=Location(str(path)), hint="check the path"
         )
     table = _table(path, column)
+    try:
+        return _record_from(table, path, column, unit, sample_rate, counter_modulus, max_jitter)
+    finally:
+        table.close()
+
+
+def _record_from(
+    table: _Table,
+    path: Path,
+    column: str | None,
+    unit: str | None,
+    sample_rate: float | str | None,
+    counter_modulus: float | None,
+    max_jitter: float,
+) -> Record:
+    """The record of an open table (see `read_record`)."""
     output_column = _choose_output(table, column)
     output_unit = unit or output_column.unit
     if output_unit is None:
         raise RecordError(
-            f"the output column '{output_column.header}' has no unit",
+            f"the output column {excerpt(output_column.header)} has no unit",
             where=Location(str(path)),
             hint="give the output unit, e.g. deg/h, or write rate[deg/h] in the header",
             setting="unit",

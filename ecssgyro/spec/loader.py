@@ -127,5 +127,3 @@ def _finding_from_error(error: Any, data: Any, source: SourceMap) -> Finding:
 
 def _not_text(error: Any) -> bool:
     return not isinstance(error.get("input"), str)
-
-

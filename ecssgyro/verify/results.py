@@ -28,6 +28,7 @@ Verdict = Literal[
 #: What the test values of a verdict are: measured on hardware, drawn by the FMM, or both.
 EvidenceKind = Literal["measured", "simulated", "measured and simulated"]
 
+
 def evidence_kind_of(simulated: Collection[bool]) -> EvidenceKind:
     """The kind of a set of units from whether each was drawn by the FMM."""
     if not any(simulated):

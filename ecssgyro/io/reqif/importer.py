@@ -24,8 +24,9 @@ from reqif.models.error_handling import ReqIFXMLParsingError, ReqIFZParsingError
 from reqif.parser import ReqIFParser, ReqIFZParser
 from reqif.reqif_bundle import ReqIFBundle
 
-from ecssgyro.core.errors import Location, SpecError
+from ecssgyro.core.errors import Location, SpecError, excerpt
 from ecssgyro.core.quantities import TBS
+from ecssgyro.core.yaml import MAX_DEPTH, parse_yaml
 from ecssgyro.io.reqif import model as names
 from ecssgyro.spec.model import default_clause
 from ecssgyro.standard.metrics import METRICS_BY_NAME
@@ -78,13 +79,23 @@ def _definitions(bundle: ReqIFBundle) -> tuple[dict[str, str], dict[str, str]]:
     return attributes, types
 
 
+#: The longest attribute value imported: a requirement's text, never a data dump.
+MAX_VALUE_CHARS = 100_000
+
+
 def _values(attributes: Any, names_by_id: dict[str, str], words: dict[str, str]) -> dict[str, str]:
-    return {
-        names_by_id.get(attribute.definition_ref, attribute.definition_ref): _text_of(
-            attribute, words
-        )
-        for attribute in attributes or []
-    }
+    values = {}
+    for attribute in attributes or []:
+        name = names_by_id.get(attribute.definition_ref, attribute.definition_ref)
+        text = _text_of(attribute, words)
+        if len(text) > MAX_VALUE_CHARS:
+            raise SpecError(
+                f"attribute {excerpt(name)} holds {len(text)} characters; an imported value "
+                f"is at most {MAX_VALUE_CHARS}",
+                hint="shorten the value in the requirements tool, or leave it out of the export",
+            )
+        values[name] = text
+    return values
 
 
 def _objects_in_order(bundle: ReqIFBundle) -> Iterator[Any]:
@@ -117,8 +128,13 @@ def _json_object(values: dict[str, str], attribute: str, owner: str = "") -> dic
         return {}
     try:
         data = json.loads(values[attribute])
-    except json.JSONDecodeError:
+    except (json.JSONDecodeError, RecursionError):
         data = None
+    if isinstance(data, dict) and _nesting(data) > MAX_DEPTH:
+        raise SpecError(
+            f"{owner}{attribute} is nested more than {MAX_DEPTH} levels deep",
+            hint="a requirement's parameters are a flat mapping of quantities",
+        )
     if not isinstance(data, dict):
         raise SpecError(
             f"{owner}{attribute} is not a JSON object",
@@ -201,6 +217,19 @@ def _requirement(
     if clause and clause != default:
         requirement["clause"] = clause
     return requirement
+
+
+def _nesting(value: Any) -> int:
+    """How deep lists and mappings nest in JSON data, counted without recursion."""
+    deepest, stack = 0, [(value, 1)]
+    while stack:
+        item, depth = stack.pop()
+        if isinstance(item, dict | list):
+            deepest = max(deepest, depth)
+            if depth <= MAX_DEPTH:  # deeper than the limit is all the answer needs
+                children = item.values() if isinstance(item, dict) else item
+                stack.extend((child, depth + 1) for child in children)
+    return deepest
 
 
 #: Limits of a .reqifz archive: its members are read whole.
@@ -297,5 +326,14 @@ def skeleton_yaml(data: dict[str, Any], source: Path) -> str:
         "# requirements, defaults and condition sets. Timing, outputs and the other sections are\n"
         "# not part of a ReqIF export; `ecssgyro check` lists what is still to be written.\n"
     )
-    body = yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100)
-    return comment + body
+    text = comment + yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100)
+    try:
+        parse_yaml(text, source.name)  # the limits every spec is read under
+    except SpecError as error:
+        raise SpecError(
+            f"the imported spec would be refused when read: {error.message}",
+            where=Location(str(source)),
+            hint="the ReqIF carries more, or deeper, data than a spec holds; trim it in the "
+            "requirements tool",
+        ) from None
+    return text

@@ -38,9 +38,7 @@ class BiasOverT(Procedure):
 
     def _window(self, requirement: Requirement) -> float:
         observation = (
-            requirement.observation_time
-            if isinstance(requirement, WithObservationTime)
-            else None
+            requirement.observation_time if isinstance(requirement, WithObservationTime) else None
         )
         if isinstance(observation, Quantity):
             return observation.si

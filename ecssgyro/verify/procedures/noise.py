@@ -49,7 +49,6 @@ TERM_OF_METRIC = {
 }
 
 
-
 PointT = TypeVar("PointT")
 
 

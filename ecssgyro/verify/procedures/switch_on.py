@@ -93,9 +93,7 @@ def full_performance(context: Context, compensated: bool) -> FullPerformance | N
             continue
         limit = requirement.limit if isinstance(requirement.limit, Quantity) else None
         observation = (
-            requirement.observation_time
-            if isinstance(requirement, WithObservationTime)
-            else None
+            requirement.observation_time if isinstance(requirement, WithObservationTime) else None
         )
         if requirement.metric == bias_metric and limit and isinstance(observation, Quantity):
             if bias is None or limit.si < bias[0]:
@@ -481,9 +479,7 @@ class SwitchOnRepeatability(Procedure):
         settle_limit = spec_limit(context, "warm-up.duration")
         settle = settle_limit.si if settle_limit is not None else 0.0
         observation = (
-            requirement.observation_time
-            if isinstance(requirement, WithObservationTime)
-            else None
+            requirement.observation_time if isinstance(requirement, WithObservationTime) else None
         )
         window = observation.si if isinstance(observation, Quantity) else 0.0
         plans = plan_cycles(
