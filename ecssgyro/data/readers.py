@@ -179,6 +179,15 @@ def _csv_layout(path: Path) -> _CsvLayout:
     return _layout_from(path, header, declared, None)
 
 
+def _cells(line: str, delimiter: str) -> list[str]:
+    """The cells of one line, quotes read as Excel writes them; a cell longer than the csv
+    module's field limit is split plainly, for the header check to quote as an excerpt."""
+    try:
+        return next(csv.reader([line], delimiter=delimiter))
+    except csv.Error:
+        return line.split(delimiter)
+
+
 def _layout_from(
     path: Path, header: tuple[int, str], declared: str | None, first_row: str | None
 ) -> _CsvLayout:
@@ -188,10 +197,10 @@ def _layout_from(
     else:
         counts = {d: text.count(d) for d in _DELIMITERS}
         delimiter = max(_DELIMITERS, key=lambda d: counts[d]) if any(counts.values()) else ","
-    headers = [cell.strip() for cell in next(csv.reader([text], delimiter=delimiter))]
+    headers = [cell.strip() for cell in _cells(text, delimiter)]
     decimal_comma = delimiter != "," and first_row is not None and "," in first_row
     if delimiter == "," and first_row is not None:
-        cells = next(csv.reader([first_row], delimiter=","))
+        cells = _cells(first_row, ",")
         if len(cells) > len(headers) and len(headers) > 1:
             raise RecordError(
                 f"row 1 has {len(cells)} cells, the header has {len(headers)}: "
@@ -226,7 +235,7 @@ def _csv_first_bad_cell(path: Path, layout: _CsvLayout) -> RecordError:
     """Find the first cell numpy could not read and say where it is, in one line."""
     headers = layout.headers
     for row, (number, text) in enumerate(_data_lines(path, layout.header_line)):
-        cells = next(csv.reader([text], delimiter=layout.delimiter))
+        cells = _cells(text, layout.delimiter)
         if len(cells) != len(headers):
             missing = len(cells) < len(headers)
             return RecordError(

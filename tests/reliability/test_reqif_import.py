@@ -13,7 +13,7 @@ SMALL_SPEC = (
     "  - {id: A, metric: bias.compensated, limit: 0.1 deg/h, observation_time: 100 s}\n"
 )
 PARAMETERS = 'THE-VALUE="{&quot;observation_time&quot;: &quot;100 s&quot;}"'
-STATEMENT = 'THE-VALUE="Compensated bias over T: ≤ 0.1 deg/h; T 100 s"'
+STATEMENT = "<xhtml:div>Compensated bias over T: ≤ 0.1 deg/h; T 100 s</xhtml:div>"
 
 
 def _hostile_reqif(tmp_path: Path, old: str, new: str) -> Path:
@@ -44,7 +44,7 @@ def test_deeply_nested_parameters_are_refused(
 def test_a_9_mb_value_is_refused_before_a_spec_is_written(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    reqif = _hostile_reqif(tmp_path, STATEMENT, f'THE-VALUE="{"x" * 9_000_000}"')
+    reqif = _hostile_reqif(tmp_path, STATEMENT, f"<xhtml:div>{'x' * 9_000_000}</xhtml:div>")
     out = tmp_path / "imported.yaml"
     assert main(["import", "reqif", str(reqif), "-o", str(out)]) == 2
     err = capsys.readouterr().err
