@@ -6,17 +6,12 @@ from pathlib import Path
 
 import typer
 
-from ecssgyro.cli._output import check_writable
-from ecssgyro.core.files import write_atomically
-from ecssgyro.io.formats import DATASHEET
-from ecssgyro.report.datasheet import datasheet_view
-from ecssgyro.report.measured import measured_values
-from ecssgyro.spec.loader import load_spec
+from ecssgyro.cli._output import announce_written, check_writable, write_output
 
 
 def datasheet(
     spec: Path = typer.Argument(..., help="The spec YAML file."),
-    output: Path = typer.Option(..., "-o", "--output", help="The file to write."),
+    output: Path = typer.Option(..., "-o", "--output", help="The file to write; - for stdout."),
     format: str | None = typer.Option(
         None, "--format", help="html or pdf; by default the output file's suffix decides."
     ),
@@ -28,6 +23,11 @@ def datasheet(
     ),
 ) -> None:
     """Write the data sheet of Figure B-1: product facts, EOL performance, special features."""
+    from ecssgyro.io.formats import DATASHEET
+    from ecssgyro.report.datasheet import datasheet_view
+    from ecssgyro.report.measured import measured_values
+    from ecssgyro.spec.loader import load_spec
+
     chosen = DATASHEET.choose(format, output)
     inputs = (spec,) if results is None else (spec, results)
     check_writable(output, force, inputs=inputs)
@@ -38,8 +38,8 @@ def datasheet(
         found.values if found else None,
         banners=found.banners if found else (),
     )
-    write_atomically(output, chosen.render(view), replace=force)
-    typer.echo(f"wrote {output}")
+    write_output(output, chosen.render(view), replace=force)
+    announce_written(output)
 
 
 def register(app: typer.Typer) -> None:

@@ -7,17 +7,15 @@ from typing import Annotated
 
 import typer
 
-from ecssgyro.cli._output import check_writable
+from ecssgyro.cli._output import announce_written, check_writable, write_output
 from ecssgyro.core.errors import UsageError
-from ecssgyro.core.files import write_atomically
-from ecssgyro.io.formats import FMM_DESCRIPTION
-from ecssgyro.report.fmm_doc import fmm_doc_view
-from ecssgyro.sim.run import load_gyro_model, load_profile
 
 
 def fmm_doc(
     model: Annotated[Path, typer.Argument(help="The FMM model YAML.")],
-    output: Annotated[Path, typer.Option("-o", "--output", help="The file to write.")],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="The file to write; - for stdout.")
+    ],
     format: Annotated[
         str | None, typer.Option("--format", help="html or pdf; by default the suffix decides.")
     ] = None,
@@ -37,10 +35,15 @@ def fmm_doc(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Describe an FMM as the DRD of Annex A asks, with its expected outputs simulated."""
+    from ecssgyro.io.formats import FMM_DESCRIPTION
+
     chosen = FMM_DESCRIPTION.choose(format, output)
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
     check_writable(output, force, inputs=(model,) + ((profile,) if profile is not None else ()))
+    from ecssgyro.report.fmm_doc import fmm_doc_view
+    from ecssgyro.sim.run import load_gyro_model, load_profile
+
     view = fmm_doc_view(
         load_gyro_model(model),
         model,
@@ -50,8 +53,8 @@ def fmm_doc(
         document_id=document_id,
         issue=issue,
     )
-    write_atomically(output, chosen.render(view), replace=force)
-    typer.echo(f"wrote {output}")
+    write_output(output, chosen.render(view), replace=force)
+    announce_written(output)
 
 
 def register(app: typer.Typer) -> None:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -11,37 +10,24 @@ import typer
 
 from ecssgyro.core.errors import UsageError
 from ecssgyro.core.files import write_atomically
-from ecssgyro.spec.model import Spec
+from ecssgyro.core.jsonschema import finish, render
 
 
-def schemas() -> dict[str, Callable[[], dict[str, Any]]]:
+def schema_makers() -> dict[str, Callable[[], dict[str, Any]]]:
     """File name -> schema maker; one entry per file format the tool reads or writes."""
     from ecssgyro.sim import schema as sim_schema
+    from ecssgyro.spec.model import Spec
     from ecssgyro.verify.results import Results
 
     return {
-        "spec.schema.json": lambda: spec_schema(),
-        "results.schema.json": lambda: _titled(Results.model_json_schema(), "results"),
+        "spec.schema.json": lambda: finish(
+            Spec.model_json_schema(by_alias=True), "ecssgyro procurement spec (ECSS-E-ST-60-21C)"
+        ),
+        "results.schema.json": lambda: finish(
+            Results.model_json_schema(), "ecssgyro verification results"
+        ),
         **sim_schema.schemas(),
     }
-
-
-def _titled(schema: dict[str, Any], name: str) -> dict[str, Any]:
-    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
-    schema["$id"] = f"https://ecssgyro.example/schemas/{name}.schema.json"
-    return schema
-
-
-def spec_schema() -> dict[str, Any]:
-    schema = Spec.model_json_schema(by_alias=True)
-    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
-    schema["$id"] = "https://ecssgyro.example/schemas/spec.schema.json"
-    schema["title"] = "ecssgyro procurement spec (ECSS-E-ST-60-21C)"
-    return schema
-
-
-def render(schema: dict[str, Any]) -> str:
-    return json.dumps(schema, indent=1, sort_keys=True, ensure_ascii=False) + "\n"
 
 
 def schema(
@@ -51,7 +37,7 @@ def schema(
     """Write the JSON Schemas (spec, ...) into a directory, `schemas/` by default."""
     if directory.exists() and not directory.is_dir():
         raise UsageError(f"{directory} is a file, not a folder", hint="give -o a folder")
-    texts = {directory / name: render(make()) for name, make in schemas().items()}
+    texts = {directory / name: render(make()) for name, make in schema_makers().items()}
     stale = [t for t, text in texts.items() if t.exists() and t.read_bytes() != text.encode()]
     if stale and not force:
         raise UsageError(

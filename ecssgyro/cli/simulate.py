@@ -38,6 +38,7 @@ def register(app: typer.Typer) -> None:
             1, "--first-unit", help="Number of the first unit (keys its draws and serial)."
         ),
         jobs: int = typer.Option(1, "--jobs", help="Units simulated in parallel processes."),
+        quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress on stderr."),
         eol_allowances: Path | None = typer.Option(
             None,
             "--eol-allowances",
@@ -68,7 +69,9 @@ def register(app: typer.Typer) -> None:
             first_unit=first_unit,
             jobs=jobs,
             eol_allowances=load_allowances(eol_allowances) if eol_allowances else (),
-            progress=_LongJob(Progress(sys.stderr, "simulate", "output samples")),
+            progress=None
+            if quiet
+            else _LongJob(Progress(sys.stderr, "simulate", "output samples")),
             invocation=f"ecssgyro {__version__} simulate {model.name} --units {units} "
             f"--first-unit {first_unit} --seed {seed} --case {case}"
             + (f" --eol-allowances {eol_allowances.name}" if eol_allowances else ""),

@@ -52,7 +52,16 @@ class Formats(Generic[View]):
         self.names = tuple(f.name for f in formats)
 
     def choose(self, name: str | None, output: Path) -> Format[View]:
-        """The format named, else the one of the output's suffix; a UsageError otherwise."""
+        """The format named, else the one of the output's suffix; a UsageError otherwise.
+
+        Standard output (``-``) has no suffix, so its format has to be named.
+        """
+        if name is None and output == Path("-"):
+            raise UsageError(
+                f"writing the {self.document} to standard output needs its format named",
+                hint="name one of " + ", ".join(self.names),
+                setting="format",
+            )
         chosen = (name or output.suffix.lstrip(".")).lower()
         if chosen not in self.by_name:
             raise UsageError(
