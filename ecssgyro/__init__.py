@@ -19,9 +19,11 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 from ecssgyro.core.errors import EcssGyroError, Location
+from ecssgyro.core.version import __version__
 
 if TYPE_CHECKING:
     from ecssgyro.analysis.noise_analysis import NoiseAnalysis
+    from ecssgyro.api import noise, verify_campaign
     from ecssgyro.core.units import parse_quantity, ureg
     from ecssgyro.data.campaign import Campaign, load_campaign
     from ecssgyro.data.readers import read_record
@@ -31,12 +33,10 @@ if TYPE_CHECKING:
     from ecssgyro.spec.loader import LoadedSpec, load_spec
     from ecssgyro.spec.model import Spec
     from ecssgyro.standard import catalogue, glossary
+    from ecssgyro.verify.results import RequirementResult, Results
 
-__version__ = "0.1.0"
 
-#: Name -> module, loaded on first use. The api's functions and the verify results have no
-#: TYPE_CHECKING import above: sim imports the root package (for __version__), and the
-#: layers forbid sim -> verify even for types; a type checker sees them through __getattr__.
+#: Name -> module, loaded on first use (the imports above are for type checkers only).
 _LAZY = {
     "Campaign": "ecssgyro.data.campaign",
     "load_campaign": "ecssgyro.data.campaign",

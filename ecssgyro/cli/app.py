@@ -17,8 +17,8 @@ from typing import Any
 import typer
 from typer.models import OptionInfo
 
-from ecssgyro import __version__
 from ecssgyro.core.errors import EcssGyroError
+from ecssgyro.core.version import __version__
 
 app = typer.Typer(
     name="ecssgyro",

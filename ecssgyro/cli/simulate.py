@@ -10,8 +10,8 @@ from typing import Literal, cast
 
 import typer
 
-from ecssgyro import __version__
 from ecssgyro.core.errors import UsageError
+from ecssgyro.core.version import __version__
 
 
 def register(app: typer.Typer) -> None:

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ecssgyro import __version__
+from ecssgyro.core.version import __version__
 
 if TYPE_CHECKING:
     from ecssgyro.spec.check import CheckResult

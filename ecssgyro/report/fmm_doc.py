@@ -24,9 +24,9 @@ import numpy as np
 from pydantic import BaseModel
 
 import ecssgyro.sim
-from ecssgyro import __version__
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.core.units import from_si
+from ecssgyro.core.version import __version__
 from ecssgyro.report.plots import Figure, figure_from_plot
 from ecssgyro.report.views import Entry, Header
 from ecssgyro.sim.expected import adev_closed_form, expected_outputs, static_profile

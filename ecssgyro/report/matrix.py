@@ -14,7 +14,7 @@ from collections import Counter
 from dataclasses import dataclass
 from urllib.parse import quote
 
-from ecssgyro import __version__
+from ecssgyro.core.version import __version__
 from ecssgyro.report.evidence import banners, life_text, value_basis, value_heading
 from ecssgyro.report.plots import Figure, figures_of
 from ecssgyro.report.texts import (

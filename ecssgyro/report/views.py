@@ -14,9 +14,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ecssgyro import __version__
 from ecssgyro.core.errors import Location, SpecError, excerpt
 from ecssgyro.core.files import confined
+from ecssgyro.core.version import __version__
 from ecssgyro.spec.model import Document
 
 #: Image files a report can carry, by suffix.

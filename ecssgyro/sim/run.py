@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
-from ecssgyro import __version__
 from ecssgyro.core.errors import UsageError
 from ecssgyro.core.files import staged_folder, write_atomically
+from ecssgyro.core.version import __version__
 from ecssgyro.core.yaml import load_model
 from ecssgyro.data.campaign import (
     Campaign,

@@ -20,10 +20,10 @@ from typing import Any, Literal
 
 import numpy as np
 
-from ecssgyro import __version__
 from ecssgyro.core.errors import AnalysisError, EcssGyroError, RecordError, UnitError
 from ecssgyro.core.quantities import TBS, Quantity
 from ecssgyro.core.units import from_si, parse_quantity, to_si
+from ecssgyro.core.version import __version__
 from ecssgyro.data.campaign import CampaignRecord, load_campaign
 from ecssgyro.data.declared import Declared, declared_of
 from ecssgyro.data.digest import sha256_of

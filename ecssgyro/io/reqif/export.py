@@ -17,8 +17,8 @@ from dataclasses import dataclass
 from datetime import UTC, datetime
 from typing import Any
 
-from ecssgyro import __version__
 from ecssgyro.core.quantities import TBS, is_given
+from ecssgyro.core.version import __version__
 from ecssgyro.io.reqif import model as names
 from ecssgyro.io.reqif.model import REQIF_NAMESPACE, identifier
 from ecssgyro.report.texts import conditions_text, specified_text
