@@ -6,15 +6,38 @@ campaign however many requirements read it.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
+
+from ecssgyro.data.record import Record
+
+#: The record analyses the families of `verify.analyses` provide; a test checks the table
+#: against this list, so a task can only name an analysis that exists.
+AnalysisName = Literal[
+    "noise",
+    "psd",
+    "integrated",
+    "bias",
+    "runs",
+    "sine",
+    "health",
+    "coverage",
+    "stimulation",
+    "quantisation",
+    "cycles",
+    "thermal",
+    "datation",
+    "low_rate_runs",
+    "degraded",
+]
 
 
 @dataclass(frozen=True)
 class RecordTask:
     """One analysis of one record file, with its parameters (SI floats)."""
 
-    analysis: str
+    analysis: AnalysisName
     path: str
     parameters: tuple[tuple[str, float], ...] = ()
 
@@ -35,3 +58,7 @@ class Outcome:
     hint: str | None = None
     sha256: str | None = None
     """SHA-256 of the bytes analysed, when the task was checked against its campaign entry."""
+
+
+#: A record analysis: the record and its task's parameters in, plain SI values out.
+Analysis = Callable[[Record, RecordTask], dict[str, Any]]

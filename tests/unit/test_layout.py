@@ -80,3 +80,13 @@ def test_a_cycle_is_found() -> None:
     graph.add_import(importer="a.c", imported="a.d")
     graph.add_import(importer="a.d", imported="a.b")
     assert _cycles(graph) == [["a.b", "a.c", "a.d"]]
+
+
+def test_every_named_analysis_exists_and_every_analysis_is_named() -> None:
+    """A task names its analysis with `AnalysisName`; the table holds exactly those."""
+    import typing
+
+    from ecssgyro.verify.analyses import ANALYSES
+    from ecssgyro.verify.tasks import AnalysisName
+
+    assert sorted(ANALYSES) == sorted(typing.get_args(AnalysisName))

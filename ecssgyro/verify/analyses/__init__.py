@@ -6,14 +6,11 @@ The table imports its families, never the reverse: a family imports only `verify
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.data.declared import Declared, check_bytes, check_contents
 from ecssgyro.data.readers import read_record
-from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses import (
     bias,
     envelope,
@@ -26,9 +23,7 @@ from ecssgyro.verify.analyses import (
     thermal,
     timing,
 )
-from ecssgyro.verify.tasks import Outcome, RecordTask
-
-Analysis = Callable[[Record, RecordTask], dict[str, Any]]
+from ecssgyro.verify.tasks import Analysis, AnalysisName, Outcome, RecordTask
 
 FAMILIES = (
     noise,
@@ -43,7 +38,7 @@ FAMILIES = (
     envelope,
 )
 
-ANALYSES: dict[str, Analysis] = {
+ANALYSES: dict[AnalysisName, Analysis] = {
     name: analysis for family in FAMILIES for name, analysis in family.ANALYSES.items()
 }
 

@@ -9,7 +9,7 @@ import numpy as np
 from ecssgyro.analysis.bias import bias_per_window
 from ecssgyro.analysis.runs import rate_and_time, valid_mask
 from ecssgyro.data.record import Record
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 
 def _bias(record: Record, task: RecordTask) -> dict[str, Any]:
@@ -33,4 +33,4 @@ def _bias(record: Record, task: RecordTask) -> dict[str, Any]:
     }
 
 
-ANALYSES = {"bias": _bias}
+ANALYSES: dict[AnalysisName, Analysis] = {"bias": _bias}

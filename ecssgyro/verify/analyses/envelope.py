@@ -23,7 +23,7 @@ from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import windows_of
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 #: The ARW is read at this averaging time, where white rate noise dominates a FOG's ADEV.
 ARW_TAU = 1.0
@@ -92,4 +92,4 @@ def _degraded(record: Record, task: RecordTask) -> dict[str, Any]:
     return {"windows": windows}
 
 
-ANALYSES = {"low_rate_runs": _low_rate_runs, "degraded": _degraded}
+ANALYSES: dict[AnalysisName, Analysis] = {"low_rate_runs": _low_rate_runs, "degraded": _degraded}

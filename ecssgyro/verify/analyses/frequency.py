@@ -10,7 +10,7 @@ from ecssgyro.analysis.frequency import output_bandwidth, sine_response
 from ecssgyro.analysis.runs import rate_and_time
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import raise_missing
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 
 def _sine(record: Record, task: RecordTask) -> dict[str, Any]:
@@ -58,4 +58,4 @@ def _segments(task: RecordTask) -> list[tuple[float, float, float]]:
     ]
 
 
-ANALYSES = {"sine": _sine}
+ANALYSES: dict[AnalysisName, Analysis] = {"sine": _sine}

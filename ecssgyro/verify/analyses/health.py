@@ -14,7 +14,7 @@ from ecssgyro.analysis.runs import rate_and_time
 from ecssgyro.core.errors import AnalysisError
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import raise_missing, windows_of
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 
 def _health(record: Record, task: RecordTask) -> dict[str, Any]:
@@ -91,4 +91,8 @@ def _stimulation(record: Record, task: RecordTask) -> dict[str, Any]:
     }
 
 
-ANALYSES = {"health": _health, "coverage": _coverage, "stimulation": _stimulation}
+ANALYSES: dict[AnalysisName, Analysis] = {
+    "health": _health,
+    "coverage": _coverage,
+    "stimulation": _stimulation,
+}

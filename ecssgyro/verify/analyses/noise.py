@@ -14,7 +14,7 @@ from ecssgyro.analysis.noise_fit import check_psd_template, integrated_angle_noi
 from ecssgyro.analysis.psd import integrated_psd, rate_psd
 from ecssgyro.analysis.runs import rate_and_time, valid_mask
 from ecssgyro.data.record import Record
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 
 def _noise(record: Record, task: RecordTask) -> dict[str, Any]:
@@ -109,4 +109,4 @@ def _integrated(record: Record, task: RecordTask) -> dict[str, Any]:
     return {"value": value, "uncertainty": value / math.sqrt(2 * count), "periods": count}
 
 
-ANALYSES = {"noise": _noise, "psd": _psd, "integrated": _integrated}
+ANALYSES: dict[AnalysisName, Analysis] = {"noise": _noise, "psd": _psd, "integrated": _integrated}

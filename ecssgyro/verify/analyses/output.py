@@ -6,7 +6,7 @@ from typing import Any
 
 from ecssgyro.analysis.output_health import data_quantisation
 from ecssgyro.data.record import Record
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 
 def _quantisation(record: Record, task: RecordTask) -> dict[str, Any]:
@@ -15,4 +15,4 @@ def _quantisation(record: Record, task: RecordTask) -> dict[str, Any]:
     return {"lsb": found.estimate, "uncertainty": found.uncertainty, "kind": str(record.kind)}
 
 
-ANALYSES = {"quantisation": _quantisation}
+ANALYSES: dict[AnalysisName, Analysis] = {"quantisation": _quantisation}

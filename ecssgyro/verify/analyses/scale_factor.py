@@ -7,7 +7,7 @@ from typing import Any
 from ecssgyro.analysis.runs import rate_runs
 from ecssgyro.analysis.scale_factor import RunMean, run_mean
 from ecssgyro.data.record import Record
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 
 def _runs(record: Record, task: RecordTask) -> dict[str, Any]:
@@ -21,4 +21,4 @@ def _runs(record: Record, task: RecordTask) -> dict[str, Any]:
     return {"runs": means}
 
 
-ANALYSES = {"runs": _runs}
+ANALYSES: dict[AnalysisName, Analysis] = {"runs": _runs}

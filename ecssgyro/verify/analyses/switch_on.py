@@ -21,7 +21,7 @@ from ecssgyro.analysis.scale_factor import RateRun, fit_scale_factor, run_mean
 from ecssgyro.analysis.timing import warm_up
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.data.record import Record
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 
 def cycle_parameters(
@@ -183,4 +183,4 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
     return {"cycles": cycles, "sample_interval": period}
 
 
-ANALYSES = {"cycles": _cycle_analysis}
+ANALYSES: dict[AnalysisName, Analysis] = {"cycles": _cycle_analysis}

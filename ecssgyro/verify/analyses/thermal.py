@@ -21,7 +21,7 @@ from ecssgyro.analysis.scale_factor import RunMean, run_mean
 from ecssgyro.core.errors import AnalysisError, EcssGyroError
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import raise_missing
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 
 def _thermal(record: Record, task: RecordTask) -> dict[str, Any]:
@@ -77,4 +77,4 @@ def _thermal(record: Record, task: RecordTask) -> dict[str, Any]:
     return {"plateaus": plateaus, "ramps": ramps, "runs": runs}
 
 
-ANALYSES = {"thermal": _thermal}
+ANALYSES: dict[AnalysisName, Analysis] = {"thermal": _thermal}

@@ -8,7 +8,7 @@ from ecssgyro.analysis.runs import valid_mask
 from ecssgyro.analysis.timing import time_tag_quantisation, time_tag_scale_factor
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import raise_missing
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
 
 _QUANTUM_TAGS = 2000
 
@@ -36,4 +36,4 @@ def _datation(record: Record, task: RecordTask) -> dict[str, Any]:
     }
 
 
-ANALYSES = {"datation": _datation}
+ANALYSES: dict[AnalysisName, Analysis] = {"datation": _datation}

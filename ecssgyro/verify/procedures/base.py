@@ -19,7 +19,7 @@ from ecssgyro.core.units import from_si
 from ecssgyro.data.campaign import Campaign, CampaignRecord
 from ecssgyro.spec.model import Requirement, Spec, WithOutput
 from ecssgyro.verify.judging import Judgement
-from ecssgyro.verify.tasks import Outcome, RecordTask
+from ecssgyro.verify.tasks import AnalysisName, Outcome, RecordTask
 
 
 class NotVerifiable(Exception):
@@ -115,7 +115,9 @@ def bias_tasks(records: list[CampaignRecord], context: Context, window: float) -
     ]
 
 
-def run_tasks(records: list[CampaignRecord], context: Context, analysis: str = "runs") -> Plan:
+def run_tasks(
+    records: list[CampaignRecord], context: Context, analysis: AnalysisName = "runs"
+) -> Plan:
     """One motion-table runs task per record, with the Earth rate along the table axis."""
     return [
         (

@@ -37,7 +37,7 @@ from ecssgyro.verify.procedures.base import (
     show_value,
     usable,
 )
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import AnalysisName, RecordTask
 
 TERM_OF_METRIC = {
     "noise.quantisation": "Q",
@@ -183,7 +183,7 @@ class AdevTemplate(Procedure):
 
 
 def _static_tasks(
-    context: Context, analysis: str, parameters: tuple[tuple[str, float], ...]
+    context: Context, analysis: AnalysisName, parameters: tuple[tuple[str, float], ...]
 ) -> Plan:
     records = context.records("static")
     if not records:
