@@ -39,7 +39,7 @@ from ecssgyro.verify.procedures.base import (
     show_value,
     usable,
 )
-from ecssgyro.verify.tasks import RecordTask
+from ecssgyro.verify.tasks import AnalysisName, RecordTask
 
 TERM_OF_METRIC = {
     "noise.quantisation": "Q",
@@ -198,7 +198,7 @@ class AdevTemplate(Procedure):
 
 
 def _static_tasks(
-    context: Context, analysis: str, parameters: tuple[tuple[str, float], ...]
+    context: Context, analysis: AnalysisName, parameters: tuple[tuple[str, float], ...]
 ) -> Plan:
     records = context.records("static")
     if not records:
