@@ -239,9 +239,11 @@ def approximate_quantum(values: FloatArray, *, relative_tolerance: float = 1e-12
     return quantum
 
 
-def quantum_of(values: FloatArray, *, what: str, hint: str) -> tuple[float, float]:
+def quantum_of(
+    values: FloatArray, *, what: str, hint: str, relative_tolerance: float = 1e-12
+) -> tuple[float, float]:
     """`approximate_quantum` with its uncertainty, or an AnalysisError when none is seen."""
-    quantum = approximate_quantum(values)
+    quantum = approximate_quantum(values, relative_tolerance=relative_tolerance)
     if quantum == 0.0:
         raise AnalysisError(f"{what} show no quantisation step", hint=hint)
     return quantum, 1e-12 * float(np.max(np.abs(values)))

@@ -31,6 +31,14 @@ class DataQuantisation:
     samples: int
 
 
+#: Round-off an increment output carries relative to its largest value. Increments are the
+#: differences of an angle counter, so they carry the counter's round-off: after a day at
+#: Earth rate the counter holds about 5 rad, and 0.01 arcsec steps of 0.2 arcsec increments
+#: then sit 1e-11 off their grid. A real LSB is far above this (24 bits of a full-scale
+#: increment is 6e-8 of it).
+COUNTER_ROUND_OFF = 1e-9
+
+
 def data_quantisation(output: npt.ArrayLike) -> DataQuantisation:
     """Estimate the LSB from the distinct output values; needs changes of a few LSB (5.4.11.2)."""
     values = as_array(output, "output")
@@ -38,6 +46,7 @@ def data_quantisation(output: npt.ArrayLike) -> DataQuantisation:
         values,
         what="the output values",
         hint="pass the raw output as the unit sends it, not a filtered or rescaled one",
+        relative_tolerance=COUNTER_ROUND_OFF,
     )
     return DataQuantisation(quantum, uncertainty, len(np.unique(values)), len(values))
 

@@ -44,6 +44,21 @@ def test_lsb_of_increments_differenced_from_a_quantised_counter() -> None:
     assert found.estimate == pytest.approx(lsb, rel=1e-6)
 
 
+def test_lsb_of_increments_from_a_counter_a_day_long() -> None:
+    """After 28 h at Earth rate the counter holds about 5 rad: increments of 20 LSB then sit
+    about 1e-11 of their value off the grid, far above a 1e-12 tolerance (the demo's Y and Z
+    filtered outputs read 'no quantisation step' for that)."""
+    rng = np.random.default_rng(4)
+    lsb = 0.01 * ARCSEC
+    step = 0.2 * ARCSEC  # one 50 Hz sample at about 10 deg/h
+    angle = 5.0 + np.cumsum(step + 0.02 * ARCSEC * rng.standard_normal(20000))
+    counter = np.floor(angle / lsb + 0.5) * lsb
+    increments = np.diff(counter)
+    off_grid = np.abs(increments / lsb - np.round(increments / lsb))
+    assert np.max(off_grid) > 1e-12 * np.max(increments) / lsb  # the round-off is there
+    assert data_quantisation(increments).estimate == pytest.approx(lsb, rel=1e-6)
+
+
 def test_unquantised_output_is_refused() -> None:
     with pytest.raises(AnalysisError, match="no quantisation step"):
         data_quantisation(np.random.default_rng(2).standard_normal(1000))
