@@ -70,14 +70,16 @@ def test_bandwidth_of_the_filtered_output_is_the_filter_cut_off(results: Results
 
 def test_quantisation_reads_the_named_output_and_finds_its_lsb(results: Results) -> None:
     found = results.requirement("Q-FILTERED")
-    # X's filtered output shows its LSB; Y's and Z's show no step, so the verdict cannot rest
-    # on all three axes and says which records it lacks (issue 17, class 1)
-    assert found.verdict == "not-verified"
-    assert "static_Y_filtered.npz" in found.justification
-    assert "static_Z_filtered.npz" in found.justification
-    assert _files(results, "Q-FILTERED") == ["records/A120-001/static_X_filtered.npz"]
+    # Every axis's filtered output shows the 0.01 arcsec LSB of the counter it is differenced
+    # from, Y and Z too, whose Earth-rate increments carry the counter's round-off (they read
+    # 'no quantisation step' while the tolerance was 1e-12 of the value)
+    assert "gave no analysis" not in found.justification
+    assert _files(results, "Q-FILTERED") == [
+        f"records/A120-001/static_{axis}_filtered.npz" for axis in "XYZ"
+    ]
     assert found.measured is not None
     assert found.measured.si == pytest.approx(0.01 * ARCSEC, rel=1e-6)
+    assert found.verdict == "compliant"  # 0.01 arcsec against 0.05 arcsec
 
 
 def test_stability_of_one_unit_is_not_a_zero_peak_to_peak(results: Results) -> None:

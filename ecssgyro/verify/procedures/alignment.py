@@ -35,6 +35,7 @@ from ecssgyro.verify.procedures.base import (
     Plan,
     Procedure,
     article,
+    turns_whole_revolutions,
     usable,
 )
 from ecssgyro.verify.tasks import RecordTask
@@ -180,7 +181,7 @@ class AlignmentProcedure(Procedure):
                 "(records[].orientation.frame): the table axis cannot be expressed in the "
                 "unit frame (5.4.5.3 note 2)"
             )
-        across = [r for r in turning if _across(r)]
+        across = [r for r in turning if _across(r) and turns_whole_revolutions(r)]
         groups: dict[tuple[str, str, str], list[_Mounting]] = {}
         for record in across:
             mounting = mounting_of(record)

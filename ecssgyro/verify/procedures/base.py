@@ -117,10 +117,32 @@ def bias_tasks(records: list[CampaignRecord], context: Context, window: float) -
     ]
 
 
+def turns_whole_revolutions(record: CampaignRecord) -> bool:
+    """Whether every constant table rate the campaign declares for the record turns at least
+    one revolution: the runs a scale factor or an axis direction is read from (5.4.4.3).
+    A deadband staircase of a few deg/h turns a fraction of a degree; it is not such a
+    record, and asking its analysis for whole turns would only fail."""
+    for segment in record.segments:
+        if segment.kind not in ("rate", "steps"):
+            continue
+        rates = [abs(rate.si) for rate in segment.rates if rate.si != 0.0]
+        if not rates:
+            continue
+        # A steps segment gives each rate the same number of turns (plus rests): it turns
+        # whole revolutions when its length holds one turn at every rate.
+        one_turn_each = sum(2.0 * math.pi / rate for rate in rates)
+        if segment.duration.si < 0.99 * one_turn_each:
+            return False
+    return True
+
+
 def run_tasks(
     records: list[CampaignRecord], context: Context, analysis: AnalysisName = "runs"
 ) -> Plan:
-    """One motion-table runs task per record, with the Earth rate along the table axis."""
+    """One motion-table runs task per record, with the Earth rate along the table axis;
+    the whole-revolution `runs` only on records that turn whole revolutions."""
+    if analysis == "runs":
+        records = [r for r in records if turns_whole_revolutions(r)]
     return [
         (
             r,
