@@ -20,6 +20,10 @@ $(STAMP): pyproject.toml
 DEMO_SPEC := specs/fog-geo-3axis.yaml
 DEMO_MODEL := specs/fmm/geo-fog-qualification.yaml
 DEMO_PROFILES := $(sort $(wildcard specs/fmm/geo-qualification/*.yaml))
+# The spec agrees an ensemble of 4 sensors (5.1.2b): two units keep the demo to a few minutes
+# and about 5 GB, and every verdict the values alone make compliant is then held at
+# partially compliant; `make demo DEMO_UNITS=4` simulates the whole ensemble (about 11 GB).
+DEMO_UNITS ?= 2
 
 demo: $(STAMP)
 	$(BIN)/ecssgyro check $(DEMO_SPEC)
@@ -28,7 +32,7 @@ demo: $(STAMP)
 	mkdir -p out
 	rm -rf out/campaign
 	$(BIN)/ecssgyro simulate $(DEMO_MODEL) $(foreach p,$(DEMO_PROFILES),-p $(p)) \
-		--units 2 --seed 1 --format npz -o out/campaign --jobs 2 \
+		--units $(DEMO_UNITS) --seed 1 --format npz -o out/campaign --jobs 2 \
 		--eol-allowances specs/fmm/geo-fog-eol-allowances.yaml
 	$(BIN)/ecssgyro verify $(DEMO_SPEC) out/campaign/campaign.yaml -o out/results.json \
 		--jobs 2 --force --quiet || test $$? -eq 1
