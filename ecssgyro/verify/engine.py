@@ -693,6 +693,16 @@ def _display_unit(requirement: Requirement) -> str:
     return ""
 
 
+def _apart_from(value: float, limit: float) -> str:
+    """`value` to 3 significant digits, or as many more (up to 6) as it takes not to print
+    the limit itself: 1.0024 x the template is '1.002', not '1', beside 'does not meet'."""
+    for digits in range(3, 7):
+        text = f"{value:.{digits}g}"
+        if value == limit or float(text) != limit:
+            return text
+    return text
+
+
 def _measured(
     value: float,
     uncertainty: float | None,
@@ -703,7 +713,7 @@ def _measured(
     if dimensionless is not None:
         return Measured(
             si=value,
-            text=f"{value:.3g} x {ratio_of.removeprefix('the ')}",
+            text=f"{_apart_from(value, dimensionless)} x {ratio_of.removeprefix('the ')}",
             uncertainty_si=uncertainty,
             uncertainty_text=None
             if uncertainty is None

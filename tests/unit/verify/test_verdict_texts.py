@@ -36,3 +36,16 @@ def test_verify_table_cells_show_the_limit_side_and_honest_margins() -> None:
         "+0.04 %",
         "-27 %",
     ]
+
+
+def test_a_ratio_just_past_the_template_does_not_print_as_the_template() -> None:
+    """A template met at 1.0024 x its points read '1 x template does not meet the template'."""
+    from ecssgyro.verify.engine import _apart_from
+
+    assert [_apart_from(v, 1.0) for v in (1.0024, 0.99996, 1.0, 0.438, 2.5)] == [
+        "1.002",
+        "0.99996",
+        "1",
+        "0.438",
+        "2.5",
+    ]
