@@ -10,7 +10,7 @@ import re
 from decimal import Decimal, InvalidOperation
 
 from ecssgyro.core.quantities import TBS, Quantity, Range, is_given
-from ecssgyro.spec.model import Requirement, Spec, WithText
+from ecssgyro.spec.model import AdevPoint, FilterPoint, PsdPoint, Requirement, Spec, WithText
 
 NOT_GIVEN = "not given"
 NOT_SPECIFIED = "not specified"
@@ -122,12 +122,35 @@ def specified_text(spec: Spec, requirement: Requirement) -> str:
     if limit == TBS:
         return "TBS"
     if limit is None:
-        return (requirement.text if isinstance(requirement, WithText) else None) or NOT_SPECIFIED
+        statement = requirement.text if isinstance(requirement, WithText) else None
+        return statement or template_text(requirement) or NOT_SPECIFIED
     bound = requirement.metric_info.bound
     sign = "≥" if bound == "lower" else "≤"
     performance = spec.effective(requirement).performance_type
     suffix = f" ({performance_label(str(performance), bound)})" if is_given(performance) else ""
     return f"{sign} {text_of(limit)}{suffix}"
+
+
+def template_text(requirement: Requirement) -> str | None:
+    """A template requirement's points as one line ('ADEV ≤ 0.01 deg/h at 1 s; ...'), or
+    None for a requirement with no points (or points still TBS)."""
+    points = requirement.parameter("points")
+    if not isinstance(points, list) or not points:
+        return None
+    parts = []
+    for point in points:
+        if isinstance(point, AdevPoint):
+            parts.append(f"ADEV ≤ {point.adev} at {point.tau}")
+        elif isinstance(point, PsdPoint):
+            parts.append(f"PSD ≤ {point.psd} at {point.frequency}")
+        elif isinstance(point, FilterPoint):
+            checks = [f"gain ≥ {point.min_gain:g} dB"] if point.min_gain is not None else []
+            if point.max_gain is not None:
+                checks.append(f"gain ≤ {point.max_gain:g} dB")
+            if point.max_phase is not None:
+                checks.append(f"phase lag ≤ {point.max_phase}")
+            parts.append(f"at {point.at:g} Fr: {', '.join(checks)}")
+    return "; ".join(parts) or None
 
 
 def conditions_text(requirement: Requirement) -> str:
