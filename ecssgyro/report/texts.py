@@ -131,6 +131,17 @@ def specified_text(spec: Spec, requirement: Requirement) -> str:
     return f"{sign} {text_of(limit)}{suffix}"
 
 
+def _fr_text(multiple: float) -> str:
+    """A frequency as the spec writes it against Fr: 'Fr/16', 'Fr', '6.25 Fr', '0 Hz'."""
+    if multiple == 0.0:
+        return "0 Hz"
+    if multiple == 1.0:
+        return "Fr"
+    if multiple < 1.0 and abs(1.0 / multiple - round(1.0 / multiple)) < 1e-9:
+        return f"Fr/{round(1.0 / multiple)}"
+    return f"{multiple:g} Fr"
+
+
 def template_text(requirement: Requirement) -> str | None:
     """A template requirement's points as one line ('ADEV ≤ 0.01 deg/h at 1 s; ...'), or
     None for a requirement with no points (or points still TBS)."""
@@ -149,7 +160,7 @@ def template_text(requirement: Requirement) -> str | None:
                 checks.append(f"gain ≤ {point.max_gain:g} dB")
             if point.max_phase is not None:
                 checks.append(f"phase lag ≤ {point.max_phase}")
-            parts.append(f"at {point.at:g} Fr: {', '.join(checks)}")
+            parts.append(f"at {_fr_text(point.at)}: {', '.join(checks)}")
     return "; ".join(parts) or None
 
 

@@ -20,6 +20,6 @@ def test_templates_read_as_their_points() -> None:
     assert adev.startswith("ADEV ≤ 0.2 deg/h at 1 s; ADEV ≤ 0.07 deg/h at 10 s")
     assert specified_text(spec, by_id["GYR-NOISE-020"]).startswith("PSD ≤ 0.04 ")
     assert specified_text(spec, by_id["GYR-AA-010"]) == (
-        "at 0.0625 Fr: phase lag ≤ 6 deg; at 1 Fr: gain ≥ -3 dB; at 6.25 Fr: gain ≤ -14 dB"
+        "at Fr/16: phase lag ≤ 6 deg; at Fr: gain ≥ -3 dB; at 6.25 Fr: gain ≤ -14 dB"
     )
     assert "not specified" not in requirement_text(spec, by_id["GYR-AA-010"])
