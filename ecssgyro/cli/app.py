@@ -88,14 +88,13 @@ def _register(argv: list[str]) -> None:
 def _exit_code_from_return(callback: Callable[..., Any]) -> Callable[..., Any]:
     """Let a command return its exit code (1 for findings) instead of raising typer.Exit."""
 
-    flags = flags_of(callback)
-
     @functools.wraps(callback)
     def run(*args: Any, **kwargs: Any) -> Any:
         try:
             code = callback(*args, **kwargs)
         except EcssGyroError as error:
-            name_the_flag(error, flags)
+            if error.setting is not None:  # read the flags only when an error needs one
+                name_the_flag(error, flags_of(callback))
             raise
         if isinstance(code, int) and code != 0:
             raise typer.Exit(code)
@@ -109,11 +108,16 @@ def flags_of(callback: Callable[..., Any]) -> frozenset[str]:
     """The option flags a command declares (``--sample-rate``, ``-o``), read from its
     signature: typer options as defaults or as `Annotated` metadata."""
     flags: set[str] = set()
-    for parameter in inspect.signature(callback).parameters.values():
-        declared = [parameter.default, *getattr(parameter.annotation, "__metadata__", ())]
-        if isinstance(parameter.annotation, str):  # postponed annotations: evaluate them
+    hints: dict[str, Any] = {}
+    parameters = inspect.signature(callback).parameters.values()
+    if any(isinstance(p.annotation, str) for p in parameters):  # postponed annotations
+        try:
             hints = typing.get_type_hints(callback, include_extras=True)
-            declared += list(getattr(hints.get(parameter.name), "__metadata__", ()))
+        except NameError:  # a name imported for type checkers only: defaults still tell
+            hints = {}
+    for parameter in parameters:
+        declared = [parameter.default, *getattr(parameter.annotation, "__metadata__", ())]
+        declared += list(getattr(hints.get(parameter.name), "__metadata__", ()))
         for info in declared:
             if isinstance(info, OptionInfo):
                 flags.update(info.param_decls or ("--" + parameter.name.replace("_", "-"),))
