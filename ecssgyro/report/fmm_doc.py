@@ -11,7 +11,6 @@ from running the model.
 
 from __future__ import annotations
 
-import hashlib
 import math
 import platform
 import re
@@ -27,6 +26,7 @@ import ecssgyro.sim
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.core.units import from_si
 from ecssgyro.core.version import __version__
+from ecssgyro.data.digest import sha256_of
 from ecssgyro.report.plots import Figure, figure_from_plot
 from ecssgyro.report.views import Entry, Header
 from ecssgyro.sim.expected import adev_closed_form, expected_outputs, static_profile
@@ -277,10 +277,6 @@ class FmmDocView:
     files: tuple[FileRow, ...]
 
 
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
 # --- parameters ------------------------------------------------------------------------------
 
 
@@ -395,11 +391,11 @@ def _tools() -> tuple[Entry, ...]:
 
 
 def _files(model_path: Path, profile_paths: tuple[Path, ...]) -> tuple[FileRow, ...]:
-    rows = [FileRow(model_path.name, "FMM model (parameters)", _sha256(model_path))]
-    rows += [FileRow(path.name, "input profile", _sha256(path)) for path in profile_paths]
+    rows = [FileRow(model_path.name, "FMM model (parameters)", sha256_of(model_path))]
+    rows += [FileRow(path.name, "input profile", sha256_of(path)) for path in profile_paths]
     sources = Path(ecssgyro.sim.__file__).resolve().parent
     rows += [
-        FileRow(f"ecssgyro/sim/{path.name}", "model source (A.2.1<6>a.2)", _sha256(path))
+        FileRow(f"ecssgyro/sim/{path.name}", "model source (A.2.1<6>a.2)", sha256_of(path))
         for path in sorted(sources.glob("*.py"))
     ]
     return tuple(rows)
