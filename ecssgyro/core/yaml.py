@@ -560,7 +560,21 @@ def load_model(file: str | Path, model: type[ModelT], kind: str, schema: str) ->
     `kind` names the file for the user ("an FMM model") and `schema` its JSON Schema file, both
     for the hints: a file of the wrong kind fails at the top level, and the hint says so.
     """
+    return load_model_with_source(file, model, kind, schema)[0]
+
+
+def load_model_with_source(
+    file: str | Path, model: type[ModelT], kind: str, schema: str
+) -> tuple[ModelT, YamlDocument]:
+    """`load_model`, keeping the document's source map for findings at the lines of values
+    (the cross-file checks of a statement of compliance)."""
     document = read_yaml(file)
+    return _validated(document, file, model, kind, schema), document
+
+
+def _validated(
+    document: YamlDocument, file: str | Path, model: type[ModelT], kind: str, schema: str
+) -> ModelT:
     if not isinstance(document.data, dict):
         raise SpecError(
             f"expected a YAML mapping: the keys of {kind}",

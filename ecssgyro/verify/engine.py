@@ -27,6 +27,8 @@ from ecssgyro.core.version import __version__
 from ecssgyro.data.campaign import CampaignRecord, load_campaign
 from ecssgyro.data.declared import Declared, declared_of
 from ecssgyro.data.digest import sha256_of
+from ecssgyro.spec.compliance_statement import LoadedStatement
+from ecssgyro.spec.deviations import LoadedRegister
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Requirement
 from ecssgyro.standard import catalogue
@@ -34,6 +36,7 @@ from ecssgyro.verify.analyses import run_task
 from ecssgyro.verify.evidence import ensemble_status, life_basis, weigh_evidence
 from ecssgyro.verify.judging import Judgement
 from ecssgyro.verify.procedures.base import Context, NotVerifiable, Procedure
+from ecssgyro.verify.procurement import roll_up, with_statement_documents
 from ecssgyro.verify.registry import PROCEDURES
 from ecssgyro.verify.results import (
     VERDICT_ORDER,
@@ -47,6 +50,7 @@ from ecssgyro.verify.results import (
     UnitValue,
     Verdict,
     VerdictStatistics,
+    summary_of,
 )
 from ecssgyro.verify.statistics import Bound, Confidence, assess, confidence_of
 from ecssgyro.verify.statistics import verdict as decide_verdict
@@ -84,10 +88,16 @@ def verify(
     jobs: int = 1,
     executor: Executor | None = None,
     progress: Progress | None = None,
+    statement: LoadedStatement | None = None,
+    register: LoadedRegister | None = None,
 ) -> Results:
-    """Verify every requirement of a spec (or those in `only`) against a campaign."""
+    """Verify every requirement of a spec (or those in `only`) against a campaign; with a
+    supplier's statement of compliance, roll its answers, documents and the register's
+    waivers up over the verdicts (verify/procurement.py)."""
     campaign_path = Path(campaign_path)
     campaign = load_campaign(campaign_path)
+    if statement is not None:
+        campaign = with_statement_documents(campaign, statement.statement)
     context = Context(loaded.spec, campaign, campaign_path)
     spec = loaded.spec
     unknown = [i for i in only if i not in {r.id for r in spec.requirements}]
@@ -131,10 +141,7 @@ def verify(
         result = _evaluate(item, judgement, context, pairs, hashes)
         results[item.requirement.id] = _with_missing_evidence(result, pairs)
     ordered = [results[r.id] for r in chosen]
-    summary = {verdict: 0 for verdict in VERDICT_ORDER}
-    for result in ordered:
-        summary[result.verdict] += 1
-    return Results(
+    verified = Results(
         tool=f"ecssgyro {__version__}",
         spec=Source(
             path=str(loaded.path),
@@ -146,10 +153,13 @@ def verify(
             path=str(campaign_path), sha256=sha256_of(campaign_path), id=campaign.campaign
         ),
         ensemble=ensemble_status(spec, campaign),
-        summary=summary,
+        summary=summary_of(r.verdict for r in ordered),
         requirements=ordered,
         clauses=_clause_statuses(loaded, ordered),
     )
+    if statement is None:
+        return verified
+    return roll_up(verified, spec, statement, register)
 
 
 def _check_files_exist(pending: list[_Pending], campaign_path: Path) -> None:

@@ -8,13 +8,22 @@ time stamp: the same inputs give byte-identical JSON.
 
 from __future__ import annotations
 
-from collections.abc import Collection
+from collections.abc import Collection, Iterable
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    SerializerFunctionWrapHandler,
+    ValidationError,
+    model_serializer,
+)
 
 from ecssgyro.core.errors import Location, UsageError
+from ecssgyro.spec.compliance_statement import Answer
+from ecssgyro.spec.deviations import RequestKind, RequestStatus
 
 Verdict = Literal[
     "compliant",
@@ -23,7 +32,19 @@ Verdict = Literal[
     "not-applicable",
     "not-verified",
     "to-be-specified",
+    "compliant-with-waiver",
 ]
+
+#: The verdicts a verification alone gives; "compliant-with-waiver" only comes from an
+#: accepted request for waiver in the procurement roll-up (verify/procurement.py).
+VERIFICATION_VERDICTS: tuple[str, ...] = (
+    "non-compliant",
+    "to-be-specified",
+    "not-verified",
+    "partially-compliant",
+    "compliant",
+    "not-applicable",
+)
 
 #: What the test values of a verdict are: measured on hardware, drawn by the FMM, or both.
 EvidenceKind = Literal["measured", "simulated", "measured and simulated"]
@@ -47,21 +68,48 @@ VERDICT_ABBREVIATIONS: dict[str, str] = {
     "not-applicable": "NA",
     "not-verified": "NV",
     "to-be-specified": "TBS",
+    "compliant-with-waiver": "CW",
 }
 
-#: Worst first: a clause takes the worst verdict of its requirements.
+#: Worst first: a clause takes the worst verdict of its requirements. A waived departure is
+#: closed, but below a plain compliance: it stays visible in every roll-up.
 VERDICT_ORDER: tuple[str, ...] = (
     "non-compliant",
     "to-be-specified",
     "not-verified",
     "partially-compliant",
+    "compliant-with-waiver",
     "compliant",
     "not-applicable",
 )
 
 
+def summary_of(verdicts: Iterable[str], *, with_waivers: bool = False) -> dict[str, int]:
+    """Requirements per verdict; the waiver count only where a statement of compliance was
+    read, so the results of a plain verification keep their form."""
+    order = VERDICT_ORDER if with_waivers else VERIFICATION_VERDICTS
+    summary = {verdict: 0 for verdict in order}
+    for verdict in verdicts:
+        summary[verdict] += 1
+    return summary
+
+
 class ResultModel(BaseModel):
+    """Frozen, strict; the fields named in `omitted_when_empty` (those the procurement loop
+    added) are left out of the JSON while empty, so results without a statement of
+    compliance stay byte-identical to those of earlier versions."""
+
     model_config = ConfigDict(extra="forbid", frozen=True)
+    omitted_when_empty: ClassVar[frozenset[str]] = frozenset()
+
+    @model_serializer(mode="wrap")
+    def _without_empty_additions(self, handler: SerializerFunctionWrapHandler) -> Any:
+        data = handler(self)
+        if isinstance(data, dict):
+            for name in self.omitted_when_empty:
+                if data.get(name) in (None, []):
+                    data.pop(name, None)
+        return data
 
 
 class Measured(ResultModel):
@@ -95,14 +143,71 @@ class RecordEvidence(ResultModel):
     )
 
 
+class Acceptance(ResultModel):
+    """The customer's acceptance of a supplier document (who, when)."""
+
+    by: str = Field(description="Who accepted it, for the customer.")
+    on: str = Field(description="Date of the acceptance, YYYY-MM-DD.")
+
+
 class DocumentEvidence(ResultModel):
     """A document a verdict by analysis, review of design or inspection rests on."""
+
+    omitted_when_empty: ClassVar[frozenset[str]] = frozenset({"accepted"})
 
     document: str = Field(description="Document reference.")
     issue: str = Field(description="Document issue.")
     method: str = Field(description="analysis, review-of-design, inspection or test.")
     responsible: str = Field(description="Responsible entity.")
     declared: str | None = Field(None, description="Declared value or verdict.")
+    accepted: Acceptance | None = Field(
+        None,
+        description="The customer's acceptance, as the statement of compliance records it; "
+        "absent while the document awaits acceptance or no statement was read.",
+    )
+
+
+#: How a supplier's declared answer stands against the verified verdict: the same; one step
+#: apart (C against PC); contradicting it (C or PC against NC, NC against C, NA against an
+#: applicable item); no verdict on evidence yet; or no answer given.
+Agreement = Literal["agrees", "differs", "disagrees", "no-evidence", "not-answered"]
+
+
+class DeclaredCompliance(ResultModel):
+    """The supplier's answer to one item in the statement of compliance, beside the verdict."""
+
+    answer: Answer = Field(description="C, PC, NC, NA, or open while not answered.")
+    comment: str | None = Field(None, description="The supplier's comment.")
+    requests: list[str] = Field(
+        default_factory=list, description="Deviations and waivers the answer refers to."
+    )
+    agreement: Agreement = Field(description="The answer against the verified verdict.")
+    note: str = Field(description="The comparison in words, e.g. 'declared C, verified NC'.")
+
+
+class AppliedRequest(ResultModel):
+    """An accepted request for waiver that closes a departure in the roll-up."""
+
+    id: str = Field(description="Request id, RFW-nnn.")
+    kind: RequestKind = Field(description="waiver (after the fact) or deviation (before).")
+    requested: str = Field(description="The value or text the request asks to accept.")
+    decided_by: str = Field(description="Who accepted it.")
+    decided_on: str = Field(description="When, YYYY-MM-DD.")
+
+
+class RequestEntry(ResultModel):
+    """One request of the deviation register and what it did in the roll-up."""
+
+    id: str = Field(description="RFD-nnn or RFW-nnn.")
+    kind: RequestKind = Field(description="deviation or waiver.")
+    requirements: list[str] = Field(default_factory=list, description="Requirements affected.")
+    clauses: list[str] = Field(default_factory=list, description="Clauses affected.")
+    requested: str = Field(description="The value or text requested.")
+    justification: str = Field(description="The supplier's justification.")
+    status: RequestStatus = Field(description="proposed, accepted or rejected.")
+    decided_by: str | None = Field(None, description="Who decided.")
+    decided_on: str | None = Field(None, description="When, YYYY-MM-DD.")
+    effect: str = Field(description="What it changed in the roll-up, in words.")
 
 
 class VerdictStatistics(ResultModel):
@@ -125,15 +230,20 @@ class VerdictStatistics(ResultModel):
 class VerdictCap(ResultModel):
     """A limit the evidence puts on a verdict, and why."""
 
-    cause: Literal["ensemble", "eol-allowance"] = Field(
+    cause: Literal["ensemble", "eol-allowance", "acceptance"] = Field(
         description="ensemble: fewer units than agreed (at most PC); eol-allowance: an EOL "
-        "requirement on BOL values without declared allowance (not verified)."
+        "requirement on BOL values without declared allowance (not verified); acceptance: a "
+        "verdict on supplier documents the customer has not accepted yet (at most PC)."
     )
     reason: str = Field(description="The reason, as the justification gives it.")
 
 
 class RequirementResult(ResultModel):
     """The verdict on one requirement, with the values and evidence behind it."""
+
+    omitted_when_empty: ClassVar[frozenset[str]] = frozenset(
+        {"declared", "waiver", "unwaived_verdict"}
+    )
 
     id: str = Field(description="Requirement id.")
     clause: str = Field(description="Clause it traces to.")
@@ -184,10 +294,23 @@ class RequirementResult(ResultModel):
         default_factory=list, description="Evidence by analysis, review or inspection."
     )
     plot: dict[str, Any] | None = Field(None, description="Data for the report's plot, SI.")
+    declared: DeclaredCompliance | None = Field(
+        None, description="The supplier's declared answer, when a statement was read."
+    )
+    waiver: AppliedRequest | None = Field(
+        None, description="The accepted waiver that makes the verdict compliant-with-waiver."
+    )
+    unwaived_verdict: Verdict | None = Field(
+        None, description="The verdict before the waiver: what the evidence shows."
+    )
 
 
 class ClauseStatus(ResultModel):
     """How one clause of the standard stands, rolled up from tailoring and requirements."""
+
+    omitted_when_empty: ClassVar[frozenset[str]] = frozenset(
+        {"owner", "declared", "documents", "waiver", "unwaived_status"}
+    )
 
     id: str = Field(description="Clause id.")
     title: str = Field(description="Our own title of the clause.")
@@ -200,6 +323,19 @@ class ClauseStatus(ResultModel):
         description="Worst verdict of its requirements; 'no-requirement' when none traces here."
     )
     note: str | None = Field(None, description="Tailoring rationale or why the status.")
+    owner: Literal["customer", "supplier"] | None = Field(
+        None,
+        description="Who has to close the clause (supplier for unit, supplier and joint "
+        "clauses), when a statement of compliance was read.",
+    )
+    declared: DeclaredCompliance | None = Field(
+        None, description="The supplier's answer for a clause no requirement covers."
+    )
+    documents: list[DocumentEvidence] = Field(
+        default_factory=list, description="Supplier documents that close the clause."
+    )
+    waiver: AppliedRequest | None = Field(None, description="The accepted waiver, if any.")
+    unwaived_status: Verdict | None = Field(None, description="The status before the waiver.")
 
 
 class EnsembleStatus(ResultModel):
@@ -235,8 +371,36 @@ class Source(ResultModel):
     issue: str | None = Field(None, description="Document issue.")
 
 
+class Signature(ResultModel):
+    """One sign-off of the results: who prepared, checked or approved them, and when."""
+
+    role: Literal["prepared", "checked", "approved"] = Field(description="What they signed.")
+    name: str = Field(description="Name (and organisation) of the signatory.")
+    date: str | None = Field(None, description="Date of the signature, YYYY-MM-DD.")
+
+
+class Baseline(ResultModel):
+    """The inputs a sign-off approves, by SHA-256: spec, statement of compliance, campaign."""
+
+    spec: str = Field(description="SHA-256 of the procurement spec.")
+    statement: str | None = Field(None, description="SHA-256 of the statement of compliance.")
+    deviations: str | None = Field(None, description="SHA-256 of the deviation register.")
+    campaign: str = Field(description="SHA-256 of the test campaign file.")
+
+
+class SignOff(ResultModel):
+    """Who prepared, checked and approved the results, and the baseline they approve."""
+
+    signatures: list[Signature] = Field(description="Prepared, checked, approved, in order.")
+    baseline: Baseline = Field(description="The inputs the signatures approve.")
+
+
 class Results(ResultModel):
     """Everything `ecssgyro verify` found, the input of every report."""
+
+    omitted_when_empty: ClassVar[frozenset[str]] = frozenset(
+        {"statement", "deviations", "requests", "signoff"}
+    )
 
     format: Literal["ecssgyro-results/1"] = Field(
         "ecssgyro-results/1", description="Version of this format."
@@ -253,6 +417,16 @@ class Results(ResultModel):
     summary: dict[str, int] = Field(description="Number of requirements per verdict.")
     requirements: list[RequirementResult] = Field(description="One result per requirement.")
     clauses: list[ClauseStatus] = Field(description="One status per clause of the standard.")
+    statement: Source | None = Field(
+        None, description="The supplier's statement of compliance the roll-up read."
+    )
+    deviations: Source | None = Field(None, description="The deviation register it names.")
+    requests: list[RequestEntry] = Field(
+        default_factory=list, description="Every deviation and waiver of the register."
+    )
+    signoff: SignOff | None = Field(
+        None, description="Who prepared, checked and approved the results, and what."
+    )
 
     def requirement(self, requirement_id: str) -> RequirementResult:
         for result in self.requirements:
