@@ -35,14 +35,26 @@ def expand(patterns: list[str]) -> list[Path]:
 def check(
     specs: list[str] = typer.Argument(..., help="Spec YAML files or glob patterns."),
     format: str = typer.Option("text", "--format", help=f"{', '.join(FORMATS)}."),
+    soc: Path | None = typer.Option(
+        None,
+        "--soc",
+        help="A supplier's statement of compliance to check beside the spec (and the "
+        "deviation register it names).",
+    ),
 ) -> int:
-    """Check procurement specs against ECSS-E-ST-60-21C; exit 1 when there is an error."""
+    """Check procurement specs against ECSS-E-ST-60-21C, and a supplier's statement of
+    compliance beside its spec; exit 1 when there is an error."""
     if format not in FORMATS:
         raise typer.BadParameter(f"use one of {', '.join(FORMATS)}", param_hint="--format")
     from ecssgyro.io.findings import render
     from ecssgyro.spec.check import CheckResult, check_file
 
     files = expand(specs)
+    if soc is not None and len(files) != 1:
+        raise UsageError(
+            f"--soc answers one spec, and {len(files)} were given",
+            hint="check the statement beside the one spec it answers",
+        )
     results: list[CheckResult] = []
     unreadable: list[EcssGyroError] = []
     for path in files:
@@ -53,6 +65,10 @@ def check(
                 raise
             unreadable.append(error)
             typer.echo(f"error: {error}", err=True)
+    if soc is not None and results:
+        from ecssgyro.spec.statement_check import check_statement_file
+
+        results.extend(check_statement_file(results[0], soc))
     if results:
         typer.echo(render(results, format), nl=False)
     if unreadable:

@@ -12,6 +12,7 @@ COMMANDS: dict[str, str] = {
     "check": "check",
     "clauses": "clauses",
     "init": "init",
+    "soc": "soc",
     "schema": "schema",
     "simulate": "simulate",
     "verify": "verify",

@@ -16,6 +16,10 @@ from ecssgyro.core.jsonschema import finish, render
 def schema_makers() -> dict[str, Callable[[], dict[str, Any]]]:
     """File name -> schema maker; one entry per file format the tool reads or writes."""
     from ecssgyro.sim import schema as sim_schema
+    from ecssgyro.spec.compliance_statement import SCHEMA as SOC_SCHEMA
+    from ecssgyro.spec.compliance_statement import StatementOfCompliance
+    from ecssgyro.spec.deviations import SCHEMA as DEVIATIONS_SCHEMA
+    from ecssgyro.spec.deviations import DeviationRegister
     from ecssgyro.spec.model import Spec
     from ecssgyro.verify.results import Results
 
@@ -25,6 +29,12 @@ def schema_makers() -> dict[str, Callable[[], dict[str, Any]]]:
         ),
         "results.schema.json": lambda: finish(
             Results.model_json_schema(), "ecssgyro verification results"
+        ),
+        SOC_SCHEMA: lambda: finish(
+            StatementOfCompliance.model_json_schema(), "ecssgyro statement of compliance"
+        ),
+        DEVIATIONS_SCHEMA: lambda: finish(
+            DeviationRegister.model_json_schema(), "ecssgyro deviation and waiver register"
         ),
         **sim_schema.schemas(),
     }

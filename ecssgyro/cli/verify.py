@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import json
+import re
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Literal
 
 import typer
 
@@ -13,7 +14,7 @@ from ecssgyro.cli._output import STDOUT, check_writable, say, write_output
 from ecssgyro.core.errors import UsageError, printable
 
 if TYPE_CHECKING:
-    from ecssgyro.verify.results import Results
+    from ecssgyro.verify.results import Results, Signature
     from ecssgyro.verify.tasks import Outcome, RecordTask
 
 
@@ -77,20 +78,62 @@ def verify_command(
     jobs: Annotated[int, typer.Option("--jobs", help="Records analysed in parallel.")] = 1,
     force: Annotated[bool, typer.Option("--force", help="Overwrite the results file.")] = False,
     quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress on stderr.")] = False,
+    soc: Annotated[
+        Path | None,
+        typer.Option(
+            "--soc",
+            help="The supplier's statement of compliance: its answers, documents and the "
+            "waivers of the register it names are rolled up over the verdicts.",
+        ),
+    ] = None,
+    prepared_by: Annotated[
+        str | None,
+        typer.Option("--prepared-by", help="Who prepared the results: 'Name[, YYYY-MM-DD]'."),
+    ] = None,
+    checked_by: Annotated[
+        str | None,
+        typer.Option("--checked-by", help="Who checked them: 'Name[, YYYY-MM-DD]'."),
+    ] = None,
+    approved_by: Annotated[
+        str | None,
+        typer.Option("--approved-by", help="Who approved them: 'Name[, YYYY-MM-DD]'."),
+    ] = None,
 ) -> int:
-    """Verify a spec against a campaign; exit 1 unless every requirement is compliant or NA."""
+    """Verify a spec against a campaign; exit 1 unless every requirement is compliant, NA or
+    compliant with an accepted waiver."""
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
-    check_writable(output, force, inputs=(spec, campaign))
+    signers: tuple[tuple[Role, str, str | None], ...] = (
+        ("prepared", "--prepared-by", prepared_by),
+        ("checked", "--checked-by", checked_by),
+        ("approved", "--approved-by", approved_by),
+    )
+    signatures = [_signature(r, flag, text) for r, flag, text in signers if text is not None]
+    check_writable(output, force, inputs=(spec, campaign, *((soc,) if soc else ())))
     from ecssgyro.data.campaign import load_campaign
+    from ecssgyro.spec.compliance_statement import load_statement
+    from ecssgyro.spec.deviations import load_register
     from ecssgyro.spec.loader import load_spec
     from ecssgyro.verify.engine import verify
+    from ecssgyro.verify.signoff import signed
 
     check_writable(output, force, inputs=load_campaign(campaign).files(campaign))
+    statement = load_statement(soc) if soc is not None else None
+    register_path = statement.register_path() if statement is not None else None
+    register = load_register(register_path) if register_path is not None else None
+    if register_path is not None:
+        check_writable(output, force, inputs=(register_path,))
     loaded = load_spec(spec)
     results = verify(
-        loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
+        loaded,
+        campaign,
+        only=tuple(only or ()),
+        jobs=jobs,
+        progress=None if quiet else _progress,
+        statement=statement,
+        register=register,
     )
+    results = signed(results, signatures)
     write_output(
         output,
         json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
@@ -99,8 +142,25 @@ def verify_command(
     say(printable(summary_table(results)), output)
     if output != STDOUT:
         typer.echo(f"results: {output}")
-    passed = all(r.verdict in ("compliant", "not-applicable") for r in results.requirements)
+    closed = ("compliant", "not-applicable", "compliant-with-waiver")
+    passed = all(r.verdict in closed for r in results.requirements)
     return 0 if passed else 1
+
+
+Role = Literal["prepared", "checked", "approved"]
+_SIGNATURE = re.compile(r"^(?P<name>.*?)(?:,\s*(?P<date>\d{4}-\d{2}-\d{2}))?\s*$")
+
+
+def _signature(role: Role, flag: str, text: str) -> Signature:
+    """'A. Engineer (EGS), 2026-12-15' -> a signature with its date; the date is optional."""
+    from ecssgyro.verify.results import Signature
+
+    match = _SIGNATURE.match(text)
+    name = match["name"].strip() if match else ""
+    if not name:
+        raise UsageError(f"{flag} '{text}' names nobody", hint=f"write {flag} 'Name, YYYY-MM-DD'")
+    assert match is not None
+    return Signature(role=role, name=name, date=match["date"])
 
 
 def register(app: typer.Typer) -> None:

@@ -29,7 +29,8 @@ def summary_line(result: CheckResult) -> str:
     words = ", ".join(f"{n} {s}{'s' if n != 1 else ''}" for s, n in counts.items())
     verdict = "ok" if result.ok else "not ok"
     requirements = len(result.spec.requirements) if result.spec is not None else 0
-    return f"{result.path}: {verdict}: {words} ({requirements} requirements)"
+    detail = result.detail or f"{requirements} requirements"
+    return f"{result.path}: {verdict}: {words} ({detail})"
 
 
 def as_text(results: Sequence[CheckResult]) -> str:
@@ -93,11 +94,12 @@ def _sarif_result(finding: Finding, path: Path) -> dict[str, Any]:
 def as_sarif(results: Sequence[CheckResult]) -> str:
     """A SARIF 2.1.0 log with one run; each finding code is a rule."""
     from ecssgyro.spec.rules import FINDING_CODES
+    from ecssgyro.spec.statement_check import STATEMENT_CODES
 
     used = {f.code for r in results for f in r.findings}
     rules = [
         {"id": code, "shortDescription": {"text": f"ecssgyro check finding {code}"}}
-        for code in FINDING_CODES
+        for code in (*FINDING_CODES, *STATEMENT_CODES)
         if code in used
     ]
     log = {

@@ -17,6 +17,13 @@ from urllib.parse import quote
 from ecssgyro.core.version import __version__
 from ecssgyro.report.evidence import banners, life_text, value_basis, value_heading
 from ecssgyro.report.plots import Figure, figures_of
+from ecssgyro.report.procurement import (
+    DeclaredCell,
+    ProcurementView,
+    declared_cell,
+    procurement_view,
+    signoff_entries,
+)
 from ecssgyro.report.texts import (
     margin_percent_text,
     performance_label,
@@ -30,7 +37,9 @@ from ecssgyro.standard.model import Catalogue
 from ecssgyro.verify.results import (
     VERDICT_ABBREVIATIONS,
     VERDICT_ORDER,
+    VERIFICATION_VERDICTS,
     ClauseStatus,
+    DocumentEvidence,
     RequirementResult,
     Results,
 )
@@ -46,7 +55,11 @@ COMPLIANCE = {
     "not-applicable": "n/a",
     "not-verified": "-",
     "to-be-specified": "-",
+    "compliant-with-waiver": "yes, with waiver",
 }
+
+#: Verdicts that close a requirement in the VCD.
+CLOSED = ("compliant", "not-applicable", "compliant-with-waiver")
 
 NO_REQUIREMENT = "no-requirement"
 NO_REQUIREMENT_ABBREVIATION = "-"
@@ -141,6 +154,10 @@ class RequirementRow:
     evidence: tuple[Evidence, ...]
     compliance: str
     close_out: str
+    declared: DeclaredCell | None = None
+    """The supplier's answer, when the results read a statement of compliance."""
+    waiver: str = ""
+    """The accepted waiver behind a compliant-with-waiver verdict, e.g. 'RFW-001'."""
 
     @property
     def evidence_text(self) -> str:
@@ -172,6 +189,12 @@ class ClauseRow:
     customer_specifies: bool
     uncovered: bool
     requirements: tuple[RequirementRow, ...]
+    owner: str = ""
+    """Who closes the clause, when the results read a statement of compliance."""
+    declared: DeclaredCell | None = None
+    evidence: tuple[Evidence, ...] = ()
+    """Supplier documents that close a clause no requirement covers."""
+    waiver: str = ""
 
     @property
     def status_words(self) -> str:
@@ -222,6 +245,9 @@ class MatrixView:
     uncovered: tuple[ClauseRow, ...]
     figures: tuple[Figure, ...]
     legend: tuple[Entry, ...]
+    procurement: ProcurementView | None = None
+    """The statement of compliance and the register; none for a plain verification."""
+    signoff: tuple[Entry, ...] = ()
 
     @property
     def total(self) -> int:
@@ -291,18 +317,28 @@ def _evidence(result: RequirementResult) -> tuple[Evidence, ...]:
         )
         for record in result.records
     ]
-    documents = [
+    return (*records, *_documents(result.documents))
+
+
+def _documents(documents: list[DocumentEvidence]) -> tuple[Evidence, ...]:
+    return tuple(
         Evidence(
             kind="document",
             name=document.document,
             short_name=document.document,
-            reference=f"issue {document.issue}",
+            reference=f"issue {document.issue}" + _acceptance(document),
             detail=f"{document.method} by {document.responsible}"
             + (f": {document.declared}" if document.declared else ""),
         )
-        for document in result.documents
-    ]
-    return (*records, *documents)
+        for document in documents
+    )
+
+
+def _acceptance(document: DocumentEvidence) -> str:
+    """', accepted 2026-12-12' once the customer accepted it; nothing without a statement."""
+    if document.accepted is not None:
+        return f", accepted by {document.accepted.by} on {document.accepted.date}"
+    return ""
 
 
 def requirement_row(result: RequirementResult, standard: Catalogue) -> RequirementRow:
@@ -330,7 +366,9 @@ def requirement_row(result: RequirementResult, standard: Catalogue) -> Requireme
         justification=result.justification,
         evidence=_evidence(result),
         compliance=COMPLIANCE[result.verdict],
-        close_out="closed" if result.verdict in ("compliant", "not-applicable") else "open",
+        close_out="closed" if result.verdict in CLOSED else "open",
+        declared=declared_cell(result.declared),
+        waiver=result.waiver.id if result.waiver is not None else "",
     )
 
 
@@ -354,6 +392,10 @@ def _clause_row(
         customer_specifies=customer,
         uncovered=customer and not tracing and status.tailoring != "not-applicable",
         requirements=tracing,
+        owner=status.owner or "",
+        declared=declared_cell(status.declared),
+        evidence=_documents(status.documents),
+        waiver=status.waiver.id if status.waiver is not None else "",
     )
 
 
@@ -455,9 +497,24 @@ LEGEND: tuple[Entry, ...] = (
 )
 
 
+#: The legend of the procurement columns, for results that read a statement of compliance.
+PROCUREMENT_LEGEND = Entry(
+    "Declared",
+    (
+        "the supplier's answer in the statement of compliance beside the verified verdict: "
+        "DISAGREES where they contradict (declared C, verified NC), differs where they are "
+        "one step apart (C against PC), no evidence yet where nothing verified it; CW "
+        "compliant with waiver: a non-compliance closed by an accepted request for waiver, "
+        "the verdict without it kept beside it",
+    ),
+)
+
+
 def matrix_view(results: Results, standard: Catalogue | None = None) -> MatrixView:
     """The compliance matrix of a verification."""
     standard = standard or catalogue()
+    with_statement = results.statement is not None
+    order = VERDICT_ORDER if with_statement else VERIFICATION_VERDICTS
     rows = {r.id: requirement_row(r, standard) for r in results.requirements}
     requirements = tuple(rows.values())
     clauses = tuple(_clause_row(status, rows, standard) for status in results.clauses)
@@ -468,10 +525,8 @@ def matrix_view(results: Results, standard: Catalogue | None = None) -> MatrixVi
         sources=_sources(results),
         banners=banners(results),
         value_heading=value_heading([r.simulated for r in requirements if r.basis]),
-        counts=_counts([r.verdict for r in results.requirements], VERDICT_ORDER),
-        clause_counts=_counts(
-            [c.status for c in results.clauses], (*VERDICT_ORDER, NO_REQUIREMENT)
-        ),
+        counts=_counts([r.verdict for r in results.requirements], order),
+        clause_counts=_counts([c.status for c in results.clauses], (*order, NO_REQUIREMENT)),
         open_items=tuple(
             sorted(
                 (r for r in requirements if r.verdict in OPEN_VERDICTS),
@@ -484,5 +539,7 @@ def matrix_view(results: Results, standard: Catalogue | None = None) -> MatrixVi
         orphans=orphans,
         uncovered=tuple(c for c in clauses if c.uncovered),
         figures=figures_of(results),
-        legend=LEGEND,
+        legend=(*LEGEND, PROCUREMENT_LEGEND) if with_statement else LEGEND,
+        procurement=procurement_view(results),
+        signoff=signoff_entries(results) if results.signoff or with_statement else (),
     )

@@ -19,6 +19,8 @@ class CheckResult:
     path: Path
     spec: Spec | None
     findings: tuple[Finding, ...]
+    detail: str | None = None
+    """What the file holds, for the summary line; the spec's requirements by default."""
 
     def count(self, severity: str) -> int:
         return sum(1 for finding in self.findings if finding.severity == severity)

@@ -41,7 +41,7 @@ class Acceptance(_Strict):
     """The customer's acceptance of a supplier document."""
 
     by: str = Field(min_length=1, description="Who accepted it, for the customer.")
-    on: str = Field(pattern=DATE_PATTERN, description="Date of the acceptance, YYYY-MM-DD.")
+    date: str = Field(pattern=DATE_PATTERN, description="Date of the acceptance, YYYY-MM-DD.")
 
 
 class StatementHeader(_Strict):

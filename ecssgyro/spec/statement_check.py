@@ -8,15 +8,21 @@ request they concern, so a supplier fixes the SoC the way a customer fixes the s
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Collection, Iterator
+from pathlib import Path
+from typing import get_args
 
+from ecssgyro.spec.check import CheckResult
 from ecssgyro.spec.compliance_statement import (
+    Answer,
     LoadedStatement,
     clause_items,
+    load_statement,
     requirement_items,
 )
-from ecssgyro.spec.deviations import LoadedRegister, Request, SpecReference
-from ecssgyro.spec.findings import Finding, Severity
+from ecssgyro.spec.deviations import LoadedRegister, Request, SpecReference, load_register
+from ecssgyro.spec.findings import SEVERITY_ORDER, Finding, Severity
 from ecssgyro.spec.model import Spec
 from ecssgyro.standard import catalogue
 
@@ -294,3 +300,51 @@ def check_register(loaded: LoadedRegister, spec: Spec) -> list[Finding]:
                         )
                     )
     return findings
+
+
+def check_statement_file(spec_result: CheckResult, path: Path) -> list[CheckResult]:
+    """A statement of compliance (and the register it names) checked beside a checked spec:
+    one result per file. A file that cannot be read raises SpecError at its line."""
+    loaded = load_statement(path)
+    register_path = loaded.register_path()
+    register = load_register(register_path) if register_path is not None else None
+    if spec_result.spec is None:
+        blocked = Finding(
+            "error",
+            "SOC-SPEC-ISSUE",
+            f"the spec {spec_result.path} does not validate: the statement cannot be checked "
+            "against it",
+            hint="fix the spec's schema errors first",
+            file=str(path),
+            line=1,
+            column=1,
+        )
+        return [CheckResult(path, None, (blocked,))]
+    statement = loaded.statement
+    answers = Counter(a.compliance for a in (*statement.requirements, *statement.clauses))
+    counted = ", ".join(f"{answers[a]} {a}" for a in get_args(Answer) if answers[a])
+    results = [
+        _result(
+            path,
+            check_statement(loaded, spec_result.spec, register),
+            f"statement of compliance: {sum(answers.values())} answers, {counted or 'none'}",
+        )
+    ]
+    if register is not None:
+        status = Counter(r.status for r in register.register.requests)
+        results.append(
+            _result(
+                register.path,
+                check_register(register, spec_result.spec),
+                f"deviation register: {len(register.register.requests)} requests, "
+                + ", ".join(f"{n} {s}" for s, n in sorted(status.items())),
+            )
+        )
+    return results
+
+
+def _result(path: Path, findings: list[Finding], detail: str) -> CheckResult:
+    ordered = sorted(
+        findings, key=lambda f: (f.line or 0, f.column or 0, SEVERITY_ORDER[f.severity], f.code)
+    )
+    return CheckResult(path, None, tuple(ordered), detail)

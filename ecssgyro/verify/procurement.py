@@ -125,7 +125,9 @@ def roll_up(
     waivers applied, and every supplier clause given an owner and a status."""
     statement = loaded.statement
     accepted = {
-        (document.id, document.issue): Acceptance(by=document.accepted.by, on=document.accepted.on)
+        (document.id, document.issue): Acceptance(
+            by=document.accepted.by, date=document.accepted.date
+        )
         for document in statement.documents
         if document.accepted is not None
     }
@@ -424,7 +426,7 @@ def _clause_verdict(
     if answer.compliance == "PC":
         return "partially-compliant", f"declared partially compliant; closed by {names}"
     accepted = "; ".join(
-        f"{d.document} issue {d.issue} accepted by {d.accepted.by} on {d.accepted.on}"
+        f"{d.document} issue {d.issue} accepted by {d.accepted.by} on {d.accepted.date}"
         for d in documents
         if d.accepted is not None
     )

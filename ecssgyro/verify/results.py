@@ -147,7 +147,7 @@ class Acceptance(ResultModel):
     """The customer's acceptance of a supplier document (who, when)."""
 
     by: str = Field(description="Who accepted it, for the customer.")
-    on: str = Field(description="Date of the acceptance, YYYY-MM-DD.")
+    date: str = Field(description="Date of the acceptance, YYYY-MM-DD.")
 
 
 class DocumentEvidence(ResultModel):
