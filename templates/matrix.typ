@@ -14,6 +14,21 @@
 } else { verdict(abbreviation) }
 #let muted(body) = text(fill: luma(95), body)
 #let head(..cells) = table.header(..cells.pos().map(c => text(weight: "bold", c)))
+#let soc = data.procurement
+#let mark-fill = (disagrees: rgb("#b3261e"), waiver: rgb("#0b6770"))
+#let mark(why, words) = if words != "" {
+  let fill = mark-fill.at(why, default: none)
+  box(fill: fill, stroke: if fill == none { 0.4pt + luma(120) } else { none },
+    inset: (x: 2pt, y: 1pt), radius: 1.5pt,
+    text(6.5pt, weight: "bold", fill: if fill == none { luma(60) } else { white }, words))
+}
+// The supplier's declared answer: its badge, and a mark where it needs a look.
+#let declared(cell) = if cell == none { muted[-] } else [
+  #badge(if cell.answer == "open" { "-" } else { cell.answer })
+  #if cell.mark != "" [ \ #mark(cell.agreement, cell.mark)]
+  #if cell.requests != "" [ \ #muted(text(6.5pt, cell.requests))]
+]
+#let verdict-cell(row) = [#badge(row.abbreviation)#if row.waiver != "" [ \ #text(6.5pt, weight: "bold", fill: rgb("#0b6770"), row.waiver)]]
 #let evidence(row) = if row.evidence.len() == 0 { muted[none] } else {
   stack(dir: ttb, spacing: 2pt, ..row.evidence.map(item => text(6.5pt)[#item.short_name #muted(item.reference)]))
 }
@@ -53,6 +68,16 @@
   ],
 )
 
+#if data.signoff.len() > 0 {
+  [*Sign-off*]
+  table(
+    columns: (28mm, 1fr),
+    stroke: none,
+    inset: (x: 0pt, y: 2pt),
+    ..data.signoff.map(entry => ([*#entry.label*], stack(dir: ttb, spacing: 3pt, ..entry.lines.map(l => [#l])))).flatten(),
+  )
+}
+
 == Open items (#data.open_items.len())
 #if data.open_items.len() == 0 [No open items: every requirement is compliant or not applicable.] else {
   table(
@@ -62,27 +87,67 @@
   )
 }
 
+#if soc != none {
+  pagebreak()
+  [== Statement of compliance: declared against verified]
+  table(
+    columns: (50mm, 1fr),
+    stroke: none,
+    inset: (x: 0pt, y: 2pt),
+    ..(soc.sources + soc.tallies).map(entry => ([*#entry.label*], stack(dir: ttb, spacing: 3pt, ..entry.lines.map(l => [#l])))).flatten(),
+  )
+  [=== Items that need a look (#soc.attention.len())]
+  if soc.attention.len() == 0 [None: every declared answer agrees with its verdict.] else {
+    table(
+      columns: (30mm, 40mm, 1fr),
+      head[Item][Why][Detail],
+      ..soc.attention.map(a => (a.item, mark(a.why, a.kind), text(7.5pt, a.note))).flatten(),
+    )
+  }
+  [=== Requests for deviation and waiver (#soc.requests.len())]
+  if soc.requests.len() > 0 {
+    table(
+      columns: (16mm, 15mm, 28mm, 35mm, 1fr, 38mm, 50mm),
+      head[Request][Kind][Affects][Requested][Justification][Decision][Effect in the roll-up],
+      ..soc.requests.map(r => (r.id, r.kind, r.items, text(7.5pt, r.requested), text(7pt, r.justification), text(7.5pt, r.decision), text(7.5pt, r.effect))).flatten(),
+    )
+  }
+}
+
 #pagebreak()
 == Compliance matrix by clause
-#let matrix-columns = (52mm, 15mm, 31mm, 10mm, 25mm, 18mm, 22mm, 12mm, 1fr, 42mm)
+#let with-soc = soc != none
+#let matrix-columns = if with-soc {
+  (46mm, 14mm, 29mm, 9mm, 23mm, 17mm, 20mm, 13mm, 12mm, 1fr, 38mm)
+} else { (52mm, 15mm, 31mm, 10mm, 25mm, 18mm, 22mm, 12mm, 1fr, 42mm) }
+#let width = matrix-columns.len()
 #table(
   columns: matrix-columns,
-  head[Clause][Tailoring][Requirement][Meth.][#data.value_heading][Limit][Margin][Verd.][Justification][Evidence],
+  if with-soc {
+    head[Clause][Tailoring][Requirement][Meth.][#data.value_heading][Limit][Margin][Decl.][Verif.][Justification][Evidence]
+  } else {
+    head[Clause][Tailoring][Requirement][Meth.][#data.value_heading][Limit][Margin][Verd.][Justification][Evidence]
+  },
   ..data.clauses.enumerate().map(((index, clause)) => {
     let span = calc.max(clause.requirements.len(), 1)
     let group-row = if index == 0 or data.clauses.at(index - 1).group != clause.group {
       let group = data.groups.find(g => g.key == clause.group)
       // a subheader: never left alone at the foot of a page, repeated on the next one
-      (table.header(level: 2, table.cell(colspan: 10, fill: luma(232))[*#clause.group #group.heading*]),)
+      (table.header(level: 2, table.cell(colspan: width, fill: luma(232))[*#clause.group #group.heading*]),)
     } else { () }
     let clause-cell = table.cell(rowspan: span)[
       #badge(clause.abbreviation) *#clause.id* #clause.title
-      #muted(text(7pt, clause.actor))
+      #muted(text(7pt, clause.actor + if clause.owner != "" { "; owner: " + clause.owner } else { "" }))
       #if clause.uncovered { box(fill: rgb("#fde7cf"), inset: 1.5pt, text(6.5pt, weight: "bold")[no requirement]) }
     ]
     let tailoring-cell = table.cell(rowspan: span)[#text(7pt, clause.tailoring) #if clause.note != "" { muted(text(7pt, clause.note)) }]
-    if clause.requirements.len() == 0 {
-      (..group-row, clause-cell, tailoring-cell, table.cell(colspan: 8, muted[no requirement traces to this clause]))
+    if clause.requirements.len() == 0 and clause.declared != none {
+      (..group-row, clause-cell, tailoring-cell,
+        table.cell(colspan: 5, muted[no requirement: closed through the statement of compliance]),
+        declared(clause.declared), verdict-cell((abbreviation: clause.abbreviation, waiver: clause.waiver)),
+        text(7pt, clause.note), evidence(clause))
+    } else if clause.requirements.len() == 0 {
+      (..group-row, clause-cell, tailoring-cell, table.cell(colspan: width - 2, muted[no requirement traces to this clause]))
     } else {
       (..group-row, clause-cell, tailoring-cell, ..clause.requirements.enumerate().map(((i, r)) => (
         [*#r.id* \ #r.title],
@@ -90,7 +155,8 @@
         [#r.measured #if r.basis != "" [\ #basis(r.basis, r.simulated)]],
         r.limit,
         r.margin,
-        badge(r.abbreviation),
+        ..if with-soc { (declared(r.declared),) } else { () },
+        verdict-cell(r),
         text(7pt, r.justification),
         evidence(r),
       )).flatten())

@@ -43,6 +43,7 @@
   NA: rgb("#6e6e6e"),
   NV: rgb("#55657a"),
   TBS: rgb("#6a4c93"),
+  CW: rgb("#0b6770"),
 )
 #let verdict(short) = if short != "" {
   box(

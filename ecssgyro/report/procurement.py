@@ -86,6 +86,8 @@ class Attention:
     anchor: str
     kind: str
     note: str
+    why: str
+    """disagrees, waiver, acceptance, no-evidence or not-answered: the mark's style."""
 
 
 @dataclass(frozen=True)
@@ -139,7 +141,7 @@ def _attention(results: Results) -> tuple[Attention, ...]:
     found: list[tuple[str, Attention]] = []
 
     def add(why: str, item: str, anchor: str, kind: str, note: str) -> None:
-        found.append((why, Attention(item, anchor, kind, note)))
+        found.append((why, Attention(item, anchor, kind, note, why)))
 
     for result in results.requirements:
         declared = result.declared

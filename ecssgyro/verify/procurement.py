@@ -39,6 +39,7 @@ from ecssgyro.spec.compliance_statement import (
     StatementOfCompliance,
     SupplierDocument,
     answers_clause,
+    requirement_items,
 )
 from ecssgyro.spec.deviations import LoadedRegister, Request
 from ecssgyro.spec.model import Spec
@@ -133,8 +134,10 @@ def roll_up(
     }
     book = _Register(tuple(register.register.requests) if register else (), accepted)
     effects: dict[str, list[str]] = {}
+    answerable = {item.id for item in requirement_items(spec)}
     requirements = [
-        _requirement(result, spec, statement, book, effects) for result in results.requirements
+        _requirement(result, spec, statement, book, effects, answerable)
+        for result in results.requirements
     ]
     clauses = [
         _clause(status, requirements, spec, statement, book, effects) for status in results.clauses
@@ -172,10 +175,12 @@ def _requirement(
     statement: StatementOfCompliance,
     book: _Register,
     effects: dict[str, list[str]],
+    answerable: set[str],
 ) -> RequirementResult:
     result = _with_acceptance(result, book)
     answer = statement.answer(result.id)
-    result = result.model_copy(update={"declared": _declared(answer, result.verdict)})
+    if answer is not None or result.id in answerable:
+        result = result.model_copy(update={"declared": _declared(answer, result.verdict)})
     return _waived(result, spec, book, effects)
 
 
