@@ -9,7 +9,7 @@ request they concern, so a supplier fixes the SoC the way a customer fixes the s
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Collection, Iterator
+from collections.abc import Iterator
 from pathlib import Path
 from typing import get_args
 
@@ -51,8 +51,10 @@ def _finding(
     message: str,
     hint: str,
     clause: str | None = None,
+    *,
+    key: bool = False,
 ) -> Finding:
-    location = loaded.document.source.where(path)
+    location = loaded.document.source.where(path, key=key)
     return Finding(
         severity,
         code,
@@ -78,7 +80,7 @@ def _issue_finding(
             path,
             "warning",
             code,
-            f"answers {answered.id} issue {answered.issue}, but the spec is "
+            f"is written against {answered.id} issue {answered.issue}, but the spec is "
             f"{spec.document.id} issue {spec.document.issue}",
             "update the answers to the spec's issue (ecssgyro diff shows what changed), then "
             "the issue named here",
@@ -95,10 +97,10 @@ def check_statement(
             loaded, ("document", "spec"), statement.document.spec, spec, "SOC-SPEC-ISSUE"
         )
     )
-    requirements = {item.id for item in requirement_items(spec)}
+    requirements = [item.id for item in requirement_items(spec)]
     all_requirements = {r.id for r in spec.requirements}
     book = catalogue()
-    clauses = {item.id for item in clause_items(spec)}
+    clauses = [item.id for item in clause_items(spec)]
     sections = (
         (
             "requirements",
@@ -158,24 +160,35 @@ def check_statement(
     return findings
 
 
-def _missing(loaded: LoadedStatement, expected: Collection[str], section: str) -> Iterator[Finding]:
+#: How many missing ids one finding names before it counts the rest.
+_NAMED = 8
+
+
+def _missing(loaded: LoadedStatement, expected: list[str], section: str) -> Iterator[Finding]:
+    """One finding per section naming the items without an answer (the first few, and how
+    many more): they all sit at the section's key, and a long list helps nobody there."""
     statement = loaded.statement
-    given = {
-        a.id for a in (statement.requirements if section == "requirements" else statement.clauses)
-    }
+    answers = statement.requirements if section == "requirements" else statement.clauses
+    given = {a.id for a in answers}
+    missing = [item_id for item_id in expected if item_id not in given]
+    if not missing:
+        return
     kind = "requirement" if section == "requirements" else "clause"
-    for item_id in expected:
-        if item_id not in given:
-            yield _finding(
-                loaded,
-                (section,),
-                "error",
-                "SOC-NOT-ANSWERED",
-                f"{kind} {item_id} has no answer",
-                f"add '- {{id: {item_id}, compliance: open}}' under {section} and answer it "
-                "(ecssgyro soc init writes every item)",
-                clause=item_id if kind == "clause" else None,
-            )
+    named = ", ".join(missing[:_NAMED])
+    more = f" and {len(missing) - _NAMED} more" if len(missing) > _NAMED else ""
+    plural = "s" if len(missing) > 1 else ""
+    whose = "of the spec" if kind == "requirement" else "the supplier meets"
+    yield _finding(
+        loaded,
+        (section,),
+        "error",
+        "SOC-NOT-ANSWERED",
+        f"{len(missing)} {kind}{plural} {whose} {'have' if plural else 'has'} no answer: "
+        f"{named}{more}",
+        f"add '- {{id: {missing[0]}, compliance: open}}' under {section} for each and answer "
+        "it (ecssgyro soc init writes every item)",
+        key=True,
+    )
 
 
 def _answers(loaded: LoadedStatement, register: LoadedRegister | None) -> Iterator[Finding]:
@@ -283,9 +296,14 @@ def check_register(loaded: LoadedRegister, spec: Spec) -> list[Finding]:
     requirements = {r.id for r in spec.requirements}
     book = catalogue()
     for index, request in enumerate(register.requests):
-        for name, known, what in (
-            ("requirements", requirements, "a requirement of the spec"),
-            ("clauses", {c.id for c in book}, f"a clause of {book.standard}"),
+        for name, known, what, fix in (
+            ("requirements", requirements, "a requirement of the spec", "use the spec's ids"),
+            (
+                "clauses",
+                {c.id for c in book},
+                f"a clause of {book.standard}",
+                "write the clause id as the standard numbers it (ecssgyro clauses)",
+            ),
         ):
             for position, item in enumerate(getattr(request, name)):
                 if item not in known:
@@ -296,7 +314,7 @@ def check_register(loaded: LoadedRegister, spec: Spec) -> list[Finding]:
                             "error",
                             "RFX-UNKNOWN-ID",
                             f"{request.id} departs from {item}, which is not {what}",
-                            f"name {what.removeprefix('a ')} by its id",
+                            fix,
                         )
                     )
     return findings

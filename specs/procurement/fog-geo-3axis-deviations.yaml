@@ -45,3 +45,21 @@ requests:
       The closed-loop electronics settle within 0.8 s of the flag; the AOCS does not use the
       gyro before 2 s after switch-on.
     status: proposed
+
+  - id: RFW-003
+    title: Bias switch-on repeatability
+    requirements: [GYR-BIAS-030]
+    requested: 0.008 deg/h
+    justification: >-
+      The switch-on repeatability of the qualification model is 0.0075 deg/h; the AOCS
+      estimates the bias after each switch-on within its first orbit.
+    status: proposed
+
+  - id: RFW-004
+    title: Anti-aliasing template at 6.25 Fr
+    requirements: [GYR-AA-010]
+    requested: an attenuation of -13.9 dB at 6.25 Fr instead of -14 dB
+    justification: >-
+      The second-order filter misses the template point by 0.1 dB; the aliased noise it lets
+      through is below the quantisation of the output.
+    status: proposed

@@ -4,8 +4,9 @@
 # spec (specs/fog-geo-3axis.yaml) item by item. `make demo` rolls it up over the simulated
 # qualification campaign with the register beside it (fog-geo-3axis-deviations.yaml): one
 # answer disagrees with the verdict (GYR-BIAS-010), one non-compliance is closed by an
-# accepted waiver (GYR-MIS-120, RFW-001), one waiver was rejected (GYR-BIAS-080, RFW-002), and
-# analysis EGS-TN-0042 awaits the customer's acceptance (GYR-TIME-010).
+# accepted waiver (GYR-MIS-120, RFW-001), one waiver was rejected (GYR-BIAS-080, RFW-002), two
+# await a decision (RFW-003, RFW-004), and analysis EGS-TN-0042 awaits the customer's acceptance
+# (GYR-TIME-010).
 document:
   id: EGS-SOC-0001
   issue: "1"
@@ -20,7 +21,7 @@ requirements:
   # Uncompensated bias over T (5.4.2.2.2b)
   - {id: GYR-BIAS-020, compliance: C}
   # Bias switch-on to switch-on repeatability (5.4.2.2.3a)
-  - {id: GYR-BIAS-030, compliance: C}
+  - {id: GYR-BIAS-030, compliance: NC, comment: "Switch-on repeatability found at 0.0075 deg/h on the qualification model", requests: [RFW-003]}
   # Bias repeatability over mechanical environment (5.4.2.2.3b)
   - {id: GYR-BIAS-040, compliance: C}
   # Bias repeatability over thermal vacuum cycling (5.4.2.2.3c)
@@ -120,7 +121,7 @@ requirements:
   # Longest time from switch-on to valid output (4.3.1a)
   - {id: GYR-START-010, compliance: C}
   # Rate error at the end of start-up (5.4.7.2a)
-  - {id: GYR-START-020, compliance: PC, comment: "The first valid rate meets 1 % only after the first second of measurement", requests: [RFD-001]}
+  - {id: GYR-START-020, compliance: NC, comment: "The first valid rate meets 1 % only from 1 s after the validity flag", requests: [RFD-001]}
   # Longest time from switch-on to full performance (4.4.1a)
   - {id: GYR-WARM-010, compliance: C}
   # Largest integrated drift over warm-up (5.4.8.2a)
@@ -130,7 +131,7 @@ requirements:
   # Measured output bandwidth (5.4.9.1a)
   - {id: GYR-BW-010, compliance: C}
   # Anti-aliasing filter frequency template (5.4.10.2a)
-  - {id: GYR-AA-010, compliance: C}
+  - {id: GYR-AA-010, compliance: NC, comment: "The filter's attenuation at 6.25 Fr misses the template by 0.3 %", requests: [RFW-004]}
   # Data quantisation (one LSB) (5.4.11.1a)
   - {id: GYR-Q-010, compliance: C}
   # Failure detection coverage (5.4.12.1a)
