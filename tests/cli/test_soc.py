@@ -13,20 +13,11 @@ from ecssgyro.spec.check import check_file
 from ecssgyro.spec.compliance_statement import clause_items, load_statement, requirement_items
 from ecssgyro.spec.loader import load_spec
 from ecssgyro.spec.statement_check import STATEMENT_CODES, check_statement_file
+from tests.cli.test_check import expectations
 from tests.conftest import ROOT
 
 GEO = ROOT / "specs" / "fog-geo-3axis.yaml"
 CASES = Path(__file__).parent / "soc"
-EXPECT = re.compile(r"#\s*expect:\s*(.+)$")
-
-
-def _expectations(path: Path) -> dict[int, set[str]]:
-    found: dict[int, set[str]] = {}
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
-        match = EXPECT.search(line)
-        if match:
-            found[number] = {code.strip() for code in match.group(1).split(",")}
-    return found
 
 
 def test_each_finding_of_a_broken_statement_is_at_its_line() -> None:
@@ -37,7 +28,7 @@ def test_each_finding_of_a_broken_statement_is_at_its_line() -> None:
         reported: dict[int, set[str]] = {}
         for finding in result.findings:
             reported.setdefault(finding.line or 0, set()).add(finding.code)
-        expected = _expectations(result.path)
+        expected = expectations(result.path)
         for line, codes in expected.items():
             assert codes <= reported.get(line, set()), f"{result.path.name}:{line}: {codes}"
             covered |= codes
