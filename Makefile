@@ -18,6 +18,13 @@ $(STAMP): pyproject.toml
 # specs/fmm/geo-qualification/, with the supplier's declared EOL allowances), verify it, and
 # write the reports into out/.
 DEMO_SPEC := specs/fog-geo-3axis.yaml
+# The procurement loop on it: the supplier's statement of compliance (and the register of
+# deviations and waivers it names) is checked beside the spec and rolled up over the verdicts;
+# the results carry who prepared, checked and approved them and the baseline they approve.
+DEMO_SOC := specs/procurement/fog-geo-3axis-soc.yaml
+DEMO_SIGNOFF := --prepared-by "A. Engineer (Example Gyro Supplier), 2026-12-15" \
+	--checked-by "B. Checker (Example Gyro Supplier), 2026-12-16" \
+	--approved-by "P. Martin (Example Satellite Prime), 2026-12-17"
 DEMO_MODEL := specs/fmm/geo-fog-qualification.yaml
 DEMO_PROFILES := $(sort $(wildcard specs/fmm/geo-qualification/*.yaml))
 # The spec agrees an ensemble of 4 sensors (5.1.2b): two units keep the demo to a few minutes
@@ -27,6 +34,7 @@ DEMO_UNITS ?= 2
 
 demo: $(STAMP)
 	$(BIN)/ecssgyro check $(DEMO_SPEC)
+	$(BIN)/ecssgyro check $(DEMO_SPEC) --soc $(DEMO_SOC)
 	$(BIN)/ecssgyro check specs/mems-leo-smallsat.yaml
 	$(BIN)/ecssgyro clauses --summary
 	mkdir -p out
@@ -35,7 +43,7 @@ demo: $(STAMP)
 		--units $(DEMO_UNITS) --seed 1 --format npz -o out/campaign --jobs 2 \
 		--eol-allowances specs/fmm/geo-fog-eol-allowances.yaml
 	$(BIN)/ecssgyro verify $(DEMO_SPEC) out/campaign/campaign.yaml -o out/results.json \
-		--jobs 2 --force --quiet || test $$? -eq 1
+		--soc $(DEMO_SOC) $(DEMO_SIGNOFF) --jobs 2 --force --quiet || test $$? -eq 1
 	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --results out/results.json -o out/datasheet.html --force
 	$(BIN)/ecssgyro datasheet $(DEMO_SPEC) --results out/results.json -o out/datasheet.pdf --force
 	$(BIN)/ecssgyro report out/results.json -o out/compliance.html --force
