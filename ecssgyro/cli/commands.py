@@ -12,7 +12,6 @@ COMMANDS: dict[str, str] = {
     "check": "check",
     "clauses": "clauses",
     "init": "init",
-    "soc": "soc",
     "schema": "schema",
     "simulate": "simulate",
     "verify": "verify",
@@ -26,4 +25,5 @@ COMMANDS: dict[str, str] = {
     "aa-filter": "aa_filter",
     "report": "report",
     "fmm-doc": "fmm_doc",
+    "soc": "soc",
 }

@@ -255,11 +255,7 @@ def signoff_entries(results: Results) -> tuple[Entry, ...]:
     is the one these results rest on."""
     signoff: SignOff | None = results.signoff
     if signoff is None:
-        return (
-            Entry(
-                "Sign-off", ("not signed: verify with --prepared-by, --checked-by, --approved-by",)
-            ),
-        )
+        return (Entry("Sign-off", ("not signed: nobody prepared, checked or approved these",)),)
     entries = [
         Entry(
             f"{signature.role.capitalize()} by",
