@@ -368,3 +368,52 @@ def test_a_signature_naming_nobody_is_one_line(
         "error: --checked-by ', 2026-12-01' names nobody "
         "(hint: write --checked-by 'Name, YYYY-MM-DD')"
     ]
+
+
+def test_the_matrix_shows_declared_beside_verified_and_the_register(rolled: Results) -> None:
+    from ecssgyro.io.html import render_html
+    from ecssgyro.report.matrix import matrix_view
+
+    view = matrix_view(rolled)
+    rows = {row.id: row for row in view.requirements}
+    assert rows["ARW"].declared is not None and rows["ARW"].declared.mark == "DISAGREES"
+    assert (rows["ARW-TIGHT"].abbreviation, rows["ARW-TIGHT"].waiver) == ("CW", "RFW-001")
+    assert rows["ARW-TIGHT"].close_out == "closed"
+    assert view.procurement is not None
+    kinds = [(a.item, a.why) for a in view.procurement.attention]
+    assert kinds[0] == ("ARW", "disagrees")  # disagreements first
+    assert ("ARW-TIGHT", "waiver") in kinds and ("4.2.1c", "waiver") in kinds
+    assert ("DOC", "acceptance") in kinds and ("4.2.1a", "acceptance") in kinds
+    assert [r.id for r in view.procurement.requests] == ["RFW-001", "RFW-002", "RFW-003", "RFD-001"]
+    html = render_html("matrix.html.j2", view)
+    assert '<th scope="col">Declared</th>' in html
+    assert '<span class="mark mark-disagrees">DISAGREES</span>' in html
+    assert '<span class="waiver">RFW-001</span>' in html
+
+
+def test_a_plain_matrix_has_no_procurement_parts(rolled: Results) -> None:
+    from ecssgyro.io.html import render_html
+    from ecssgyro.report.matrix import matrix_view
+
+    plain = _results([_result("ARW", "non-compliant")], [_clause("4.2.1a")])
+    view = matrix_view(plain)
+    assert view.procurement is None and view.signoff == ()
+    assert [c.abbreviation for c in view.counts] == ["NC", "TBS", "NV", "PC", "C", "NA"]
+    html = render_html("matrix.html.j2", view)
+    assert "Declared" not in html and "Sign-off" not in html
+
+
+def test_a_signoff_on_other_inputs_is_flagged(rolled: Results) -> None:
+    from ecssgyro.report.procurement import signoff_entries
+    from ecssgyro.verify.results import Signature
+    from ecssgyro.verify.signoff import signed
+
+    results = signed(rolled, [Signature(role="approved", name="P. Martin", date="2026-12-17")])
+    entries = {e.label: e.lines for e in signoff_entries(results)}
+    assert entries["Approved by"] == ("P. Martin, 2026-12-17",)
+    assert entries["Baseline approved"][1] == "the baseline of these results"
+    other = results.model_copy(
+        update={"campaign": results.campaign.model_copy(update={"sha256": "f" * 64})}
+    )
+    entries = {e.label: e.lines for e in signoff_entries(other)}
+    assert entries["Baseline approved"][1].startswith("NOT the baseline of these results")
