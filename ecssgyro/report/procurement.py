@@ -223,8 +223,8 @@ def procurement_view(results: Results) -> ProcurementView | None:
         Entry(
             "Supplier clauses no requirement covers",
             (
-                f"{len(supplier_clauses)} clauses, each closed through the statement and "
-                "its documents: "
+                f"{len(supplier_clauses)} clauses, each with its status from the answer and the "
+                "documents closing it: "
                 + ", ".join(
                     f"{n} {abbreviation}"
                     for abbreviation, n in _status_counts([c.status for c in supplier_clauses])

@@ -266,6 +266,8 @@ def sources_table(view: MatrixView) -> Table:
         (entry.label, "\n".join(entry.lines)) for entry in view.sources
     )
     rows += tuple(("Warning", banner) for banner in view.banners)
+    procurement = (*view.procurement.sources, *view.procurement.tallies) if view.procurement else ()
+    rows += tuple((entry.label, "\n".join(entry.lines)) for entry in (*procurement, *view.signoff))
     rows += (("Report written by", view.header.generator),)
     columns = (Column("Source", 18), Column("Identification", 80, wrap=True))
     return Table("Sources", "Sources", columns, rows)
