@@ -58,7 +58,9 @@ def banners(results: Results) -> tuple[str, ...]:
     lowered = sum(
         1
         for r in results.requirements
-        if r.uncapped_verdict == "compliant" and r.verdict == "partially-compliant"
+        if r.uncapped_verdict == "compliant"
+        and r.verdict == "partially-compliant"
+        and any(cap.cause == "ensemble" for cap in r.caps)
     )
     held = (
         f"{lowered} requirement{_s(lowered)} that the values alone make compliant "

@@ -335,9 +335,9 @@ def _documents(documents: list[DocumentEvidence]) -> tuple[Evidence, ...]:
 
 
 def _acceptance(document: DocumentEvidence) -> str:
-    """', accepted 2026-12-12' once the customer accepted it; nothing without a statement."""
+    """', accepted 2026-12-12' once the customer accepted it (who, in the justification)."""
     if document.accepted is not None:
-        return f", accepted by {document.accepted.by} on {document.accepted.date}"
+        return f", accepted {document.accepted.date}"
     return ""
 
 

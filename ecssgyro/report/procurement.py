@@ -231,8 +231,8 @@ def procurement_view(results: Results) -> ProcurementView | None:
                 ),
             ),
         ),
-        Entry("Awaiting the customer's acceptance", (f"{awaiting} items",)),
-        Entry("Closed by an accepted waiver", (f"{waived} items",)),
+        Entry("Awaiting the customer's acceptance", (_items(awaiting),)),
+        Entry("Closed by an accepted waiver", (_items(waived),)),
     )
     return ProcurementView(
         sources=tuple(sources),
@@ -240,6 +240,10 @@ def procurement_view(results: Results) -> ProcurementView | None:
         attention=_attention(results),
         requests=tuple(_request_row(r) for r in results.requests),
     )
+
+
+def _items(count: int) -> str:
+    return f"{count} item{'' if count == 1 else 's'}"
 
 
 def _status_counts(statuses: list[str]) -> list[tuple[str, int]]:
