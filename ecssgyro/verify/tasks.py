@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Literal
 
 from ecssgyro.data.record import Record
 
@@ -46,11 +46,18 @@ class RecordTask:
 
 
 @dataclass(frozen=True)
+class Values:
+    """What one record analysis gives, in SI. Each analysis returns its own frozen subclass,
+    defined beside it in its family module, so a procedure reads fields mypy checks and a
+    worker sends back a small picklable object."""
+
+
+@dataclass(frozen=True)
 class Outcome:
     """What a task gave: its values, or why the record could not give them."""
 
     task: RecordTask
-    values: dict[str, Any] | None
+    values: Values | None
     problem: str | None = None
     unreadable: bool = False
     """The record file itself cannot be read (missing column, bad cell, unknown unit), or is
@@ -60,5 +67,5 @@ class Outcome:
     """SHA-256 of the bytes analysed, when the task was checked against its campaign entry."""
 
 
-#: A record analysis: the record and its task's parameters in, plain SI values out.
-Analysis = Callable[[Record, RecordTask], dict[str, Any]]
+#: A record analysis: the record and its task's parameters in, its typed SI values out.
+Analysis = Callable[[Record, RecordTask], Values]

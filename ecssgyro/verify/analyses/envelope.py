@@ -12,7 +12,8 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -23,17 +24,18 @@ from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import windows_of
-from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
+from ecssgyro.verify.analyses.scale_factor import RateRuns
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask, Values
 
 #: The ARW is read at this averaging time, where white rate noise dominates a FOG's ADEV.
 ARW_TAU = 1.0
 
 
-def _low_rate_runs(record: Record, task: RecordTask) -> dict[str, Any]:
+def _low_rate_runs(record: Record, task: RecordTask) -> RateRuns:
     """Mean output of each constant-rate step, the zero-rate rests included (5.4.4.3i)."""
     runs = rate_runs(record, task.parameter("earth_rate"), time_is_reference=False, settle=0.0)
     means: list[RunMean] = [run_mean(run, whole_revolutions=False) for run in runs]
-    return {"runs": means}
+    return RateRuns(means)
 
 
 def arw_from_window(rate: FloatArray, sample_interval: float) -> tuple[float, float]:
@@ -57,7 +59,34 @@ def arw_from_window(rate: FloatArray, sample_interval: float) -> tuple[float, fl
     return n, n / math.sqrt(2.0 * (span / tau - 1.0))
 
 
-def _degraded(record: Record, task: RecordTask) -> dict[str, Any]:
+#: What an envelope of degraded performance bounds inside a failure window.
+EnvelopeQuantity = Literal["bias", "arw"]
+
+
+@dataclass(frozen=True)
+class DegradedWindow:
+    """Bias and ARW inside one injected degrading-failure window, with their 1-sigma."""
+
+    start: float
+    duration: float
+    bias: float
+    bias_uncertainty: float
+    arw: float
+    arw_uncertainty: float
+
+    def measured(self, quantity: EnvelopeQuantity) -> tuple[float, float]:
+        """(value, standard uncertainty) of the bias or the ARW."""
+        if quantity == "bias":
+            return self.bias, self.bias_uncertainty
+        return self.arw, self.arw_uncertainty
+
+
+@dataclass(frozen=True)
+class DegradedWindows(Values):
+    windows: list[DegradedWindow]
+
+
+def _degraded(record: Record, task: RecordTask) -> DegradedWindows:
     """Bias and ARW inside each degrading-failure window (5.4.12.1b)."""
     rate, time = rate_and_time(record)
     if record.reference_time is not None:
@@ -75,21 +104,21 @@ def _degraded(record: Record, task: RecordTask) -> dict[str, Any]:
         part = rate[inside]
         arw, arw_sigma = arw_from_window(part, record.sample_interval)
         windows.append(
-            {
-                "start": start,
-                "duration": duration,
-                "bias": float(np.mean(part)) - earth,
-                "bias_uncertainty": mean_uncertainty(part, record.sample_interval),
-                "arw": arw,
-                "arw_uncertainty": arw_sigma,
-            }
+            DegradedWindow(
+                start=start,
+                duration=duration,
+                bias=float(np.mean(part)) - earth,
+                bias_uncertainty=mean_uncertainty(part, record.sample_interval),
+                arw=arw,
+                arw_uncertainty=arw_sigma,
+            )
         )
     if not windows:
         raise AnalysisError(
             f"{record.source}: no degrading-failure window holds 16 samples of the record",
             hint="the record must cover the injected failures it is listed for",
         )
-    return {"windows": windows}
+    return DegradedWindows(windows)
 
 
 ANALYSES: dict[AnalysisName, Analysis] = {"low_rate_runs": _low_rate_runs, "degraded": _degraded}

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -10,10 +10,24 @@ from ecssgyro.analysis.frequency import output_bandwidth, sine_response
 from ecssgyro.analysis.runs import rate_and_time
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import raise_missing
-from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask, Values
 
 
-def _sine(record: Record, task: RecordTask) -> dict[str, Any]:
+@dataclass(frozen=True)
+class SineResponse(Values):
+    """Gain and phase at each sine frequency, and the -3 dB bandwidth they give."""
+
+    points: list[tuple[float, float, float]]
+    """(frequency Hz, gain, phase rad) per sine segment."""
+    bandwidth: float
+    uncertainty: float
+    beyond_tested_range: bool
+    reference: str
+    """What the output was compared with: the applied rate at the sample instants or
+    averaged over each sample."""
+
+
+def _sine(record: Record, task: RecordTask) -> SineResponse:
     """Gain and phase at the sine frequency of each segment (5.4.9.2).
 
     Parameter `instantaneous` (1.0) marks an output read once per sample (the filtered
@@ -39,15 +53,15 @@ def _sine(record: Record, task: RecordTask) -> dict[str, Any]:
                 )
             )
     bandwidth = output_bandwidth(points)
-    return {
-        "points": [(p.frequency, p.gain, p.phase) for p in points],
-        "bandwidth": bandwidth.estimate,
-        "uncertainty": bandwidth.uncertainty,
-        "beyond_tested_range": bandwidth.beyond_tested_range,
-        "reference": "applied rate at the sample instants"
+    return SineResponse(
+        points=[(p.frequency, p.gain, p.phase) for p in points],
+        bandwidth=bandwidth.estimate,
+        uncertainty=bandwidth.uncertainty,
+        beyond_tested_range=bandwidth.beyond_tested_range,
+        reference="applied rate at the sample instants"
         if instantaneous
         else "applied rate averaged over each sample",
-    }
+    )
 
 
 def _segments(task: RecordTask) -> list[tuple[float, float, float]]:

@@ -2,17 +2,26 @@
 
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass
 
 from ecssgyro.analysis.output_health import data_quantisation
 from ecssgyro.data.record import Record
-from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask, Values
 
 
-def _quantisation(record: Record, task: RecordTask) -> dict[str, Any]:
+@dataclass(frozen=True)
+class Quantisation(Values):
+    """The output LSB read from the data, in the record's output kind."""
+
+    lsb: float
+    uncertainty: float
+    kind: str
+
+
+def _quantisation(record: Record, task: RecordTask) -> Quantisation:
     """The output LSB read from the data (5.4.11.2a)."""
     found = data_quantisation(record.output)
-    return {"lsb": found.estimate, "uncertainty": found.uncertainty, "kind": str(record.kind)}
+    return Quantisation(found.estimate, found.uncertainty, str(record.kind))
 
 
 ANALYSES: dict[AnalysisName, Analysis] = {"quantisation": _quantisation}

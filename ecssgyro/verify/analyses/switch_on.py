@@ -11,7 +11,8 @@ and just before the switch-off. Pure function of (record, parameters).
 
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -21,7 +22,91 @@ from ecssgyro.analysis.scale_factor import RateRun, fit_scale_factor, run_mean
 from ecssgyro.analysis.timing import warm_up
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.data.record import Record
-from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask, Values
+
+
+@dataclass(frozen=True)
+class StartUpFound:
+    """Switch-on to first valid sample (s), and the rate error of that sample (rad/s)."""
+
+    duration: float
+    uncertainty: float
+    rate_error: float
+    rate_error_uncertainty: float
+    applied_rate: float
+    """The rate the first sample should read: table rate plus the Earth rate on the axis."""
+    table_rate: float
+    temperature: float | None
+    time_base: Literal["reference", "gyro"]
+    """Which clock timed it: the external reference, or the gyro's own time tags."""
+
+
+@dataclass(frozen=True)
+class WarmUpFound:
+    """Switch-on to full performance, and the drift integrated over it (`timing.warm_up`)."""
+
+    duration: float
+    uncertainty: float
+    integrated_drift: float
+    excess_drift: float
+    drift_uncertainty: float
+    stabilised_bias: float
+    window: float
+    drift_resolution: float
+    settled_in_first_window: bool
+    decided_by: str
+
+
+@dataclass(frozen=True)
+class WarmUpBias:
+    """The bias per window of T over the warm-up phase itself (5.4.8.2b)."""
+
+    estimates: list[float]
+    uncertainties: list[float]
+
+
+@dataclass(frozen=True)
+class CycleBias:
+    estimate: float
+    uncertainty: float
+
+
+@dataclass(frozen=True)
+class CycleScaleFactor:
+    """The scale factor error of the runs one cycle holds after its warm-up."""
+
+    error: float
+    uncertainty: float
+    runs: int
+
+
+@dataclass(frozen=True)
+class Cycle:
+    """One power cycle of a record and what it gave; a `..._problem` says why a part is
+    missing where the analysis was asked for it and could not make it."""
+
+    start: float
+    end: float
+    switch_on: bool
+    """Whether the cycle begins at a switch-on (not at the start of the record)."""
+    start_up: StartUpFound | None = None
+    warm_up: WarmUpFound | None = None
+    warm_up_problem: str | None = None
+    warm_up_bias: WarmUpBias | None = None
+    warm_up_bias_problem: str | None = None
+    bias: CycleBias | None = None
+    """The last window of T before the switch-off."""
+    bias_after_on: CycleBias | None = None
+    """The first window of T once the warm-up is over."""
+    bias_problem: str | None = None
+    scale_factor: CycleScaleFactor | None = None
+    scale_factor_problem: str | None = None
+
+
+@dataclass(frozen=True)
+class SwitchOnCycles(Values):
+    cycles: list[Cycle]
+    sample_interval: float
 
 
 def cycle_parameters(
@@ -55,7 +140,7 @@ def cycle_spans(task: RecordTask, end_of_record: float) -> list[tuple[float, flo
     return cycles
 
 
-def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
+def _cycle_analysis(record: Record, task: RecordTask) -> SwitchOnCycles:
     rate, tags = rate_and_time(record)
     # the campaign dates the switch-ons in reference time; a record without the external
     # reference has only the gyro's own time tags to time them on (said in the results)
@@ -89,25 +174,27 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
     cycles = []
     for start, end, switch_on in cycle_spans(task, float(t[-1]) + period):
         inside = (t >= start) & (t < end)
-        entry: dict[str, Any] = {"start": start, "end": end, "switch_on": switch_on}
+        start_up = warm_up_found = warm_up_bias = scale_factor = None
+        warm_up_problem = warm_up_bias_problem = bias_problem = scale_factor_problem = None
+        biases: dict[str, CycleBias] = {}
         after = np.flatnonzero(inside & valid)
         if switch_on and len(after):
             first = int(after[0])
             expected = applied[first] + earth
             error = float(rate[first]) - expected
             following = rate[after[:100]] - applied[after[:100]]
-            entry["start_up"] = {
-                "duration": float(t[first]) - start,
-                "uncertainty": period,
-                "rate_error": error,
-                "rate_error_uncertainty": float(np.std(following, ddof=1))
+            start_up = StartUpFound(
+                duration=float(t[first]) - start,
+                uncertainty=period,
+                rate_error=error,
+                rate_error_uncertainty=float(np.std(following, ddof=1))
                 if len(following) > 2
                 else 0.0,
-                "applied_rate": float(expected),
-                "table_rate": float(applied[first]),
-                "temperature": None if temperatures is None else float(temperatures[first]),
-                "time_base": "reference" if on_reference else "gyro",
-            }
+                applied_rate=float(expected),
+                table_rate=float(applied[first]),
+                temperature=None if temperatures is None else float(temperatures[first]),
+                time_base="reference" if on_reference else "gyro",
+            )
         if switch_on and tolerance > 0 and len(after) > 16:
             # the warm-up is read on the static stretch that follows the switch-on: a turning
             # table would add its scale factor error to the bias
@@ -122,20 +209,20 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
                     earth_rate=earth,
                     noise_limit=dict(task.parameters).get("noise_limit", 0.0),
                 )
-                entry["warm_up"] = {
-                    "duration": float(t[after[0]]) - start + found.duration,
-                    "uncertainty": found.duration_uncertainty,
-                    "integrated_drift": found.integrated_drift,
-                    "excess_drift": found.excess_drift,
-                    "drift_uncertainty": found.drift_uncertainty,
-                    "stabilised_bias": found.stabilised_bias,
-                    "window": found.window,
-                    "drift_resolution": found.drift_resolution,
-                    "settled_in_first_window": found.settled_in_first_window,
-                    "decided_by": found.decided_by,
-                }
+                warm_up_found = WarmUpFound(
+                    duration=float(t[after[0]]) - start + found.duration,
+                    uncertainty=found.duration_uncertainty,
+                    integrated_drift=found.integrated_drift,
+                    excess_drift=found.excess_drift,
+                    drift_uncertainty=found.drift_uncertainty,
+                    stabilised_bias=found.stabilised_bias,
+                    window=found.window,
+                    drift_resolution=found.drift_resolution,
+                    settled_in_first_window=found.settled_in_first_window,
+                    decided_by=found.decided_by,
+                )
             except EcssGyroError as error:
-                entry["warm_up_problem"] = str(error)
+                warm_up_problem = str(error)
         warm_window = dict(task.parameters).get("warm_window", 0.0)
         if switch_on and warm_window > 0 and settle > 0:
             # the bias over the warm-up phase itself (5.4.8.2b): windows of T up to its end
@@ -144,12 +231,12 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
                 windows = bias_per_window(
                     tags[warming], rate[warming], warm_window, earth_rate=earth
                 )
-                entry["warm_up_bias"] = {
-                    "estimates": [e.estimate for e in windows.estimates],
-                    "uncertainties": [e.uncertainty for e in windows.estimates],
-                }
+                warm_up_bias = WarmUpBias(
+                    estimates=[e.estimate for e in windows.estimates],
+                    uncertainties=[e.uncertainty for e in windows.estimates],
+                )
             except EcssGyroError as error:
-                entry["warm_up_bias_problem"] = str(error)
+                warm_up_bias_problem = str(error)
         # the stabilised bias twice (5.4.2.3.2d): the first window of T once the warm-up is
         # over (the estimate after a switch-on) and the last one before the switch-off (the
         # estimate before it); without T, both are the whole stabilised stretch
@@ -163,24 +250,36 @@ def _cycle_analysis(record: Record, task: RecordTask) -> dict[str, Any]:
                 continue
             try:
                 bias = estimate_bias(tags[chosen], rate[chosen], earth_rate=earth)
-                entry[key] = {"estimate": bias.estimate, "uncertainty": bias.uncertainty}
+                biases[key] = CycleBias(bias.estimate, bias.uncertainty)
             except EcssGyroError as error:
-                entry["bias_problem"] = str(error)
+                bias_problem = str(error)
         mine = [
             r for r in runs if start + settle <= r.reference_time[0] and r.reference_time[-1] < end
         ]
         if mine:
             try:
                 fit = fit_scale_factor([run_mean(r) for r in mine])
-                entry["scale_factor"] = {
-                    "error": fit.error,
-                    "uncertainty": fit.error_uncertainty,
-                    "runs": len(mine),
-                }
+                scale_factor = CycleScaleFactor(fit.error, fit.error_uncertainty, len(mine))
             except EcssGyroError as error:
-                entry["scale_factor_problem"] = str(error)
-        cycles.append(entry)
-    return {"cycles": cycles, "sample_interval": period}
+                scale_factor_problem = str(error)
+        cycles.append(
+            Cycle(
+                start=start,
+                end=end,
+                switch_on=switch_on,
+                start_up=start_up,
+                warm_up=warm_up_found,
+                warm_up_problem=warm_up_problem,
+                warm_up_bias=warm_up_bias,
+                warm_up_bias_problem=warm_up_bias_problem,
+                bias=biases.get("bias"),
+                bias_after_on=biases.get("bias_after_on"),
+                bias_problem=bias_problem,
+                scale_factor=scale_factor,
+                scale_factor_problem=scale_factor_problem,
+            )
+        )
+    return SwitchOnCycles(cycles, period)
 
 
 ANALYSES: dict[AnalysisName, Analysis] = {"cycles": _cycle_analysis}

@@ -10,7 +10,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -21,10 +21,37 @@ from ecssgyro.analysis.scale_factor import RunMean, run_mean
 from ecssgyro.core.errors import AnalysisError, EcssGyroError
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import raise_missing
-from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask
+from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask, Values
 
 
-def _thermal(record: Record, task: RecordTask) -> dict[str, Any]:
+@dataclass(frozen=True)
+class PlateauBias:
+    """The bias over one stretch of a thermal record, at its mean temperature (K)."""
+
+    bias: float
+    uncertainty: float
+    temperature: float
+    start: float
+    end: float
+
+
+@dataclass(frozen=True)
+class RampBias(PlateauBias):
+    """The bias over a temperature ramp, with the ramp's temperature slope (K/s)."""
+
+    slope: float
+
+
+@dataclass(frozen=True)
+class ThermalSegments(Values):
+    """What a thermal record gives: the bias per plateau and per ramp, and its table runs."""
+
+    plateaus: list[PlateauBias]
+    ramps: list[RampBias]
+    runs: list[RunMean]
+
+
+def _thermal(record: Record, task: RecordTask) -> ThermalSegments:
     """Bias per plateau (mean temperature) and per ramp (mean slope); SF runs by temperature."""
     if record.temperature is None:
         raise_missing(record, "temperature", "a thermal test records the gyro temperature")
@@ -49,22 +76,24 @@ def _thermal(record: Record, task: RecordTask) -> dict[str, Any]:
     )
     earth = task.parameter("earth_rate")
 
-    def bias(part: slice) -> dict[str, float]:
+    def bias(part: slice) -> PlateauBias:
         found = estimate_bias(index_time[part], omega[part], earth_rate=earth)
-        return {
-            "bias": found.estimate,
-            "uncertainty": found.uncertainty,
-            "temperature": float(np.mean(temp[part])),
-            "start": float(t[part][0]),
-            "end": float(t[part][-1]),
-        }
+        return PlateauBias(
+            bias=found.estimate,
+            uncertainty=found.uncertainty,
+            temperature=float(np.mean(temp[part])),
+            start=float(t[part][0]),
+            end=float(t[part][-1]),
+        )
 
     plateaus = [bias(part) for part in segments.plateaus]
-    ramps = []
-    for part in (*segments.rising, *segments.falling):
-        entry = bias(part)
-        entry["slope"] = line_fit(t[part], temp[part], what="a temperature ramp").slope
-        ramps.append(entry)
+    ramps = [
+        RampBias(
+            **vars(bias(part)),
+            slope=line_fit(t[part], temp[part], what="a temperature ramp").slope,
+        )
+        for part in (*segments.rising, *segments.falling)
+    ]
     runs: list[RunMean] = []
     if record.applied_rate is not None and np.any(record.applied_rate != 0.0):
         try:
@@ -74,7 +103,7 @@ def _thermal(record: Record, task: RecordTask) -> dict[str, Any]:
         except EcssGyroError:
             found_runs = []
         runs = [run_mean(run) for run in found_runs if run.table_rate != 0.0]
-    return {"plateaus": plateaus, "ramps": ramps, "runs": runs}
+    return ThermalSegments(plateaus, ramps, runs)
 
 
 ANALYSES: dict[AnalysisName, Analysis] = {"thermal": _thermal}

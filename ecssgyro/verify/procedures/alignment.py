@@ -26,6 +26,7 @@ from ecssgyro.analysis.misalignment import axis_projection
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
+from ecssgyro.verify.analyses.scale_factor import RateRuns
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
@@ -220,12 +221,12 @@ class AlignmentProcedure(Procedure):
         data: dict[tuple[str, str, str], tuple[list[Vector], list[float], list[float]]] = {}
         nominal: dict[tuple[str, str, str], Vector] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
+        for record, values in usable(outcomes, RateRuns):
             mounting = mounting_of(record)
             assert mounting is not None
             key = self._key(record)
             try:
-                projection = axis_projection(values["runs"])
+                projection = axis_projection(values.runs)
             except EcssGyroError as error:
                 raise NotVerifiable(f"{record.file}: {error}") from None
             axes, found, sigmas = data.setdefault(key, ([], [], []))

@@ -8,7 +8,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TypeVar
 
 import numpy as np
 
@@ -21,7 +21,9 @@ from ecssgyro.data.campaign import Campaign, CampaignRecord
 from ecssgyro.spec.model import Requirement, Spec, WithOutput
 from ecssgyro.verify.judging import Judgement
 from ecssgyro.verify.statistics import confidence_of
-from ecssgyro.verify.tasks import AnalysisName, Outcome, RecordTask
+from ecssgyro.verify.tasks import AnalysisName, Outcome, RecordTask, Values
+
+V = TypeVar("V", bound=Values)
 
 
 class NotVerifiable(Exception):
@@ -93,9 +95,20 @@ class Procedure:
 
 
 def usable(
-    outcomes: Sequence[tuple[CampaignRecord, Outcome]],
-) -> list[tuple[CampaignRecord, dict[str, Any]]]:
-    good = [(r, o.values) for r, o in outcomes if o.values is not None]
+    outcomes: Sequence[tuple[CampaignRecord, Outcome]], kind: type[V]
+) -> list[tuple[CampaignRecord, V]]:
+    """The records that gave values, with the values of the analysis the procedure planned
+    (`kind`); none at all means the campaign cannot support the requirement."""
+    good: list[tuple[CampaignRecord, V]] = []
+    for record, outcome in outcomes:
+        if outcome.values is None:
+            continue
+        if not isinstance(outcome.values, kind):
+            raise TypeError(
+                f"{outcome.task.analysis} of {record.file} gave "
+                f"{type(outcome.values).__name__}, not the {kind.__name__} planned"
+            )
+        good.append((record, outcome.values))
     if not good:
         problems = "; ".join(sorted({o.problem or "" for _, o in outcomes}))
         raise NotVerifiable(f"no record could be analysed: {problems}")

@@ -13,6 +13,7 @@ from ecssgyro.analysis.common import noise_check
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement, WithObservationTime
+from ecssgyro.verify.analyses.bias import BiasWindows
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
@@ -53,13 +54,13 @@ class BiasOverT(Procedure):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
-        for record, values in usable(outcomes):
-            if not values["estimates"]:
+        for record, values in usable(outcomes, BiasWindows):
+            if not values.estimates:
                 continue
-            for estimate, sigma in zip(values["estimates"], values["uncertainties"], strict=True):
+            for estimate, sigma in zip(values.estimates, values.uncertainties, strict=True):
                 add_value(judgement, record.unit, float(estimate), float(sigma))
             judgement.records.setdefault(record.unit, []).append(record.file)
-            judgement.parameters = {"T_s": values["window"]}
+            judgement.parameters = {"T_s": values.window}
         if not judgement.per_unit:
             raise NotVerifiable("every static record is shorter than the observation time T")
         check_bias_noise(judgement, requirement)
@@ -120,9 +121,9 @@ class BiasRepeatabilityEnvironment(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         means: dict[tuple[str, str, str], list[float]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
+        for record, values in usable(outcomes, BiasWindows):
             key = (record.unit, record.axis, record.conditions.phase or "")
-            means.setdefault(key, []).extend(values["estimates"])
+            means.setdefault(key, []).extend(values.estimates)
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         for (unit, axis, phase), before in means.items():
@@ -178,12 +179,12 @@ class PhaseAwareBias(Procedure):
         judgement = Judgement({}, kernel=self.kernel)
         problems = []
         for record, cycle in cycles_of(outcomes):
-            found = cycle.get("warm_up_bias")
+            found = cycle.warm_up_bias
             if found is None:
-                if "warm_up_bias_problem" in cycle:
-                    problems.append(cycle["warm_up_bias_problem"])
+                if cycle.warm_up_bias_problem is not None:
+                    problems.append(cycle.warm_up_bias_problem)
                 continue
-            for value, sigma in zip(found["estimates"], found["uncertainties"], strict=True):
+            for value, sigma in zip(found.estimates, found.uncertainties, strict=True):
                 add_value(judgement, record.unit, value, sigma)
             judgement.records.setdefault(record.unit, []).append(record.file)
         if not judgement.per_unit:

@@ -36,6 +36,8 @@ from ecssgyro.core.units import si_value
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement, WithMaxError, WithText
 from ecssgyro.verify.analyses.base import window_parameters
+from ecssgyro.verify.analyses.envelope import DegradedWindows, EnvelopeQuantity
+from ecssgyro.verify.analyses.scale_factor import RateRuns
 from ecssgyro.verify.judging import Judgement, add_value, injected_failures
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -134,8 +136,8 @@ class Deadband(Procedure):
         threshold = max_error.si if isinstance(max_error, Quantity) else 0.5
         runs: dict[tuple[str, str], list[RunMean]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
-            runs.setdefault((record.unit, record.axis), []).extend(values["runs"])
+        for record, values in usable(outcomes, RateRuns):
+            runs.setdefault((record.unit, record.axis), []).extend(values.runs)
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files, performance_type="max")
         limit = limit_si(requirement)
@@ -171,16 +173,16 @@ class Deadband(Procedure):
 
 _NUMBER_AND_UNIT = re.compile(r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s+([^\s,;]+)")
 
-_BOUNDED = {"angular random walk": "arw", "angular rate": "bias"}
+_BOUNDED: dict[str, EnvelopeQuantity] = {"angular random walk": "arw", "angular rate": "bias"}
 
 
-def envelope_bounds(text: str) -> dict[str, float]:
+def envelope_bounds(text: str) -> dict[EnvelopeQuantity, float]:
     """The bounds a free-text envelope states, by what they bound: 'arw' and 'bias' (SI).
 
     A quantity with the dimension of an ARW bounds the ARW; an angular rate bounds the
     bias; the smallest of each kind holds.
     """
-    bounds: dict[str, float] = {}
+    bounds: dict[EnvelopeQuantity, float] = {}
     for number, unit in _NUMBER_AND_UNIT.findall(text):
         unit = unit.rstrip(".")
         for dimension, name in _BOUNDED.items():
@@ -263,12 +265,13 @@ class DegradedEnvelope(Procedure):
             ratio_of="the envelope",
         )
         worst: dict[str, float] = {}
-        for record, values in usable(outcomes):
+        for record, values in usable(outcomes, DegradedWindows):
             judgement.records.setdefault(record.unit, []).append(record.file)
-            for window in values["windows"]:
+            for window in values.windows:
                 for name, bound in bounds.items():
-                    ratio = abs(window[name]) / bound
-                    add_value(judgement, record.unit, ratio, window[f"{name}_uncertainty"] / bound)
+                    value, sigma = window.measured(name)
+                    ratio = abs(value) / bound
+                    add_value(judgement, record.unit, ratio, sigma / bound)
                     worst[name] = max(worst.get(name, 0.0), ratio)
         judgement.parameters = {f"{name}_bound_si": bound for name, bound in bounds.items()}
         judgement.note = (

@@ -35,6 +35,7 @@ from ecssgyro.spec.model import (
     WithFilterPoints,
     with_parameters,
 )
+from ecssgyro.verify.analyses.frequency import SineResponse
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -88,11 +89,11 @@ class Bandwidth(Procedure):
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")
         beyond = False
         references: set[str] = set()
-        for record, values in usable(outcomes):
-            collect_value(judgement, record, values["bandwidth"])
-            judgement.uncertainty[record.unit] = values["uncertainty"]
-            beyond = beyond or values["beyond_tested_range"]
-            references.add(values.get("reference", ""))
+        for record, values in usable(outcomes, SineResponse):
+            collect_value(judgement, record, values.bandwidth)
+            judgement.uncertainty[record.unit] = values.uncertainty
+            beyond = beyond or values.beyond_tested_range
+            references.add(values.reference)
         if beyond:
             tested = max(v for values in judgement.per_unit.values() for v in values)
             if tested < limit_si(requirement):
@@ -294,8 +295,8 @@ class AntiAliasingTemplate(Bandwidth):
             return judgement
         left_out: set[str] = set()
         tested_highest = 0.0
-        for record, values in usable(outcomes):
-            points = sorted(values["points"])
+        for record, values in usable(outcomes, SineResponse):
+            points = sorted(values.points)
             if len(points) < 2:
                 continue
             f = np.array([p[0] for p in points])

@@ -25,6 +25,11 @@ from ecssgyro.core.units import si_value
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.analyses.base import window_parameters
+from ecssgyro.verify.analyses.health import (
+    FailureCoverage,
+    FalseAlarmCounts,
+    StimulationResponse,
+)
 from ecssgyro.verify.judging import Judgement, add_value, injected_failures, timed_events
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -53,9 +58,9 @@ class FalseAlarms(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")
         level = confidence_level(requirement, context)
-        for record, values in usable(outcomes):
-            alarms, samples = values["false_alarm_samples"], values["samples"]
-            rate = values["false_alarm_rate"]
+        for record, values in usable(outcomes, FalseAlarmCounts):
+            alarms, samples = values.false_alarm_samples, values.samples
+            rate = values.false_alarm_rate
             add_value(
                 judgement,
                 record.unit,
@@ -98,10 +103,10 @@ class Coverage(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         counts: dict[str, list[int]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
+        for record, values in usable(outcomes, FailureCoverage):
             total = counts.setdefault(record.unit, [0, 0])
-            total[0] += values["detected"]
-            total[1] += values["injected"]
+            total[0] += values.detected
+            total[1] += values.injected
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files, performance_type="max")
         level = confidence_level(requirement, context)
@@ -187,17 +192,17 @@ class Stimulation(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")
         unresolved: list[float] = []
-        for record, values in usable(outcomes):
+        for record, values in usable(outcomes, StimulationResponse):
             judgement.records.setdefault(record.unit, []).append(record.file)
             if self.resolution:
-                if values["resolution"] is None:
+                if values.resolution is None:
                     continue
-                add_value(judgement, record.unit, values["resolution"], 0.0)
-                if values["unresolved_step"] is not None:
-                    unresolved.append(values["unresolved_step"])
+                add_value(judgement, record.unit, values.resolution, 0.0)
+                if values.unresolved_step is not None:
+                    unresolved.append(values.unresolved_step)
             else:
                 add_value(
-                    judgement, record.unit, abs(values["scale_factor_error"]), values["uncertainty"]
+                    judgement, record.unit, abs(values.scale_factor_error), values.uncertainty
                 )
         if not judgement.per_unit:
             raise NotVerifiable("no stimulus step moved the output by half of itself")

@@ -18,6 +18,7 @@ import numpy as np
 from ecssgyro.analysis.noise_fit import loglog_interpolate
 from ecssgyro.core.quantities import Quantity, Range
 from ecssgyro.core.tolerance import central_level
+from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import (
     Requirement,
     WithAdevPoints,
@@ -26,6 +27,13 @@ from ecssgyro.spec.model import (
     WithPsdPoints,
     WithSamplingFrequency,
     with_parameters,
+)
+from ecssgyro.verify.analyses.noise import (
+    BandRms,
+    IntegratedAngle,
+    NoiseFit,
+    RatePsd,
+    TemplateCheck,
 )
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
@@ -90,33 +98,33 @@ class NoiseCoefficient(Procedure):
         hidden: list[str] = []
         hidden_over: list[float] = []
         observed_over = False
-        for record, values in usable(outcomes):
-            coefficient = values["coefficients"][term]
+        for record, values in usable(outcomes, NoiseFit):
+            coefficient = values.coefficients[term]
             scale = 1.0
             if requirement.metric == "noise.awn":
                 fs = _sampling_frequency(requirement)
-                scale = math.sqrt(fs * values["sample_interval"])
-            value = coefficient["value"] * scale
+                scale = math.sqrt(fs * values.sample_interval)
+            value = coefficient.value * scale
             # the interval's upper end is the bound at the confidence level (central 2 gamma - 1)
-            sigma = coefficient["sigma"]
-            half_width = (coefficient["high"] - coefficient["low"]) / 2
+            sigma = coefficient.sigma
+            half_width = (coefficient.high - coefficient.low) / 2
             add_value(
                 judgement,
                 record.unit,
                 value,
                 (half_width if sigma is None else sigma) * scale,
-                coefficient["high"] * scale,
+                coefficient.high * scale,
             )
             judgement.records.setdefault(record.unit, []).append(record.file)
-            if coefficient["observable"]:
+            if coefficient.observable:
                 observed_over = observed_over or value > limit
-                if coefficient["high"] * scale > limit >= value:
+                if coefficient.high * scale > limit >= value:
                     judgement.inconclusive = True
             else:
                 hidden.append(record.file)
                 if value > limit:
                     hidden_over.append(value)
-            judgement.parameters = {"tau_range_s": values["tau_range"], "level": values["level"]}
+            judgement.parameters = {"tau_range_s": values.tau_range, "level": values.level}
         if hidden_over and not observed_over:
             raise NotVerifiable(
                 f"{term} is not observable in the static records (too short, or no region of "
@@ -154,14 +162,14 @@ class AdevTemplate(Procedure):
             "curves": [],
         }
         longest = 0.0
-        for record, values in usable(outcomes):
-            tau = np.array(values["tau"])
+        for record, values in usable(outcomes, NoiseFit):
+            tau = np.array(values.tau)
             limit = loglog_interpolate(tau_points, adev_points, tau)
             inside = np.isfinite(limit)
             if not np.any(inside):
                 continue
-            ratio = np.array(values["adev"])[inside] / limit[inside]
-            high_ratio = np.array(values["high"])[inside] / limit[inside]
+            ratio = np.array(values.adev)[inside] / limit[inside]
+            high_ratio = np.array(values.high)[inside] / limit[inside]
             add_value(
                 judgement,
                 record.unit,
@@ -177,11 +185,11 @@ class AdevTemplate(Procedure):
                 {
                     "unit": record.unit,
                     "file": record.file,
-                    "tau": values["tau"],
-                    "adev": values["adev"],
-                    "low": values["low"],
-                    "high": values["high"],
-                    "model": values["model"],
+                    "tau": values.tau,
+                    "adev": values.adev,
+                    "low": values.low,
+                    "high": values.high,
+                    "model": values.model,
                 }
             )
         if not judgement.per_unit:
@@ -206,13 +214,28 @@ def _static_tasks(
     return [(r, RecordTask(analysis, context.path_of(r), parameters)) for r in records]
 
 
-def _per_record(kernel: str, outcomes: Outcomes, value: str, uncertainty: str) -> Judgement:
+def _per_record(kernel: str, found: list[tuple[CampaignRecord, float, float]]) -> Judgement:
     """One value per record with its uncertainty, gathered per unit."""
     judgement = Judgement({}, kernel=kernel)
-    for record, values in usable(outcomes):
-        add_value(judgement, record.unit, values[value], values[uncertainty])
+    for record, value, uncertainty in found:
+        add_value(judgement, record.unit, value, uncertainty)
         judgement.records.setdefault(record.unit, []).append(record.file)
     return judgement
+
+
+def _template_check(values: RatePsd) -> TemplateCheck:
+    if values.template is None:
+        raise NotVerifiable("the requirement's template has no points")
+    return values.template
+
+
+def _bands(outcomes: Outcomes) -> list[tuple[CampaignRecord, BandRms]]:
+    found = []
+    for record, values in usable(outcomes, RatePsd):
+        if values.band is None:
+            raise NotVerifiable("the requirement gives no frequency band")
+        found.append((record, values.band))
+    return found
 
 
 class PsdTemplate(Procedure):
@@ -249,40 +272,44 @@ class PsdTemplate(Procedure):
             "template_psd": [p.psd.si for p in points],
             "curves": [],
         }
-        for record, values in usable(outcomes):
+        analysed = usable(outcomes, RatePsd)
+        checks = [(record, _template_check(values)) for record, values in analysed]
+        for record, check in checks:
             # The bins are averaged into log-spaced bands whose intervals hold jointly: the
             # deciding value is the largest lower bound, so "non-compliant" means the PSD is
             # above the template somewhere with the joint confidence (check_psd_template).
             add_value(
                 judgement,
                 record.unit,
-                values["low_ratio"],
-                values["high_ratio"] - values["low_ratio"],
-                values["high_ratio"],
+                check.low_ratio,
+                check.high_ratio - check.low_ratio,
+                check.high_ratio,
             )
             judgement.records.setdefault(record.unit, []).append(record.file)
-            if values["high_ratio"] > 1.0 >= values["low_ratio"]:
+            if check.high_ratio > 1.0 >= check.low_ratio:
                 judgement.inconclusive = True
             plot["curves"].append(
                 {
                     "unit": record.unit,
                     "file": record.file,
-                    **{k: values[k] for k in ("frequency", "psd", "low", "high")},
+                    "frequency": check.frequency,
+                    "psd": check.psd,
+                    "low": check.low,
+                    "high": check.high,
                 }
             )
-            judgement.parameters = {"edf": values["edf"], "averages": values["averages"]}
+        judgement.parameters = {"edf": analysed[-1][1].edf, "averages": analysed[-1][1].averages}
         top = max(p.frequency.si for p in points)
-        nyquist = min(v["nyquist"] for _, v in usable(outcomes))
+        nyquist = min(v.nyquist for _, v in analysed)
         judgement.plot = plot
-        analysed = [v for _, v in usable(outcomes)]
-        largest = max(analysed, key=lambda v: v["ratio"])
+        largest = max((check for _, check in checks), key=lambda c: c.ratio)
         judgement.note = (
             f"largest ratio to the template of the PSD's lower chi-square bound in "
-            f"{largest['bands_per_decade']} bands per decade, the bands' intervals holding "
-            f"jointly at {100 * largest['level']:.1f} % ({100 * largest['point_level']:.2f} % "
+            f"{largest.bands_per_decade} bands per decade, the bands' intervals holding "
+            f"jointly at {100 * largest.level:.1f} % ({100 * largest.point_level:.2f} % "
             f"each over "
-            f"{largest['bands']}); largest band-mean ratio {largest['ratio']:.3g} at "
-            f"{largest['ratio_frequency']:.3g} Hz"
+            f"{largest.bands}); largest band-mean ratio {largest.ratio:.3g} at "
+            f"{largest.ratio_frequency:.3g} Hz"
         )
         if nyquist < top * (1 - 1e-6):
             judgement.inconclusive = True
@@ -319,7 +346,10 @@ class IntegratedPsd(Procedure):
     note = ""
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        judgement = _per_record(self.kernel, outcomes, "band_rms", "band_rms_uncertainty")
+        judgement = _per_record(
+            self.kernel,
+            [(record, band.rms, band.uncertainty) for record, band in _bands(outcomes)],
+        )
         judgement.note = "square root of the one-sided rate PSD integrated over the band"
         if self.note:
             judgement.note += f" ({self.note})"
@@ -339,8 +369,11 @@ class IntegratedNoise(Procedure):
         return _static_tasks(context, "integrated", (("period", period.si),))
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        judgement = _per_record(self.kernel, outcomes, "value", "uncertainty")
-        judgement.parameters = {"periods": usable(outcomes)[0][1]["periods"]}
+        found = usable(outcomes, IntegratedAngle)
+        judgement = _per_record(
+            self.kernel, [(record, angle.value, angle.uncertainty) for record, angle in found]
+        )
+        judgement.parameters = {"periods": found[0][1].periods}
         judgement.note = "RMS of the angle over consecutive periods of the static records"
         return judgement
 

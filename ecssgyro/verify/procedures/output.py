@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from ecssgyro.spec.model import Requirement
+from ecssgyro.verify.analyses.output import Quantisation
 from ecssgyro.verify.judging import Judgement
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -30,8 +31,8 @@ class DataQuantisation(Procedure):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")
-        for record, values in usable(outcomes):
-            collect_value(judgement, record, values["lsb"])
+        for record, values in usable(outcomes, Quantisation):
+            collect_value(judgement, record, values.lsb)
         return judgement
 
 

@@ -16,6 +16,7 @@ from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Quantity, Range
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement, WithInputRange, WithNominal
+from ecssgyro.verify.analyses.scale_factor import RateRuns
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
@@ -65,8 +66,8 @@ class ScaleFactor(Procedure):
         sf0 = nominal.si if isinstance(nominal, Quantity) else 1.0
         by_axis: dict[tuple[str, str], list[Any]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
-            by_axis.setdefault((record.unit, record.axis), []).extend(values["runs"])
+        for record, values in usable(outcomes, RateRuns):
+            by_axis.setdefault((record.unit, record.axis), []).extend(values.runs)
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         plot: dict[str, Any] = {"kind": "non-linearity", "series": []}
@@ -140,9 +141,9 @@ class ScaleFactorRepeatability(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         runs: dict[tuple[str, str, str], list[Any]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
+        for record, values in usable(outcomes, RateRuns):
             key = (record.unit, record.axis, record.conditions.phase or "")
-            runs.setdefault(key, []).extend(values["runs"])
+            runs.setdefault(key, []).extend(values.runs)
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         for (unit, axis, phase), before in sorted(runs.items()):

@@ -38,6 +38,8 @@ from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement, WithPeriod
+from ecssgyro.verify.analyses.bias import BiasWindows
+from ecssgyro.verify.analyses.scale_factor import RateRuns
 from ecssgyro.verify.judging import Judgement, add_value, allowances_for
 from ecssgyro.verify.procedures.alignment import (
     AlignmentProcedure,
@@ -170,7 +172,7 @@ class BiasStability(Procedure):
         return bias_tasks(chosen, context, BiasOverT(None)._window(requirement))
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        found = {record.file: values for record, values in usable(outcomes)}
+        found = {record.file: values for record, values in usable(outcomes, BiasWindows)}
         judgement = Judgement({}, kernel=self.kernel, interpretation="temporal")
         counts, spans, window = [], [], 0.0
         for series in self.series:
@@ -178,11 +180,11 @@ class BiasStability(Procedure):
             sigmas: list[float] = []
             for record in series:
                 values = found.get(record.file)
-                if values is None or not values["estimates"]:
+                if values is None or not values.estimates:
                     continue
-                estimates.extend(values["estimates"])
-                sigmas.extend(values["uncertainties"])
-                window = values["window"]
+                estimates.extend(values.estimates)
+                sigmas.extend(values.uncertainties)
+                window = values.window
                 judgement.records.setdefault(record.unit, []).append(record.file)
             if len(estimates) < 2:
                 continue
@@ -249,8 +251,8 @@ class ScaleFactorStability(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         runs: dict[tuple[str, str, bool], list[tuple[float, list[RunMean]]]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
-            runs.setdefault(_output_key(record), []).append((_start(record) or 0.0, values["runs"]))
+        for record, values in usable(outcomes, RateRuns):
+            runs.setdefault(_output_key(record), []).append((_start(record) or 0.0, values.runs))
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         counts = []
@@ -451,8 +453,8 @@ class AlignmentThermalSensitivity(_AlignmentOverLevels):
     def _temperatures(self, outcomes: Outcomes) -> dict[tuple[str, str, str], float]:
         """Mean gyro temperature of each level's runs (the set temperature if unmeasured)."""
         found: dict[tuple[str, str, str], list[float]] = {}
-        for record, values in usable(outcomes):
-            measured = [r.temperature for r in values["runs"] if r.temperature is not None]
+        for record, values in usable(outcomes, RateRuns):
+            measured = [r.temperature for r in values.runs if r.temperature is not None]
             value = float(np.mean(measured)) if measured else record.conditions.temperature.si
             found.setdefault(self._key(record), []).append(value)
         return {key: float(np.mean(v)) for key, v in found.items()}
@@ -549,13 +551,13 @@ class BiasMaxOverLife(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")
         temperatures = []
-        for record, values in usable(outcomes):
-            for estimate, sigma in zip(values["estimates"], values["uncertainties"], strict=True):
+        for record, values in usable(outcomes, BiasWindows):
+            for estimate, sigma in zip(values.estimates, values.uncertainties, strict=True):
                 add_value(judgement, record.unit, float(estimate), float(sigma))
             judgement.records.setdefault(record.unit, []).append(record.file)
-            if values["mean_temperature"] is not None:
-                temperatures.append(values["mean_temperature"])
-            judgement.parameters = {"T_s": values["window"]}
+            if values.mean_temperature is not None:
+                temperatures.append(values.mean_temperature)
+            judgement.parameters = {"T_s": values.window}
         if not judgement.per_unit:
             raise NotVerifiable("every static record is shorter than the observation time T")
         life = {u.serial: u.life for u in context.campaign.units}

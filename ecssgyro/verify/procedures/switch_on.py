@@ -12,7 +12,7 @@ compares the one before each switch-off with the one after the next switch-on.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from itertools import pairwise
 from typing import Any
 
@@ -26,7 +26,12 @@ from ecssgyro.spec.model import (
     WithOffDuration,
     WithOnDuration,
 )
-from ecssgyro.verify.analyses.switch_on import cycle_parameters, cycle_spans
+from ecssgyro.verify.analyses.switch_on import (
+    Cycle,
+    SwitchOnCycles,
+    cycle_parameters,
+    cycle_spans,
+)
 from ecssgyro.verify.judging import Judgement, add_value, timed_events
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -153,8 +158,12 @@ def plan_cycles(
     return plans
 
 
-def cycles_of(outcomes: Outcomes) -> list[tuple[CampaignRecord, dict[str, Any]]]:
-    return [(record, cycle) for record, values in usable(outcomes) for cycle in values["cycles"]]
+def cycles_of(outcomes: Outcomes) -> list[tuple[CampaignRecord, Cycle]]:
+    return [
+        (record, cycle)
+        for record, values in usable(outcomes, SwitchOnCycles)
+        for cycle in values.cycles
+    ]
 
 
 def _operational_ranges(
@@ -247,29 +256,29 @@ class StartUp(Procedure):
         ratio = requirement.limit.si if isinstance(requirement.limit, Quantity) else math.inf
         rates, temperatures, on_gyro_time = [], [], set()
         for record, cycle in cycles_of(outcomes):
-            found = cycle.get("start_up")
+            found = cycle.start_up
             if found is None:
                 continue
             judgement.records.setdefault(record.unit, []).append(record.file)
-            rates.append(found.get("table_rate", 0.0))
-            measured = found.get("temperature")
+            rates.append(found.table_rate)
+            measured = found.temperature
             temperatures.append(
                 measured if measured is not None else record.conditions.temperature.si
             )
-            if found.get("time_base") == "gyro":
+            if found.time_base == "gyro":
                 on_gyro_time.add(record.file)
             if not self.rate_error:
-                add_value(judgement, record.unit, found["duration"], found["uncertainty"])
+                add_value(judgement, record.unit, found.duration, found.uncertainty)
                 continue
             assert isinstance(absolute, Quantity)
             # Allowed error: the ratio of the input rate, but never less than the absolute
             # error (so that a static switch-on can be judged at all).
-            allowed = max(ratio * abs(found["applied_rate"]), absolute.si)
+            allowed = max(ratio * abs(found.applied_rate), absolute.si)
             add_value(
                 judgement,
                 record.unit,
-                abs(found["rate_error"]) / allowed,
-                found["rate_error_uncertainty"] / allowed,
+                abs(found.rate_error) / allowed,
+                found.rate_error_uncertainty / allowed,
             )
         if not judgement.per_unit:
             raise NotVerifiable("no valid output follows any switch-on of the records")
@@ -329,18 +338,18 @@ class WarmUp(Procedure):
         problems = []
         plot: dict[str, Any] = {"kind": "warm-up", "cycles": []}
         for record, cycle in cycles_of(outcomes):
-            found = cycle.get("warm_up")
+            found = cycle.warm_up
             if found is None:
-                if "warm_up_problem" in cycle:
-                    problems.append(cycle["warm_up_problem"])
+                if cycle.warm_up_problem is not None:
+                    problems.append(cycle.warm_up_problem)
                 continue
             judgement.records.setdefault(record.unit, []).append(record.file)
             if self.drift:
-                value, sigma = found["integrated_drift"], found["drift_uncertainty"]
+                value, sigma = found.integrated_drift, found.drift_uncertainty
             else:
-                value, sigma = found["duration"], found["uncertainty"]
+                value, sigma = found.duration, found.uncertainty
             add_value(judgement, record.unit, value, sigma)
-            plot["cycles"].append({"unit": record.unit, "axis": record.axis, **found})
+            plot["cycles"].append({"unit": record.unit, "axis": record.axis, **asdict(found)})
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no switch-on reaches full performance: "
@@ -509,29 +518,30 @@ class SwitchOnRepeatability(Procedure):
             )
         return plans
 
-    def _estimate(self, cycle: dict[str, Any], key: str) -> tuple[float, float] | None:
-        found = cycle.get(key)
-        if found is None:
-            return None
-        value = found["estimate"] if self.kind == "bias" else found["error"]
-        return float(value), float(found["uncertainty"])
+    def _estimate(self, cycle: Cycle, after_switch_on: bool) -> tuple[float, float] | None:
+        """The cycle's stabilised estimate: the bias of the first window of T after its
+        switch-on or of the last before its switch-off; the scale factor of its runs."""
+        if self.kind == "bias":
+            bias = cycle.bias_after_on if after_switch_on else cycle.bias
+            return None if bias is None else (bias.estimate, bias.uncertainty)
+        found = cycle.scale_factor
+        return None if found is None else (found.error, found.uncertainty)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        after_key = "bias_after_on" if self.kind == "bias" else self.kind
         judgement = Judgement({}, kernel=self.kernel)
         plot: dict[str, Any] = {"kind": "switch-on", "series": []}
         compared: list[SwitchOff] = []
         skipped: list[SwitchOff] = []
-        for record, values in usable(outcomes):
-            cycles = values["cycles"]
-            spans = [(c["start"], c["end"], c["switch_on"]) for c in cycles]
+        for record, values in usable(outcomes, SwitchOnCycles):
+            cycles = values.cycles
+            spans = [(c.start, c.end, c.switch_on) for c in cycles]
             changes = []
             for off in switch_offs(spans):
                 if not self._matches(requirement, off):
                     skipped.append(off)
                     continue
-                before = self._estimate(cycles[off.before], self.kind)
-                after = self._estimate(cycles[off.before + 1], after_key)
+                before = self._estimate(cycles[off.before], after_switch_on=False)
+                after = self._estimate(cycles[off.before + 1], after_switch_on=True)
                 if before is None or after is None:
                     continue
                 change = after[0] - before[0]

@@ -19,8 +19,9 @@ that stop short of the range's ends leave the change beyond them unmeasured, and
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from typing import Any
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -29,6 +30,7 @@ from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Range
 from ecssgyro.spec.model import Requirement, WithTemperatureRange
+from ecssgyro.verify.analyses.thermal import PlateauBias, RampBias, ThermalSegments
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -41,6 +43,8 @@ from ecssgyro.verify.procedures.base import (
     usable,
 )
 from ecssgyro.verify.tasks import RecordTask
+
+T = TypeVar("T")
 
 _THERMAL_ROLES = ("thermal-plateau", "thermal-ramp")
 
@@ -164,22 +168,23 @@ class _Thermal(Procedure):
         ]
 
     def _gather(
-        self, outcomes: Outcomes, key: str
-    ) -> tuple[dict[tuple[str, str], list[Any]], dict[str, list[str]]]:
-        data: dict[tuple[str, str], list[Any]] = {}
+        self, outcomes: Outcomes, part: Callable[[ThermalSegments], Sequence[T]]
+    ) -> tuple[dict[tuple[str, str], list[T]], dict[str, list[str]]]:
+        """One part of the records' segments (plateaus, ramps or runs) per unit and axis."""
+        data: dict[tuple[str, str], list[T]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
-            data.setdefault((record.unit, record.axis), []).extend(values[key])
+        for record, values in usable(outcomes, ThermalSegments):
+            data.setdefault((record.unit, record.axis), []).extend(part(values))
             files.setdefault(record.unit, []).append(record.file)
         return data, files
 
 
-def _plateau_slope(plateaus: list[dict[str, float]]) -> tuple[float, float, float]:
+def _plateau_slope(plateaus: list[PlateauBias]) -> tuple[float, float, float]:
     """(slope, uncertainty, temperature span) of plateau bias against temperature."""
     fit = regress_sensitivity(
-        [p["temperature"] for p in plateaus],
-        [p["bias"] for p in plateaus],
-        [p["uncertainty"] for p in plateaus],
+        [p.temperature for p in plateaus],
+        [p.bias for p in plateaus],
+        [p.uncertainty for p in plateaus],
         quantity="temperature",
         must_contain="the test must contain stabilised plateaus at two temperatures at least",
     )
@@ -191,20 +196,25 @@ class BiasThermalSensitivity(_Thermal):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         band = temperature_range(requirement)
-        data, files = self._gather(outcomes, "plateaus")
+        data, files = self._gather(outcomes, _plateaus)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         plot: dict[str, Any] = {"kind": "thermal", "series": []}
         coverage = RangeCoverage(band)
         for (unit, axis), plateaus in sorted(data.items()):
-            temperatures = [p["temperature"] for p in plateaus]
+            temperatures = [p.temperature for p in plateaus]
             inside = coverage.inside(f"{unit} {axis}", temperatures, "has plateaus")
             change, sigma = scalar_change(
-                [plateaus[i]["bias"] for i in inside], [plateaus[i]["uncertainty"] for i in inside]
+                [plateaus[i].bias for i in inside], [plateaus[i].uncertainty for i in inside]
             )
             add_value(judgement, unit, change, sigma)
             slope, _, _ = _plateau_slope(plateaus)
             plot["series"].append(
-                {"unit": unit, "axis": axis, "slope": slope, "plateaus": plateaus}
+                {
+                    "unit": unit,
+                    "axis": axis,
+                    "slope": slope,
+                    "plateaus": [asdict(p) for p in plateaus],
+                }
             )
         judgement.plot = plot
         judgement.parameters = dict(_PARAMETERS) | {"temperature_range_K": band[1] - band[0]}
@@ -222,12 +232,12 @@ class BiasGradientSensitivity(_Thermal):
     clause = "5.4.2.3.2h"
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        ramps, files = self._gather(outcomes, "ramps")
-        plateaus, _ = self._gather(outcomes, "plateaus")
+        ramps, files = self._gather(outcomes, _ramps)
+        plateaus, _ = self._gather(outcomes, _plateaus)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         uncorrected = []
         for (unit, axis), found in sorted(ramps.items()):
-            slopes = np.array([r["slope"] for r in found])
+            slopes = np.array([r.slope for r in found])
             if not (np.any(slopes > 0) and np.any(slopes < 0)):
                 continue
             try:
@@ -235,13 +245,13 @@ class BiasGradientSensitivity(_Thermal):
             except EcssGyroError:
                 thermal = 0.0
                 uncorrected.append(f"{unit} {axis}")
-            reference = float(np.mean([r["temperature"] for r in found]))
-            corrected = [r["bias"] - thermal * (r["temperature"] - reference) for r in found]
+            reference = float(np.mean([r.temperature for r in found]))
+            corrected = [r.bias - thermal * (r.temperature - reference) for r in found]
             try:
                 fit = regress_sensitivity(
                     slopes,
                     corrected,
-                    [r["uncertainty"] for r in found],
+                    [r.uncertainty for r in found],
                     quantity="temperature rate",
                     must_contain="the test must contain rising and falling ramps",
                 )
@@ -268,7 +278,7 @@ class ScaleFactorThermalSensitivity(_Thermal):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         band = temperature_range(requirement)
-        data, files = self._gather(outcomes, "runs")
+        data, files = self._gather(outcomes, _runs)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         coverage = RangeCoverage(band)
         for (unit, axis), runs in sorted(data.items()):
@@ -296,6 +306,18 @@ class ScaleFactorThermalSensitivity(_Thermal):
         )
         coverage.apply(judgement)
         return judgement
+
+
+def _plateaus(values: ThermalSegments) -> list[PlateauBias]:
+    return values.plateaus
+
+
+def _ramps(values: ThermalSegments) -> list[RampBias]:
+    return values.ramps
+
+
+def _runs(values: ThermalSegments) -> list[RunMean]:
+    return values.runs
 
 
 def _by_temperature(runs: list[RunMean]) -> list[list[RunMean]]:

@@ -15,6 +15,7 @@ from __future__ import annotations
 from typing import Any
 
 from ecssgyro.spec.model import Requirement
+from ecssgyro.verify.analyses.timing import TimeTagErrors
 from ecssgyro.verify.judging import Judgement, add_value
 from ecssgyro.verify.procedures.base import (
     Context,
@@ -49,16 +50,16 @@ class Datation(Procedure):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel, performance_type="max")
-        for record, values in usable(outcomes):
-            value = values[self.quantity]
-            sigma = {
-                "quantum": values["quantum_uncertainty"],
-                "scale_factor_error": values["scale_factor_uncertainty"],
-                "jitter": values["quantum"],
+        for record, values in usable(outcomes, TimeTagErrors):
+            # the jitter is read to the tag quantum
+            value, sigma = {
+                "quantum": (values.quantum, values.quantum_uncertainty),
+                "scale_factor_error": (values.scale_factor_error, values.scale_factor_uncertainty),
+                "jitter": (values.jitter, values.quantum),
             }[self.quantity]
             add_value(judgement, record.unit, abs(value), sigma)
             judgement.records.setdefault(record.unit, []).append(record.file)
-            judgement.parameters = {"span_s": values["span"]}
+            judgement.parameters = {"span_s": values.span}
         judgement.note = {
             "quantum": "largest step of which every time tag is a multiple",
             "scale_factor_error": "slope of the tags against the reference time, minus one",
