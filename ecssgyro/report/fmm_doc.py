@@ -34,6 +34,7 @@ from ecssgyro.sim.parameters import VARIABLES, GyroModel
 from ecssgyro.sim.profiles import Profile
 from ecssgyro.sim.quantities import Parameter
 from ecssgyro.standard import glossary
+from ecssgyro.verify.plot_data import AdevCurve, AdevPlot
 
 #: The chain of 5.5f, in the order the model applies it: clause, stage, what the model does,
 #: and the parameter groups of the model file that feed the stage.
@@ -330,23 +331,30 @@ def parameter_groups(model: GyroModel) -> tuple[ParameterGroup, ...]:
 # --- expected outputs ------------------------------------------------------------------------
 
 
+EXPECTED_MODEL = "closed form of the nominal noise terms"
+EXPECTED_CAPTION = (
+    "Allan deviation of the raw rate of each axis of the nominal unit (solid), its 68 % "
+    "confidence band (shaded) and the closed form of the nominal noise terms (dashed)."
+)
+
+
 def expected_plot_and_table(
     model: GyroModel, profile: Profile, seed: int
-) -> tuple[dict[str, Any], ExpectedTable]:
+) -> tuple[AdevPlot, ExpectedTable]:
     """The expected outputs as the ADEV plot data and the table at TABLE_TAUS."""
     curves = []
     table_rows: list[tuple[str, ...]] = []
     for axis in expected_outputs(model, profile, seed):
         curves.append(
-            {
-                "unit": "nominal",
-                "file": f"{profile.name}_{axis.axis}",
-                "tau": axis.tau.tolist(),
-                "adev": axis.adev.tolist(),
-                "low": axis.low.tolist(),
-                "high": axis.high.tolist(),
-                "model": adev_closed_form(model, axis.tau),
-            }
+            AdevCurve(
+                unit="nominal",
+                file=f"{profile.name}_{axis.axis}",
+                tau=axis.tau.tolist(),
+                adev=axis.adev.tolist(),
+                low=axis.low.tolist(),
+                high=axis.high.tolist(),
+                model=adev_closed_form(model, axis.tau),
+            )
         )
         cells = [axis.axis]
         for tau in TABLE_TAUS:
@@ -356,15 +364,7 @@ def expected_plot_and_table(
         table_rows.append(tuple(cells))
     theory = adev_closed_form(model, np.asarray(TABLE_TAUS, dtype=np.float64))
     table_rows.append(("model", *(f"{from_si(v, 'deg/h'):.3g}" for v in theory)))
-    plot = {
-        "kind": "adev",
-        "curves": curves,
-        "template_tau": [],
-        "model_label": "closed form of the nominal noise terms",
-        "caption": "Allan deviation of the raw rate of each axis of the nominal unit (solid), "
-        "its 68 % confidence band (shaded) and the closed form of the nominal noise terms "
-        "(dashed).",
-    }
+    plot = AdevPlot(template_tau=[], template_adev=[], curves=curves)
     columns = ("axis", *(f"ADEV at {tau:g} s [deg/h]" for tau in TABLE_TAUS))
     return plot, ExpectedTable(columns, tuple(table_rows))
 
@@ -424,7 +424,13 @@ def fmm_doc_view(
     """The FMM description of `model` (read from `model_path`), with its expected outputs."""
     profile = profile or static_profile()
     plot, table = expected_plot_and_table(model, profile, seed)
-    figure = figure_from_plot(plot, "expected-adev", f"Expected ADEV, profile {profile.name}")
+    figure = figure_from_plot(
+        plot,
+        "expected-adev",
+        f"Expected ADEV, profile {profile.name}",
+        caption=EXPECTED_CAPTION,
+        model_label=EXPECTED_MODEL,
+    )
     words = glossary()
     header = Header(
         document_id=document_id or f"FMM-{_slug(model.name)}",

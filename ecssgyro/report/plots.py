@@ -4,14 +4,13 @@ drawn with matplotlib's SVG canvas (no GUI backend).
 
 The plot data of a requirement arrive in SI (rad/s, s, fractions) and are drawn in the units
 engineers read: deg/h, deg/s, ppm. The same results give the same SVG bytes: the hash salt of
-the clip-path ids is fixed and no date is written. A plot kind this module does not know, or
-data it cannot draw, gives no figure rather than a failed report.
+the clip-path ids is fixed and no date is written. A kind of plot data this module does not
+draw, or data it cannot draw, gives no figure rather than a failed report.
 """
 
 from __future__ import annotations
 
 import io
-import json
 import math
 import re
 from collections.abc import Callable, Sequence
@@ -24,6 +23,7 @@ from cycler import cycler
 from matplotlib.figure import Figure as MplFigure
 
 from ecssgyro.report.views import Image
+from ecssgyro.verify.plot_data import AdevPlot, NonLinearityPlot, PlotData, ThermalPlot
 from ecssgyro.verify.results import RequirementResult, Results
 
 RAD_PER_S_IN_DEG_PER_H = 180.0 / math.pi * 3600.0
@@ -101,37 +101,30 @@ def _record_label(unit: str, file: str) -> str:
     return plain_label(f"{unit} {PurePosixPath(file).stem}")
 
 
-def _floats(values: Sequence[Any]) -> list[float]:
-    return [float(value) for value in values]
+def _deg_h(values: Sequence[float]) -> list[float]:
+    return [v * RAD_PER_S_IN_DEG_PER_H for v in values]
 
 
-def adev_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
+def adev_figure(plot: AdevPlot, limit: float | None = None, model_label: str = MODEL) -> MplFigure:
     """ADEV of each record with its confidence band and fitted model, and the template."""
     figure = MplFigure(figsize=(7.0, 4.2), dpi=100)
     axes = figure.add_subplot()
-    for curve in plot["curves"]:
-        tau = _floats(curve["tau"])
-        adev = [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(curve["adev"])]
-        (line,) = axes.plot(tau, adev, lw=1.2, label=_record_label(curve["unit"], curve["file"]))
+    for curve in plot.curves:
+        tau = curve.tau
+        (line,) = axes.plot(
+            tau, _deg_h(curve.adev), lw=1.2, label=_record_label(curve.unit, curve.file)
+        )
         colour = line.get_color()
-        low, high = curve.get("low"), curve.get("high")
-        if low and high:
+        if curve.low and curve.high:
             axes.fill_between(
-                tau,
-                [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(low)],
-                [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(high)],
-                color=colour,
-                alpha=0.15,
-                lw=0,
+                tau, _deg_h(curve.low), _deg_h(curve.high), color=colour, alpha=0.15, lw=0
             )
-        if curve.get("model"):
-            model = [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(curve["model"])]
-            axes.plot(tau, model, lw=0.9, ls="--", color=colour)
-    template_tau = _floats(plot.get("template_tau") or [])
-    if template_tau:
-        template = [v * RAD_PER_S_IN_DEG_PER_H for v in _floats(plot["template_adev"])]
+        if curve.model:
+            axes.plot(tau, _deg_h(curve.model), lw=0.9, ls="--", color=colour)
+    if plot.template_tau:
+        template = _deg_h(plot.template_adev)
         axes.plot(
-            template_tau,
+            plot.template_tau,
             template,
             color=TEMPLATE_COLOUR,
             lw=2.0,
@@ -139,10 +132,9 @@ def adev_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
             ms=4,
             label="template (limit)",
         )
-    curves = plot["curves"]
-    if any(curve.get("model") for curve in curves):
-        axes.plot([], [], color="#555555", ls="--", lw=0.9, label=plot.get("model_label", MODEL))
-    if any(curve.get("low") for curve in curves):
+    if any(curve.model for curve in plot.curves):
+        axes.plot([], [], color="#555555", ls="--", lw=0.9, label=model_label)
+    if any(curve.low for curve in plot.curves):
         axes.fill_between([], [], [], color="#555555", alpha=0.15, lw=0, label="confidence band")
     axes.set_xscale("log")
     axes.set_yscale("log")
@@ -154,21 +146,19 @@ def adev_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
     return figure
 
 
-def non_linearity_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
+def non_linearity_figure(plot: NonLinearityPlot, limit: float | None = None) -> MplFigure:
     """Scale factor non-linearity of each unit and axis against the input rate, with the limit."""
     figure = MplFigure(figsize=(7.0, 3.6), dpi=100)
     axes = figure.add_subplot()
-    for series in plot["series"]:
-        points = sorted(
-            zip(_floats(series["rates"]), _floats(series["non_linearity"]), strict=True)
-        )
+    for series in plot.series:
+        points = sorted(zip(series.rates, series.non_linearity, strict=True))
         axes.plot(
             [rate * RAD_PER_S_IN_DEG_PER_S for rate, _ in points],
             [value * PPM for _, value in points],
             marker="o",
             ms=4,
             lw=1.0,
-            label=plain_label(f"{series['unit']} {series['axis']}"),
+            label=plain_label(f"{series.unit} {series.axis}"),
         )
     if limit is not None:
         axes.axhline(limit * PPM, color=TEMPLATE_COLOUR, lw=1.6, label="limit")
@@ -181,18 +171,17 @@ def non_linearity_figure(plot: dict[str, Any], limit: float | None = None) -> Mp
     return figure
 
 
-def thermal_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigure:
+def thermal_figure(plot: ThermalPlot, limit: float | None = None) -> MplFigure:
     """Bias of each temperature plateau (with its uncertainty) and the fitted slope (5.4.2.2.5)."""
     figure = MplFigure(figsize=(7.0, 3.6), dpi=100)
     axes = figure.add_subplot()
-    slopes = [float(series["slope"]) * RAD_PER_S_IN_DEG_PER_H for series in plot["series"]]
-    decimals = common_decimals(slopes)
-    for series in plot["series"]:
-        plateaus = series["plateaus"]
-        temperatures = [float(p["temperature"]) - KELVIN_AT_0_DEGC for p in plateaus]
-        biases = [float(p["bias"]) * RAD_PER_S_IN_DEG_PER_H for p in plateaus]
-        errors = [float(p.get("uncertainty") or 0.0) * RAD_PER_S_IN_DEG_PER_H for p in plateaus]
-        slope = float(series["slope"]) * RAD_PER_S_IN_DEG_PER_H
+    decimals = common_decimals(_deg_h([series.slope for series in plot.series]))
+    for series in plot.series:
+        plateaus = series.plateaus
+        temperatures = [p.temperature - KELVIN_AT_0_DEGC for p in plateaus]
+        biases = _deg_h([p.bias for p in plateaus])
+        errors = _deg_h([p.uncertainty for p in plateaus])
+        slope = series.slope * RAD_PER_S_IN_DEG_PER_H
         container = axes.errorbar(
             temperatures,
             biases,
@@ -200,9 +189,7 @@ def thermal_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigur
             fmt="o",
             ms=4,
             capsize=2,
-            label=plain_label(
-                f"{series['unit']} {series['axis']}: {slope:+.{decimals}f} deg/h/degC"
-            ),
+            label=plain_label(f"{series.unit} {series.axis}: {slope:+.{decimals}f} deg/h/degC"),
         )
         colour = container.lines[0].get_color()
         centre_t = sum(temperatures) / len(temperatures)
@@ -216,46 +203,62 @@ def thermal_figure(plot: dict[str, Any], limit: float | None = None) -> MplFigur
     return figure
 
 
-_DRAWERS: dict[str, tuple[Callable[[dict[str, Any], float | None], MplFigure], str]] = {
-    "adev": (
-        adev_figure,
-        "Allan deviation of each record (solid) with its confidence band (shaded) and fitted "
-        "noise model (dashed), against the template (red).",
-    ),
-    "thermal": (
-        thermal_figure,
-        "Bias of each temperature plateau with its standard uncertainty, and the fitted "
-        "slope (the line) of each unit and axis.",
-    ),
-    "non-linearity": (
-        non_linearity_figure,
-        "Scale factor non-linearity of each unit and axis against the input rate.",
-    ),
-}
+ADEV_CAPTION = (
+    "Allan deviation of each record (solid) with its confidence band (shaded) and fitted "
+    "noise model (dashed), against the template (red)."
+)
+THERMAL_CAPTION = (
+    "Bias of each temperature plateau with its standard uncertainty, and the fitted "
+    "slope (the line) of each unit and axis."
+)
+NON_LINEARITY_CAPTION = "Scale factor non-linearity of each unit and axis against the input rate."
+
+
+def _drawing(
+    plot: PlotData, limit: float | None, model_label: str
+) -> tuple[Callable[[], MplFigure], str] | None:
+    """How to draw the plot data, and the caption; None for a kind this module does not draw
+    or data without a single point."""
+    if isinstance(plot, AdevPlot) and any(curve.tau for curve in plot.curves):
+        return (lambda: adev_figure(plot, limit, model_label)), ADEV_CAPTION
+    if isinstance(plot, ThermalPlot) and any(series.plateaus for series in plot.series):
+        return (lambda: thermal_figure(plot, limit)), THERMAL_CAPTION
+    if isinstance(plot, NonLinearityPlot) and any(series.rates for series in plot.series):
+        return (lambda: non_linearity_figure(plot, limit)), NON_LINEARITY_CAPTION
+    return None
 
 
 def figure_from_plot(
-    plot: Any, identifier: str, title: str, limit: float | None = None
+    plot: PlotData | None,
+    identifier: str,
+    title: str,
+    limit: float | None = None,
+    *,
+    caption: str | None = None,
+    model_label: str = MODEL,
 ) -> Figure | None:
-    """The figure of plot data (a dict with a known "kind"), or None when it cannot be drawn.
+    """The figure of plot data, or None when this module does not draw its kind or cannot
+    draw the data (an empty series).
 
-    `limit` (SI) draws the limit lines of a non-linearity plot.
+    `limit` (SI) draws the limit lines of a non-linearity plot; `caption` replaces the kind's
+    own and `model_label` names the dashed model curves of an ADEV plot.
     """
-    if not isinstance(plot, dict) or plot.get("kind") not in _DRAWERS:
+    drawing = None if plot is None else _drawing(plot, limit, model_label)
+    if drawing is None:
         return None
-    draw, caption = _DRAWERS[plot["kind"]]
+    draw, words = drawing
     with matplotlib.rc_context(STYLE):
         try:
-            figure = draw(plot, limit)
-        except (KeyError, TypeError, ValueError, AttributeError):
+            figure = draw()
+        except (ValueError, ZeroDivisionError):  # nothing to draw: a series without points
             return None
         data = _svg_bytes(figure)
     if limit is not None:
-        caption += " The red lines are the limit."
+        words += " The red lines are the limit."
     return Figure(
         requirement_id=identifier,
         title=title,
-        caption=str(plot.get("caption", caption)),
+        caption=caption or words,
         image=Image(
             name=f"plot-{_file_safe(identifier)}.svg", media_type="image/svg+xml", data=data
         ),
@@ -286,8 +289,8 @@ def figures_of(results: Results) -> tuple[Figure, ...]:
     """
     groups: dict[str, list[RequirementResult]] = {}
     for result in results.requirements:
-        if isinstance(result.plot, dict):
-            key = json.dumps(result.plot, sort_keys=True, default=str)
+        if result.plot is not None:
+            key = result.plot.model_dump_json()
             groups.setdefault(key, []).append(result)
     figures: list[Figure] = []
     for members in groups.values():

@@ -33,6 +33,7 @@ from ecssgyro.standard import catalogue
 from ecssgyro.verify.analyses import run_task
 from ecssgyro.verify.evidence import ensemble_status, life_basis, weigh_evidence
 from ecssgyro.verify.judging import Judgement
+from ecssgyro.verify.plot_data import PlotData
 from ecssgyro.verify.procedures.base import Context, NotVerifiable, Procedure
 from ecssgyro.verify.registry import PROCEDURES
 from ecssgyro.verify.results import (
@@ -567,7 +568,7 @@ def _verdict_result(
     worst_unit: str | None = None,
     records: list[RecordEvidence] | None = None,
     documents: list[DocumentEvidence] | None = None,
-    plot: dict[str, Any] | None = None,
+    plot: PlotData | None = None,
     eol: float | None = None,
     dimensionless: float | None = None,
     ratio_of: str = "the template",

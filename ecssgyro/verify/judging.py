@@ -14,6 +14,7 @@ from typing import Any
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.units import si_value
 from ecssgyro.data.campaign import EolAllowance
+from ecssgyro.verify.plot_data import PlotData
 
 __all__ = [
     "InjectedFailure",
@@ -40,7 +41,7 @@ class Judgement:
     kernel: str = ""
     parameters: dict[str, Any] = field(default_factory=dict)
     note: str = ""
-    plot: dict[str, Any] | None = None
+    plot: PlotData | None = None
     performance_type: str | None = None
     """Overrides the requirement's, where the metric fixes it (a template is a maximum)."""
     interpretation: str | None = None

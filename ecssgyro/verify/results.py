@@ -15,6 +15,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from ecssgyro.core.errors import Location, UsageError
+from ecssgyro.verify.plot_data import PlotData
 
 Verdict = Literal[
     "compliant",
@@ -183,7 +184,7 @@ class RequirementResult(ResultModel):
     documents: list[DocumentEvidence] = Field(
         default_factory=list, description="Evidence by analysis, review or inspection."
     )
-    plot: dict[str, Any] | None = Field(None, description="Data for the report's plot, SI.")
+    plot: PlotData | None = Field(None, description="Data for the report's plot, SI.")
 
 
 class ClauseStatus(ResultModel):

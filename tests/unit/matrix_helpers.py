@@ -12,6 +12,7 @@ import math
 from typing import Any
 
 from ecssgyro.standard import catalogue
+from ecssgyro.verify.plot_data import AdevCurve, AdevPlot, NonLinearityPlot, PsdPlot
 from ecssgyro.verify.results import (
     VERDICT_ORDER,
     ClauseStatus,
@@ -49,35 +50,53 @@ def _measured(si: float, text: str) -> Measured:
     return Measured(si=si, text=text)
 
 
-def adev_plot(unit: str = "SN-1") -> dict[str, Any]:
+def adev_plot(unit: str = "SN-1") -> AdevPlot:
     tau = [0.1 * 2**k for k in range(10)]
     adev = [0.002 * DEG_PER_H / math.sqrt(t / 3600.0) / 60.0 for t in tau]
-    return {
-        "kind": "adev",
-        "template_tau": [0.1, 1.0, 100.0],
-        "template_adev": [3 * DEG_PER_H, 1 * DEG_PER_H, 0.1 * DEG_PER_H],
-        "curves": [
-            {
-                "unit": unit,
-                "file": f"records/{unit}/static_X.npz",
-                "tau": tau,
-                "adev": adev,
-                "low": [0.8 * a for a in adev],
-                "high": [1.25 * a for a in adev],
-                "model": adev,
-            }
-        ],
-    }
+    return AdevPlot.model_validate(
+        {
+            "kind": "adev",
+            "template_tau": [0.1, 1.0, 100.0],
+            "template_adev": [3 * DEG_PER_H, 1 * DEG_PER_H, 0.1 * DEG_PER_H],
+            "curves": [
+                {
+                    "unit": unit,
+                    "file": f"records/{unit}/static_X.npz",
+                    "tau": tau,
+                    "adev": adev,
+                    "low": [0.8 * a for a in adev],
+                    "high": [1.25 * a for a in adev],
+                    "model": adev,
+                }
+            ],
+        }
+    )
 
 
-def non_linearity_plot(unit: str = "SN-1") -> dict[str, Any]:
+def non_linearity_plot(unit: str = "SN-1") -> NonLinearityPlot:
     rates = [-0.2, -0.1, 0.1, 0.2]
-    return {
-        "kind": "non-linearity",
-        "series": [
-            {"unit": unit, "axis": "Z", "rates": rates, "non_linearity": [3e-6, -1e-6, 2e-6, -4e-6]}
-        ],
-    }
+    return NonLinearityPlot.model_validate(
+        {
+            "kind": "non-linearity",
+            "series": [
+                {
+                    "unit": unit,
+                    "axis": "Z",
+                    "rates": rates,
+                    "non_linearity": [3e-6, -1e-6, 2e-6, -4e-6],
+                }
+            ],
+        }
+    )
+
+
+#: Plot data the report does not draw: a kind it has no figure for, and a curve without points.
+UNDRAWN_PLOT = PsdPlot(template_frequency=[1.0, 2.0], template_psd=[1e-12, 1e-12], curves=[])
+EMPTY_ADEV_PLOT = AdevPlot(
+    template_tau=[1.0],
+    template_adev=[1e-6],
+    curves=[AdevCurve(unit="SN-1", file="s.npz", tau=[], adev=[], low=[], high=[], model=[])],
+)
 
 
 def _result(identifier: str, clause: str, verdict: str, **fields: Any) -> RequirementResult:
@@ -149,10 +168,8 @@ def requirement_results(hostile: bool = False) -> list[RequirementResult]:
             ],
         ),
         _result("R-ORPHAN", ORPHAN_CLAUSE, "not-verified"),
-        _result("R-UNKNOWN-PLOT", "5.4.3.2b.4", "compliant", plot={"kind": "psd", "f": [1, 2]}),
-        _result(
-            "R-BAD-PLOT", "5.4.3.2b.6", "compliant", plot={"kind": "adev", "curves": "nonsense"}
-        ),
+        _result("R-UNKNOWN-PLOT", "5.4.3.2b.4", "compliant", plot=UNDRAWN_PLOT),
+        _result("R-BAD-PLOT", "5.4.3.2b.6", "compliant", plot=EMPTY_ADEV_PLOT),
     ]
 
 

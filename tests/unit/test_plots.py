@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
 from typing import Any
 
 import pytest
 
+from ecssgyro.core.errors import UsageError
 from ecssgyro.core.units import from_si
 from ecssgyro.report.plots import (
     adev_figure,
@@ -16,8 +19,9 @@ from ecssgyro.report.plots import (
     plain_label,
     thermal_figure,
 )
-from ecssgyro.verify.results import RequirementResult
-from tests.unit.matrix_helpers import SCRIPT, make_results
+from ecssgyro.verify.plot_data import AdevPlot, NonLinearityPlot, PlotData, ThermalPlot
+from ecssgyro.verify.results import RequirementResult, read_results
+from tests.unit.matrix_helpers import EMPTY_ADEV_PLOT, SCRIPT, UNDRAWN_PLOT, make_results
 
 
 def _result(identifier: str, hostile: bool = False) -> RequirementResult:
@@ -31,20 +35,21 @@ def test_adev_is_drawn_in_deg_per_h_against_the_template() -> None:
     axes = figure.axes[0]
     lines = {line.get_label(): line for line in axes.get_lines()}
     template = lines["template (limit)"]
-    expected = [from_si(v, "deg/h") for v in result.plot["template_adev"]]
+    assert isinstance(result.plot, AdevPlot)
+    expected = [from_si(v, "deg/h") for v in result.plot.template_adev]
     assert list(template.get_ydata()) == pytest.approx(expected)
     curve = next(line for label, line in lines.items() if "static_X" in label)
-    first = from_si(result.plot["curves"][0]["adev"][0], "deg/h")
+    first = from_si(result.plot.curves[0].adev[0], "deg/h")
     assert curve.get_ydata()[0] == pytest.approx(first)
     assert axes.get_xscale() == "log" and axes.get_yscale() == "log"
 
 
 def test_non_linearity_in_ppm_against_deg_per_s_with_the_limit() -> None:
     result = _result("R-NL")
-    assert result.plot is not None
+    assert isinstance(result.plot, NonLinearityPlot)
     axes = non_linearity_figure(result.plot, result.limit_si).axes[0]
     series = next(line for line in axes.get_lines() if line.get_label() == "SN-1 Z")
-    rates = sorted(result.plot["series"][0]["rates"])
+    rates = sorted(result.plot.series[0].rates)
     assert list(series.get_xdata()) == pytest.approx([from_si(r, "deg/s") for r in rates])
     assert max(abs(v) for v in series.get_ydata()) == pytest.approx(4.0)
     limits = [line for line in axes.get_lines() if line.get_label() == "limit"]
@@ -67,13 +72,31 @@ def test_hostile_unit_names_are_not_markup_in_the_svg() -> None:
     assert figure.svg.startswith("<svg")
 
 
-@pytest.mark.parametrize(
-    "plot",
-    [{"kind": "psd"}, {"kind": "adev", "curves": [{"tau": [1.0]}]}, {"no": "kind"}, None],
-)
-def test_unknown_or_broken_plot_data_give_no_figure(plot: dict[str, Any] | None) -> None:
+@pytest.mark.parametrize("plot", [UNDRAWN_PLOT, EMPTY_ADEV_PLOT, None])
+def test_undrawn_kinds_and_plots_without_points_give_no_figure(plot: PlotData | None) -> None:
     result = _result("R-ARW").model_copy(update={"plot": plot})
     assert figure_of(result) is None
+
+
+@pytest.mark.parametrize(
+    ("plot", "place"),
+    [
+        ({"kind": "sky"}, "plot"),
+        ({"kind": "adev", "curves": "nonsense"}, "plot.adev"),
+        ({"no": "kind"}, "plot"),
+    ],
+)
+def test_results_with_broken_plot_data_are_refused_saying_where(
+    tmp_path: Path, plot: dict[str, Any], place: str
+) -> None:
+    document = json.loads(make_results().model_dump_json())
+    document["requirements"][0]["plot"] = plot
+    path = tmp_path / "results.json"
+    path.write_text(json.dumps(document), encoding="utf-8")
+    with pytest.raises(
+        UsageError, match=rf"not an ecssgyro results file \(requirements\.0\.{place}"
+    ):
+        read_results(path)
 
 
 def test_labels_are_not_mathtext() -> None:
@@ -100,13 +123,21 @@ def test_thermal_plot_in_degc_and_deg_per_h_with_the_slope() -> None:
     deg_h = from_si(1.0, "deg/h")  # deg/h per rad/s
     slope = 0.01 / deg_h  # 0.01 deg/h per K, in SI
     plateaus = [
-        {"temperature": 273.15 + t, "bias": (0.02 + 0.01 * t) / deg_h, "uncertainty": 1e-9}
+        {
+            "temperature": 273.15 + t,
+            "bias": (0.02 + 0.01 * t) / deg_h,
+            "uncertainty": 1e-9,
+            "start": 0.0,
+            "end": 1.0,
+        }
         for t in (0.0, 20.0, 40.0)
     ]
-    plot = {
-        "kind": "thermal",
-        "series": [{"unit": "SN-1", "axis": "X", "slope": slope, "plateaus": plateaus}],
-    }
+    plot = ThermalPlot.model_validate(
+        {
+            "kind": "thermal",
+            "series": [{"unit": "SN-1", "axis": "X", "slope": slope, "plateaus": plateaus}],
+        }
+    )
     axes = thermal_figure(plot).axes[0]
     fitted = next(line for line in axes.get_lines() if len(line.get_xdata()) == 2)
     assert list(fitted.get_xdata()) == pytest.approx([0.0, 40.0])

@@ -22,6 +22,7 @@ from ecssgyro.analysis.scale_factor import RateRun, fit_scale_factor, run_mean
 from ecssgyro.analysis.timing import warm_up
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.data.record import Record
+from ecssgyro.verify.plot_data import WarmUpEstimate
 from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask, Values
 
 
@@ -39,22 +40,6 @@ class StartUpFound:
     temperature: float | None
     time_base: Literal["reference", "gyro"]
     """Which clock timed it: the external reference, or the gyro's own time tags."""
-
-
-@dataclass(frozen=True)
-class WarmUpFound:
-    """Switch-on to full performance, and the drift integrated over it (`timing.warm_up`)."""
-
-    duration: float
-    uncertainty: float
-    integrated_drift: float
-    excess_drift: float
-    drift_uncertainty: float
-    stabilised_bias: float
-    window: float
-    drift_resolution: float
-    settled_in_first_window: bool
-    decided_by: str
 
 
 @dataclass(frozen=True)
@@ -90,7 +75,7 @@ class Cycle:
     switch_on: bool
     """Whether the cycle begins at a switch-on (not at the start of the record)."""
     start_up: StartUpFound | None = None
-    warm_up: WarmUpFound | None = None
+    warm_up: WarmUpEstimate | None = None
     warm_up_problem: str | None = None
     warm_up_bias: WarmUpBias | None = None
     warm_up_bias_problem: str | None = None
@@ -209,7 +194,7 @@ def _cycle_analysis(record: Record, task: RecordTask) -> SwitchOnCycles:
                     earth_rate=earth,
                     noise_limit=dict(task.parameters).get("noise_limit", 0.0),
                 )
-                warm_up_found = WarmUpFound(
+                warm_up_found = WarmUpEstimate(
                     duration=float(t[after[0]]) - start + found.duration,
                     uncertainty=found.duration_uncertainty,
                     integrated_drift=found.integrated_drift,

@@ -21,25 +21,8 @@ from ecssgyro.analysis.scale_factor import RunMean, run_mean
 from ecssgyro.core.errors import AnalysisError, EcssGyroError
 from ecssgyro.data.record import Record
 from ecssgyro.verify.analyses.base import raise_missing
+from ecssgyro.verify.plot_data import PlateauBias, RampBias
 from ecssgyro.verify.tasks import Analysis, AnalysisName, RecordTask, Values
-
-
-@dataclass(frozen=True)
-class PlateauBias:
-    """The bias over one stretch of a thermal record, at its mean temperature (K)."""
-
-    bias: float
-    uncertainty: float
-    temperature: float
-    start: float
-    end: float
-
-
-@dataclass(frozen=True)
-class RampBias(PlateauBias):
-    """The bias over a temperature ramp, with the ramp's temperature slope (K/s)."""
-
-    slope: float
 
 
 @dataclass(frozen=True)
@@ -89,7 +72,7 @@ def _thermal(record: Record, task: RecordTask) -> ThermalSegments:
     plateaus = [bias(part) for part in segments.plateaus]
     ramps = [
         RampBias(
-            **vars(bias(part)),
+            **bias(part).model_dump(),
             slope=line_fit(t[part], temp[part], what="a temperature ramp").slope,
         )
         for part in (*segments.rising, *segments.falling)

@@ -28,6 +28,7 @@ from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.analyses.scale_factor import RateRuns
 from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.plot_data import AxisDirection, MisalignmentPlot
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
     Context,
@@ -251,21 +252,21 @@ class AbsoluteMisalignment(AlignmentProcedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         estimates, files = self.estimates(outcomes)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        plot: dict[str, Any] = {"kind": "misalignment", "axes": []}
+        axes: list[AxisDirection] = []
         for (unit, axis, phase), estimate in sorted(estimates.items()):
             add_value(judgement, unit, estimate.half_cone, estimate.half_cone_uncertainty)
-            plot["axes"].append(
-                {
-                    "unit": unit,
-                    "axis": axis,
-                    "phase": phase or None,
-                    "misalignment_vector": estimate.vector.tolist(),
-                    "estimated_axis": estimate.axis.tolist(),
-                    "half_cone": estimate.half_cone,
-                    "half_cone_uncertainty": estimate.half_cone_uncertainty,
-                }
+            axes.append(
+                AxisDirection(
+                    unit=unit,
+                    axis=axis,
+                    phase=phase or None,
+                    misalignment_vector=estimate.vector.tolist(),
+                    estimated_axis=estimate.axis.tolist(),
+                    half_cone=estimate.half_cone,
+                    half_cone_uncertainty=estimate.half_cone_uncertainty,
+                )
             )
-        judgement.plot = plot
+        judgement.plot = MisalignmentPlot(axes=axes)
         judgement.note = "half-cone angle of each axis from its nominal, in the unit frame"
         return judgement
 

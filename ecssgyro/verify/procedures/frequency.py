@@ -37,6 +37,7 @@ from ecssgyro.spec.model import (
 )
 from ecssgyro.verify.analyses.frequency import SineResponse
 from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.plot_data import AntiAliasingChecks, AntiAliasingPlot
 from ecssgyro.verify.procedures.base import (
     Context,
     NotVerifiable,
@@ -266,8 +267,9 @@ class AntiAliasingTemplate(Bandwidth):
         judgement: Judgement,
         context: Context,
         analysed: list[tuple[str, list[tuple[str, float, float]]]],
-        plot: dict[str, Any],
-    ) -> None:
+    ) -> list[AntiAliasingChecks]:
+        """The declared filters' ratios as each unit's values; their checks for the plot."""
+        found = []
         for document, checks in analysed:
             entry = next(f for f in self._declared(context) if f.document == document)
             units = [
@@ -278,20 +280,21 @@ class AntiAliasingTemplate(Bandwidth):
             for unit in units:
                 for _, _, ratio in checks:
                     add_value(judgement, unit, ratio, 0.0)
-            plot["checks"].append({"source": document, "checks": [list(c) for c in checks]})
+            found.append(AntiAliasingChecks(source=document, checks=checks))
+        return found
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement(
             {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
         )
-        plot: dict[str, Any] = {"kind": "anti-aliasing", "checks": []}
+        plotted: list[AntiAliasingChecks] = []
         if not self.by_test:
             analysed = self._analysed(requirement, context)
-            self._add_analysed(judgement, context, analysed, plot)
+            plotted += self._add_analysed(judgement, context, analysed)
             judgement.note = "by analysis of the declared filter: " + ", ".join(
                 d for d, _ in analysed
             )
-            judgement.plot = plot
+            judgement.plot = AntiAliasingPlot(checks=plotted)
             return judgement
         left_out: set[str] = set()
         tested_highest = 0.0
@@ -319,14 +322,15 @@ class AntiAliasingTemplate(Bandwidth):
             for _, _, ratio in checks:
                 add_value(judgement, record.unit, ratio, 0.0)
             judgement.records.setdefault(record.unit, []).append(record.file)
-            plot["checks"].append({"source": record.file, "checks": [list(c) for c in checks]})
+            plotted.append(AntiAliasingChecks(source=record.file, checks=checks))
         if not judgement.per_unit:
             raise NotVerifiable("no sine record reaches a template point (5.4.10.2)")
-        judgement.plot = plot
+        judgement.plot = AntiAliasingPlot(checks=plotted)
         judgement.note = "measured by sine tests, interpolated in log frequency"
         if left_out and self.by_analysis and self._declared(context):
             analysed = self._analysed(requirement, context, above=tested_highest)
-            self._add_analysed(judgement, context, analysed, plot)
+            plotted += self._add_analysed(judgement, context, analysed)
+            judgement.plot = AntiAliasingPlot(checks=plotted)
             judgement.note += (
                 f"; {', '.join(sorted(left_out))}, beyond the sine frequencies tested, by "
                 "analysis of the declared filter: " + ", ".join(d for d, _ in analysed)

@@ -36,6 +36,7 @@ from ecssgyro.verify.analyses.noise import (
     TemplateCheck,
 )
 from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.plot_data import AdevCurve, AdevPlot, PsdCurve, PsdPlot
 from ecssgyro.verify.procedures.base import (
     Context,
     NotVerifiable,
@@ -155,12 +156,7 @@ class AdevTemplate(Procedure):
         judgement = Judgement(
             {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
         )
-        plot: dict[str, Any] = {
-            "kind": "adev",
-            "template_tau": tau_points.tolist(),
-            "template_adev": adev_points.tolist(),
-            "curves": [],
-        }
+        curves: list[AdevCurve] = []
         longest = 0.0
         for record, values in usable(outcomes, NoiseFit):
             tau = np.array(values.tau)
@@ -181,16 +177,16 @@ class AdevTemplate(Procedure):
             if np.max(high_ratio) > 1.0 >= np.max(ratio):
                 judgement.inconclusive = True
             longest = max(longest, float(tau[-1]))
-            plot["curves"].append(
-                {
-                    "unit": record.unit,
-                    "file": record.file,
-                    "tau": values.tau,
-                    "adev": values.adev,
-                    "low": values.low,
-                    "high": values.high,
-                    "model": values.model,
-                }
+            curves.append(
+                AdevCurve(
+                    unit=record.unit,
+                    file=record.file,
+                    tau=values.tau,
+                    adev=values.adev,
+                    low=values.low,
+                    high=values.high,
+                    model=values.model,
+                )
             )
         if not judgement.per_unit:
             raise NotVerifiable("no measured tau of the static records lies inside the template")
@@ -200,7 +196,9 @@ class AdevTemplate(Procedure):
                 f"{tau_points[-1]:.4g} s: longer static records are needed for the rest (5.4.3.3c)"
             )
             judgement.inconclusive = True
-        judgement.plot = plot
+        judgement.plot = AdevPlot(
+            template_tau=tau_points.tolist(), template_adev=adev_points.tolist(), curves=curves
+        )
         judgement.parameters = {"ratio": "largest measured / template ADEV"}
         return judgement
 
@@ -266,12 +264,7 @@ class PsdTemplate(Procedure):
             {}, kernel=self.kernel, performance_type="max", dimensionless_limit=1.0
         )
         points = _points(with_parameters(requirement, WithPsdPoints).points)
-        plot: dict[str, Any] = {
-            "kind": "psd",
-            "template_frequency": [p.frequency.si for p in points],
-            "template_psd": [p.psd.si for p in points],
-            "curves": [],
-        }
+        curves: list[PsdCurve] = []
         analysed = usable(outcomes, RatePsd)
         checks = [(record, _template_check(values)) for record, values in analysed]
         for record, check in checks:
@@ -288,20 +281,24 @@ class PsdTemplate(Procedure):
             judgement.records.setdefault(record.unit, []).append(record.file)
             if check.high_ratio > 1.0 >= check.low_ratio:
                 judgement.inconclusive = True
-            plot["curves"].append(
-                {
-                    "unit": record.unit,
-                    "file": record.file,
-                    "frequency": check.frequency,
-                    "psd": check.psd,
-                    "low": check.low,
-                    "high": check.high,
-                }
+            curves.append(
+                PsdCurve(
+                    unit=record.unit,
+                    file=record.file,
+                    frequency=check.frequency,
+                    psd=check.psd,
+                    low=check.low,
+                    high=check.high,
+                )
             )
         judgement.parameters = {"edf": analysed[-1][1].edf, "averages": analysed[-1][1].averages}
         top = max(p.frequency.si for p in points)
         nyquist = min(v.nyquist for _, v in analysed)
-        judgement.plot = plot
+        judgement.plot = PsdPlot(
+            template_frequency=[p.frequency.si for p in points],
+            template_psd=[p.psd.si for p in points],
+            curves=curves,
+        )
         largest = max((check for _, check in checks), key=lambda c: c.ratio)
         judgement.note = (
             f"largest ratio to the template of the PSD's lower chi-square bound in "

@@ -18,6 +18,7 @@ from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement, WithInputRange, WithNominal
 from ecssgyro.verify.analyses.scale_factor import RateRuns
 from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.plot_data import NonLinearityPlot, NonLinearitySeries
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
     Context,
@@ -70,7 +71,7 @@ class ScaleFactor(Procedure):
             by_axis.setdefault((record.unit, record.axis), []).extend(values.runs)
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        plot: dict[str, Any] = {"kind": "non-linearity", "series": []}
+        series: list[NonLinearitySeries] = []
         for (unit, axis), runs in by_axis.items():
             try:
                 fit = fit_scale_factor(runs, reference_scale_factor=sf0)
@@ -94,15 +95,15 @@ class ScaleFactor(Procedure):
                     add_value(judgement, unit, float(v), found.uncertainty)
             else:
                 add_value(judgement, unit, fit.error, fit.error_uncertainty)
-            plot["series"].append(
-                {
-                    "unit": unit,
-                    "axis": axis,
-                    "rates": fit.applied_rates.tolist(),
-                    "non_linearity": fit.nonlinearity.tolist(),
-                }
+            series.append(
+                NonLinearitySeries(
+                    unit=unit,
+                    axis=axis,
+                    rates=fit.applied_rates.tolist(),
+                    non_linearity=fit.nonlinearity.tolist(),
+                )
             )
-        judgement.plot = plot
+        judgement.plot = NonLinearityPlot(series=series)
         judgement.parameters = {"sf0": sf0}
         return judgement
 

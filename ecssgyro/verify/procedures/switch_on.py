@@ -12,7 +12,7 @@ compares the one before each switch-off with the one after the next switch-on.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from itertools import pairwise
 from typing import Any
 
@@ -33,6 +33,7 @@ from ecssgyro.verify.analyses.switch_on import (
     cycle_spans,
 )
 from ecssgyro.verify.judging import Judgement, add_value, timed_events
+from ecssgyro.verify.plot_data import SwitchOnPlot, SwitchOnSeries, WarmUpCycle, WarmUpPlot
 from ecssgyro.verify.procedures.base import (
     Context,
     NotVerifiable,
@@ -336,7 +337,7 @@ class WarmUp(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
         problems = []
-        plot: dict[str, Any] = {"kind": "warm-up", "cycles": []}
+        plotted: list[WarmUpCycle] = []
         for record, cycle in cycles_of(outcomes):
             found = cycle.warm_up
             if found is None:
@@ -349,19 +350,19 @@ class WarmUp(Procedure):
             else:
                 value, sigma = found.duration, found.uncertainty
             add_value(judgement, record.unit, value, sigma)
-            plot["cycles"].append({"unit": record.unit, "axis": record.axis, **asdict(found)})
+            plotted.append(WarmUpCycle(unit=record.unit, axis=record.axis, **found.model_dump()))
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no switch-on reaches full performance: "
                 + ("; ".join(sorted(set(problems))) or "no cycle")
             )
-        judgement.plot = plot
+        judgement.plot = WarmUpPlot(cycles=plotted)
         judgement.note = (
             "drift integrated from switch-on to the end of the warm-up, bias included"
             if self.drift
             else "switch-on to the end of the warm-up"
-        ) + self._performance_note(plot["cycles"])
-        judgement.note += _resolution_note(plot["cycles"], self.drift)
+        ) + self._performance_note(plotted)
+        judgement.note += _resolution_note(plotted, self.drift)
         if self.performance.unobserved:
             judgement.inconclusive = True
             judgement.note += (
@@ -371,7 +372,7 @@ class WarmUp(Procedure):
             )
         return judgement
 
-    def _performance_note(self, cycles: list[dict[str, Any]]) -> str:
+    def _performance_note(self, cycles: list[WarmUpCycle]) -> str:
         """What full performance was read as, and which part of it came last."""
         performance = self.performance
         note = (
@@ -379,7 +380,7 @@ class WarmUp(Procedure):
             f"its stabilised value over windows of T = {performance.window:g} s"
         )
         if performance.arw_limit:
-            by_noise = sum(1 for c in cycles if c.get("decided_by") == "noise")
+            by_noise = sum(1 for c in cycles if c.decided_by == "noise")
             arw = from_si(performance.arw_limit, "deg/sqrt(h)")
             note += (
                 f", and the ARW of each window under {arw:.3g} deg/sqrt(h); the noise came "
@@ -388,12 +389,12 @@ class WarmUp(Procedure):
         return note + ")"
 
 
-def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
+def _resolution_note(cycles: list[WarmUpCycle], drift: bool) -> str:
     """What the window of T resolves (5.4.8.3a): the warm-up ends somewhere in one window,
     reported as its middle with half a window (and the drift's change over that window) as
     uncertainty; a finer window, not a longer test, narrows it. A warm-up that ends in the
     first window is not measured as zero: the values are then upper bounds."""
-    window = max(float(c.get("window", 0.0)) for c in cycles)
+    window = max(c.window for c in cycles)
     if window <= 0:
         return ""
     note = (
@@ -402,7 +403,7 @@ def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
         + (", with the drift's change over it" if drift else "")
         + "): a finer window, not a longer test, decides"
     )
-    unresolved = sum(1 for c in cycles if c.get("settled_in_first_window"))
+    unresolved = sum(1 for c in cycles if c.settled_in_first_window)
     if unresolved:
         note += (
             f"; {unresolved} of {len(cycles)} switch-ons are within the limit from the first "
@@ -529,7 +530,7 @@ class SwitchOnRepeatability(Procedure):
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
-        plot: dict[str, Any] = {"kind": "switch-on", "series": []}
+        series: list[SwitchOnSeries] = []
         compared: list[SwitchOff] = []
         skipped: list[SwitchOff] = []
         for record, values in usable(outcomes, SwitchOnCycles):
@@ -550,9 +551,7 @@ class SwitchOnRepeatability(Procedure):
                 compared.append(off)
             if changes:
                 judgement.records.setdefault(record.unit, []).append(record.file)
-                plot["series"].append(
-                    {"unit": record.unit, "axis": record.axis, "changes": changes}
-                )
+                series.append(SwitchOnSeries(unit=record.unit, axis=record.axis, changes=changes))
         if not judgement.per_unit:
             what = "bias" if self.kind == "bias" else "scale factor (runs at opposite rates)"
             raise NotVerifiable(
@@ -560,7 +559,7 @@ class SwitchOnRepeatability(Procedure):
                 "switch-on: the cycles are too short after the warm-up, or hold no such runs "
                 "(5.4.2.3.2d)"
             )
-        judgement.plot = plot
+        judgement.plot = SwitchOnPlot(series=series)
         settle = dict(outcomes[0][1].task.parameters)["settle"]
         what = (
             "bias of the last window before each switch-off against the first window after "

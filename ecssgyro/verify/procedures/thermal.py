@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 import numpy as np
@@ -30,8 +30,9 @@ from ecssgyro.analysis.scale_factor import RunMean, fit_scale_factor
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Range
 from ecssgyro.spec.model import Requirement, WithTemperatureRange
-from ecssgyro.verify.analyses.thermal import PlateauBias, RampBias, ThermalSegments
+from ecssgyro.verify.analyses.thermal import ThermalSegments
 from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.plot_data import PlateauBias, RampBias, ThermalPlot, ThermalSeries
 from ecssgyro.verify.procedures.base import (
     Context,
     NotVerifiable,
@@ -198,7 +199,7 @@ class BiasThermalSensitivity(_Thermal):
         band = temperature_range(requirement)
         data, files = self._gather(outcomes, _plateaus)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        plot: dict[str, Any] = {"kind": "thermal", "series": []}
+        series: list[ThermalSeries] = []
         coverage = RangeCoverage(band)
         for (unit, axis), plateaus in sorted(data.items()):
             temperatures = [p.temperature for p in plateaus]
@@ -208,15 +209,8 @@ class BiasThermalSensitivity(_Thermal):
             )
             add_value(judgement, unit, change, sigma)
             slope, _, _ = _plateau_slope(plateaus)
-            plot["series"].append(
-                {
-                    "unit": unit,
-                    "axis": axis,
-                    "slope": slope,
-                    "plateaus": [asdict(p) for p in plateaus],
-                }
-            )
-        judgement.plot = plot
+            series.append(ThermalSeries(unit=unit, axis=axis, slope=slope, plateaus=plateaus))
+        judgement.plot = ThermalPlot(series=series)
         judgement.parameters = dict(_PARAMETERS) | {"temperature_range_K": band[1] - band[0]}
         judgement.note = (
             "largest change of the plateau bias between two plateaus inside the range "
