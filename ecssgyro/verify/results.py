@@ -24,6 +24,7 @@ from pydantic import (
 from ecssgyro.core.errors import Location, UsageError
 from ecssgyro.spec.compliance_statement import Answer
 from ecssgyro.spec.deviations import RequestKind, RequestStatus
+from ecssgyro.verify.plot_data import PlotData
 
 Verdict = Literal[
     "compliant",
@@ -293,7 +294,7 @@ class RequirementResult(ResultModel):
     documents: list[DocumentEvidence] = Field(
         default_factory=list, description="Evidence by analysis, review or inspection."
     )
-    plot: dict[str, Any] | None = Field(None, description="Data for the report's plot, SI.")
+    plot: PlotData | None = Field(None, description="Data for the report's plot, SI.")
     declared: DeclaredCompliance | None = Field(
         None, description="The supplier's declared answer, when a statement was read."
     )
