@@ -22,7 +22,7 @@ from ecssgyro.report.texts import (
     verdict_words,
 )
 from ecssgyro.spec.loader import load_spec
-from ecssgyro.verify.results import Measured
+from ecssgyro.verify.results import VERDICT_ABBREVIATIONS, Measured
 from tests.conftest import SPECS
 from tests.unit.matrix_helpers import make_results
 from tests.unit.report_helpers import pdf_text
@@ -157,7 +157,7 @@ def test_verdict_badges_are_legible_and_alike_in_html_and_pdf() -> None:
     typst = (templates / "report.typ").read_text(encoding="utf-8")
     html_colours = dict(re.findall(r"\.verdict-(\w+) \{ background: (#[0-9a-f]{6}); \}", css))
     pdf_colours = dict(re.findall(r"(\w+): rgb\(\"(#[0-9a-f]{6})\"\)", typst))
-    assert set(html_colours) == {"C", "PC", "NC", "NA", "NV", "TBS"}
+    assert set(html_colours) == set(VERDICT_ABBREVIATIONS.values())  # CW among them
     assert html_colours == pdf_colours
     for verdict, colour in html_colours.items():
         # white bold 11.5 px letters on the badge: WCAG AA asks 4.5:1 for text that small
