@@ -22,6 +22,7 @@ from ecssgyro.report.texts import (
     verdict_words,
 )
 from ecssgyro.spec.loader import load_spec
+from ecssgyro.verify.plot_data import PlateauBias, ThermalPlot, ThermalSeries
 from ecssgyro.verify.results import Measured
 from tests.conftest import SPECS
 from tests.unit.matrix_helpers import make_results
@@ -122,15 +123,17 @@ def test_matrix_cells_have_no_e_notation() -> None:
 
 
 def test_thermal_legend_prints_slopes_alike() -> None:
-    def series(axis: str, slope: float) -> dict[str, object]:
+    def series(axis: str, slope: float) -> ThermalSeries:
         plateaus = [
-            {"temperature": 298.15, "bias": 0.0, "uncertainty": 1e-9},
-            {"temperature": 328.15, "bias": slope * 30.0, "uncertainty": 1e-9},
+            PlateauBias(bias=0.0, uncertainty=1e-9, temperature=298.15, start=0.0, end=1.0),
+            PlateauBias(
+                bias=slope * 30.0, uncertainty=1e-9, temperature=328.15, start=2.0, end=3.0
+            ),
         ]
-        return {"unit": "SN-1", "axis": axis, "slope": slope, "plateaus": plateaus}
+        return ThermalSeries(unit="SN-1", axis=axis, slope=slope, plateaus=plateaus)
 
     per_deg_h = 1.0 / 206264.80624709636  # 1 deg/h in rad/s
-    plot = {"series": [series("X", 2.37e-4 * per_deg_h), series("Y", -2.33e-6 * per_deg_h)]}
+    plot = ThermalPlot(series=[series("X", 2.37e-4 * per_deg_h), series("Y", -2.33e-6 * per_deg_h)])
     legend = thermal_figure(plot).axes[0].get_legend()
     labels = [text.get_text() for text in legend.get_texts()]
     assert labels == ["SN-1 X: +0.000237 deg/h/degC", "SN-1 Y: -0.000002 deg/h/degC"]
