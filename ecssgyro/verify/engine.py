@@ -98,7 +98,7 @@ def verify(
     campaign_path = Path(campaign_path)
     campaign = load_campaign(campaign_path)
     if statement is not None:
-        campaign = with_statement_documents(campaign, statement.statement)
+        campaign = with_statement_documents(campaign, statement.statement, loaded.spec)
     context = Context(loaded.spec, campaign, campaign_path)
     spec = loaded.spec
     unknown = [i for i in only if i not in {r.id for r in spec.requirements}]

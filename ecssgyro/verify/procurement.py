@@ -75,11 +75,13 @@ _ANSWER_OF: dict[str, Answer] = {
 }
 
 
-def with_statement_documents(campaign: Campaign, statement: StatementOfCompliance) -> Campaign:
+def with_statement_documents(
+    campaign: Campaign, statement: StatementOfCompliance, spec: Spec
+) -> Campaign:
     """The campaign with the SoC's documents added to its evidence, one entry per
-    requirement a document closes, so the engine decides on them as on any declared
-    document (a clause id in `closes` is for the clause roll-up, not evidence here)."""
-    requirements = {item.id for item in statement.requirements}
+    requirement of the spec a document closes, so the engine decides on them as on any
+    declared document (a clause id in `closes` is for the clause roll-up, not evidence)."""
+    requirements = {requirement.id for requirement in spec.requirements}
     added = [
         Evidence(
             requirement=item,
