@@ -111,7 +111,7 @@ def verify_command(
     signatures = [_signature(r, flag, text) for r, flag, text in signers if text is not None]
     check_writable(output, force, inputs=(spec, campaign, *((soc,) if soc else ())))
     from ecssgyro.data.campaign import load_campaign
-    from ecssgyro.spec.compliance_statement import load_statement
+    from ecssgyro.spec.compliance_statement import check_answers, load_statement
     from ecssgyro.spec.deviations import load_register
     from ecssgyro.spec.loader import load_spec
     from ecssgyro.verify.engine import verify
@@ -124,6 +124,8 @@ def verify_command(
     if register_path is not None:
         check_writable(output, force, inputs=(register_path,))
     loaded = load_spec(spec)
+    if statement is not None:
+        check_answers(statement, loaded.spec)
     results = verify(
         loaded,
         campaign,

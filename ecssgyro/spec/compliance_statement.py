@@ -206,3 +206,16 @@ def clause_items(spec: Spec) -> list[Item]:
         for clause in catalogue()
         if answers_clause(clause, spec)
     ]
+
+
+def check_answers(loaded: LoadedStatement, spec: Spec) -> None:
+    """Refuse a statement written against another spec (another document id): its answers
+    would be laid over requirements they do not answer. Another issue of the same spec is
+    the checker's warning, not a refusal."""
+    answered = loaded.statement.document.spec
+    if answered.id != spec.document.id:
+        raise SpecError(
+            f"the statement answers {answered.id}, not the spec {spec.document.id}",
+            where=loaded.document.source.where(("document", "spec")),
+            hint="give the statement of compliance written against this spec",
+        )

@@ -417,3 +417,21 @@ def test_a_signoff_on_other_inputs_is_flagged(rolled: Results) -> None:
     )
     entries = {e.label: e.lines for e in signoff_entries(other)}
     assert entries["Baseline approved"][1].startswith("NOT the baseline of these results")
+
+
+def test_a_statement_of_another_spec_is_refused_in_one_line(
+    campaign: Path, files: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    spec_path, statement_path = files
+    text = statement_path.read_text(encoding="utf-8").replace("id: TEST-SOC", "id: OTHER")
+    statement_path.write_text(text, encoding="utf-8")
+    output = tmp_path / "r.json"
+    code = main(
+        ["verify", str(spec_path), str(campaign), "--soc", str(statement_path), "-o", str(output)]
+    )
+    assert code == 2 and not output.exists()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        f"error: {statement_path}:5:9: the statement answers OTHER, not the spec TEST-SOC "
+        "(hint: give the statement of compliance written against this spec)"
+    ]
