@@ -70,7 +70,7 @@ def test_half_cone_of_every_axis_matches_the_drawn_misalignment(
 ) -> None:
     found = results.requirement("MIS")
     assert found.plot is not None
-    plain = [a for a in found.plot["axes"] if a["phase"] == "before"]
+    plain = [a for a in found.plot.model_dump()["axes"] if a["phase"] == "before"]
     assert len(plain) == 6  # 2 units x 3 axes
     for entry in plain:
         axis = "XYZ".index(entry["axis"])

@@ -70,7 +70,7 @@ def test_sine_response_checks_what_it_reaches_and_says_what_it_does_not(tmp_path
     campaign.write_text(dump_campaign(undeclared), encoding="utf-8")
     found = run(tmp_path, SPEC, campaign).requirement("AA")
     assert found.plot is not None
-    checks = {c[0]: c[2] for c in found.plot["checks"][0]["checks"]}
+    checks = {c[0]: c[2] for c in found.plot.model_dump()["checks"][0]["checks"]}
     # The measured gain at Fr is the Butterworth's -2.84 dB: the filtered output, read once
     # per sample, is compared with the table rate at the sample instants, not with the
     # applied-rate column's 0.1 s means (which attenuate a 2 Hz sine by sinc(0.2) = 0.935)
@@ -105,7 +105,7 @@ def test_points_beyond_the_tested_frequencies_by_analysis_of_the_declared_filter
     campaign = simulate(tmp_path, {"sine": SINE})
     found = run(tmp_path, BY_BOTH, campaign).requirement("AA")
     assert found.plot is not None
-    tested, analysed = found.plot["checks"]
+    tested, analysed = found.plot.model_dump()["checks"]
     assert "gain at 6.25 Fr" not in {c[0] for c in tested["checks"]}
     beyond = {c[0]: c[2] for c in analysed["checks"]}
     # 2nd-order Butterworth at 1.02 Fr: -31.5 dB at 6.25 Fr, 17.5 dB under the -14 dB bound

@@ -102,8 +102,8 @@ def test_bias_switch_on_changes_are_the_drawn_ones(results: Results, campaign: P
     difference of two consecutive draws (5.4.2.3.2d)."""
     found = results.requirement("BREP")
     assert found.verdict == "compliant"
-    plot = found.plot
-    assert plot is not None
+    assert found.plot is not None
+    plot = found.plot.model_dump()
     for series, (bias, _) in zip(plot["series"], _draws(campaign), strict=True):
         # noise of ~300 s of static data: about 0.01 deg/h on each estimate; draws of 0.05
         assert series["changes"] == pytest.approx(np.diff(bias), abs=0.025 * DEG_PER_H)
@@ -120,8 +120,10 @@ def test_scale_factor_switch_on_changes_are_the_drawn_ones(
     found = results.requirement("SREP")
     assert found.verdict == "compliant"
     assert found.plot is not None
-    assert [s["axis"] for s in found.plot["series"]] == ["Z"]  # the one along the table
-    for series in found.plot["series"]:
+    assert [s["axis"] for s in found.plot.model_dump()["series"]] == [
+        "Z"
+    ]  # the one along the table
+    for series in found.plot.model_dump()["series"]:
         sf = _draws(campaign)[2][1]
         # kernel and FMM both follow 5.4.1 (SF x measurement = rate, SF = 1 + eps)
         assert series["changes"] == pytest.approx(np.diff(sf), abs=4e-6)
@@ -135,7 +137,7 @@ def test_warm_up_ends_when_the_transient_is_within_the_bias_limit(
     tolerance = 0.1 * DEG_PER_H
     found = results.requirement("WU")
     assert found.plot is not None and found.verdict == "compliant"
-    for cycle in found.plot["cycles"]:
+    for cycle in found.plot.model_dump()["cycles"]:
         transient = axes["XYZ".index(cycle["axis"])]["warm_up_bias"]  # type: ignore[index]
         crossing = tau * math.log(abs(transient) / tolerance)
         # the end is read to a window of T = 50 s, and the noise moves it by one more window

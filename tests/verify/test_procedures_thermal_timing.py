@@ -86,7 +86,7 @@ def _axes(campaign: Path, serial: str) -> list[dict[str, float]]:
 def test_bias_thermal_slope_is_the_drawn_sensitivity(results: Results, campaign: Path) -> None:
     found = results.requirement("BT")
     assert found.plot is not None
-    for series in found.plot["series"]:
+    for series in found.plot.model_dump()["series"]:
         drawn = _axes(campaign, series["unit"])["XYZ".index(series["axis"])]
         # 20 K apart, ~0.006 deg/h per plateau: the slope to 0.001 deg/h/K
         assert series["slope"] == pytest.approx(

@@ -73,7 +73,7 @@ def test_the_value_is_the_largest_change_across_a_switch_off(results: Results) -
     found = results.requirement("REP")
     changes = _expected_changes()
     assert found.plot is not None
-    measured = [c / DEG_PER_H for c in found.plot["series"][0]["changes"]]
+    measured = [c / DEG_PER_H for c in found.plot.model_dump()["series"][0]["changes"]]
     # a mean of 1000 samples of 0.01 deg/h noise: 3e-4 deg/h; a change holds two
     assert measured == pytest.approx(changes, abs=2e-3)
     assert found.measured is not None

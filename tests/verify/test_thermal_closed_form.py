@@ -69,7 +69,9 @@ def test_a_curve_that_falls_back_has_its_full_change_not_its_slope(results: Resu
     assert found.plot is not None
     # the fitted slope of a parabola sampled symmetrically about its top is zero: slope x
     # width, the old value, stays under 0.01 deg/h (1.25e-4 deg/h/K x 80 K) with the noise
-    assert found.plot["series"][0]["slope"] == pytest.approx(0.0, abs=1.25e-4 * DEG_PER_H)
+    assert found.plot.model_dump()["series"][0]["slope"] == pytest.approx(
+        0.0, abs=1.25e-4 * DEG_PER_H
+    )
     change = float(np.ptp(_bias(levels)))  # 0.05 deg/h, between 20 degC and either end
     assert found.measured is not None
     # noise 0.01 deg/h per 0.5 s sample: ~4e-4 deg/h on a plateau of 780 s
