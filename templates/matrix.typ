@@ -87,7 +87,7 @@
       (..group-row, clause-cell, tailoring-cell, ..clause.requirements.enumerate().map(((i, r)) => (
         [*#r.id* \ #r.title],
         r.methods_short,
-        [#r.measured #if r.basis != "" [\ #basis(r.basis, r.simulated)]],
+        [#r.measured #if r.basis != "" [\ #basis(r.basis, r.simulated)] #if r.axes.len() > 0 [\ #text(6.5pt)[#r.axes.map(a => [#a.axis: #a.measured #a.abbreviation#if a.deciding [ (decides)]]).join([; ])]]],
         r.limit,
         r.margin,
         badge(r.abbreviation),

@@ -69,4 +69,4 @@
   inset: 5pt, radius: 2pt, text(8.5pt, weight: "bold", fill: warning-ink, body))
 
 // A measured value (a MeasuredValue view, or none) with its verdict badge and what it is.
-#let measured(value) = if value != none [#text(8.5pt, value.text) #verdict(value.verdict)#if value.basis != "" [ \ #basis(value.basis, value.simulated)]]
+#let measured(value) = if value != none [#text(8.5pt, value.text) #verdict(value.verdict)#if value.basis != "" [ \ #basis(value.basis, value.simulated)]#if value.per_axis.len() > 0 [ \ #text(7pt)[per axis: #value.per_axis.join("; ")]]]

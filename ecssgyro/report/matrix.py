@@ -116,6 +116,20 @@ class Evidence:
 
 
 @dataclass(frozen=True)
+class AxisRow:
+    """The verdict and value of one sensing axis of a requirement judged axis by axis."""
+
+    axis: str
+    verdict: str
+    abbreviation: str
+    css: str
+    measured: str
+    margin: str
+    deciding: bool
+    """The axis whose verdict the requirement takes (the worst)."""
+
+
+@dataclass(frozen=True)
 class RequirementRow:
     """One requirement with its verdict, values and evidence, as text."""
 
@@ -141,6 +155,7 @@ class RequirementRow:
     evidence: tuple[Evidence, ...]
     compliance: str
     close_out: str
+    axes: tuple[AxisRow, ...] = ()
 
     @property
     def evidence_text(self) -> str:
@@ -331,7 +346,33 @@ def requirement_row(result: RequirementResult, standard: Catalogue) -> Requireme
         evidence=_evidence(result),
         compliance=COMPLIANCE[result.verdict],
         close_out="closed" if result.verdict in ("compliant", "not-applicable") else "open",
+        axes=_axis_rows(result),
     )
+
+
+def _axis_rows(result: RequirementResult) -> tuple[AxisRow, ...]:
+    """One row per axis, the deciding one marked."""
+    rows = []
+    for axis in result.per_axis:
+        measured = "-"
+        if axis.measured is not None:
+            measured = value_with_uncertainty(axis.measured.text, axis.measured.uncertainty_text)
+            if axis.worst_unit:
+                measured += f" ({axis.worst_unit})"
+        rows.append(
+            AxisRow(
+                axis=axis.axis,
+                verdict=axis.verdict,
+                abbreviation=verdict_abbreviation(axis.verdict),
+                css=verdict_css(axis.verdict),
+                measured=measured,
+                margin="-"
+                if axis.margin_percent is None
+                else margin_percent_text(axis.margin_percent),
+                deciding=axis.axis == result.deciding_axis,
+            )
+        )
+    return tuple(rows)
 
 
 def _clause_row(

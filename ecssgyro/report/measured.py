@@ -31,6 +31,11 @@ def measured_value(result: RequirementResult) -> MeasuredValue:
         basis=value_basis(result),
         simulated=result.measured is not None
         and result.evidence_kind in ("simulated", "measured and simulated"),
+        per_axis=tuple(
+            f"{axis.axis} {axis.measured.text if axis.measured else '-'} "
+            f"{VERDICT_ABBREVIATIONS[axis.verdict]}"
+            for axis in result.per_axis
+        ),
     )
 
 

@@ -226,6 +226,34 @@ def _trace_rows(
     ]
 
 
+def per_axis_table(view: MatrixView) -> Table:
+    """One row per axis of each requirement judged axis by axis (5.4.1): the axis' verdict
+    and value, and which axis decided."""
+    rows = tuple(
+        (
+            row.id,
+            row.title,
+            axis.axis,
+            axis.abbreviation,
+            _blank(axis.measured),
+            _blank(axis.margin),
+            "yes" if axis.deciding else "",
+        )
+        for row in view.requirements
+        for axis in row.axes
+    )
+    columns = (
+        Column("Requirement", 15),
+        Column("Title", 34, wrap=True),
+        Column("Axis", 6),
+        Column("Verdict", 8),
+        Column("Value (worst unit)", 36, wrap=True),
+        Column("Margin", 12),
+        Column("Decides", 8),
+    )
+    return Table("Per axis", "Verdicts per axis", columns, rows)
+
+
 def summary_table(view: MatrixView) -> Table:
     """Number of requirements and of clauses per verdict."""
     by_clause = {count.verdict: count.count for count in view.clause_counts}

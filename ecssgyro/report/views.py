@@ -139,6 +139,8 @@ class MeasuredValue:
     basis: str = ""
     """What the value is: 'simulated, BOL', 'measured, EOL = BOL + allowances'."""
     simulated: bool = False
+    per_axis: tuple[str, ...] = ()
+    """The value of each axis where the requirement was judged axis by axis: 'Y 0.011 deg/h'."""
 
     @property
     def line(self) -> str:

@@ -99,6 +99,8 @@ class Effective:
     conditions: str | None
     verification: list[VerificationMethod] | None
     phase: Phase | None
+    axes: list[str] | None
+    """The sensing axes it applies to; None for every axis the spec declares."""
 
 
 class Defaults(SpecModel):
@@ -116,6 +118,9 @@ class Defaults(SpecModel):
     conditions: str | None = _text("Name of the default condition set in `conditions`.")
     verification: list[VerificationMethod] | None = _text("Default verification methods.")
     phase: Phase | None = _text("Operating phase requirements apply to by default.")
+    axes: list[str] | None = _text(
+        "Sensing axes requirements apply to by default, by name; every declared axis if absent."
+    )
 
 
 # --- 5.1 statistical ensemble and EOL -------------------------------------------------------
@@ -422,6 +427,9 @@ class Requirement(SpecModel):
     conditions: str | None = _text("Name of the condition set in `conditions` it holds under.")
     verification: list[VerificationMethod] | None = _text("Verification methods.")
     phase: Phase | None = _text("Operating phase it applies in (warm-up values, 5.4.8.2b).")
+    axes: list[str] | None = _text(
+        "Sensing axes it applies to, by name (configuration.axis_names); every axis if absent."
+    )
     rationale: str | None = _text("Why this value.")
     note: str | None = _text("Free-text note (not part of the requirement).")
 
@@ -786,6 +794,7 @@ class Spec(SpecModel):
             conditions=_given_or(own.conditions, default.conditions),
             verification=_given_or(own.verification, default.verification),
             phase=_given_or(own.phase, default.phase),
+            axes=_given_or(own.axes, default.axes),
         )
 
     def attribute_of(self, requirement: Requirement, name: str) -> Any:

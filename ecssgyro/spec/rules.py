@@ -327,6 +327,99 @@ def requirement_identity(review: Review) -> Iterator[Finding]:
             )
 
 
+def declared_axes(spec: Spec) -> list[str]:
+    """The sensing axes the spec names (configuration.axis_names), in its order."""
+    configuration = spec.configuration
+    names = configuration.axis_names if configuration is not None else None
+    return list(names or [])
+
+
+def axes_and_outputs(review: Review) -> Iterator[Finding]:
+    """Requirements name axes the spec declares; every declared axis and output is covered
+    where the standard asks for each of them (5.4.1: each axis; 4.9.1d: each output)."""
+    spec = review.spec
+    axes = declared_axes(spec)
+    default_axes = spec.defaults.axes
+    if default_axes is not None:
+        yield from _unknown_axes(review, "the defaults", default_axes, axes, ("defaults", "axes"))
+    covered: dict[str, set[str]] = {}
+    for index, requirement in review.requirements():
+        own = requirement.axes
+        if own is not None:
+            path = ("requirements", index, "axes")
+            yield from _unknown_axes(review, requirement.id, own, axes, path)
+        chosen = spec.effective(requirement).axes
+        if requirement.metric_info.clause.startswith("5.4."):
+            covered.setdefault(requirement.metric, set()).update(axes if chosen is None else chosen)
+    for metric, named in sorted(covered.items()):
+        missing = [axis for axis in axes if axis not in named]
+        if missing and named & set(axes):
+            first = next(i for i, r in review.requirements(metric))
+            yield review.finding(
+                "warning",
+                "REQ-AXES-UNCOVERED",
+                f"{metric} is required on axis {', '.join(sorted(named & set(axes)))} only; "
+                f"axis {', '.join(missing)} of the {len(axes)} declared has no requirement",
+                path=("requirements", first, "axes"),
+                clause="5.4.1",
+                hint="the performance metrics apply to each axis: add the missing axes to "
+                "'axes:', or a requirement for them",
+            )
+    yield from _outputs_covered(review)
+
+
+def _unknown_axes(
+    review: Review, who: str, named: list[str], axes: list[str], path: PathKey
+) -> Iterator[Finding]:
+    unknown = [axis for axis in named if axis not in axes]
+    if not unknown:
+        return
+    yield review.finding(
+        "error",
+        "REQ-UNKNOWN-AXIS",
+        f"{who} names axis {', '.join(unknown)}, which configuration.axis_names does not list",
+        path=path,
+        hint=f"use the declared axes: {', '.join(axes)}"
+        if axes
+        else "name the axes in configuration.axis_names",
+    )
+
+
+def _outputs_covered(review: Review) -> Iterator[Finding]:
+    """A bandwidth for every declared output (4.9.1d), and raw data beside the filtered or
+    compensated data of a unit that processes its measurement (4.9.1c)."""
+    outputs = [output for output in _listed(review.spec.outputs) if output.name != TBS]
+    if not outputs:
+        return
+    named = {
+        requirement.output
+        for _, requirement in review.requirements("output.bandwidth")
+        if isinstance(requirement, WithOutput)
+    }
+    missing = [output.name for output in outputs if output.name not in named]
+    if missing:
+        yield review.finding(
+            "warning",
+            "REQ-OUTPUT-BANDWIDTH",
+            f"no output.bandwidth requirement for output {', '.join(missing)}: the spec gives a "
+            "bandwidth for each output it declares (4.9.1d)",
+            path=("outputs",),
+            clause="4.9.1d",
+            hint="add an output.bandwidth requirement naming each of them in 'output:'",
+        )
+    processed = [output.name for output in outputs if output.processing != "raw"]
+    if processed and all(output.processing != "raw" for output in outputs):
+        yield review.finding(
+            "warning",
+            "REQ-NO-RAW-OUTPUT",
+            f"the unit processes its measurement (output {', '.join(processed)}) but the spec "
+            "declares no raw output: both raw and processed data are to be provided (4.9.1c)",
+            path=("outputs",),
+            clause="4.9.1c",
+            hint="declare the raw output beside the processed one (processing: raw)",
+        )
+
+
 def _clause_fits(requirement: Requirement) -> bool:
     info = requirement.metric_info
     if not info.clause:
@@ -849,6 +942,7 @@ RULES: tuple[Rule, ...] = (
     tbs_values,
     tailoring_entries,
     requirement_identity,
+    axes_and_outputs,
     wording,
     confidence_against_type,
     confidence_reachable,

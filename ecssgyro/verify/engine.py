@@ -38,6 +38,7 @@ from ecssgyro.verify.procedures.base import Context, NotVerifiable, Procedure
 from ecssgyro.verify.registry import PROCEDURES
 from ecssgyro.verify.results import (
     VERDICT_ORDER,
+    AxisResult,
     ClauseStatus,
     DocumentEvidence,
     Measured,
@@ -108,7 +109,7 @@ def verify(
         make = PROCEDURES[requirement.metric]
         procedure = make()
         try:
-            plan = procedure.plan(requirement, context)
+            plan = procedure.plan(requirement, _for_axes(requirement, context))
         except NotVerifiable as reason:
             results[requirement.id] = _by_documents(requirement, context, str(reason), tested=True)
             continue
@@ -130,6 +131,8 @@ def verify(
             )
             continue
         result = _evaluate(item, judgement, context, pairs, hashes)
+        if item.procedure.per_axis and len({record.axis for record, _ in pairs}) > 1:
+            result = _worst_axis(item, result, context, pairs, hashes)
         results[item.requirement.id] = _with_missing_evidence(result, pairs)
     ordered = [results[r.id] for r in chosen]
     summary = {verdict: 0 for verdict in VERDICT_ORDER}
@@ -151,6 +154,68 @@ def verify(
         requirements=ordered,
         clauses=_clause_statuses(loaded, ordered),
     )
+
+
+def _for_axes(requirement: Requirement, context: Context) -> Context:
+    """The context a requirement is planned in: the campaign's records of its axes only."""
+    axes = context.spec.effective(requirement).axes
+    return context if axes is None else dataclasses.replace(context, axes=frozenset(axes))
+
+
+def _worst_axis(
+    item: _Pending,
+    pooled: RequirementResult,
+    context: Context,
+    pairs: Sequence[tuple[CampaignRecord, Outcome]],
+    hashes: dict[str, str],
+) -> RequirementResult:
+    """Each sensing axis judged on its own records (5.4.1: the error equation holds for each
+    axis), the worst deciding: values of different axes are never pooled into one sample.
+    The evidence and the plot stay those of every axis."""
+    per_axis: list[tuple[AxisResult, RequirementResult]] = []
+    for axis in sorted({record.axis for record, _ in pairs}):
+        mine = [(record, outcome) for record, outcome in pairs if record.axis == axis]
+        try:
+            judgement = item.procedure.judge(item.requirement, context, mine)
+        except NotVerifiable as reason:
+            result = _by_documents(item.requirement, context, str(reason), tested=True)
+        else:
+            result = _evaluate(item, judgement, context, mine, hashes)
+        result = _with_missing_evidence(result, mine)
+        summary = AxisResult(
+            axis=axis,
+            verdict=result.verdict,
+            measured=result.measured,
+            margin_percent=result.margin_percent,
+            worst_unit=result.worst_unit,
+            justification=result.justification,
+        )
+        per_axis.append((summary, result))
+    lower = item.requirement.metric_info.bound == "lower"
+    summary, deciding = min(per_axis, key=lambda pair: _severity(pair[0], lower))
+    axes = ", ".join(s.axis for s, _ in per_axis)
+    return deciding.model_copy(
+        update={
+            "justification": f"axis {summary.axis} decides (the worst of {axes}, each judged "
+            f"on its own records, 5.4.1): {deciding.justification}",
+            "records": pooled.records,
+            "plot": pooled.plot,
+            "per_axis": [s for s, _ in per_axis],
+            "deciding_axis": summary.axis,
+        }
+    )
+
+
+def _severity(result: AxisResult, lower: bool) -> tuple[int, float, float]:
+    """Worst first: the verdict's rank, then the smaller margin, then the value furthest
+    beyond the limit's side (the largest for an upper bound, the smallest for a lower); an
+    axis without a value comes last among those of its verdict."""
+    margin = math.inf if result.margin_percent is None else result.margin_percent
+    if result.measured is None or not math.isfinite(result.measured.si):
+        value = math.inf
+    else:
+        value = result.measured.si if lower else -abs(result.measured.si)
+    return VERDICT_ORDER.index(result.verdict), margin, value
 
 
 def _check_files_exist(pending: list[_Pending], campaign_path: Path) -> None:

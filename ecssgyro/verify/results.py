@@ -133,6 +133,21 @@ class VerdictCap(ResultModel):
     reason: str = Field(description="The reason, as the justification gives it.")
 
 
+class AxisResult(ResultModel):
+    """The verdict on one sensing axis of a requirement that holds for each axis (5.4.1)."""
+
+    axis: str = Field(description="Axis name, as the campaign's records give it.")
+    verdict: Verdict = Field(description="Compliance verdict of the axis alone.")
+    measured: Measured | None = Field(
+        None, description="Value of the axis compared with the limit."
+    )
+    margin_percent: float | None = Field(
+        None, description="Its margin as a percentage of the limit."
+    )
+    worst_unit: str | None = Field(None, description="Serial of the axis' worst-case unit.")
+    justification: str = Field(description="Why this verdict, for this axis.")
+
+
 class RequirementResult(ResultModel):
     """The verdict on one requirement, with the values and evidence behind it."""
 
@@ -185,6 +200,14 @@ class RequirementResult(ResultModel):
         default_factory=list, description="Evidence by analysis, review or inspection."
     )
     plot: PlotData | None = Field(None, description="Data for the report's plot, SI.")
+    per_axis: list[AxisResult] = Field(
+        default_factory=list,
+        description="The verdict of each sensing axis, where the requirement holds for each axis "
+        "and the records cover several: the worst axis gives the verdict.",
+    )
+    deciding_axis: str | None = Field(
+        None, description="The axis of `per_axis` whose verdict and value the requirement takes."
+    )
 
 
 class ClauseStatus(ResultModel):

@@ -31,6 +31,7 @@ class HandRecord:
     time: Floats
     rate: Floats
     unit: str = "U1"
+    axis: str = "X"
     valid: npt.NDArray[np.bool_] | None = None
     temperature: Floats | None = None
     """Gyro temperature, K; without it the record has no temperature column."""
@@ -78,7 +79,7 @@ def write_campaign(folder: Path, records: list[HandRecord], units: int = 1) -> P
                 "file": f"{record.name}.npz",
                 "format": "npz",
                 "unit": record.unit,
-                "axis": "X",
+                "axis": record.axis,
                 "role": record.role,
                 "profile": record.name,
                 "output": "rate",

@@ -287,6 +287,8 @@ def relative_errors(estimates: list[AxisEstimate]) -> list[tuple[float, float]]:
 class RelativeMisalignment(AlignmentProcedure):
     """Error of the angle between each pair of axes against nominal (5.4.5.2.1b)."""
 
+    per_axis = False  # it compares the axes with each other
+
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         estimates, files = self.estimates(outcomes)
         judgement = Judgement({}, kernel=self.kernel, records=files)
@@ -311,6 +313,7 @@ class MisalignmentRepeatability(AlignmentProcedure):
     def __init__(self, environment: str, relative: bool):
         self.environment = environment
         self.relative = relative
+        self.per_axis = not relative  # the relative form compares the axes
 
     def _select(self, record: CampaignRecord) -> bool:
         label = (record.conditions.environment or "").lower()

@@ -37,6 +37,8 @@ class Context:
     spec: Spec
     campaign: Campaign
     campaign_path: Path
+    axes: frozenset[str] | None = None
+    """The sensing axes the requirement being planned applies to; None for every axis."""
 
     @property
     def latitude(self) -> float:
@@ -54,6 +56,7 @@ class Context:
             r
             for r in self.campaign.records
             if r.role == role
+            and (self.axes is None or r.axis in self.axes)
             and (compensated is None or r.compensated == compensated)
             and (where is None or where(r))
         ]
@@ -78,6 +81,10 @@ class Procedure:
 
     clause = ""
     kernel = ""
+    per_axis = True
+    """Whether each sensing axis is a requirement of its own (5.4.1: the error equation holds
+    for each axis), judged on its records alone with the worst axis deciding; False where
+    the metric compares axes (relative misalignment) or is the unit's (failure detection)."""
     methods: tuple[str, ...] = ("test",)
     """The verification methods it carries out; a requirement verified by none of them is
     decided by the campaign's documents."""

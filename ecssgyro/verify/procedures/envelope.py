@@ -219,6 +219,8 @@ def _degraded_windows(record: CampaignRecord, remaining: bool) -> list[tuple[flo
 class DegradedEnvelope(Procedure):
     """Bias and ARW under injected degrading failures against the stated envelope."""
 
+    per_axis = False  # a failure on one axis is judged on the axes it hits or spares
+
     clause = "5.4.12.1b"
     kernel = "mean and overlapping ADEV at 1 s inside each degraded window"
 

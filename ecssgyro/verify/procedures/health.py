@@ -46,6 +46,8 @@ from ecssgyro.verify.tasks import RecordTask
 class FalseAlarms(Procedure):
     """False alarms of the failure detection over records without injected failures (4.8.2b)."""
 
+    per_axis = False  # failure detection is the unit's, over all its channels
+
     clause = "4.8.2b"
     kernel = "output_health.health_statistics"
 
@@ -78,6 +80,8 @@ class FalseAlarms(Procedure):
 
 class Coverage(Procedure):
     """Detected over injected failures per unit (5.4.12.1a)."""
+
+    per_axis = False  # failure detection is the unit's, over all its channels
 
     clause = "5.4.12.1a"
     kernel = "output_health.health_statistics with the injected windows"

@@ -292,6 +292,7 @@ class _AlignmentOverLevels(AlignmentProcedure):
 
     def __init__(self, relative: bool):
         self.relative = relative
+        self.per_axis = not relative  # the relative form compares the axes
 
     def _level(self, record: CampaignRecord) -> str:
         raise NotImplementedError
