@@ -376,6 +376,15 @@ requirements:
     metric: output.bandwidth
     limit: 10 Hz
     output: increment-filtered
+  - id: GYR-BW-020
+    metric: output.bandwidth
+    limit: 10 Hz
+    output: increment-raw
+  - id: GYR-BW-030
+    metric: output.bandwidth
+    limit: 10 Hz
+    output: cumulated
+    rationale: The cumulated increment is the running sum of the raw increments.
   - id: GYR-AA-010
     metric: anti-aliasing.template
     filter_frequency: 12 Hz
