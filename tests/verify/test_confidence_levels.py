@@ -49,8 +49,11 @@ def test_a_value_near_the_limit_is_c_at_68_and_pc_at_99_7(campaign: Path, tmp_pa
     # first at 50 %: the bound is the value itself; place the limit 1.5 uncertainties above it
     probe = _verify(tmp_path, campaign, "50 %", 1.0 * DEG_PER_H).requirement("BIAS")
     assert probe.measured is not None and probe.measured.uncertainty_si
-    value, sigma = probe.measured.si, probe.measured.uncertainty_si
+    value = probe.measured.si
     assert _bound(probe) == pytest.approx(value)
+    # each axis is judged alone (5.4.1): 1.5 of the largest axis uncertainty keeps every axis'
+    # noise part under a third of the limit (5.4.2.3.2b note 1), so only the level decides
+    sigma = max(axis.measured.uncertainty_si or 0.0 for axis in probe.per_axis if axis.measured)
     limit = value + 1.5 * sigma
     for level, expected in (("68.27 %", "compliant"), ("99.7 %", "partially-compliant")):
         found = _verify(tmp_path, campaign, level, limit).requirement("BIAS")
