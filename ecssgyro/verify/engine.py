@@ -171,7 +171,8 @@ def _worst_axis(
 ) -> RequirementResult:
     """Each sensing axis judged on its own records (5.4.1: the error equation holds for each
     axis), the worst deciding: values of different axes are never pooled into one sample.
-    The evidence and the plot stay those of every axis."""
+    The evidence, the plot and each unit's value (its worst over the axes) stay those of
+    every axis."""
     per_axis: list[tuple[AxisResult, RequirementResult]] = []
     for axis in sorted({record.axis for record, _ in pairs}):
         mine = [(record, outcome) for record, outcome in pairs if record.axis == axis]
@@ -200,6 +201,7 @@ def _worst_axis(
             f"on its own records, 5.4.1): {deciding.justification}",
             "records": pooled.records,
             "plot": pooled.plot,
+            "per_unit": pooled.per_unit,
             "per_axis": [s for s, _ in per_axis],
             "deciding_axis": summary.axis,
         }

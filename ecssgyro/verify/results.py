@@ -194,7 +194,9 @@ class RequirementResult(ResultModel):
         None, description="The verdict the values alone give, when a cap lowered it."
     )
     worst_unit: str | None = Field(None, description="Serial of the worst-case unit (5.1.2a).")
-    per_unit: list[UnitValue] = Field(default_factory=list, description="Value of each unit.")
+    per_unit: list[UnitValue] = Field(
+        default_factory=list, description="Value of each unit (its worst over the axes)."
+    )
     records: list[RecordEvidence] = Field(default_factory=list, description="Test evidence.")
     documents: list[DocumentEvidence] = Field(
         default_factory=list, description="Evidence by analysis, review or inspection."

@@ -85,11 +85,12 @@ def test_the_noise_analysis_runs_at_the_requirement_level(campaign: Path, tmp_pa
 def test_a_small_sample_states_the_normal_assumption(campaign: Path, tmp_path: Path) -> None:
     results = _verify(tmp_path, campaign, "95 %", 1.0 * DEG_PER_H)
     found = results.requirement("BIAS-95")
-    # 3 axes x 12 windows of 100 s per unit: a distribution-free 95 % bound at 95 % needs 59
-    assert found.statistics is not None and found.statistics.samples == 36
+    # each axis alone (5.4.1): 12 windows of 100 s per unit, where a distribution-free 95 %
+    # bound at 95 % needs 59
+    assert found.statistics is not None and found.statistics.samples == 12
     assert found.statistics.assumption is not None
     assert "normally distributed values" in found.statistics.assumption
-    assert "needs 59" in found.justification and "k(36, 97.5 %, 95 %)" in found.justification
+    assert "needs 59" in found.justification and "k(12, 97.5 %, 95 %)" in found.justification
 
 
 def test_a_level_still_to_be_specified_leaves_the_verdict_open(

@@ -87,7 +87,9 @@ def test_an_eol_requirement_without_allowance_is_not_verified_and_shows_its_bol_
     for rid in ("ARW-LOOSE", "ARW-TIGHT", "BIAS"):
         found, reference = results.requirement(rid), bol.requirement(rid)
         assert found.verdict == "not-verified"
-        assert found.justification.startswith(f"EOL allowance not declared for {found.metric}")
+        # the deciding axis' justification, after the axis that decides (5.4.1)
+        assert found.justification.startswith("axis ")
+        assert f"5.4.1): EOL allowance not declared for {found.metric}" in found.justification
         assert found.life == "BOL"
         assert [cap.cause for cap in found.caps] == ["eol-allowance"]
         assert found.uncapped_verdict == reference.verdict
