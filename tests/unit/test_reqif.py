@@ -316,7 +316,7 @@ def test_a_reqifz_archive_is_read_member_by_member(tmp_path: Path) -> None:
         zipped.writestr("logo.png", b"not read as ReqIF")
     data = read_reqif(archive)
     ids = [requirement["id"] for requirement in data["requirements"]]
-    assert ids[0] == "GYR-BIAS-010" and "MRS-B-01" in ids and len(ids) == 64 + 55
+    assert ids[0] == "GYR-BIAS-010" and "MRS-B-01" in ids and len(ids) == 66 + 55
     assert data["document"]["id"] == "GEO-AOCS-GYR-SPEC-0001"
 
 
