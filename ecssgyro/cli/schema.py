@@ -16,6 +16,7 @@ from ecssgyro.core.jsonschema import finish, render
 def schema_makers() -> dict[str, Callable[[], dict[str, Any]]]:
     """File name -> schema maker; one entry per file format the tool reads or writes."""
     from ecssgyro.sim import schema as sim_schema
+    from ecssgyro.spec.candidates import SCHEMA_FILE, CandidateSheet
     from ecssgyro.spec.model import Spec
     from ecssgyro.verify.results import Results
 
@@ -25,6 +26,9 @@ def schema_makers() -> dict[str, Callable[[], dict[str, Any]]]:
         ),
         "results.schema.json": lambda: finish(
             Results.model_json_schema(), "ecssgyro verification results"
+        ),
+        SCHEMA_FILE: lambda: finish(
+            CandidateSheet.model_json_schema(), "ecssgyro candidate data sheet (Annex B)"
         ),
         **sim_schema.schemas(),
     }
