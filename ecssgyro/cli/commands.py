@@ -24,5 +24,7 @@ COMMANDS: dict[str, str] = {
     "misalignment": "misalignment",
     "aa-filter": "aa_filter",
     "report": "report",
+    "diff": "diff",
+    "compare": "compare",
     "fmm-doc": "fmm_doc",
 }

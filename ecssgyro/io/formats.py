@@ -7,6 +7,7 @@ the file. So the names a command accepts and the renderers it runs are one list.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,8 +17,11 @@ from ecssgyro.core.errors import UsageError
 from ecssgyro.io.html import render_html
 from ecssgyro.io.markdown import render_markdown
 from ecssgyro.io.pdf import render_pdf
+from ecssgyro.io.text import render_diff_text
 from ecssgyro.io.xlsx import render_csv, render_xlsx
+from ecssgyro.report.compare import ComparisonView, workbook_tables
 from ecssgyro.report.datasheet import DatasheetView
+from ecssgyro.report.diff import DiffView
 from ecssgyro.report.fmm_doc import FmmDocView
 from ecssgyro.report.matrix import MatrixView
 from ecssgyro.report.tables import (
@@ -30,6 +34,7 @@ from ecssgyro.report.tables import (
     traceability_table,
     vcd_table,
 )
+from ecssgyro.report.views import plain_data
 
 View = TypeVar("View")
 
@@ -108,4 +113,22 @@ DATASHEET: Formats[DatasheetView] = Formats(
 
 FMM_DESCRIPTION: Formats[FmmDocView] = Formats(
     "FMM description", Format("html", _html("fmm.html.j2")), Format("pdf", _pdf("fmm.typ"))
+)
+
+
+def _json(view: object) -> bytes:
+    return (json.dumps(plain_data(view), indent=1, ensure_ascii=False) + "\n").encode("utf-8")
+
+
+SPEC_DIFF: Formats[DiffView] = Formats(
+    "comparison of spec issues",
+    Format("text", lambda view: render_diff_text(view).encode("utf-8"), aliases=("txt",)),
+    Format("json", _json),
+    Format("html", _html("diff.html.j2"), aliases=("htm",)),
+)
+
+CANDIDATES: Formats[ComparisonView] = Formats(
+    "comparison of candidates",
+    Format("html", _html("compare.html.j2"), aliases=("htm",)),
+    Format("xlsx", lambda view: render_xlsx(workbook_tables(view))),
 )

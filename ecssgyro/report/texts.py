@@ -148,20 +148,23 @@ def template_text(requirement: Requirement) -> str | None:
     points = requirement.parameter("points")
     if not isinstance(points, list) or not points:
         return None
-    parts = []
-    for point in points:
-        if isinstance(point, AdevPoint):
-            parts.append(f"ADEV ≤ {point.adev} at {point.tau}")
-        elif isinstance(point, PsdPoint):
-            parts.append(f"PSD ≤ {point.psd} at {point.frequency}")
-        elif isinstance(point, FilterPoint):
-            checks = [f"gain ≥ {point.min_gain:g} dB"] if point.min_gain is not None else []
-            if point.max_gain is not None:
-                checks.append(f"gain ≤ {point.max_gain:g} dB")
-            if point.max_phase is not None:
-                checks.append(f"phase lag ≤ {point.max_phase}")
-            parts.append(f"at {_fr_text(point.at)}: {', '.join(checks)}")
-    return "; ".join(parts) or None
+    return "; ".join(filter(None, (point_text(point) for point in points))) or None
+
+
+def point_text(point: object) -> str:
+    """One template point: 'ADEV ≤ 0.01 deg/h at 1 s', 'at Fr: gain ≥ -3 dB'; '' otherwise."""
+    if isinstance(point, AdevPoint):
+        return f"ADEV ≤ {point.adev} at {point.tau}"
+    if isinstance(point, PsdPoint):
+        return f"PSD ≤ {point.psd} at {point.frequency}"
+    if isinstance(point, FilterPoint):
+        checks = [f"gain ≥ {point.min_gain:g} dB"] if point.min_gain is not None else []
+        if point.max_gain is not None:
+            checks.append(f"gain ≤ {point.max_gain:g} dB")
+        if point.max_phase is not None:
+            checks.append(f"phase lag ≤ {point.max_phase}")
+        return f"at {_fr_text(point.at)}: {', '.join(checks)}"
+    return ""
 
 
 def conditions_text(requirement: Requirement) -> str:
