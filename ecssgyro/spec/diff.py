@@ -17,6 +17,8 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from typing import Any, Literal
 
+from pydantic import BaseModel
+
 from ecssgyro.core.quantities import TBS, Quantity, Range
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import (
@@ -456,13 +458,13 @@ _OWN_DIFFS = ("requirements", "tailoring")
 
 def _leaves(value: Any, path: str) -> Iterator[tuple[str, Any]]:
     """(dotted path, value) of every leaf of a model, mapping or list."""
-    if hasattr(value, "model_fields"):
+    if isinstance(value, BaseModel):
         for name in type(value).model_fields:
             yield from _leaves(getattr(value, name), f"{path}.{name}" if path else name)
     elif isinstance(value, dict):
         for key, item in value.items():
             yield from _leaves(item, f"{path}.{key}")
-    elif isinstance(value, list) and any(hasattr(item, "model_fields") for item in value):
+    elif isinstance(value, list) and any(isinstance(item, BaseModel) for item in value):
         for index, item in enumerate(value):
             yield from _leaves(item, f"{path}[{index}]")
     else:
