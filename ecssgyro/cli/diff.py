@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from ecssgyro.cli._output import STDOUT, announce_written, check_writable, write_output
+
+if TYPE_CHECKING:
+    from ecssgyro.verify.results import Results
 
 
 def diff(
@@ -45,17 +48,29 @@ def diff(
     inputs = (old, new) if results is None else (old, new, results)
     check_writable(output, force, inputs=inputs)
     before, after = load_spec(old), load_spec(new)
+    changes = diff_specs(before, after)
+    verdicts = None if results is None else read_results(results)
     view = diff_view(
-        diff_specs(before, after),
+        changes,
         old,
         new,
         old_sha256=sha256_of(old),
         new_sha256=sha256_of(new),
-        results=None if results is None else read_results(results),
+        results=verdicts,
         results_path=results,
+        verify_command=_verify_again(new, changes.to_verify(), verdicts, after.spec.document.issue),
     )
     write_output(output, chosen.render(view), replace=force)
     announce_written(output)
+
+
+def _verify_again(spec: Path, ids: tuple[str, ...], results: Results | None, issue: str) -> str:
+    """The `verify` command line for the ids to verify again, on the campaign of the results
+    (`--only` takes ids of the spec verified: the new issue's)."""
+    if results is None or not ids:
+        return ""
+    only = " ".join(f"--only {rid}" for rid in ids)
+    return f"ecssgyro verify {spec} {results.campaign.path} {only} -o results-{issue}.json"
 
 
 def register(app: typer.Typer) -> None:

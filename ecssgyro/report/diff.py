@@ -226,8 +226,10 @@ def diff_view(
     new_sha256: str,
     results: Results | None = None,
     results_path: Path | None = None,
+    verify_command: str = "",
 ) -> DiffView:
-    """The view of `diff`; with `results` (made on the old issue), how its verdicts stand."""
+    """The view of `diff`; with `results` (made on the old issue), how its verdicts stand.
+    `verify_command` is the command line that verifies the ids again, as the CLI words it."""
     warnings = []
     if diff.old.document.id != diff.new.document.id:
         warnings.append(
@@ -237,7 +239,6 @@ def diff_view(
     results_entry = None
     verdicts: tuple[VerdictLine, ...] = ()
     to_verify = diff.to_verify()
-    command = ""
     if results is not None:
         made_from = results.spec.sha256
         origin = "the old issue"
@@ -262,12 +263,6 @@ def diff_view(
             ),
         )
         verdicts = _verdicts(diff, results)
-        if to_verify:
-            only = " ".join(f"--only {rid}" for rid in to_verify)
-            command = (
-                f"ecssgyro verify {new_path} {results.campaign.path} {only} "
-                f"-o results-{diff.new.document.issue}.json"
-            )
     return DiffView(
         header=Header.of(diff.new.document, REPORT_TITLE),
         old=_document("From", diff.old, old_path),
@@ -307,6 +302,6 @@ def diff_view(
         verdicts=verdicts,
         results=results_entry,
         to_verify=to_verify,
-        verify_command=command,
+        verify_command=verify_command,
         warnings=tuple(warnings),
     )

@@ -278,10 +278,6 @@ def test_results_say_which_verdicts_no_longer_hold(tmp_path: Path) -> None:
     standing = {v.id: v.standing for v in view.verdicts}
     assert standing == {"R-ARW": "invalidated", "R-BIAS": "stands", "R-OLD": "removed"}
     assert view.to_verify == ("R-ARW", "R-NEW")
-    assert view.verify_command == (
-        f"ecssgyro verify {new.path} campaign/campaign.yaml --only R-ARW --only R-NEW "
-        "-o results-1.json"
-    )
     assert view.warnings == ()
     # the same results read against the new issue as the old one: said, not hidden
     swapped = diff_view(
