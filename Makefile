@@ -24,6 +24,11 @@ DEMO_PROFILES := $(sort $(wildcard specs/fmm/geo-qualification/*.yaml))
 # and about 5 GB, and every verdict the values alone make compliant is then held at
 # partially compliant; `make demo DEMO_UNITS=4` simulates the whole ensemble (about 11 GB).
 DEMO_UNITS ?= 2
+# The earlier issue of the spec for `ecssgyro diff`, the requirements of it the demo verifies
+# (changed, unchanged, rewritten and tailored out in 2.0), and the candidates for `compare`.
+DEMO_SPEC_EARLIER := specs/fog-geo-3axis-2.0.yaml
+DEMO_EARLIER_ONLY := --only GYR-BIAS-010 --only GYR-BIAS-020 --only GYR-SF-010 --only GYR-STIM-010
+DEMO_CANDIDATES := $(sort $(wildcard specs/candidates/*.yaml))
 
 demo: $(STAMP)
 	$(BIN)/ecssgyro check $(DEMO_SPEC)
@@ -43,6 +48,16 @@ demo: $(STAMP)
 	$(BIN)/ecssgyro report out/results.json -o out/compliance.xlsx --force
 	$(BIN)/ecssgyro fmm-doc $(DEMO_MODEL) -o out/fmm-description.html --force
 	$(BIN)/ecssgyro fmm-doc $(DEMO_MODEL) -o out/fmm-description.pdf --force
+	@# Spec issues compared: what issue 2.1 changed from 2.0, and which verdicts of a verification
+	@# of issue 2.0 (four of its requirements, on the same campaign) no longer hold.
+	$(BIN)/ecssgyro verify $(DEMO_SPEC_EARLIER) out/campaign/campaign.yaml $(DEMO_EARLIER_ONLY) \
+		-o out/results-2.0.json --jobs 2 --force --quiet > /dev/null || test $$? -eq 1
+	$(BIN)/ecssgyro diff $(DEMO_SPEC_EARLIER) $(DEMO_SPEC) --results out/results-2.0.json
+	$(BIN)/ecssgyro diff $(DEMO_SPEC_EARLIER) $(DEMO_SPEC) --results out/results-2.0.json \
+		-o out/spec-diff.html --force
+	@# Suppliers compared: the two candidates' data sheets against the spec.
+	$(BIN)/ecssgyro compare $(DEMO_SPEC) $(DEMO_CANDIDATES) -o out/candidates.html --force
+	$(BIN)/ecssgyro compare $(DEMO_SPEC) $(DEMO_CANDIDATES) -o out/candidates.xlsx --force
 	@echo
 	@echo "demo outputs in out/:"
 	@ls -1 out | sed 's/^/  out\//'
