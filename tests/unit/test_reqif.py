@@ -316,7 +316,8 @@ def test_a_reqifz_archive_is_read_member_by_member(tmp_path: Path) -> None:
         zipped.writestr("logo.png", b"not read as ReqIF")
     data = read_reqif(archive)
     ids = [requirement["id"] for requirement in data["requirements"]]
-    assert ids[0] == "GYR-BIAS-010" and "MRS-B-01" in ids and len(ids) == 64 + 55
+    every = sum(len(load_spec(spec).spec.requirements) for spec in EXAMPLES)
+    assert ids[0] == "GYR-BIAS-010" and "MRS-B-01" in ids and len(ids) == every
     assert data["document"]["id"] == "GEO-AOCS-GYR-SPEC-0001"
 
 
