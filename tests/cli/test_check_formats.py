@@ -25,10 +25,10 @@ GOOD = str(SPECS / "fog-geo-3axis.yaml")
 def test_many_files_and_a_glob_are_checked_once_each(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["check", GOOD, str(SPECS / "*.yaml")]) == 0
     summaries = [line for line in capsys.readouterr().out.splitlines() if ": ok: " in line]
-    assert [line.split(":")[0] for line in summaries] == [
-        GOOD,
-        str(SPECS / "mems-leo-smallsat.yaml"),
-    ]
+    # GOOD first as named, then the other files of the glob in order, GOOD not again
+    others = [str(path) for path in sorted(SPECS.glob("*.yaml")) if str(path) != GOOD]
+    assert [line.split(":")[0] for line in summaries] == [GOOD, *others]
+    assert len(others) >= 2
 
 
 def test_one_broken_file_among_many_exits_1(capsys: pytest.CaptureFixture[str]) -> None:
