@@ -26,8 +26,14 @@ from ecssgyro.spec.model import (
     WithOffDuration,
     WithOnDuration,
 )
-from ecssgyro.verify.analyses.switch_on import cycle_parameters, cycle_spans
+from ecssgyro.verify.analyses.switch_on import (
+    Cycle,
+    SwitchOnCycles,
+    cycle_parameters,
+    cycle_spans,
+)
 from ecssgyro.verify.judging import Judgement, add_value, timed_events
+from ecssgyro.verify.plot_data import SwitchOnPlot, SwitchOnSeries, WarmUpCycle, WarmUpPlot
 from ecssgyro.verify.procedures.base import (
     Context,
     NotVerifiable,
@@ -153,8 +159,12 @@ def plan_cycles(
     return plans
 
 
-def cycles_of(outcomes: Outcomes) -> list[tuple[CampaignRecord, dict[str, Any]]]:
-    return [(record, cycle) for record, values in usable(outcomes) for cycle in values["cycles"]]
+def cycles_of(outcomes: Outcomes) -> list[tuple[CampaignRecord, Cycle]]:
+    return [
+        (record, cycle)
+        for record, values in usable(outcomes, SwitchOnCycles)
+        for cycle in values.cycles
+    ]
 
 
 def _operational_ranges(
@@ -247,29 +257,29 @@ class StartUp(Procedure):
         ratio = requirement.limit.si if isinstance(requirement.limit, Quantity) else math.inf
         rates, temperatures, on_gyro_time = [], [], set()
         for record, cycle in cycles_of(outcomes):
-            found = cycle.get("start_up")
+            found = cycle.start_up
             if found is None:
                 continue
             judgement.records.setdefault(record.unit, []).append(record.file)
-            rates.append(found.get("table_rate", 0.0))
-            measured = found.get("temperature")
+            rates.append(found.table_rate)
+            measured = found.temperature
             temperatures.append(
                 measured if measured is not None else record.conditions.temperature.si
             )
-            if found.get("time_base") == "gyro":
+            if found.time_base == "gyro":
                 on_gyro_time.add(record.file)
             if not self.rate_error:
-                add_value(judgement, record.unit, found["duration"], found["uncertainty"])
+                add_value(judgement, record.unit, found.duration, found.uncertainty)
                 continue
             assert isinstance(absolute, Quantity)
             # Allowed error: the ratio of the input rate, but never less than the absolute
             # error (so that a static switch-on can be judged at all).
-            allowed = max(ratio * abs(found["applied_rate"]), absolute.si)
+            allowed = max(ratio * abs(found.applied_rate), absolute.si)
             add_value(
                 judgement,
                 record.unit,
-                abs(found["rate_error"]) / allowed,
-                found["rate_error_uncertainty"] / allowed,
+                abs(found.rate_error) / allowed,
+                found.rate_error_uncertainty / allowed,
             )
         if not judgement.per_unit:
             raise NotVerifiable("no valid output follows any switch-on of the records")
@@ -327,32 +337,32 @@ class WarmUp(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         judgement = Judgement({}, kernel=self.kernel)
         problems = []
-        plot: dict[str, Any] = {"kind": "warm-up", "cycles": []}
+        plotted: list[WarmUpCycle] = []
         for record, cycle in cycles_of(outcomes):
-            found = cycle.get("warm_up")
+            found = cycle.warm_up
             if found is None:
-                if "warm_up_problem" in cycle:
-                    problems.append(cycle["warm_up_problem"])
+                if cycle.warm_up_problem is not None:
+                    problems.append(cycle.warm_up_problem)
                 continue
             judgement.records.setdefault(record.unit, []).append(record.file)
             if self.drift:
-                value, sigma = found["integrated_drift"], found["drift_uncertainty"]
+                value, sigma = found.integrated_drift, found.drift_uncertainty
             else:
-                value, sigma = found["duration"], found["uncertainty"]
+                value, sigma = found.duration, found.uncertainty
             add_value(judgement, record.unit, value, sigma)
-            plot["cycles"].append({"unit": record.unit, "axis": record.axis, **found})
+            plotted.append(WarmUpCycle(unit=record.unit, axis=record.axis, **found.model_dump()))
         if not judgement.per_unit:
             raise NotVerifiable(
                 "no switch-on reaches full performance: "
                 + ("; ".join(sorted(set(problems))) or "no cycle")
             )
-        judgement.plot = plot
+        judgement.plot = WarmUpPlot(cycles=plotted)
         judgement.note = (
             "drift integrated from switch-on to the end of the warm-up, bias included"
             if self.drift
             else "switch-on to the end of the warm-up"
-        ) + self._performance_note(plot["cycles"])
-        judgement.note += _resolution_note(plot["cycles"], self.drift)
+        ) + self._performance_note(plotted)
+        judgement.note += _resolution_note(plotted, self.drift)
         if self.performance.unobserved:
             judgement.inconclusive = True
             judgement.note += (
@@ -362,7 +372,7 @@ class WarmUp(Procedure):
             )
         return judgement
 
-    def _performance_note(self, cycles: list[dict[str, Any]]) -> str:
+    def _performance_note(self, cycles: list[WarmUpCycle]) -> str:
         """What full performance was read as, and which part of it came last."""
         performance = self.performance
         note = (
@@ -370,7 +380,7 @@ class WarmUp(Procedure):
             f"its stabilised value over windows of T = {performance.window:g} s"
         )
         if performance.arw_limit:
-            by_noise = sum(1 for c in cycles if c.get("decided_by") == "noise")
+            by_noise = sum(1 for c in cycles if c.decided_by == "noise")
             arw = from_si(performance.arw_limit, "deg/sqrt(h)")
             note += (
                 f", and the ARW of each window under {arw:.3g} deg/sqrt(h); the noise came "
@@ -379,12 +389,12 @@ class WarmUp(Procedure):
         return note + ")"
 
 
-def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
+def _resolution_note(cycles: list[WarmUpCycle], drift: bool) -> str:
     """What the window of T resolves (5.4.8.3a): the warm-up ends somewhere in one window,
     reported as its middle with half a window (and the drift's change over that window) as
     uncertainty; a finer window, not a longer test, narrows it. A warm-up that ends in the
     first window is not measured as zero: the values are then upper bounds."""
-    window = max(float(c.get("window", 0.0)) for c in cycles)
+    window = max(c.window for c in cycles)
     if window <= 0:
         return ""
     note = (
@@ -393,7 +403,7 @@ def _resolution_note(cycles: list[dict[str, Any]], drift: bool) -> str:
         + (", with the drift's change over it" if drift else "")
         + "): a finer window, not a longer test, decides"
     )
-    unresolved = sum(1 for c in cycles if c.get("settled_in_first_window"))
+    unresolved = sum(1 for c in cycles if c.settled_in_first_window)
     if unresolved:
         note += (
             f"; {unresolved} of {len(cycles)} switch-ons are within the limit from the first "
@@ -509,29 +519,30 @@ class SwitchOnRepeatability(Procedure):
             )
         return plans
 
-    def _estimate(self, cycle: dict[str, Any], key: str) -> tuple[float, float] | None:
-        found = cycle.get(key)
-        if found is None:
-            return None
-        value = found["estimate"] if self.kind == "bias" else found["error"]
-        return float(value), float(found["uncertainty"])
+    def _estimate(self, cycle: Cycle, after_switch_on: bool) -> tuple[float, float] | None:
+        """The cycle's stabilised estimate: the bias of the first window of T after its
+        switch-on or of the last before its switch-off; the scale factor of its runs."""
+        if self.kind == "bias":
+            bias = cycle.bias_after_on if after_switch_on else cycle.bias
+            return None if bias is None else (bias.estimate, bias.uncertainty)
+        found = cycle.scale_factor
+        return None if found is None else (found.error, found.uncertainty)
 
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
-        after_key = "bias_after_on" if self.kind == "bias" else self.kind
         judgement = Judgement({}, kernel=self.kernel)
-        plot: dict[str, Any] = {"kind": "switch-on", "series": []}
+        series: list[SwitchOnSeries] = []
         compared: list[SwitchOff] = []
         skipped: list[SwitchOff] = []
-        for record, values in usable(outcomes):
-            cycles = values["cycles"]
-            spans = [(c["start"], c["end"], c["switch_on"]) for c in cycles]
+        for record, values in usable(outcomes, SwitchOnCycles):
+            cycles = values.cycles
+            spans = [(c.start, c.end, c.switch_on) for c in cycles]
             changes = []
             for off in switch_offs(spans):
                 if not self._matches(requirement, off):
                     skipped.append(off)
                     continue
-                before = self._estimate(cycles[off.before], self.kind)
-                after = self._estimate(cycles[off.before + 1], after_key)
+                before = self._estimate(cycles[off.before], after_switch_on=False)
+                after = self._estimate(cycles[off.before + 1], after_switch_on=True)
                 if before is None or after is None:
                     continue
                 change = after[0] - before[0]
@@ -540,9 +551,7 @@ class SwitchOnRepeatability(Procedure):
                 compared.append(off)
             if changes:
                 judgement.records.setdefault(record.unit, []).append(record.file)
-                plot["series"].append(
-                    {"unit": record.unit, "axis": record.axis, "changes": changes}
-                )
+                series.append(SwitchOnSeries(unit=record.unit, axis=record.axis, changes=changes))
         if not judgement.per_unit:
             what = "bias" if self.kind == "bias" else "scale factor (runs at opposite rates)"
             raise NotVerifiable(
@@ -550,7 +559,7 @@ class SwitchOnRepeatability(Procedure):
                 "switch-on: the cycles are too short after the warm-up, or hold no such runs "
                 "(5.4.2.3.2d)"
             )
-        judgement.plot = plot
+        judgement.plot = SwitchOnPlot(series=series)
         settle = dict(outcomes[0][1].task.parameters)["settle"]
         what = (
             "bias of the last window before each switch-off against the first window after "
