@@ -14,7 +14,8 @@ from ecssgyro.report.diff import ChangeLine, DiffView
 def _change(change: ChangeLine) -> str:
     mark = "" if change.affects_verdict else " (editorial)"
     detail = f"; {change.detail}" if change.detail else ""
-    return f"    {change.aspect}: {change.old} -> {change.new}, {change.direction}{mark}{detail}"
+    direction = "" if change.direction == "changed" else f", {change.direction}"
+    return f"    {change.aspect}: {change.old} -> {change.new}{direction}{mark}{detail}"
 
 
 def render_diff_text(view: DiffView) -> str:

@@ -121,7 +121,9 @@ def _mismatch(
         return f"the figure is {figure.value.dimension}, the limit {limit.dimension}"
     effective = spec.effective(requirement)
     asked = effective.performance_type
-    if is_given(asked) and figure.performance_type != asked:
+    if not is_given(asked):
+        return "the requirement states no performance type (nor do the spec's defaults)"
+    if figure.performance_type != asked:
         given = figure.performance_type or "no performance type"
         return f"the sheet gives {given}, the requirement asks {asked}"
     level = effective.confidence_level

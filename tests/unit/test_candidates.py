@@ -162,6 +162,14 @@ def test_unknown_says_why(tmp_path: Path, figure: str, requirement: str, reason:
     assert answer.margin is None and answer.value is None
 
 
+def test_a_performance_type_left_open_is_unknown(tmp_path: Path) -> None:
+    spec = SPEC.replace("performance_type: max,", "performance_type: TBS,")
+    figure = _figure("noise.arw", "0.002 deg/sqrt(h)", performance_type="max")
+    answer = _answers(tmp_path, figure, spec)["R-ARW"]
+    assert answer.outcome == "unknown"
+    assert answer.reason.startswith("the requirement states no performance type")
+
+
 def test_a_condition_in_other_units_still_fits(tmp_path: Path) -> None:
     # 1 day is the 24 h the requirement states: compared, 0.004 under 0.005 deg/h by 0.001
     figure = _figure(
