@@ -14,7 +14,7 @@ from ecssgyro.report.diff import ChangeLine, DiffView
 def _change(change: ChangeLine) -> str:
     mark = "" if change.affects_verdict else " (editorial)"
     detail = f"; {change.detail}" if change.detail else ""
-    direction = "" if change.direction == "changed" else f", {change.direction}"
+    direction = "" if change.direction == "changed" else f", {change.shown}"
     return f"    {change.aspect}: {change.old} -> {change.new}{direction}{mark}{detail}"
 
 

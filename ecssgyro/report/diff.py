@@ -35,7 +35,10 @@ class ChangeLine:
     aspect: str
     old: str
     new: str
+    #: tightened, relaxed, rewritten, specified, opened, widened, narrowed, moved, changed ...
     direction: str
+    #: The direction as it reads: 'tightened x 0.667', 'rewritten, same value'.
+    shown: str
     affects_verdict: bool
     detail: str
     #: new / old in SI, for a limit or a template point.
@@ -143,7 +146,8 @@ def _line(change: Change) -> ChangeLine:
         aspect=change.aspect,
         old=value_text(change.aspect, change.old),
         new=value_text(change.aspect, change.new),
-        direction=direction_text(change),
+        direction=change.direction,
+        shown=direction_text(change),
         affects_verdict=change.affects_verdict,
         detail=change.detail,
         ratio=change.ratio,

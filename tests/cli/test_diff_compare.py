@@ -87,7 +87,11 @@ def test_diff_json_and_html(tmp_path: Path) -> None:
     data = json.loads(target.read_text(encoding="utf-8"))
     bandwidth = next(r for r in data["requirements"] if r["id"] == "GYR-BW-010")
     (limit,) = bandwidth["changes"]
-    assert (limit["direction"], limit["ratio"]) == ("tightened x 1.25", 1.25)
+    assert (limit["direction"], limit["shown"], limit["ratio"]) == (
+        "tightened",
+        "tightened x 1.25",
+        1.25,
+    )
     assert data["to_verify"][-1] == "GYR-STIM-020"
     page = tmp_path / "diff.html"
     assert main(["diff", OLD, NEW, "-o", str(page)]) == 0
