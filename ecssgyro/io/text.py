@@ -12,7 +12,7 @@ from ecssgyro.report.diff import ChangeLine, DiffView
 
 
 def _change(change: ChangeLine) -> str:
-    mark = "" if change.affects_verdict else " (editorial)"
+    mark = "" if change.affects_verdict or change.detail else " (editorial)"
     detail = f"; {change.detail}" if change.detail else ""
     direction = "" if change.direction == "changed" else f", {change.shown}"
     return f"    {change.aspect}: {change.old} -> {change.new}{direction}{mark}{detail}"

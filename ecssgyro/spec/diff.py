@@ -440,7 +440,8 @@ def _tailoring_diffs(old: Spec, new: Spec) -> Iterator[TailoringDiff]:
             a = getattr(before, name) if before else None
             b = getattr(after, name) if after else None
             if a != b:
-                changes.append(Change(name, a, b, "changed", affects_verdict=False))
+                why = "no verdict reads it; review the requirements tracing here"
+                changes.append(Change(name, a, b, "changed", False, detail=why))
         if changes:
             tracing = [
                 r.id for r in (*new.requirements, *old.requirements) if r.traced_clause == clause

@@ -289,3 +289,15 @@ def test_results_say_which_verdicts_no_longer_hold(tmp_path: Path) -> None:
         results=results,
     )
     assert any("new issue" in w for w in swapped.warnings)
+
+
+def test_a_modified_clause_text_is_reported_but_reaches_no_verdict(tmp_path: Path) -> None:
+    entry = "  - {clause: 4.3.1a, status: modified, text: TEXT, rationale: agreed at SRR}"
+    old = BASE.replace("tailoring: []", "tailoring:\n" + entry.replace("TEXT", "within 5 s"))
+    new = BASE.replace("tailoring: []", "tailoring:\n" + entry.replace("TEXT", "within 8 s"))
+    diff = diff_specs(_loaded(tmp_path, "old.yaml", old), _loaded(tmp_path, "new.yaml", new))
+    (tailoring,) = diff.tailoring
+    assert [(c.aspect, c.old, c.new) for c in tailoring.changes] == [
+        ("text", "within 5 s", "within 8 s")
+    ]
+    assert not tailoring.affects_verdict and diff.to_verify() == ()
