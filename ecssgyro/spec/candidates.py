@@ -32,6 +32,8 @@ from ecssgyro.standard.metrics import METRICS, Metric
 #: What a data sheet may call its figures: the spec's performance types, and 'typical',
 #: which sheets often print and which no requirement asks for.
 FigurePerformance = PerformanceType | Literal["typical"]
+#: In the order of `verify.results.Life`: Literals of the same values in another order are equal
+#: and hash alike, so pydantic's schema cache would give results.schema.json this order.
 Life = Literal["BOL", "EOL"]
 
 SCHEMA_FILE = "candidate.schema.json"
