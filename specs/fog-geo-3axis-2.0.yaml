@@ -10,7 +10,9 @@
 # compensated bias (0.015 -> 0.01 deg/h), the ARW (0.004 -> 0.003 deg/sqrt(h)) and the output
 # bandwidth (at least 8 Hz -> at least 10 Hz), restated the compensated scale factor accuracy in
 # ppm (0.01 % here, the same limit), made the stimulation clause 5.4.13.1a applicable (tailored
-# out here, pending the EGSE definition) and added GYR-STIM-020.
+# out here, pending the EGSE definition) and added GYR-STIM-020, and the bandwidths of the raw
+# and cumulated increment outputs (GYR-BW-020, GYR-BW-030) that `ecssgyro check` finds missing
+# here (4.9.1d: a bandwidth for each output).
 ecssgyro: 1
 
 document:

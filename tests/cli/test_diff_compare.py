@@ -61,7 +61,11 @@ def test_diff_prints_text_by_default(capsys: pytest.CaptureFixture[str]) -> None
     assert "limit: 0.01 % -> 100 ppm, rewritten, same value (editorial)" in out
     assert "added GYR-STIM-020" in out
     assert "status: not-applicable -> applicable" in out
-    assert "To verify again (5): GYR-BIAS-010, GYR-NOISE-050, GYR-BW-010, GYR-STIM-010" in out
+    assert "added GYR-BW-020" in out and "added GYR-BW-030" in out
+    assert (
+        "To verify again (7): GYR-BIAS-010, GYR-NOISE-050, GYR-BW-010, GYR-BW-020, GYR-BW-030, "
+        "GYR-STIM-010" in out
+    )
 
 
 def test_diff_with_results_names_the_verdicts_and_the_command(
@@ -76,7 +80,15 @@ def test_diff_with_results_names_the_verdicts_and_the_command(
     assert "invalidated GYR-STIM-010 (NA): changed: tailoring of 5.4.13.1a" in out
     only = " ".join(
         f"--only {r}"
-        for r in ("GYR-BIAS-010", "GYR-NOISE-050", "GYR-BW-010", "GYR-STIM-010", "GYR-STIM-020")
+        for r in (
+            "GYR-BIAS-010",
+            "GYR-NOISE-050",
+            "GYR-BW-010",
+            "GYR-BW-020",
+            "GYR-BW-030",
+            "GYR-STIM-010",
+            "GYR-STIM-020",
+        )
     )
     assert f"ecssgyro verify {NEW} out/campaign/campaign.yaml {only} -o results-2.1.json" in out
 
@@ -142,7 +154,7 @@ def test_compare_xlsx_keeps_numbers_as_numbers(
     target = tmp_path / "candidates.xlsx"
     assert main(["compare", NEW, *CANDIDATES, "-o", str(target)]) == 0
     out = capsys.readouterr().out
-    assert f"{FOG}: 2 meets, 0 fails, 62 unknown, 0 NA" in out
+    assert f"{FOG}: 2 meets, 0 fails, 64 unknown, 0 NA" in out
     book = openpyxl.load_workbook(target)
     assert book.sheetnames == ["Comparison", "Counts", "Candidates"]
     sheet = book["Comparison"]
@@ -156,7 +168,7 @@ def test_compare_xlsx_keeps_numbers_as_numbers(
     assert cells[f"{FOG}: margin"].value == pytest.approx(0.001)
     assert margin.data_type == "n" and margin.value == pytest.approx(33.3)
     counts = {r[0].value: [c.value for c in r[1:]] for r in book["Counts"].iter_rows(min_row=2)}
-    assert counts[FOG] == [2, 0, 62, 0]
+    assert counts[FOG] == [2, 0, 64, 0]
 
 
 def test_compare_html(tmp_path: Path) -> None:

@@ -87,6 +87,8 @@ def test_the_shipped_issues_differ_as_their_header_says() -> None:
         "GYR-BW-010",
         "GYR-SF-010",
         "GYR-STIM-020",
+        "GYR-BW-020",
+        "GYR-BW-030",
     }
     limits = {rid: e.changes[0] for rid, e in by_id.items() if e.status == "changed"}
     assert {rid: c.direction for rid, c in limits.items()} == {
@@ -97,13 +99,17 @@ def test_the_shipped_issues_differ_as_their_header_says() -> None:
     }
     assert limits["GYR-BIAS-010"].ratio == pytest.approx(0.01 / 0.015)
     assert not limits["GYR-SF-010"].affects_verdict
-    assert by_id["GYR-STIM-020"].status == "added"
+    assert {by_id[rid].status for rid in ("GYR-STIM-020", "GYR-BW-020", "GYR-BW-030")} == {
+        "added"
+    }
     (tailoring,) = diff.tailoring
     assert tailoring.clause == "5.4.13.1a" and tailoring.affects_verdict
     assert diff.to_verify() == (
         "GYR-BIAS-010",
         "GYR-NOISE-050",
         "GYR-BW-010",
+        "GYR-BW-020",
+        "GYR-BW-030",
         "GYR-STIM-010",
         "GYR-STIM-020",
     )
