@@ -99,9 +99,7 @@ def test_the_shipped_issues_differ_as_their_header_says() -> None:
     }
     assert limits["GYR-BIAS-010"].ratio == pytest.approx(0.01 / 0.015)
     assert not limits["GYR-SF-010"].affects_verdict
-    assert {by_id[rid].status for rid in ("GYR-STIM-020", "GYR-BW-020", "GYR-BW-030")} == {
-        "added"
-    }
+    assert {by_id[rid].status for rid in ("GYR-STIM-020", "GYR-BW-020", "GYR-BW-030")} == {"added"}
     (tailoring,) = diff.tailoring
     assert tailoring.clause == "5.4.13.1a" and tailoring.affects_verdict
     assert diff.to_verify() == (
