@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import sys
+from concurrent.futures import Executor
+from contextlib import AbstractContextManager, nullcontext
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -75,12 +77,25 @@ def verify_command(
         list[str] | None, typer.Option("--only", help="Verify only this requirement id (repeat).")
     ] = None,
     jobs: Annotated[int, typer.Option("--jobs", help="Records analysed in parallel.")] = 1,
+    scheduler: Annotated[
+        str | None,
+        typer.Option(
+            "--scheduler",
+            help="Run the record analyses on a Dask cluster: tcp://HOST:8786 for a running "
+            "scheduler, local:N for N local worker processes.",
+        ),
+    ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite the results file.")] = False,
     quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress on stderr.")] = False,
 ) -> int:
     """Verify a spec against a campaign; exit 1 unless every requirement is compliant or NA."""
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
+    if jobs > 1 and scheduler is not None:
+        raise UsageError(
+            "--jobs and --scheduler both say where the analyses run",
+            hint="give --scheduler local:N for N local processes on a cluster, or --jobs alone",
+        )
     check_writable(output, force, inputs=(spec, campaign))
     from ecssgyro.data.campaign import load_campaign
     from ecssgyro.spec.loader import load_spec
@@ -88,9 +103,15 @@ def verify_command(
 
     check_writable(output, force, inputs=load_campaign(campaign).files(campaign))
     loaded = load_spec(spec)
-    results = verify(
-        loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
-    )
+    with _executor(scheduler) as executor:
+        results = verify(
+            loaded,
+            campaign,
+            only=tuple(only or ()),
+            jobs=jobs,
+            executor=executor,
+            progress=None if quiet else _progress,
+        )
     write_output(
         output,
         json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
@@ -101,6 +122,15 @@ def verify_command(
         typer.echo(f"results: {output}")
     passed = all(r.verdict in ("compliant", "not-applicable") for r in results.requirements)
     return 0 if passed else 1
+
+
+def _executor(scheduler: str | None) -> AbstractContextManager[Executor | None]:
+    """The cluster's executor for `--scheduler`; none (the local pool) without it."""
+    if scheduler is None:
+        return nullcontext(None)
+    from ecssgyro.core.cluster import cluster_executor, parse_scheduler
+
+    return cluster_executor(parse_scheduler(scheduler))
 
 
 def register(app: typer.Typer) -> None:
