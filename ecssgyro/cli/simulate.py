@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import sys
 import time
 from collections.abc import Callable
@@ -38,6 +39,13 @@ def register(app: typer.Typer) -> None:
             1, "--first-unit", help="Number of the first unit (keys its draws and serial)."
         ),
         jobs: int = typer.Option(1, "--jobs", help="Units simulated in parallel processes."),
+        scheduler: str | None = typer.Option(
+            None,
+            "--scheduler",
+            help="Spread the units and profiles over a Dask cluster: tcp://HOST:8786 for a "
+            "running scheduler (its workers write into the output folder, at the same path), "
+            "local:N for N local worker processes.",
+        ),
         quiet: bool = typer.Option(False, "-q", "--quiet", help="No progress on stderr."),
         eol_allowances: Path | None = typer.Option(
             None,
@@ -56,26 +64,38 @@ def register(app: typer.Typer) -> None:
         chosen = tuple(part.strip() for part in formats.split(",") if part.strip())
         if not chosen or any(fmt not in FORMATS for fmt in chosen):
             raise UsageError(f"--format {formats}", hint="use csv, npz or csv,npz")
-        summary = simulate_campaign(
-            model,
-            profile,
-            out,
-            units=units,
-            seed=seed,
-            case=cast(Literal["nominal", "worst-case", "ensemble"], case),
-            formats=chosen,
-            force=force,
-            append=append,
-            first_unit=first_unit,
-            jobs=jobs,
-            eol_allowances=load_allowances(eol_allowances) if eol_allowances else (),
-            progress=None
-            if quiet
-            else _LongJob(Progress(sys.stderr, "simulate", "output samples")),
-            invocation=f"ecssgyro {__version__} simulate {model.name} --units {units} "
-            f"--first-unit {first_unit} --seed {seed} --case {case}"
-            + (f" --eol-allowances {eol_allowances.name}" if eol_allowances else ""),
-        )
+        if jobs > 1 and scheduler is not None:
+            raise UsageError(
+                "--jobs and --scheduler both say where the units run",
+                hint="give --scheduler local:N for N local processes on a cluster, or --jobs alone",
+            )
+        with contextlib.ExitStack() as stack:
+            executor = None
+            if scheduler is not None:
+                from ecssgyro.core.cluster import cluster_executor, parse_scheduler
+
+                executor = stack.enter_context(cluster_executor(parse_scheduler(scheduler)))
+            summary = simulate_campaign(
+                model,
+                profile,
+                out,
+                units=units,
+                seed=seed,
+                case=cast(Literal["nominal", "worst-case", "ensemble"], case),
+                formats=chosen,
+                force=force,
+                append=append,
+                first_unit=first_unit,
+                jobs=jobs,
+                executor=executor,
+                eol_allowances=load_allowances(eol_allowances) if eol_allowances else (),
+                progress=None
+                if quiet
+                else _LongJob(Progress(sys.stderr, "simulate", "output samples")),
+                invocation=f"ecssgyro {__version__} simulate {model.name} --units {units} "
+                f"--first-unit {first_unit} --seed {seed} --case {case}"
+                + (f" --eol-allowances {eol_allowances.name}" if eol_allowances else ""),
+            )
         typer.echo(
             f"{len(summary.units)} unit(s), {len(summary.record_files)} record file(s), "
             f"{summary.samples} samples; campaign: {summary.campaign_file}"

@@ -14,6 +14,7 @@ import contextlib
 import importlib
 import logging
 import re
+import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Executor, Future
@@ -31,6 +32,8 @@ CONNECT_TIMEOUT = 10.0
 LOST_TIMEOUT = 10.0
 #: Workers a task may take down with it before it is reported instead of run again.
 ALLOWED_FAILURES = 3
+#: Seconds to fetch a finished task's result (outcomes are small).
+FETCH_TIMEOUT = 60.0
 #: How often a wait for a result looks at the scheduler connection, s.
 _POLL = 0.5
 
@@ -88,8 +91,9 @@ def cluster_executor(
 
     # The client's and the scheduler's warnings about lost workers and reconnects would
     # drown the one line this module says instead.
-    for name in ("distributed", "tornado"):
-        logging.getLogger(name).setLevel(logging.CRITICAL)
+    for name in ["tornado", *logging.root.manager.loggerDict]:
+        if name.split(".")[0] in ("distributed", "tornado"):
+            logging.getLogger(name).setLevel(logging.CRITICAL)
     settings = {
         "distributed.comm.timeouts.connect": f"{connect_timeout}s",
         "distributed.comm.timeouts.tcp": f"{max(connect_timeout, 30.0)}s",
@@ -182,41 +186,41 @@ class ClusterExecutor(Executor):
         return self._results(futures, [call[0] if call else None for call in calls], timeout)
 
     def _results(self, futures: list[Any], firsts: list[Any], timeout: float | None) -> Iterator[T]:
-        distributed: Any = importlib.import_module("distributed")
-        killed: type[BaseException] = distributed.KilledWorker
-
-        lost = _lost_errors()
         start = time.monotonic()
         try:
             for future, first in zip(futures, firsts, strict=True):
-                while True:
+                finished = threading.Event()
+                future.add_done_callback(lambda _, event=finished: event.set())
+                while not finished.wait(_POLL):
                     self._check_connected()
-                    try:
-                        value = future.result(timeout=_POLL)
-                        break
-                    except TimeoutError:
-                        if future.done():
-                            raise
-                    except killed:
-                        raise ClusterError(
-                            f"the work on {_name(first)} took down {ALLOWED_FAILURES} Dask "
-                            "workers in turn",
-                            hint="the workers run out of memory or crash on it; give them more "
-                            "memory, or take the input out",
-                        ) from None
-                    except ImportError as error:
-                        raise ClusterError(
-                            f"the Dask workers of {self.where} cannot run ecssgyro: {error}",
-                            hint="install ecssgyro (this version) on every worker",
-                        ) from None
-                    except lost as error:
-                        raise self._lost(type(error).__name__) from None
                     if timeout is not None and time.monotonic() - start > timeout:
                         raise TimeoutError(f"no result from {self.where} in {timeout:g} s")
-                yield value
+                yield self._fetch(future, first)
         finally:
             for future in futures:
                 future.release()
+
+    def _fetch(self, future: Any, first: Any) -> Any:
+        """A finished task's result, or the one line that says why there is none."""
+        distributed: Any = importlib.import_module("distributed")
+        killed: type[BaseException] = distributed.KilledWorker
+        try:
+            return future.result(timeout=FETCH_TIMEOUT)
+        except TimeoutError:
+            raise self._lost(f"no result in {FETCH_TIMEOUT:g} s") from None
+        except killed:
+            raise ClusterError(
+                f"the work on {_name(first)} took down {ALLOWED_FAILURES} Dask workers in turn",
+                hint="the workers run out of memory or crash on it; give them more memory, or "
+                "take the input out",
+            ) from None
+        except ImportError as error:
+            raise ClusterError(
+                f"the Dask workers of {self.where} cannot run ecssgyro: {error}",
+                hint="install ecssgyro (this version) on every worker",
+            ) from None
+        except _lost_errors() as error:
+            raise self._lost(type(error).__name__) from None
 
     def _check_connected(self) -> None:
         """Raise once the client has been away from its scheduler longer than allowed."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import contextlib
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
@@ -297,15 +297,21 @@ def _write_records(
 _Options = tuple[int, Case, tuple[str, ...], int]  # seed, case, formats, chunk
 
 
-def _write_unit_from_files(
-    model_path: Path, profile_paths: list[Path], number: int, out_dir: Path, options: _Options
+def _write_profile_from_files(
+    model_path: Path,
+    profile_paths: list[Path],
+    number: int,
+    index: int,
+    out_dir: Path,
+    options: _Options,
 ) -> tuple[list[CampaignRecord], list[Path], int]:
-    """`_write_unit` in a worker process: the model's parameter types do not pickle, so the
-    worker reads the files again and draws its unit itself (the same draw)."""
+    """One unit through one profile in a worker (a process or a cluster's): the model's
+    parameter types do not pickle, so the worker reads the files again and draws its unit
+    itself (the same draw: each unit and profile has its own random streams)."""
     model = load_gyro_model(model_path)
-    profiles = [load_profile(path) for path in profile_paths]
+    profile = load_profile(profile_paths[index])
     unit = draw_unit(model, number, options[0], options[1])
-    return _write_unit(model, profiles, unit, out_dir, options)
+    return _write_unit(model, [profile], unit, out_dir, options)
 
 
 def _write_unit(
@@ -357,6 +363,50 @@ def _previous_campaign(campaign_file: Path, latitude: float) -> Campaign:
     return previous
 
 
+def _spread(
+    model_path: Path,
+    profile_paths: list[Path],
+    drawn: list[UnitParameters],
+    target: Path,
+    options: _Options,
+    jobs: int,
+    executor: Executor | None,
+    advance: Callable[[int], None],
+) -> list[tuple[list[CampaignRecord], list[Path], int]]:
+    """Every (unit, profile) pair as one job, in `executor` or a pool of `jobs` processes,
+    each writing its records straight into `target`; gathered per unit, in profile order."""
+    pairs = [(unit.number, index) for unit in drawn for index in range(len(profile_paths))]
+    work = partial(
+        _write_profile_from_files, model_path.resolve(), [p.resolve() for p in profile_paths]
+    )
+    arguments = (
+        [number for number, _ in pairs],
+        [index for _, index in pairs],
+        [target.absolute()] * len(pairs),
+        [options] * len(pairs),
+    )
+    runs: list[tuple[list[CampaignRecord], list[Path], int]] = []
+    with contextlib.ExitStack() as stack:
+        pool = executor or stack.enter_context(
+            ProcessPoolExecutor(max_workers=min(jobs, len(pairs)))
+        )
+        for result in pool.map(work, *arguments):
+            runs.append(result)
+            advance(result[2])
+    per_unit = len(profile_paths)
+    results = []
+    for start in range(0, len(runs), per_unit):
+        group = runs[start : start + per_unit]
+        results.append(
+            (
+                [entry for entries, _, _ in group for entry in entries],
+                [file for _, files, _ in group for file in files],
+                sum(count for _, _, count in group),
+            )
+        )
+    return results
+
+
 def simulate_campaign(
     model_path: Path,
     profile_paths: list[Path],
@@ -371,6 +421,7 @@ def simulate_campaign(
     first_unit: int = 1,
     chunk: int = 1 << 18,
     jobs: int = 1,
+    executor: Executor | None = None,
     progress: Callable[[int, int], None] | None = None,
     eol_allowances: Sequence[EolAllowance] = (),
     invocation: str | None = None,
@@ -381,9 +432,11 @@ def simulate_campaign(
     a campaign can so mix units of several models, e.g. one out of its limits among good
     ones. `first_unit` numbers the units (and keys their draws) from that number on.
     Records are generated and written `chunk` output samples at a time; with `jobs` > 1
-    the units are simulated in that many processes (each unit draws from its own streams,
-    so the files are the same). `progress`, if given, is called with the output samples
-    done and their total: after each chunk, or after each unit with `jobs` > 1.
+    each unit's run through each profile is one job of a pool of that many processes, or of
+    `executor` (a Dask cluster's: its workers write into the campaign folder, which they
+    must reach at the same path); each unit and profile draws from its own streams, so the
+    files are the same. `progress`, if given, is called with the output samples done and
+    their total: after each chunk, or after each job in a pool.
     `eol_allowances` are the supplier's declared EOL allowances (5.1.2c) the campaign carries:
     the FMM draws BOL units, and EOL requirements need them. `invocation` is how the campaign
     file records what generated it (the CLI gives its command line); by default, the settings
@@ -454,15 +507,10 @@ def simulate_campaign(
     with destination as target:
         samples = 0
         options: _Options = (seed, case, formats, chunk)
-        if jobs > 1 and len(drawn) > 1:
-            work = partial(_write_unit_from_files, model_path, profile_paths)
-            numbers = [unit.number for unit in drawn]
-            with ProcessPoolExecutor(max_workers=min(jobs, len(drawn))) as pool:
-                runs = pool.map(work, numbers, [target] * len(drawn), [options] * len(drawn))
-                results = []
-                for result in runs:
-                    results.append(result)
-                    advance(result[2])
+        if executor is not None or (jobs > 1 and len(drawn) * len(profiles) > 1):
+            results = _spread(
+                model_path, profile_paths, drawn, target, options, jobs, executor, advance
+            )
         else:
             results = [
                 _write_unit(model, profiles, unit, target, options, advance) for unit in drawn
@@ -501,7 +549,7 @@ def simulate_campaign(
             filters=_declared_filters(model),
         )
         write_atomically(target / "campaign.yaml", dump_campaign(campaign), replace=True)
-    written = [out_dir / path.relative_to(target) for path in written]
+    written = [out_dir / path.absolute().relative_to(target.absolute()) for path in written]
     return SimulationSummary(
         campaign_file, tuple(written), tuple(u.serial for u in campaign_units), samples
     )
