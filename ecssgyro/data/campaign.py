@@ -24,6 +24,7 @@ from ecssgyro.core.files import confined
 from ecssgyro.core.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
 from ecssgyro.core.units import si_value
 from ecssgyro.core.yaml import load_model
+from ecssgyro.data.remote import is_url
 
 #: What a record serves to verify; the FMM's profiles carry the same roles.
 Role = Literal[
@@ -135,7 +136,10 @@ class Conditions(_Strict):
 class CampaignRecord(_Strict):
     """One record file and how it was taken."""
 
-    file: str = Field(description="Record file, relative to the campaign file.")
+    file: str = Field(
+        description="Record file, relative to the campaign file; or an fsspec URL "
+        "(s3://bucket/key.npz, file:///shared/x.npz) read in blocks where the records are read."
+    )
     format: Literal["csv", "npz", "npy", "hdf5"] = Field(description="File format.")
     alternates: list[str] = Field(
         default_factory=list, description="Other files holding the same data (other formats)."
@@ -169,6 +173,8 @@ class CampaignRecord(_Strict):
     @field_validator("file")
     @classmethod
     def _relative_inside(cls, name: str) -> str:
+        if is_url(name):
+            return name  # named in full by its storage: not confined to the campaign's folder
         if Path(name).is_absolute() or ".." in Path(name).parts:
             raise ValueError(
                 f"record file {excerpt(name)} is not a path inside the campaign's folder "
@@ -297,13 +303,14 @@ class Campaign(_Strict):
         return records
 
     def files(self, campaign_file: Path) -> list[Path]:
-        """Every file the campaign names (records and their alternates): inputs to protect."""
+        """Every local file the campaign names (records and their alternates): inputs to
+        protect."""
         names = [n for record in self.records for n in (record.file, *record.alternates)]
-        return [_resolve(name, campaign_file) for name in names]
+        return [_resolve(name, campaign_file) for name in names if not is_url(name)]
 
-    def record_path(self, record: CampaignRecord, campaign_file: Path) -> Path:
-        """A record's file, resolved against the campaign file's folder."""
-        return _resolve(record.file, campaign_file)
+    def record_path(self, record: CampaignRecord, campaign_file: Path) -> str:
+        """A record's file, resolved against the campaign file's folder; a URL as written."""
+        return record.file if is_url(record.file) else str(_resolve(record.file, campaign_file))
 
 
 def _resolve(name: str, campaign_file: Path) -> Path:

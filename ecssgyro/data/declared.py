@@ -14,7 +14,7 @@ from pathlib import Path
 from ecssgyro.core.errors import Location, RecordError
 from ecssgyro.core.units import si_value
 from ecssgyro.data.campaign import CampaignRecord
-from ecssgyro.data.digest import sha256_of
+from ecssgyro.data.readers import read_record
 from ecssgyro.data.record import Record
 
 #: Tolerated relative difference of the stated sampling rate and length from the file's.
@@ -55,9 +55,8 @@ def _refuse(declared: Declared, what: str, hint: str) -> RecordError:
     )
 
 
-def check_bytes(path: Path, declared: Declared) -> str:
+def check_digest(digest: str, declared: Declared) -> str:
     """The file's SHA-256, which must be the campaign's when the campaign states one."""
-    digest = sha256_of(path)
     if declared.sha256 is not None and digest != declared.sha256:
         raise _refuse(
             declared,
@@ -66,6 +65,15 @@ def check_bytes(path: Path, declared: Declared) -> str:
             "restore the original record, or take the campaign again; nothing was verified",
         )
     return digest
+
+
+def read_declared(path: str, declared: Declared) -> tuple[Record, str]:
+    """The record at `path` (a local file or a URL) and its SHA-256, both checked against
+    the campaign entry; a URL is hashed in the same pass that reads it."""
+    digests: list[str] = []
+    record = read_record(path, digest=lambda digest: digests.append(check_digest(digest, declared)))
+    check_contents(record, declared)
+    return record, digests[0]
 
 
 def check_contents(record: Record, declared: Declared) -> None:

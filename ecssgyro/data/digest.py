@@ -7,6 +7,16 @@ from functools import lru_cache
 from pathlib import Path
 
 
+def record_sha256(name: str) -> str:
+    """The SHA-256 of a record named by a local path or an fsspec URL (read in blocks)."""
+    from ecssgyro.data.remote import is_url, open_url
+
+    if not is_url(name):
+        return sha256_of(Path(name))
+    with open_url(name) as remote:
+        return remote.sha256()
+
+
 def sha256_of(path: Path) -> str:
     """The file's SHA-256. A record serves several analyses in one run, each checking it
     against its campaign entry; the file is hashed once while its size and time stamp

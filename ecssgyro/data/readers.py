@@ -12,14 +12,16 @@ non-uniform sampling) are reported with their position and never interpolated aw
 from __future__ import annotations
 
 import codecs
+import contextlib
 import csv
+import io
 import math
 import re
 import zipfile
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 import numpy as np
 import numpy.typing as npt
@@ -27,12 +29,14 @@ import numpy.typing as npt
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import Location, RecordError, UnitError, excerpt
 from ecssgyro.core.units import DIMENSIONS, parse_unit, si_value, ureg
+from ecssgyro.data.digest import sha256_of
 from ecssgyro.data.record import (
     OutputKind,
     Record,
     check_time_axis,
     unwrap_counter,
 )
+from ecssgyro.data.remote import DigestingFile, is_url, open_url, url_suffix
 
 __all__ = ["read_record"]
 
@@ -63,12 +67,60 @@ class _Column:
     position: int  # 0-based column index in the file (CSV) or listing order
 
 
+class _Source:
+    """A record file as the readers see it: a local path, or a URL read through fsspec
+    (`data.remote`), whose SHA-256 is told to `digest` once the reading is done."""
+
+    def __init__(
+        self,
+        name: str,
+        *,
+        local: Path | None = None,
+        remote: DigestingFile | None = None,
+        digest: Callable[[str], None] | None = None,
+    ) -> None:
+        self.name = name
+        self.local = local
+        self.remote = remote
+        self._digest = digest
+
+    def __str__(self) -> str:
+        return self.name
+
+    @property
+    def suffix(self) -> str:
+        return self.local.suffix if self.local is not None else url_suffix(self.name)
+
+    def open(
+        self,
+        mode: str = "r",
+        *,
+        encoding: str | None = None,
+        errors: str | None = None,
+        newline: str | None = None,
+    ) -> IO[Any]:
+        """Like `Path.open`; a URL's every opening reads the one remote file from its start."""
+        if self.local is not None:
+            return self.local.open(mode, encoding=encoding, errors=errors, newline=newline)
+        assert self.remote is not None
+        binary = self.remote.view()
+        if "b" in mode:
+            return binary
+        return io.TextIOWrapper(binary, encoding=encoding, errors=errors, newline=newline)
+
+    def finish(self) -> None:
+        """Tell the digest of a URL, once: what the reader skipped is read now."""
+        if self.remote is not None and self._digest is not None:
+            tell, self._digest = self._digest, None
+            tell(self.remote.sha256())
+
+
 class _Table:
     """The columns of one file, read on demand; knows how to name a row for messages."""
 
     def __init__(
         self,
-        path: Path,
+        path: _Source,
         columns: list[_Column],
         load: Callable[[_Column], npt.NDArray[Any]],
         locate_row: Callable[[int], Location] | None = None,
@@ -135,7 +187,7 @@ class _CsvLayout:
     headers: list[str]
 
 
-def _csv_refusal(path: Path, message: str, line: int | None = None) -> RecordError:
+def _csv_refusal(path: _Source, message: str, line: int | None = None) -> RecordError:
     return RecordError(
         message,
         where=Location(str(path), line),
@@ -143,7 +195,7 @@ def _csv_refusal(path: Path, message: str, line: int | None = None) -> RecordErr
     )
 
 
-def _csv_layout(path: Path) -> _CsvLayout:
+def _csv_layout(path: _Source) -> _CsvLayout:
     """Where the header is, how cells are separated, and whether values use a decimal comma."""
     with path.open("rb") as raw:
         start = raw.read(4)
@@ -189,7 +241,7 @@ def _cells(line: str, delimiter: str) -> list[str]:
 
 
 def _layout_from(
-    path: Path, header: tuple[int, str], declared: str | None, first_row: str | None
+    path: _Source, header: tuple[int, str], declared: str | None, first_row: str | None
 ) -> _CsvLayout:
     number, text = header
     if declared is not None:
@@ -212,7 +264,7 @@ def _layout_from(
     return _CsvLayout(number, delimiter, decimal_comma, headers)
 
 
-def _data_lines(path: Path, header_line: int) -> Iterator[tuple[int, str]]:
+def _data_lines(path: _Source, header_line: int) -> Iterator[tuple[int, str]]:
     """(line number, text) of each data line after the header; the slow path for messages."""
     with path.open("r", encoding=_ENCODING, errors="replace") as handle:
         for number, line in enumerate(handle, start=1):
@@ -223,7 +275,7 @@ def _data_lines(path: Path, header_line: int) -> Iterator[tuple[int, str]]:
                 yield number, stripped
 
 
-def _number_lines(path: Path, layout: _CsvLayout) -> Iterator[str]:
+def _number_lines(path: _Source, layout: _CsvLayout) -> Iterator[str]:
     """The data lines with a decimal comma turned into a point, for numpy's parser."""
     with path.open("r", encoding=_ENCODING) as handle:
         for number, line in enumerate(handle, start=1):
@@ -231,7 +283,7 @@ def _number_lines(path: Path, layout: _CsvLayout) -> Iterator[str]:
                 yield line.replace(",", ".")
 
 
-def _csv_first_bad_cell(path: Path, layout: _CsvLayout) -> RecordError:
+def _csv_first_bad_cell(path: _Source, layout: _CsvLayout) -> RecordError:
     """Find the first cell numpy could not read and say where it is, in one line."""
     headers = layout.headers
     for row, (number, text) in enumerate(_data_lines(path, layout.header_line)):
@@ -264,7 +316,20 @@ def _csv_first_bad_cell(path: Path, layout: _CsvLayout) -> RecordError:
     return RecordError("the CSV file cannot be read as numbers", where=Location(str(path)))
 
 
-def _csv_table(path: Path) -> _Table:
+def _loadtxt(source: Any, layout: _CsvLayout) -> npt.NDArray[np.float64]:
+    return np.loadtxt(
+        source,
+        delimiter=layout.delimiter,
+        comments="#",
+        skiprows=0 if layout.decimal_comma else layout.header_line,
+        dtype=np.float64,
+        ndmin=2,
+        encoding=_ENCODING,
+        quotechar='"',
+    )
+
+
+def _csv_table(path: _Source) -> _Table:
     layout = _csv_layout(path)
     columns = [
         _parse_header(header, i, Location(str(path), layout.header_line, i + 1))
@@ -273,18 +338,12 @@ def _csv_table(path: Path) -> _Table:
     loaded: dict[int, npt.NDArray[np.float64]] = {}
 
     def load_all() -> None:
-        source: Any = _number_lines(path, layout) if layout.decimal_comma else path
+        source: Any = _number_lines(path, layout) if layout.decimal_comma else path.local
         try:
-            data = np.loadtxt(
-                source,
-                delimiter=layout.delimiter,
-                comments="#",
-                skiprows=0 if layout.decimal_comma else layout.header_line,
-                dtype=np.float64,
-                ndmin=2,
-                encoding=_ENCODING,
-                quotechar='"',
-            )
+            with contextlib.ExitStack() as stack:
+                if source is None:  # a URL: one pass over the remote file
+                    source = stack.enter_context(path.open("r", encoding=_ENCODING))
+                data = _loadtxt(source, layout)
         except ValueError:
             raise _csv_first_bad_cell(path, layout) from None
         if data.shape[1] != len(layout.headers):
@@ -310,7 +369,7 @@ def _csv_table(path: Path) -> _Table:
 
 
 def _named_table(
-    path: Path,
+    path: _Source,
     names: list[str],
     fetch: Callable[[str], npt.NDArray[Any]],
     close: Callable[[], None] = lambda: None,
@@ -331,7 +390,7 @@ def _named_table(
     return _Table(path, columns, load, close=close)
 
 
-def _npz_table(path: Path) -> _Table:
+def _npz_table(path: _Source) -> _Table:
     handle = path.open("rb")  # numpy leaves its own handle open when the zip is damaged
     try:
         archive = np.load(handle, allow_pickle=False)
@@ -345,7 +404,11 @@ def _npz_table(path: Path) -> _Table:
             "not an NPZ archive", where=Location(str(path)), hint="give a file saved by savez"
         )
 
+    loaded: dict[str, npt.NDArray[Any]] = {}
+
     def fetch(name: str) -> npt.NDArray[Any]:
+        if name in loaded:
+            return loaded[name]
         _check_npz_member(archive, name, path)
         try:
             return np.asarray(archive[name])
@@ -357,13 +420,18 @@ def _npz_table(path: Path) -> _Table:
         handle.close()
 
     try:
+        if path.remote is not None:  # a URL: every array in file order, one pass in all
+            members = archive.zip
+            assert members is not None
+            for name in sorted(names, key=lambda n: members.getinfo(f"{n}.npy").header_offset):
+                loaded[name] = fetch(name)
         return _named_table(path, names, fetch, close)
     except RecordError:
         close()
         raise
 
 
-def _check_npz_member(archive: Any, name: str, path: Path) -> None:
+def _check_npz_member(archive: Any, name: str, path: _Source) -> None:
     """Refuse an array whose header claims more data than its entry holds, or Python objects,
     before numpy allocates what the header claims (a header can claim terabytes)."""
     try:
@@ -395,7 +463,7 @@ def _check_npz_member(archive: Any, name: str, path: Path) -> None:
         )
 
 
-def _unreadable(path: Path, what: str, error: BaseException) -> RecordError:
+def _unreadable(path: _Source, what: str, error: BaseException) -> RecordError:
     reason = str(error).split(". ")[0] or type(error).__name__
     return RecordError(
         f"cannot read {what}: {excerpt(reason, 80)}",
@@ -404,7 +472,7 @@ def _unreadable(path: Path, what: str, error: BaseException) -> RecordError:
     )
 
 
-def _hdf5_table(path: Path) -> _Table:
+def _hdf5_table(path: _Source) -> _Table:
     try:
         import h5py
     except ImportError:
@@ -414,7 +482,7 @@ def _hdf5_table(path: Path) -> _Table:
             hint="pip install 'ecssgyro[hdf5]'",
         ) from None
     try:
-        handle = h5py.File(path, "r")
+        handle = h5py.File(path.local or path.open("rb"), "r")
     except OSError as exc:
         raise RecordError(f"cannot open HDF5 file: {exc}", where=Location(str(path))) from None
     # A '/' in 'rate[deg/h]' makes h5py nest a group; the full dataset path gives the header
@@ -452,9 +520,13 @@ def _hdf5_table(path: Path) -> _Table:
         raise
 
 
-def _npy_table(path: Path, column: str | None) -> _Table:
+def _npy_table(path: _Source, column: str | None) -> _Table:
     try:
-        array = np.load(path, mmap_mode="r", allow_pickle=False)
+        if path.local is not None:
+            array = np.load(path.local, mmap_mode="r", allow_pickle=False)
+        else:  # a URL: read once in blocks (numpy reads a non-file in chunks)
+            with path.open("rb") as handle:
+                array = np.load(handle, allow_pickle=False)
     except (ValueError, EOFError, OSError) as error:
         raise _unreadable(path, "the .npy file", error) from None
     if not isinstance(array, np.ndarray):  # an archive behind a .npy suffix
@@ -574,7 +646,7 @@ def _integers(table: _Table, column: _Column) -> npt.NDArray[np.int64]:
 # --- the reader ----------------------------------------------------------------------------
 
 
-def _table(path: Path, column: str | None) -> _Table:
+def _table(path: _Source, column: str | None) -> _Table:
     suffix = path.suffix.lower()
     if suffix in (".csv", ".txt", ".tsv"):
         return _csv_table(path)
@@ -634,7 +706,7 @@ def _choose_output(table: _Table, column: str | None) -> _Column:
     )
 
 
-def _output_dimension(unit_text: str, header: str, path: Path) -> str:
+def _output_dimension(unit_text: str, header: str, path: _Source) -> str:
     try:
         unit = parse_unit(unit_text)
     except UnitError as exc:
@@ -717,6 +789,7 @@ def read_record(
     unit: str | None = None,
     counter_modulus: float | None = None,
     max_jitter: float = 0.01,
+    digest: Callable[[str], None] | None = None,
 ) -> Record:
     """Read one channel of a test record into SI units.
 
@@ -725,22 +798,56 @@ def read_record(
     units, such as a bare ``.npy``. `counter_modulus` (rad) is the wrap of a cumulated-increment
     counter; without it the wrap is estimated from the jumps. `max_jitter` is the tolerated
     relative wander of the time step.
+
+    `path` may be an fsspec URL (``s3://bucket/record.npz``), read in blocks. `digest`, if
+    given, hears the SHA-256 of the file's bytes: before the contents are read for a local
+    file, once they are (before any error about them) for a URL.
     """
-    path = Path(path)
-    if not path.is_file():
+    if digest is None and isinstance(path, str) and is_url(path):
+        digest = _ignore
+    with _opened(path, digest) as source:
+        table = _table(source, column)
+        try:
+            return _record_from(
+                table, source, column, unit, sample_rate, counter_modulus, max_jitter
+            )
+        except RecordError:
+            source.finish()  # a file that changed says so before its contents are blamed
+            raise
+        finally:
+            table.close()
+            source.finish()
+
+
+def _ignore(_: str) -> None:
+    """A digest nobody asked for."""
+
+
+@contextlib.contextmanager
+def _opened(path: str | Path, digest: Callable[[str], None] | None) -> Iterator[_Source]:
+    """The source of `read_record`: a local file, checked to exist and hashed first when a
+    digest is asked for; or a URL, hashed while it is read."""
+    if isinstance(path, str) and is_url(path):
+        remote = open_url(path)
+        source = _Source(path, remote=remote, digest=digest)
+        try:
+            yield source
+        finally:
+            remote.close()
+        return
+    local = Path(path)
+    if not local.is_file():
         raise RecordError(
-            f"record file '{path}' not found", where=Location(str(path)), hint="check the path"
+            f"record file '{local}' not found", where=Location(str(local)), hint="check the path"
         )
-    table = _table(path, column)
-    try:
-        return _record_from(table, path, column, unit, sample_rate, counter_modulus, max_jitter)
-    finally:
-        table.close()
+    if digest is not None:
+        digest(sha256_of(local))
+    yield _Source(str(local), local=local)
 
 
 def _record_from(
     table: _Table,
-    path: Path,
+    path: _Source,
     column: str | None,
     unit: str | None,
     sample_rate: float | str | None,

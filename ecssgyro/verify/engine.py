@@ -26,7 +26,8 @@ from ecssgyro.core.units import from_si, parse_quantity, to_si
 from ecssgyro.core.version import __version__
 from ecssgyro.data.campaign import CampaignRecord, load_campaign
 from ecssgyro.data.declared import Declared, declared_of
-from ecssgyro.data.digest import sha256_of
+from ecssgyro.data.digest import record_sha256, sha256_of
+from ecssgyro.data.remote import is_url
 from ecssgyro.spec.loader import LoadedSpec
 from ecssgyro.spec.model import Requirement
 from ecssgyro.standard import catalogue
@@ -159,7 +160,7 @@ def _check_files_exist(pending: list[_Pending], campaign_path: Path) -> None:
             record.file
             for item in pending
             for record, task in item.plan
-            if not Path(task.path).is_file()
+            if not is_url(task.path) and not Path(task.path).is_file()
         }
     )
     if missing:
@@ -763,7 +764,7 @@ def _record_evidence(
         if outcome.sha256 is not None:
             hashes[key] = outcome.sha256
         elif key not in hashes:
-            hashes[key] = sha256_of(path)
+            hashes[key] = record_sha256(key)
         parameters: dict[str, Any] = dict(outcome.task.parameters)
         parameters.update(judgement.parameters)
         evidence.append(

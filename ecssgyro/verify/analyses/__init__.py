@@ -6,10 +6,8 @@ The table imports its families, never the reverse: a family imports only `verify
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from ecssgyro.core.errors import EcssGyroError
-from ecssgyro.data.declared import Declared, check_bytes, check_contents
+from ecssgyro.data.declared import Declared, read_declared
 from ecssgyro.data.readers import read_record
 from ecssgyro.verify.analyses import (
     bias,
@@ -51,10 +49,9 @@ def run_task(task: RecordTask, declared: Declared | None = None) -> Outcome:
     digest = None
     try:
         if declared is not None:
-            digest = check_bytes(Path(task.path), declared)
-        record = read_record(task.path)
-        if declared is not None:
-            check_contents(record, declared)
+            record, digest = read_declared(task.path, declared)
+        else:
+            record = read_record(task.path)
     except EcssGyroError as error:
         where = f"{error.where}: " if error.where else ""
         return Outcome(task, None, where + error.message, unreadable=True, hint=error.hint)
