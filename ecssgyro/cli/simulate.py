@@ -69,12 +69,11 @@ def register(app: typer.Typer) -> None:
                 "--jobs and --scheduler both say where the units run",
                 hint="give --scheduler local:N for N local processes on a cluster, or --jobs alone",
             )
-        with contextlib.ExitStack() as stack:
-            executor = None
-            if scheduler is not None:
-                from ecssgyro.core.cluster import cluster_executor, parse_scheduler
+        from ecssgyro.core.cluster import cluster_executor, parse_scheduler
 
-                executor = stack.enter_context(cluster_executor(parse_scheduler(scheduler)))
+        where = None if scheduler is None else parse_scheduler(scheduler)
+        with contextlib.ExitStack() as stack:
+            executor = None if where is None else stack.enter_context(cluster_executor(where))
             summary = simulate_campaign(
                 model,
                 profile,

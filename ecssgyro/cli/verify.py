@@ -15,6 +15,7 @@ from ecssgyro.cli._output import STDOUT, check_writable, say, write_output
 from ecssgyro.core.errors import UsageError, printable
 
 if TYPE_CHECKING:
+    from ecssgyro.core.cluster import Scheduler
     from ecssgyro.verify.results import Results
     from ecssgyro.verify.tasks import Outcome, RecordTask
 
@@ -96,6 +97,11 @@ def verify_command(
             "--jobs and --scheduler both say where the analyses run",
             hint="give --scheduler local:N for N local processes on a cluster, or --jobs alone",
         )
+    where = None
+    if scheduler is not None:
+        from ecssgyro.core.cluster import parse_scheduler
+
+        where = parse_scheduler(scheduler)
     check_writable(output, force, inputs=(spec, campaign))
     from ecssgyro.data.campaign import load_campaign
     from ecssgyro.spec.loader import load_spec
@@ -103,7 +109,7 @@ def verify_command(
 
     check_writable(output, force, inputs=load_campaign(campaign).files(campaign))
     loaded = load_spec(spec)
-    with _executor(scheduler) as executor:
+    with _executor(where) as executor:
         results = verify(
             loaded,
             campaign,
@@ -124,13 +130,13 @@ def verify_command(
     return 0 if passed else 1
 
 
-def _executor(scheduler: str | None) -> AbstractContextManager[Executor | None]:
+def _executor(where: Scheduler | None) -> AbstractContextManager[Executor | None]:
     """The cluster's executor for `--scheduler`; none (the local pool) without it."""
-    if scheduler is None:
+    if where is None:
         return nullcontext(None)
-    from ecssgyro.core.cluster import cluster_executor, parse_scheduler
+    from ecssgyro.core.cluster import cluster_executor
 
-    return cluster_executor(parse_scheduler(scheduler))
+    return cluster_executor(where)
 
 
 def register(app: typer.Typer) -> None:

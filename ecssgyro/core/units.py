@@ -9,17 +9,39 @@ caught at the boundary. Inside the package quantities are SI floats (rad, s, K).
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import importlib.resources
+import importlib.util
 import math
 import re
+from collections.abc import Iterator
 from dataclasses import dataclass
 from tokenize import TokenError
 from typing import Any
 
-import pint
-
 from ecssgyro.core.errors import UnitError
+
+
+@contextlib.contextmanager
+def _dask_hidden() -> Iterator[None]:
+    """pint imports `dask.base` whenever dask is installed (for dask arrays of quantities,
+    which ecssgyro never makes), and with it jinja2: a tenth of a second on every command.
+    Dask is here for `--scheduler` alone, so pint's look for it finds nothing."""
+    real = importlib.util.find_spec
+
+    def find_spec(name: str, package: str | None = None) -> Any:
+        return None if name == "dask" else real(name, package)
+
+    importlib.util.find_spec = find_spec
+    try:
+        yield
+    finally:
+        importlib.util.find_spec = real
+
+
+with _dask_hidden():
+    import pint
 
 
 def _definitions() -> list[str]:

@@ -47,14 +47,14 @@ def unreachable(url: str, error: BaseException) -> RecordError:
         what = "access denied"
     elif isinstance(error, ImportError):
         return RecordError(
-            f"record {url}: {excerpt(error, 120)}",
+            f"the record cannot be read: {excerpt(error, 120)}",
             where=Location(url),
             hint="install the fsspec package of that storage on every machine that reads it",
         )
     else:
         what = f"{type(error).__name__}: {excerpt(error, 120)}"
     return RecordError(
-        f"record {url} cannot be read ({what})",
+        f"the record cannot be read ({what})",
         where=Location(url),
         hint="check the URL, and that the storage is reachable with its credentials from "
         "where the records are read (every cluster worker); nothing was written",
@@ -66,7 +66,8 @@ def open_url(url: str) -> DigestingFile:
     try:
         import fsspec
 
-        handle = fsspec.open(url, "rb", block_size=_BLOCK).open()
+        storage, path = fsspec.core.url_to_fs(url)
+        handle = storage.open(path, "rb", block_size=_BLOCK)
     except Exception as error:  # any failure to reach the bytes is an unreachable record
         raise unreachable(url, error) from None
     return DigestingFile(handle, url)
@@ -81,7 +82,7 @@ class DigestingFile(io.RawIOBase):
         self.name = name
         self._sha = hashlib.sha256()
         self._hashed = 0  # bytes [0, _hashed) are in the digest
-        self.fetched = 0  # bytes read from the storage, for the benchmarks
+        self.delivered = 0  # bytes handed to the reader, re-reads counted
 
     def readable(self) -> bool:
         return True
@@ -103,14 +104,21 @@ class DigestingFile(io.RawIOBase):
             self._take(self._call(self._handle.read, position - self._hashed))
         data = self._call(self._handle.read, len(view))
         view[: len(data)] = data
-        self.fetched += len(data)
+        self.delivered += len(data)
         if position <= self._hashed < position + len(data):
             self._sha.update(data[self._hashed - position :])
             self._hashed = position + len(data)
         return len(data)
 
+    @property
+    def fetched(self) -> int:
+        """Bytes fetched from the storage (fsspec's block cache serves the re-reads), for
+        the benchmarks; what was handed on where the storage does not count."""
+        cache = getattr(self._handle, "cache", None)
+        return int(getattr(cache, "total_requested_bytes", self.delivered))
+
     def _take(self, data: bytes) -> None:
-        self.fetched += len(data)
+        self.delivered += len(data)
         self._sha.update(data)
         self._hashed += len(data)
 
@@ -136,7 +144,7 @@ class DigestingFile(io.RawIOBase):
         """A buffered reader from the start that leaves this file open when closed, for a
         reader that opens a file several times (the CSV header, then the data)."""
         self.seek(0)
-        return io.BufferedReader(_Unclosed(self), buffer_size=1 << 20)
+        return io.BufferedReader(_Unclosed(self), buffer_size=_GAP)
 
 
 class _Unclosed(io.RawIOBase):
