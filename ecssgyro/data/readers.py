@@ -806,16 +806,18 @@ def read_record(
     if digest is None and isinstance(path, str) and is_url(path):
         digest = _ignore
     with _opened(path, digest) as source:
-        table = _table(source, column)
         try:
-            return _record_from(
-                table, source, column, unit, sample_rate, counter_modulus, max_jitter
-            )
+            table = _table(source, column)
+            try:
+                return _record_from(
+                    table, source, column, unit, sample_rate, counter_modulus, max_jitter
+                )
+            finally:
+                table.close()
         except RecordError:
             source.finish()  # a file that changed says so before its contents are blamed
             raise
         finally:
-            table.close()
             source.finish()
 
 
