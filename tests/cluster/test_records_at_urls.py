@@ -133,3 +133,18 @@ def test_a_record_changed_in_the_bucket_is_refused_by_its_sha256(
     assert done.returncode == 2
     assert "SHA-256" in done.stderr and f"s3://{key}" in done.stderr, done.stderr
     assert not (tmp_path / "results.json").exists()
+
+
+def test_a_campaign_names_a_record_by_url_in_full_and_protects_only_local_files(
+    tiny: Tiny, tmp_path: Path
+) -> None:
+    from ecssgyro.data.campaign import load_campaign
+
+    campaign_file = to_urls(tiny.campaign, "s3://bucket/", tmp_path)
+    campaign = load_campaign(campaign_file)
+    first = campaign.records[0]
+    assert first.file.startswith("s3://bucket/records/")
+    assert campaign.record_path(first, campaign_file) == first.file
+    assert campaign.files(campaign_file) == []  # nothing local to protect from -o
+    local = load_campaign(tiny.campaign)
+    assert len(local.files(tiny.campaign)) == len(local.records)
