@@ -49,7 +49,7 @@ requirements:
 
 
 def _worker_usage() -> tuple[float, float]:
-    """(CPU seconds so far, peak resident MiB) of the worker process it runs in."""
+    """(CPU seconds so far, peak resident MiB) of the process it runs in."""
     usage = resource.getrusage(resource.RUSAGE_SELF)
     return usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
 
@@ -109,9 +109,11 @@ def main() -> None:
         with cluster_executor(Scheduler(workers=workers)) as executor:
             started = time.perf_counter() - start
             before = executor.client.run(_worker_usage)
+            client_before = _worker_usage()[0]
             start = time.perf_counter()
             text = _results_text(verify(loaded, campaign, executor=executor))
             walls[workers] = time.perf_counter() - start
+            client = _worker_usage()[0] - client_before
             after = executor.client.run(_worker_usage)
         assert text == baseline, "the cluster's results differ from the local run"
         cpu = sum(after[w][0] - before[w][0] for w in after)
@@ -119,7 +121,7 @@ def main() -> None:
         print(
             f"local:{workers}: cluster up in {started:.1f} s; verify {walls[workers]:.1f} s; "
             f"worker CPU {cpu:.1f} s = {cpu / analysed * 1e9:.0f} ns per analysed sample; "
-            f"peak RSS per worker {peaks} MiB"
+            f"peak RSS per worker {peaks} MiB; client and scheduler CPU {client:.1f} s"
         )
     print(
         f"ratio local:1 / local:2 = {walls[1] / walls[2]:.2f}x; "
