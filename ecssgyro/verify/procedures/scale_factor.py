@@ -16,7 +16,9 @@ from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.quantities import Quantity, Range
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement, WithInputRange, WithNominal
+from ecssgyro.verify.analyses.scale_factor import RateRuns
 from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.plot_data import NonLinearityPlot, NonLinearitySeries
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
     Context,
@@ -65,11 +67,11 @@ class ScaleFactor(Procedure):
         sf0 = nominal.si if isinstance(nominal, Quantity) else 1.0
         by_axis: dict[tuple[str, str], list[Any]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
-            by_axis.setdefault((record.unit, record.axis), []).extend(values["runs"])
+        for record, values in usable(outcomes, RateRuns):
+            by_axis.setdefault((record.unit, record.axis), []).extend(values.runs)
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        plot: dict[str, Any] = {"kind": "non-linearity", "series": []}
+        series: list[NonLinearitySeries] = []
         for (unit, axis), runs in by_axis.items():
             try:
                 fit = fit_scale_factor(runs, reference_scale_factor=sf0)
@@ -93,15 +95,15 @@ class ScaleFactor(Procedure):
                     add_value(judgement, unit, float(v), found.uncertainty)
             else:
                 add_value(judgement, unit, fit.error, fit.error_uncertainty)
-            plot["series"].append(
-                {
-                    "unit": unit,
-                    "axis": axis,
-                    "rates": fit.applied_rates.tolist(),
-                    "non_linearity": fit.nonlinearity.tolist(),
-                }
+            series.append(
+                NonLinearitySeries(
+                    unit=unit,
+                    axis=axis,
+                    rates=fit.applied_rates.tolist(),
+                    non_linearity=fit.nonlinearity.tolist(),
+                )
             )
-        judgement.plot = plot
+        judgement.plot = NonLinearityPlot(series=series)
         judgement.parameters = {"sf0": sf0}
         return judgement
 
@@ -140,9 +142,9 @@ class ScaleFactorRepeatability(Procedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         runs: dict[tuple[str, str, str], list[Any]] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
+        for record, values in usable(outcomes, RateRuns):
             key = (record.unit, record.axis, record.conditions.phase or "")
-            runs.setdefault(key, []).extend(values["runs"])
+            runs.setdefault(key, []).extend(values.runs)
             files.setdefault(record.unit, []).append(record.file)
         judgement = Judgement({}, kernel=self.kernel, records=files)
         for (unit, axis, phase), before in sorted(runs.items()):
