@@ -98,7 +98,6 @@ def cluster_executor(
         "distributed.comm.timeouts.connect": f"{connect_timeout}s",
         "distributed.comm.timeouts.tcp": f"{max(connect_timeout, 30.0)}s",
         "distributed.scheduler.allowed-failures": ALLOWED_FAILURES,
-        "distributed.worker.daemon": False,
     }
     with dask.config.set(settings), contextlib.ExitStack() as stack:
         if scheduler.workers is not None:
@@ -139,6 +138,7 @@ class ClusterExecutor(Executor):
         self.client = client
         self.where = where
         self.lost_timeout = lost_timeout
+        self._away_since: float | None = None  # when the client last lost its scheduler
 
     def wait_for_workers(self, timeout: float) -> None:
         """At least one worker, each running this version of ecssgyro."""
@@ -226,12 +226,12 @@ class ClusterExecutor(Executor):
         """Raise once the client has been away from its scheduler longer than allowed."""
         status = self.client.status
         if status == "running":
-            self._away_since: float | None = None
+            self._away_since = None
             return
-        away = getattr(self, "_away_since", None)
-        if away is None:
-            self._away_since = away = time.monotonic()
-        if status in ("closing", "closed") or time.monotonic() - away > self.lost_timeout:
+        if self._away_since is None:
+            self._away_since = time.monotonic()
+        away = time.monotonic() - self._away_since
+        if status in ("closing", "closed") or away > self.lost_timeout:
             raise self._lost(status)
 
     def _lost(self, why: str) -> ClusterError:

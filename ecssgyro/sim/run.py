@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
-from ecssgyro.core.errors import UsageError
+from ecssgyro.core.errors import OutputError, UsageError
 from ecssgyro.core.files import staged_folder, write_atomically
 from ecssgyro.core.version import __version__
 from ecssgyro.core.yaml import load_model
@@ -393,6 +393,14 @@ def _spread(
         for result in pool.map(work, *arguments):
             runs.append(result)
             advance(result[2])
+    unseen = [path for _, files, _ in runs for path in files if not path.is_file()]
+    if unseen:
+        raise OutputError(
+            f"the workers wrote {unseen[0]} ({len(unseen)} records in all) where this machine "
+            "does not see it",
+            hint="simulate into a folder that the workers and this machine share at the same "
+            "path",
+        )
     per_unit = len(profile_paths)
     results = []
     for start in range(0, len(runs), per_unit):
