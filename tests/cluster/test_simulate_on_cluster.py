@@ -15,15 +15,20 @@ from ecssgyro.sim.run import simulate_campaign
 from tests.cluster.conftest import ECSSGYRO, FMM, STATIC
 
 
-def _simulate(folder: Path, out: Path, *extra: str) -> None:
-    profiles = []
-    for name, seconds in (("one", 300), ("two", 200)):
+def _profiles(folder: Path, seconds: tuple[int, int] = (120, 60)) -> list[Path]:
+    paths = []
+    for name, length in zip(("one", "two"), seconds, strict=True):
         path = folder / f"{name}.yaml"
         path.write_text(
-            STATIC.replace("name: static", f"name: {name}").replace("3600 s", f"{seconds} s"),
+            STATIC.replace("name: static", f"name: {name}").replace("3600 s", f"{length} s"),
             encoding="utf-8",
         )
-        profiles += ["-p", str(path)]
+        paths.append(path)
+    return paths
+
+
+def _simulate(folder: Path, out: Path, *extra: str) -> None:
+    profiles = [word for path in _profiles(folder, (300, 200)) for word in ("-p", str(path))]
     done = subprocess.run(
         [
             str(ECSSGYRO),
@@ -62,18 +67,6 @@ def test_simulate_on_a_local_cluster_writes_the_files_of_one_process(tmp_path: P
     assert len(alone) == 2 * 2 * 6 * 2 + 1  # units x profiles x records x formats + campaign
     assert spread == alone
     assert not list(tmp_path.glob(".spread.*"))  # no staged folder left behind
-
-
-def _profiles(folder: Path) -> list[Path]:
-    paths = []
-    for name, seconds in (("one", 120), ("two", 60)):
-        path = folder / f"{name}.yaml"
-        path.write_text(
-            STATIC.replace("name: static", f"name: {name}").replace("3600 s", f"{seconds} s"),
-            encoding="utf-8",
-        )
-        paths.append(path)
-    return paths
 
 
 def test_units_and_profiles_spread_over_any_executor_write_the_files_of_one_process(
