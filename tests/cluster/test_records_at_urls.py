@@ -75,24 +75,30 @@ def s3_campaign(tiny: Tiny, s3_server: S3, tmp_path_factory: pytest.TempPathFact
     return to_urls(tiny.campaign, "s3://tiny/", tmp_path_factory.mktemp("s3-campaign"))
 
 
-def test_records_on_s3_verify_as_the_local_ones_locally_and_on_a_local_cluster(
+def _verify_on_s3(tiny: Tiny, s3_server: S3, s3_campaign: Path, output: Path, *extra: str) -> bytes:
+    done = run_verify(tiny.spec, s3_campaign, output, *extra, env=s3_server.env)
+    assert done.returncode in (0, 1), done.stderr
+    return output.read_bytes()
+
+
+def test_records_on_s3_verify_as_the_local_ones(
     tiny: Tiny, s3_server: S3, s3_campaign: Path, tmp_path: Path
 ) -> None:
-    here = run_verify(tiny.spec, s3_campaign, tmp_path / "s3.json", env=s3_server.env)
-    assert here.returncode in (0, 1), here.stderr
-    _same_verdicts((tmp_path / "s3.json").read_bytes(), tiny.results)
-    results = json.loads((tmp_path / "s3.json").read_text(encoding="utf-8"))
+    on_s3 = _verify_on_s3(tiny, s3_server, s3_campaign, tmp_path / "s3.json")
+    _same_verdicts(on_s3, tiny.results)
+    results = json.loads(on_s3)
     assert results["requirements"][0]["records"][0]["file"].startswith("s3://tiny/records/")
-    spread = run_verify(
-        tiny.spec,
-        s3_campaign,
-        tmp_path / "s3-cluster.json",
-        "--scheduler",
-        "local:2",
-        env=s3_server.env,
+
+
+@pytest.mark.slow
+def test_records_on_s3_verify_on_a_local_cluster_as_in_one_process(
+    tiny: Tiny, s3_server: S3, s3_campaign: Path, tmp_path: Path
+) -> None:
+    here = _verify_on_s3(tiny, s3_server, s3_campaign, tmp_path / "s3.json")
+    spread = _verify_on_s3(
+        tiny, s3_server, s3_campaign, tmp_path / "s3-cluster.json", "--scheduler", "local:2"
     )
-    assert spread.returncode in (0, 1), spread.stderr
-    assert (tmp_path / "s3-cluster.json").read_bytes() == (tmp_path / "s3.json").read_bytes()
+    assert spread == here
 
 
 def test_a_record_missing_from_the_bucket_is_one_error_naming_it_and_nothing_written(
@@ -113,7 +119,7 @@ def test_a_record_missing_from_the_bucket_is_one_error_naming_it_and_nothing_wri
     assert not output.exists()
 
 
-@pytest.mark.parametrize("where", ["data", "directory"])
+@pytest.mark.parametrize("where", ["data", pytest.param("directory", marks=pytest.mark.slow)])
 def test_a_record_changed_in_the_bucket_is_refused_by_its_sha256(
     tiny: Tiny, s3_server: S3, s3_campaign: Path, tmp_path: Path, where: str
 ) -> None:
