@@ -82,6 +82,7 @@ DIMENSIONS: dict[str, Dimension] = {
         Dimension("rate per temperature rate", "rad/K", "0.01 deg/h/(delta_degC/min)"),
         Dimension("rate per flux density", "rad/s/T", "0.01 deg/h/mT"),
         Dimension("rate per acceleration", "rad/s/(m/s**2)", "0.01 deg/h/g0"),
+        Dimension("rate per acceleration squared", "rad/s/(m/s**2)**2", "0.001 deg/h/g0**2"),
         Dimension("ratio per temperature", "1/K", "1 ppm/delta_degC"),
         Dimension("angle per temperature", "rad/K", "1 arcsec/delta_degC"),
         Dimension("radiation dose", "Gy", "100 Gy"),

@@ -33,7 +33,7 @@ import numpy.typing as npt
 
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import UsageError
-from ecssgyro.sim import chain, noise
+from ecssgyro.sim import chain, environment, noise
 from ecssgyro.sim.ensemble import AxisParameters, UnitParameters, unit_rng
 from ecssgyro.sim.modes import (
     DELIVERING_MODES,
@@ -261,6 +261,7 @@ class _Runner:
             self.filter = chain.butterworth(
                 model.anti_aliasing.order, cutoff, grid.sample_rate * grid.oversampling
             )
+        self.gravity = environment.needs_gravity(unit)
         self.shift = round(model.timing.delay.si / grid.dt)
         paths = ["raw", "filtered"] if self.filter is not None else ["raw"]
         self.axes: list[_AxisState] = []
@@ -309,7 +310,7 @@ class _Runner:
         """Output samples first ... first + count - 1 of every axis and path."""
         model, grid = self.model, self.grid
         m, dt = grid.oversampling, grid.dt
-        bench = render(self.profile, dt, count * m, first * m)
+        bench = render(self.profile, dt, count * m, first * m, gravity=self.gravity)
         t_out = (np.arange(first, first + count, dtype=np.float64) + 1.0) * grid.dt_out
         modes_int = sample(self.transitions, bench.t)
         modes_out = sample(self.transitions, t_out - 1e-9 * grid.dt_out)
@@ -488,7 +489,7 @@ def _sensed_rate(run: _Runner, chunk: _Chunk, index: int, params: AxisParameters
     # Environment shifts are piecewise constant: bias, SF and misalignment change at each step.
     env_bias: FloatArray | float = 0.0
     env_sf: FloatArray | float = 0.0
-    mis_x, mis_y = params.misalignment_x, params.misalignment_y
+    mis_x, mis_y = environment.aged_misalignment(params, profile)
     pieces = [(0, mis_x, mis_y)]  # (first sample, misalignment x, y) of each piece
     for at, d_bias, d_sf, d_x, d_y in sorted(shifts):
         first = int(np.searchsorted(t, at, side="left"))
@@ -531,6 +532,8 @@ def _sensed_rate(run: _Runner, chunk: _Chunk, index: int, params: AxisParameters
         + _per_cycle(switch_bias, chunk.cycle)
         + params.warm_up_bias * chunk.warm_up_shape,
     )
+    if params.has_environment_terms():
+        bias = bias + environment.environment_bias(params, profile, bench)
     for failure, inside in _windows(t, profile.failures, model.axes[index].name, "degraded"):
         bias = bias + inside * failure.bias_shift.si
     return np.asarray(np.where(chunk.on, omega + bias, 0.0), dtype=np.float64)

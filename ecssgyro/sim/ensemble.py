@@ -12,8 +12,10 @@ from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
-from ecssgyro.sim.parameters import GyroModel
+from ecssgyro.sim.parameters import GyroModel, SensitivityVector
 from ecssgyro.sim.quantities import Case
+
+Vector = tuple[float, float, float]
 
 
 @dataclass(frozen=True)
@@ -40,6 +42,47 @@ class AxisParameters:
     # drawn after every other parameter, so that adding them changed no earlier draw
     misalignment_temperature_x: float = 0.0  # rad/K
     misalignment_temperature_y: float = 0.0
+    # environment terms (5.4.2.2.6) and alignment ageing, drawn after those
+    magnetic_sensitivity: tuple[float, float, float] = (0.0, 0.0, 0.0)  # rad/s/T, ref. frame
+    g_sensitivity: tuple[float, float, float] = (0.0, 0.0, 0.0)  # rad/s/(m/s^2)
+    g_squared_sensitivity: tuple[float, float, float] = (0.0, 0.0, 0.0)  # rad/s/(m/s^2)^2
+    microvibration_rectification: float = 0.0  # rad/s/(m/s^2)^2
+    ageing_drift_x: float = 0.0  # rad/s of misalignment change
+    ageing_drift_y: float = 0.0
+
+    def has_environment_terms(self) -> bool:
+        """Whether any bias term of the magnetic field, specific force or vibration is set."""
+        return any(
+            (
+                any(self.magnetic_sensitivity),
+                any(self.g_sensitivity),
+                any(self.g_squared_sensitivity),
+                self.microvibration_rectification,
+            )
+        )
+
+
+#: The terms added with the environment sensitivities: the campaign's truth lists them only
+#: when drawn non-zero, so a model without them writes the campaign it wrote before.
+_LATER_TERMS = (
+    "magnetic_sensitivity",
+    "g_sensitivity",
+    "g_squared_sensitivity",
+    "microvibration_rectification",
+    "ageing_drift_x",
+    "ageing_drift_y",
+)
+
+
+def _truth_of(axis: AxisParameters) -> dict[str, object]:
+    values = asdict(axis)
+    for name in _LATER_TERMS:
+        value = values[name]
+        if not (any(value) if isinstance(value, tuple) else value):
+            del values[name]
+        elif isinstance(value, tuple):
+            values[name] = list(value)
+    return values
 
 
 @dataclass(frozen=True)
@@ -57,7 +100,7 @@ class UnitParameters:
         return {
             "time_tag_scale_factor_error": self.time_tag_scale_factor_error,
             "temperature_measurement_bias": self.temperature_measurement_bias,
-            "axes": [asdict(axis) for axis in self.axes],
+            "axes": [_truth_of(axis) for axis in self.axes],
         }
 
 
@@ -123,10 +166,31 @@ def draw_unit(model: GyroModel, number: int, seed: int, case: Case) -> UnitParam
         )
         for axis in axes
     ]
+    axes = [_draw_environment(model, axis, case, rng) for axis in axes]
     return UnitParameters(
         serial=f"{model.serial_prefix}-{number:03d}",
         number=number,
         axes=tuple(axes),
         time_tag_scale_factor_error=time_tag_scale_factor_error,
         temperature_measurement_bias=temperature_measurement_bias,
+    )
+
+
+def _draw_environment(
+    model: GyroModel, axis: AxisParameters, case: Case, rng: np.random.Generator
+) -> AxisParameters:
+    """The environment sensitivities and alignment ageing of one axis, drawn last."""
+    env, a = model.environment, model.alignment
+
+    def vector(group: SensitivityVector) -> Vector:
+        return (group.x.draw(case, rng), group.y.draw(case, rng), group.z.draw(case, rng))
+
+    return replace(
+        axis,
+        magnetic_sensitivity=vector(env.magnetic_sensitivity),
+        g_sensitivity=vector(env.g_sensitivity),
+        g_squared_sensitivity=vector(env.g_squared_sensitivity),
+        microvibration_rectification=env.microvibration_rectification.draw(case, rng),
+        ageing_drift_x=a.ageing_drift_x.draw(case, rng),
+        ageing_drift_y=a.ageing_drift_y.draw(case, rng),
     )

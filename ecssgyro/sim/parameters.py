@@ -32,9 +32,21 @@ the gyro, ``_int`` on the internal (oversampled) grid, ``_k`` on the output grid
 from __future__ import annotations
 
 import math
-from typing import Literal
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import cache
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    GetCoreSchemaHandler,
+    create_model,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import core_schema
 
 from ecssgyro.core.quantities import (
     AngleQ,
@@ -49,8 +61,11 @@ from ecssgyro.sim.quantities import (
     AngleParam,
     AnglePerTempParam,
     ArwParam,
+    Parameter,
+    ParameterOf,
     RampParam,
     RateParam,
+    RatePerAccelSquaredParam,
     RatePerTempParam,
     RatePerTempRateParam,
     RatioParam,
@@ -69,6 +84,9 @@ VARIABLES: tuple[tuple[str, str, str], ...] = (
     ("omega_s_db", "rad/s", "rate after the measurement deadband"),
     ("eps_s", "1", "scale factor error: constant, non-linear, thermal"),
     ("b_s", "rad/s", "bias: constant, thermal, switch-on, environment, warm-up"),
+    ("b_s_env", "rad/s", "bias from magnetic field, specific force and micro-vibration"),
+    ("B_ref", "T", "magnetic flux density applied, in the reference frame (3 components)"),
+    ("f_ref", "m/s^2", "specific force (gravity reaction), in the reference frame"),
     ("omega_s_meas_int", "rad/s", "measured rate on the internal grid, with noise, saturated"),
     ("omega_s_filt_int", "rad/s", "the same after the anti-aliasing filter"),
     ("theta_k_raw", "rad", "cumulated angle at output sample k, unfiltered, quantised"),
@@ -84,6 +102,14 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+def unit_vector(value: tuple[float, float, float], what: str) -> tuple[float, float, float]:
+    """A direction read from YAML, normalised; the zero vector is refused."""
+    norm = math.sqrt(sum(c * c for c in value))
+    if norm == 0.0:
+        raise ValueError(f"{what} is the zero vector")
+    return (value[0] / norm, value[1] / norm, value[2] / norm)
+
+
 class Axis(_Strict):
     """One sensing axis: its name and nominal direction in the reference frame (4.6)."""
 
@@ -96,10 +122,7 @@ class Axis(_Strict):
     @field_validator("direction")
     @classmethod
     def _normalise(cls, value: tuple[float, float, float]) -> tuple[float, float, float]:
-        norm = math.sqrt(sum(c * c for c in value))
-        if norm == 0.0:
-            raise ValueError("the sensing axis direction is the zero vector")
-        return (value[0] / norm, value[1] / norm, value[2] / norm)
+        return unit_vector(value, "the sensing axis direction")
 
 
 class Alignment(_Strict):
@@ -133,6 +156,15 @@ class Alignment(_Strict):
     temperature_sensitivity_y: AnglePerTempParam = Field(
         default_factory=zero("angle per temperature", "arcsec/delta_degC"),
         description="Change of the Y projection per kelvin away from the reference temperature.",
+    )
+    ageing_drift_x: RateParam = Field(
+        default_factory=zero("angular rate", "arcsec/year"),
+        description="Drift of the X projection with the time since the campaign start "
+        "(ageing, 5.4.5.2.2): the record's `elapsed` date times this rate.",
+    )
+    ageing_drift_y: RateParam = Field(
+        default_factory=zero("angular rate", "arcsec/year"),
+        description="Drift of the Y projection with the time since the campaign start.",
     )
 
 
@@ -280,6 +312,84 @@ class Bias(_Strict):
     )
 
 
+class SensitivityVector(_Strict):
+    """A bias sensitivity as a vector in the reference frame: one parameter per component,
+    each drawn per sensing axis (5.5g)."""
+
+    x: Parameter
+    y: Parameter
+    z: Parameter
+
+
+@cache
+def vector_type(dimension: str, unit: str) -> type[SensitivityVector]:
+    """The vector model of one dimension, its components zero by default."""
+    kind = ParameterOf(dimension)
+    name = "".join(part.capitalize() for part in dimension.split()) + "Vector"
+    fields: dict[str, Any] = {
+        axis: (
+            Annotated[Parameter, kind],
+            Field(
+                default_factory=zero(dimension, unit),
+                description=f"Component along the reference frame's {axis.upper()}.",
+            ),
+        )
+        for axis in "xyz"
+    }
+    model: type[SensitivityVector] = create_model(
+        name,
+        __base__=SensitivityVector,
+        __doc__=f"A vector of {dimension} in the reference frame, one parameter per axis.",
+        **fields,
+    )
+    return model
+
+
+@dataclass(frozen=True)
+class VectorOf:
+    """`Annotated` metadata: a `SensitivityVector` of one dimension (as `ParameterOf`)."""
+
+    dimension: str
+    unit: str
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        return handler.generate_schema(vector_type(self.dimension, self.unit))
+
+    def zero(self) -> Callable[[], SensitivityVector]:
+        return lambda: vector_type(self.dimension, self.unit).model_validate({})
+
+
+_MAGNETIC = VectorOf("rate per flux density", "deg/h/mT")
+_G = VectorOf("rate per acceleration", "deg/h/g0")
+_G_SQUARED = VectorOf("rate per acceleration squared", "deg/h/g0**2")
+
+
+class Environment(_Strict):
+    """Bias dependency on the magnetic field, the specific force and micro-vibration
+    (5.4.2.2.6, 5.5f10), each drawn per sensing axis; none of them is compensated."""
+
+    magnetic_sensitivity: Annotated[SensitivityVector, _MAGNETIC] = Field(
+        default_factory=_MAGNETIC.zero(),
+        description="Bias per flux density, a vector in the reference frame: b = k . B.",
+    )
+    g_sensitivity: Annotated[SensitivityVector, _G] = Field(
+        default_factory=_G.zero(),
+        description="Bias per specific force, a vector in the reference frame: b = k . f.",
+    )
+    g_squared_sensitivity: Annotated[SensitivityVector, _G_SQUARED] = Field(
+        default_factory=_G_SQUARED.zero(),
+        description="Bias per squared specific force component: b = sum k_i f_i^2; it "
+        "cancels between opposite positions and rectifies micro-vibration.",
+    )
+    microvibration_rectification: RatePerAccelSquaredParam = Field(
+        default_factory=zero("rate per acceleration squared", "deg/h/g0**2"),
+        description="Bias per mean square micro-vibration acceleration, whatever its "
+        "direction (vibration rectification, 5.4.2.2.6c).",
+    )
+
+
 class Compensation(_Strict):
     """Whether the gyro compensates its errors with its own temperature measurement."""
 
@@ -403,6 +513,10 @@ class GyroModel(_Strict):
         default_factory=ScaleFactor, description="Scale factor error."
     )
     bias: Bias = Field(default_factory=Bias, description="Bias.")
+    environment: Environment = Field(
+        default_factory=Environment,
+        description="Bias sensitivity to magnetic field, specific force, micro-vibration.",
+    )
     compensation: Compensation = Field(
         default_factory=Compensation, description="Compensation on or off."
     )

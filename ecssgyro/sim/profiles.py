@@ -24,12 +24,14 @@ import scipy.special
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from ecssgyro.core.arrays import FloatArray
-from ecssgyro.core.constants import EARTH_RATE
+from ecssgyro.core.constants import EARTH_RATE, STANDARD_GRAVITY
 from ecssgyro.core.frames import NAMED_DIRECTIONS, DirectionName
 from ecssgyro.core.quantities import (
     AccelQ,
     AngleQ,
+    Dimension,
     FrequencyQ,
+    Quantity,
     RateQ,
     TemperatureQ,
     TempRateQ,
@@ -38,9 +40,12 @@ from ecssgyro.core.quantities import (
 from ecssgyro.data.campaign import Role
 from ecssgyro.sim.chain import earth_rate_enu, rotate_about, transform
 from ecssgyro.sim.modes import Health
+from ecssgyro.sim.parameters import unit_vector
 from ecssgyro.sim.quantities import Q, qdef
 
 Direction = DirectionName | tuple[float, float, float]
+FluxQ = Annotated[Quantity, Dimension("magnetic flux density")]
+SpecificForceQ = Annotated[Quantity, Dimension("acceleration")]
 
 
 def direction_vector(direction: Direction) -> FloatArray:
@@ -76,11 +81,50 @@ class Orientation(_Strict):
         return np.column_stack((x, np.cross(z, x), z))
 
 
+class VibrationLine(_Strict):
+    """One line of a micro-vibration spectrum: a sinusoidal acceleration."""
+
+    frequency: FrequencyQ = Field(description="Frequency of the line.")
+    amplitude: SpecificForceQ = Field(description="Acceleration amplitude (peak).")
+
+
+class MicroVibration(_Strict):
+    """A micro-vibration environment (5.4.2.2.6c): spectral lines of linear acceleration
+    along one direction of the reference frame, as a reaction wheel's harmonics are."""
+
+    label: str = Field(description="Name of the environment, as the requirement names it.")
+    direction: tuple[float, float, float] = Field(
+        description="Direction of the acceleration in the reference frame; normalised."
+    )
+    lines: list[VibrationLine] = Field(min_length=1, description="The spectral lines.")
+
+    @field_validator("direction")
+    @classmethod
+    def _unit(cls, value: tuple[float, float, float]) -> tuple[float, float, float]:
+        return unit_vector(value, "the micro-vibration direction")
+
+    def mean_square(self) -> float:
+        """Mean square acceleration, (m/s^2)^2: half the squared amplitude of each line."""
+        return sum(0.5 * line.amplitude.si**2 for line in self.lines)
+
+    def rms(self) -> float:
+        """Root mean square acceleration, m/s^2."""
+        return math.sqrt(self.mean_square())
+
+
 class _Segment(_Strict):
     orientation: Orientation | None = Field(
         None, description="Mounting for this segment; default: the previous segment's."
     )
     table_axis: Direction = Field("up", description="Motion table rotation axis in ENU.")
+    magnetic_field: tuple[FluxQ, FluxQ, FluxQ] | None = Field(
+        None,
+        description="Flux density a Helmholtz coil applies during the segment, along the "
+        "reference frame's X, Y and Z (e.g. [0.5 mT, 0 mT, 0 mT]); none: no field.",
+    )
+    microvibration: MicroVibration | None = Field(
+        None, description="Micro-vibration applied during the segment; none: quiet."
+    )
 
 
 class Static(_Segment):
@@ -317,6 +361,7 @@ class Rendered:
     temperature: FloatArray  # environment temperature, K
     temperature_rate: FloatArray  # its time derivative, K/s
     segment_index: npt.NDArray[np.int64]  # motion segment of each sample
+    specific_force: FloatArray | None = None  # (3, n) gravity reaction in the reference frame
 
 
 def _table_rate(
@@ -415,15 +460,21 @@ def _sweep_angle(segment: Sweep, tau: FloatArray) -> FloatArray:
     return np.asarray(amplitude * integral, dtype=np.float64)
 
 
-def render(profile: Profile, dt: float, n: int, first: int = 0) -> Rendered:
+def render(
+    profile: Profile, dt: float, n: int, first: int = 0, *, gravity: bool = False
+) -> Rendered:
     """The profile on samples first ... first + n - 1 of the grid t_i = (i + 1/2) dt.
 
     Each sample depends on its time only, so a record rendered in chunks is the same as one
-    rendered whole.
+    rendered whole. With `gravity`, also the specific force of the gravity reaction (up, g0)
+    in the reference frame, for the g-sensitivity of the bias; the centripetal force of the
+    table is left out (a unit near the axis at a few deg/s feels micro-g).
     """
     t = (np.arange(first, first + n, dtype=np.float64) + 0.5) * dt
     earth_enu = earth_rate_enu(profile.site.latitude.si, profile.site.earth_rate.si)
     omega_ref = np.empty((3, n))
+    force_ref = np.empty((3, n)) if gravity else None
+    up_g = np.array([0.0, 0.0, STANDARD_GRAVITY])
     table_rate = np.zeros(n)
     segment_index = np.zeros(n, dtype=np.int64)
     orientation = profile.orientation
@@ -444,15 +495,22 @@ def render(profile: Profile, dt: float, n: int, first: int = 0) -> Rendered:
             if isinstance(segment, Static):  # the table holds its angle: one vector for all
                 earth = rotate_about(axis, np.array([-table_angle]), earth_enu)[:, 0]
                 omega_ref[:, lo:hi] = (enu_to_ref @ earth)[:, None]
+                if force_ref is not None:
+                    up = rotate_about(axis, np.array([-table_angle]), up_g)[:, 0]
+                    force_ref[:, lo:hi] = (enu_to_ref @ up)[:, None]
             else:
                 tau = t[lo:hi] - start
                 rate = _table_rate(segment, tau)
                 angle = table_angle + _table_angle(segment, tau)
                 earth_in_table = rotate_about(axis, -angle, earth_enu)  # Earth rate on the table
                 omega_ref[:, lo:hi] = transform(enu_to_ref, earth_in_table + axis[:, None] * rate)
+                if force_ref is not None:
+                    force_ref[:, lo:hi] = transform(enu_to_ref, rotate_about(axis, -angle, up_g))
                 table_rate[lo:hi] = rate
             segment_index[lo:hi] = number
         table_angle += float(_table_angle(segment, np.array([length]))[0])
         start += length
     temperature, temperature_rate = temperature_history(profile, t)
-    return Rendered(t, omega_ref, table_rate, temperature, temperature_rate, segment_index)
+    return Rendered(
+        t, omega_ref, table_rate, temperature, temperature_rate, segment_index, force_ref
+    )

@@ -136,6 +136,9 @@ RatePerTempParam = Annotated[Parameter, ParameterOf("rate per temperature")]
 RatePerTempRateParam = Annotated[Parameter, ParameterOf("rate per temperature rate")]
 RatioPerTempParam = Annotated[Parameter, ParameterOf("ratio per temperature")]
 AnglePerTempParam = Annotated[Parameter, ParameterOf("angle per temperature")]
+RatePerFluxParam = Annotated[Parameter, ParameterOf("rate per flux density")]
+RatePerAccelParam = Annotated[Parameter, ParameterOf("rate per acceleration")]
+RatePerAccelSquaredParam = Annotated[Parameter, ParameterOf("rate per acceleration squared")]
 
 
 def zero(dimension: str, unit: str) -> Callable[[], Parameter]:
