@@ -14,14 +14,22 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
 
 from ecssgyro.core.errors import EcssGyroError, Location, RecordError, excerpt
 from ecssgyro.core.files import confined
-from ecssgyro.core.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
+from ecssgyro.core.quantities import (
+    AngleQ,
+    Dimension,
+    FrequencyQ,
+    Quantity,
+    RateQ,
+    TemperatureQ,
+    TimeQ,
+)
 from ecssgyro.core.units import si_value
 from ecssgyro.core.yaml import load_model
 
@@ -39,7 +47,14 @@ Role = Literal[
     "timing",
     "stimulation",
     "failure",
+    "magnetic",
+    "specific-force",
+    "micro-vibration",
 ]
+
+
+FluxQ = Annotated[Quantity, Dimension("magnetic flux density")]
+LinearAccelerationQ = Annotated[Quantity, Dimension("acceleration")]
 
 
 class _Strict(BaseModel):
@@ -109,6 +124,17 @@ class SegmentSummary(_Strict):
         None,
         description="The unit reference frame's X, Y and Z axes in ENU at table angle zero "
         "during the segment; none: the record's orientation.frame.",
+    )
+    magnetic_field: tuple[FluxQ, FluxQ, FluxQ] | None = Field(
+        None,
+        description="Flux density applied during the segment along the unit reference "
+        "frame's X, Y and Z (Helmholtz coil, 5.4.2.2.6a); none: no field applied.",
+    )
+    microvibration: str | None = Field(
+        None, description="Micro-vibration environment applied during the segment (5.4.2.2.6c)."
+    )
+    vibration_rms: LinearAccelerationQ | None = Field(
+        None, description="Root mean square acceleration of that micro-vibration."
     )
 
 

@@ -43,6 +43,7 @@ from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.profiles import (
     ConstantRate,
     Profile,
+    Segment,
     Sine,
     Steps,
     Sweep,
@@ -119,10 +120,23 @@ def _segments(profile: Profile, direction: npt.NDArray[np.float64]) -> list[Segm
                     # only where the mounting differs from the first segment's
                     "table_axis": None if same else _vector(direction_vector(segment.table_axis)),
                     "frame": None if same else _frame(orientation.matrix()),
+                    **_environment(segment),
                 }
             )
         )
         start += length
+    return out
+
+
+def _environment(segment: Segment) -> dict[str, object]:
+    """The field or micro-vibration a segment applies, for its campaign summary (only where
+    it applies one, so other campaigns read as before)."""
+    out: dict[str, object] = {}
+    if segment.magnetic_field is not None:
+        out["magnetic_field"] = [component.text for component in segment.magnetic_field]
+    if segment.microvibration is not None:
+        out["microvibration"] = segment.microvibration.label
+        out["vibration_rms"] = f"{segment.microvibration.rms()!r} m/s**2"
     return out
 
 
