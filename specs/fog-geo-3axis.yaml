@@ -176,13 +176,15 @@ requirements:
   - id: GYR-BIAS-120
     metric: bias.specific-force-sensitivity
     limit: 0.005 deg/h/g0
-    acceleration_range: 10 g0
-    verification: [analysis]
+    # in orbit the specific force of a GEO platform (apogee engine, station keeping) stays
+    # under 1 g0; the unit is off during launch
+    acceleration_range: 1 g0
+    verification: [test, analysis]
   - id: GYR-BIAS-130
     metric: bias.microvibration-sensitivity
     limit: 0.005 deg/h
     environment: Reaction-wheel micro-vibration spectrum of ICD-MV-3
-    verification: [analysis]
+    verification: [test, analysis]
 
   # --- noise (5.4.3) --------------------------------------------------------------------
   - id: GYR-NOISE-010

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
+from ecssgyro.core.constants import STANDARD_GRAVITY
 from ecssgyro.core.errors import UsageError
 from ecssgyro.core.files import staged_folder, write_atomically
 from ecssgyro.core.version import __version__
@@ -136,7 +137,7 @@ def _environment(segment: Segment) -> dict[str, object]:
         out["magnetic_field"] = [component.text for component in segment.magnetic_field]
     if segment.microvibration is not None:
         out["microvibration"] = segment.microvibration.label
-        out["vibration_rms"] = f"{segment.microvibration.rms()!r} m/s**2"
+        out["vibration_rms"] = f"{segment.microvibration.rms() / STANDARD_GRAVITY:.4g} g0"
     return out
 
 

@@ -13,6 +13,7 @@ from ecssgyro.verify.procedures import (
     alignment,
     bias,
     envelope,
+    environment,
     frequency,
     health,
     noise,
@@ -38,6 +39,7 @@ FAMILIES = (
     frequency,
     alignment,
     output,
+    environment,
 )
 
 

@@ -30,6 +30,7 @@ AnalysisName = Literal[
     "datation",
     "low_rate_runs",
     "degraded",
+    "segment_bias",
 ]
 
 

@@ -17,6 +17,10 @@ eol_allowances:
   - {metric: bias.repeatability.*, kind: ageing, value: 0 deg/h, analysis: "AN-GYR-012 section 4.2, assumed"}
   - {metric: bias.thermal-sensitivity, kind: ageing, value: 0 deg/h, analysis: "AN-GYR-012 section 4.3, assumed"}
   - {metric: bias.thermal-gradient-sensitivity, kind: ageing, value: 0 deg/h/(degC/min), analysis: "AN-GYR-012 section 4.3, assumed"}
+  # environment sensitivities: the shield and the coil mounts keep their properties
+  - {metric: bias.magnetic-sensitivity, kind: ageing, value: 0 deg/h/mT, analysis: "AN-GYR-012 section 4.7, assumed"}
+  - {metric: bias.specific-force-sensitivity, kind: ageing, value: 0 deg/h/g0, analysis: "AN-GYR-012 section 4.7, assumed"}
+  - {metric: bias.microvibration-sensitivity, kind: ageing, value: 0 deg/h, analysis: "AN-GYR-012 section 4.7, assumed"}
   # noise: radiation-induced attenuation raises the white noise and the flicker floor
   - {metric: noise.arw, kind: radiation, value: 0.0002 deg/sqrt(h), analysis: "AN-GYR-012 section 5.3, assumed"}
   - {metric: noise.bias-instability, kind: radiation, value: 0.0002 deg/h, analysis: "AN-GYR-012 section 5.3, assumed"}

@@ -14,6 +14,7 @@ from ecssgyro.data.readers import read_record
 from ecssgyro.verify.analyses import (
     bias,
     envelope,
+    environment,
     frequency,
     health,
     noise,
@@ -36,6 +37,7 @@ FAMILIES = (
     thermal,
     timing,
     envelope,
+    environment,
 )
 
 ANALYSES: dict[AnalysisName, Analysis] = {
