@@ -50,6 +50,7 @@ Role = Literal[
     "magnetic",
     "specific-force",
     "micro-vibration",
+    "alignment",
 ]
 
 

@@ -262,6 +262,9 @@ class _Runner:
                 model.anti_aliasing.order, cutoff, grid.sample_rate * grid.oversampling
             )
         self.gravity = environment.needs_gravity(unit)
+        self.mounting = environment.mounting_error(
+            profile, _stream(seed, unit, "cube", profile.name)
+        )
         self.shift = round(model.timing.delay.si / grid.dt)
         paths = ["raw", "filtered"] if self.filter is not None else ["raw"]
         self.axes: list[_AxisState] = []
@@ -311,6 +314,8 @@ class _Runner:
         model, grid = self.model, self.grid
         m, dt = grid.oversampling, grid.dt
         bench = render(self.profile, dt, count * m, first * m, gravity=self.gravity)
+        if self.mounting is not None:
+            bench = environment.remount(bench, self.mounting)
         t_out = (np.arange(first, first + count, dtype=np.float64) + 1.0) * grid.dt_out
         modes_int = sample(self.transitions, bench.t)
         modes_out = sample(self.transitions, t_out - 1e-9 * grid.dt_out)

@@ -9,7 +9,10 @@
   (k_vr + sum_i k_gg,i d_i^2) <a^2>, <a^2> the mean square of the lines. Only this mean part is
   modelled: the oscillating response at the line frequencies (tens to hundreds of Hz) lies
   above the output band, and sampling it on the internal grid would alias it;
-- ageing: each misalignment projection drifts by a rate times the record's `elapsed` date.
+- ageing: each misalignment projection drifts by a rate times the record's `elapsed` date;
+- reference cube: where the profile measures the mounting on the unit's cube, the true
+  mounting is the declared one turned by a small rotation drawn for the record, so that
+  dated alignment measurements scatter as a bench's do.
 
 Every term is zero unless the model sets it, and then adds nothing to the chain (the records
 of a model without them stay byte-identical).
@@ -17,9 +20,13 @@ of a model without them stay byte-identical).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from ecssgyro.core.arrays import FloatArray
+from ecssgyro.sim.chain import transform
 from ecssgyro.sim.ensemble import AxisParameters, UnitParameters
 from ecssgyro.sim.profiles import Profile, Rendered
 
@@ -86,4 +93,25 @@ def aged_misalignment(params: AxisParameters, profile: Profile) -> tuple[float, 
     return (
         params.misalignment_x + params.ageing_drift_x * elapsed,
         params.misalignment_y + params.ageing_drift_y * elapsed,
+    )
+
+
+def mounting_error(profile: Profile, rng: np.random.Generator) -> FloatArray | None:
+    """The rotation from the declared mounting to the true one (its matrix, columns: the
+    true reference axes in declared coordinates), or None without a cube error."""
+    cube = profile.reference_cube
+    if cube is None or cube.measurement_error.si == 0.0:
+        return None
+    angles = rng.standard_normal(3) * cube.measurement_error.si
+    return np.asarray(Rotation.from_rotvec(angles).as_matrix(), dtype=np.float64)
+
+
+def remount(bench: Rendered, rotation: FloatArray) -> Rendered:
+    """The bench's vectors in the true reference frame: rotated by the mounting error."""
+    to_true = rotation.T
+    force = bench.specific_force
+    return replace(
+        bench,
+        omega_ref=transform(to_true, bench.omega_ref),
+        specific_force=None if force is None else transform(to_true, force),
     )

@@ -297,6 +297,17 @@ class EnvironmentPhase(_Strict):
     phase: Literal["before", "after"] = Field(description="Before or after the exposure.")
 
 
+class ReferenceCube(_Strict):
+    """How well the bench knows the unit's mounting: the alignment measurement sights the
+    unit's reference cube (theodolite or autocollimator) to give the frame the campaign
+    declares, with an error of its own (5.4.5.2.2)."""
+
+    measurement_error: AngleQ = Field(
+        description="1-sigma error of the cube measurement about each axis: the true mounting "
+        "differs from the declared one by a small rotation drawn for each record."
+    )
+
+
 class Profile(_Strict):
     """One record's test conditions."""
 
@@ -334,6 +345,11 @@ class Profile(_Strict):
         None,
         description="When the record starts, counted from the campaign start (e.g. '30 day'): "
         "dates the estimates of a stability over a period (5.4.2.3.2f, 5.4.4.3l, 5.4.5.3d).",
+    )
+    reference_cube: ReferenceCube | None = Field(
+        None,
+        description="The mounting is measured on the unit's reference cube, with an error; "
+        "none: the declared mounting is exact.",
     )
 
     def duration(self) -> float:

@@ -48,9 +48,8 @@ alignment:
   # over the spec's 80 K range
   temperature_sensitivity_x: {nominal: 0 arcsec/delta_degC, spread: 0.01 arcsec/delta_degC}
   temperature_sensitivity_y: {nominal: 0 arcsec/delta_degC, spread: 0.01 arcsec/delta_degC}
-  # assumed: settling of the coil mounts moves each projection by about 0.5 arcsec a year
-  ageing_drift_x: {nominal: 0 arcsec/year, spread: 0.5 arcsec/year}
-  ageing_drift_y: {nominal: 0 arcsec/year, spread: 0.5 arcsec/year}
+  # ageing of the alignment over the life is the supplier's declared allowance
+  # (geo-fog-eol-allowances.yaml), not drawn here: a month of dated measurements cannot show it
 scale_factor:
   error: {nominal: 0 ppm, spread: 300 ppm, worst_case: 1000 ppm}
   compensated_error: {nominal: 0 ppm, spread: 25 ppm, worst_case: 75 ppm}
@@ -68,20 +67,13 @@ bias:
   switch_on_repeatability: 0.001 deg/h                                     # assumed
   environment_repeatability: 0.0015 deg/h                                  # assumed
 environment:
-  # assumed: a mu-metal shielded coil (about 0.0004 deg/h per gauss), a fibre coil with a
-  # small residual g-sensitivity and anisoelasticity, and a slight vibration rectification
+  # assumed: a mu-metal shielded coil (about 0.0002 deg/h per gauss and axis) and a slight
+  # vibration rectification; a fibre coil has no first-order g-sensitivity, so the specific
+  # force terms are left at zero (the positions test then reads the noise alone)
   magnetic_sensitivity:
     x: {nominal: 0 deg/h/mT, spread: 0.002 deg/h/mT}
     y: {nominal: 0 deg/h/mT, spread: 0.002 deg/h/mT}
     z: {nominal: 0 deg/h/mT, spread: 0.002 deg/h/mT}
-  g_sensitivity:
-    x: {nominal: 0 deg/h/g0, spread: 0.0005 deg/h/g0}
-    y: {nominal: 0 deg/h/g0, spread: 0.0005 deg/h/g0}
-    z: {nominal: 0 deg/h/g0, spread: 0.0005 deg/h/g0}
-  g_squared_sensitivity:
-    x: {nominal: 0 deg/h/g0**2, spread: 0.0002 deg/h/g0**2}
-    y: {nominal: 0 deg/h/g0**2, spread: 0.0002 deg/h/g0**2}
-    z: {nominal: 0 deg/h/g0**2, spread: 0.0002 deg/h/g0**2}
   microvibration_rectification: {nominal: 0.5 deg/h/g0**2, spread: 0.2 deg/h/g0**2}
 compensation:
   enabled: true
