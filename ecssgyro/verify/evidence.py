@@ -119,7 +119,9 @@ def cap_for_ensemble(
 
 
 #: Metrics defined over the whole life: they hold at EOL whatever the conditions say.
-OVER_THE_LIFE: frozenset[str] = frozenset({"bias.max-over-life"})
+OVER_THE_LIFE: frozenset[str] = frozenset({"bias.max-over-life", "misalignment.knowledge.absolute"})
+#: Metrics defined at delivery: they hold at BOL whatever the conditions say (5.4.5.2.2b).
+AT_DELIVERY: frozenset[str] = frozenset({"misalignment.knowledge.delivery"})
 
 
 def requirement_life(spec: Spec, requirement: Requirement) -> tuple[Life | None, str]:
@@ -127,6 +129,8 @@ def requirement_life(spec: Spec, requirement: Requirement) -> tuple[Life | None,
     no life for it (no condition set and no agreed EOL conditions)."""
     if requirement.metric in OVER_THE_LIFE:
         return "EOL", "a value over the life"
+    if requirement.metric in AT_DELIVERY:
+        return "BOL", "a value at delivery"
     name = spec.effective(requirement).conditions
     conditions = (spec.conditions or {}).get(name) if isinstance(name, str) else None
     if conditions is not None:

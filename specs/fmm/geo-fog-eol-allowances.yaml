@@ -43,6 +43,9 @@ eol_allowances:
   - {metric: misalignment.relative, kind: ageing, value: 0.02 mrad, analysis: "AN-GYR-012 section 4.5, assumed"}
   - {metric: misalignment.repeatability.*, kind: ageing, value: 0 arcsec, analysis: "AN-GYR-012 section 4.5, assumed"}
   - {metric: misalignment.thermal-sensitivity.*, kind: ageing, value: 0 arcsec, analysis: "AN-GYR-012 section 4.5, assumed"}
+  # alignment knowledge over the life (5.4.5.2.2a): what moves the axes after delivery
+  - {metric: misalignment.knowledge.absolute, kind: ageing, value: 4 arcsec, analysis: "AN-GYR-012 section 4.5, assumed"}
+  - {metric: misalignment.knowledge.absolute, kind: other, value: 3 arcsec, analysis: "AN-GYR-012 section 7, assumed: launch shift, micro-gravity, outgassing and moisture release"}
   # timing: oscillator ageing
   - {metric: datation.scale-factor-error, kind: ageing, value: 1 ppm, analysis: "AN-GYR-012 section 4.6, assumed"}
   # functions the analysis finds unaffected by ageing and dose

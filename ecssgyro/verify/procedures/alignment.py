@@ -36,6 +36,7 @@ from ecssgyro.verify.procedures.base import (
     Plan,
     Procedure,
     article,
+    confidence_level,
     turns_whole_revolutions,
     usable,
 )
@@ -158,6 +159,7 @@ class AlignmentProcedure(Procedure):
 
     clause = "5.4.5.3"
     kernel = "misalignment.axis_projection per mounting, least squares across the axis"
+    roles: tuple[str, ...] = _MOTION_ROLES
 
     def _select(self, record: CampaignRecord) -> bool:
         return True
@@ -168,7 +170,7 @@ class AlignmentProcedure(Procedure):
     def plan(self, requirement: Requirement, context: Context) -> Plan:
         turning = [
             r
-            for role in _MOTION_ROLES
+            for role in self.roles
             for r in context.records(role)
             if self._select(r) and any(s.rates for s in r.segments)
         ]
@@ -359,10 +361,122 @@ class MisalignmentRepeatability(AlignmentProcedure):
         return judgement
 
 
+#: Dated records closer than this belong to one alignment measurement (its mountings).
+_SAME_MEASUREMENT = 12 * 3600.0
+
+#: The probability a half-cone knowledge value covers, by performance type (the others use
+#: the confidence level): 1 sigma and 68 % are the 68.27 % quantile.
+_COVERAGE = {"1-sigma": 0.6827, "68%": 0.6827, "95%": 0.95, "99.7%": 0.997}
+
+
+def rayleigh_quantile(sigma: float, probability: float) -> float:
+    """Half-cone angle a 2-D Gaussian error of `sigma` per component stays under with
+    `probability`: sigma sqrt(-2 ln(1 - p)) (the Rayleigh distribution)."""
+    return sigma * math.sqrt(-2.0 * math.log(1.0 - probability))
+
+
+def measurements(starts: list[float]) -> dict[float, int]:
+    """Each record date's alignment measurement: sorted dates, a gap over 12 h opens one."""
+    numbers: dict[float, int] = {}
+    previous, number = -math.inf, -1
+    for start in sorted(starts):
+        if start - previous > _SAME_MEASUREMENT:
+            number += 1
+        numbers[start] = number
+        previous = start
+    return numbers
+
+
+class AlignmentKnowledge(AlignmentProcedure):
+    """How well the axis directions are known (5.4.5.2.2), from dated alignment measurements
+    against the reference cube (role alignment, `conditions.elapsed`).
+
+    The delivered alignment is one such measurement; its error is what the scatter of the
+    repeated measurements shows: per axis, the departures of each measurement's misalignment
+    vector from their mean, 2 (n - 1) degrees of freedom over n measurements, give the error
+    per component, never less than the analysis' own noise. The knowledge is the half-cone
+    angle that error stays under with the requirement's probability (Rayleigh quantile).
+    Over the life (5.4.5.2.2a) the launch, micro-gravity, outgassing, moisture release and
+    thermo-elastic effects are the supplier's declared EOL allowances, which the engine
+    adds (the metric holds over the life); a month of ground measurements cannot show them.
+    """
+
+    clause = "5.4.5.2.2"
+    kernel = "misalignment.axis_projection per dated measurement, scatter about the mean"
+    roles = ("alignment",)
+
+    def __init__(self, over_life: bool):
+        self.over_life = over_life
+        self.measurement_of: dict[float, int] = {}
+
+    def _select(self, record: CampaignRecord) -> bool:
+        return record.conditions.elapsed is not None
+
+    def _missing(self) -> str:
+        return " dated by the campaign (role alignment, records[].conditions.elapsed)"
+
+    def _key(self, record: CampaignRecord) -> tuple[str, str, str]:
+        elapsed = record.conditions.elapsed
+        start = 0.0 if elapsed is None else elapsed.si
+        return (record.unit, record.axis, f"measurement {self.measurement_of.get(start, -1)}")
+
+    def plan(self, requirement: Requirement, context: Context) -> Plan:
+        self.measurement_of = measurements(
+            [
+                r.conditions.elapsed.si
+                for r in context.records("alignment")
+                if r.conditions.elapsed is not None
+            ]
+        )
+        return super().plan(requirement, context)
+
+    def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
+        estimates, files = self.estimates(outcomes)
+        by_axis: dict[tuple[str, str], list[AxisEstimate]] = {}
+        for (unit, axis, _measurement), estimate in sorted(estimates.items()):
+            by_axis.setdefault((unit, axis), []).append(estimate)
+        effective = context.spec.effective(requirement)
+        kind = str(effective.performance_type or "max")
+        probability = _COVERAGE.get(kind, confidence_level(requirement, context))
+        judgement = Judgement({}, kernel=self.kernel, records=files, performance_type="max")
+        counts = []
+        for (unit, _axis), found in by_axis.items():
+            if len(found) < 2:
+                continue
+            vectors = np.array([e.vector for e in found])
+            departures = vectors - vectors.mean(axis=0)
+            dof = 2 * (len(found) - 1)
+            scatter = math.sqrt(float(np.sum(departures**2)) / dof)
+            noise = math.sqrt(float(np.mean([np.trace(e.covariance) for e in found])) / 2.0)
+            sigma = max(scatter, noise)
+            value = rayleigh_quantile(sigma, probability)
+            add_value(judgement, unit, value, value / math.sqrt(2.0 * dof))
+            counts.append(len(found))
+        if not judgement.per_unit:
+            raise NotVerifiable(
+                "no unit axis has two dated alignment measurements against the reference "
+                "cube at least (5.4.5.2.2)"
+            )
+        many = f"{min(counts)}" if min(counts) == max(counts) else f"{min(counts)} to {max(counts)}"
+        judgement.note = (
+            f"half-cone angle the error of one alignment measurement stays under with "
+            f"{probability:.4g} probability, from the scatter of {many} dated measurements "
+            "per axis about their mean (Rayleigh quantile)"
+        )
+        if self.over_life:
+            judgement.note += (
+                "; launch, micro-gravity, outgassing, moisture release and thermo-elastic "
+                "effects over the life are the declared EOL allowances"
+            )
+        return judgement
+
+
 def _procedures() -> dict[str, Any]:
     table: dict[str, Any] = {
         "misalignment.absolute": AbsoluteMisalignment,
         "misalignment.relative": RelativeMisalignment,
+        "misalignment.knowledge.absolute": lambda: AlignmentKnowledge(over_life=True),
+        "misalignment.knowledge.delivery": lambda: AlignmentKnowledge(over_life=False),
     }
     for environment in ("mechanical", "thermal-vacuum"):
         for kind in ("absolute", "relative"):
