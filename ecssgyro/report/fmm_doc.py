@@ -52,8 +52,10 @@ CHAIN: tuple[tuple[str, str, str, str], ...] = (
         "Projection into the reference frames",
         "Each sensing axis sees the reference-frame rate along its real direction: the nominal "
         "direction (a row of the transformation matrix) tilted by its two misalignment "
-        "projections.",
-        "axes, alignment",
+        "projections, which drift with the record's date at the ageing rate. Where the profile "
+        "measures the mounting on the unit's reference cube, the true mounting is the declared "
+        "one turned by a small rotation drawn for the record, of the cube measurement's error.",
+        "axes, alignment, profile reference_cube",
     ),
     (
         "5.5f.3",
@@ -76,8 +78,13 @@ CHAIN: tuple[tuple[str, str, str, str], ...] = (
         "A bias is added: constant, thermal slope, thermal-gradient term, switch-on and "
         "environment draws, and the warm-up transient that decays over the warm-up time. With "
         "compensation on, the compensated values apply and the thermal slopes act through the "
-        "error of the gyro's own temperature reading.",
-        "bias, compensation, temperature",
+        "error of the gyro's own temperature reading. The environment adds, per axis: the dot "
+        "product of a magnetic sensitivity vector with the flux density a profile segment "
+        "applies; a g-sensitivity vector times the specific force of gravity in the reference "
+        "frame, plus a g-squared term per component (equal in opposite positions); and under "
+        "a micro-vibration spectrum, its mean square acceleration times the rectification "
+        "coefficient plus the g-squared terms along its direction.",
+        "bias, environment, compensation, temperature",
     ),
     (
         "5.5f.11",
@@ -158,8 +165,15 @@ OUTPUTS: tuple[tuple[str, str], ...] = (
 )
 
 ASSUMPTIONS: tuple[str, ...] = (
-    "The sensing axes are independent apart from their misalignment: no cross-coupling and "
-    "no sensitivity to specific force, magnetic field or micro-vibration is modelled.",
+    "The sensing axes are independent apart from their misalignment: no cross-coupling "
+    "between axes is modelled.",
+    "The bias depends on the magnetic flux density and the specific force linearly through a "
+    "vector per axis in the reference frame, and on the square of each specific force "
+    "component; none of these is compensated. The specific force is the reaction to gravity, "
+    "g0 up; the centripetal force of the table is left out (a unit near the table axis at a "
+    "few deg/s feels micro-g).",
+    "A micro-vibration is a set of sinusoidal lines of linear acceleration along one "
+    "direction; only the bias it rectifies (proportional to its mean square) is modelled.",
     "Unit-to-unit variation is a normal (or uniform) draw of each parameter around its "
     "nominal value with the stated 1-sigma spread (case 'ensemble'); case 'worst-case' sets "
     "every parameter to its worst-case value instead, and case 'nominal' to its nominal one.",
@@ -177,6 +191,12 @@ LIMITATIONS: tuple[str, ...] = (
     "internal samples; the other noises are drawn on the internal grid.",
     "The delay is rounded to the internal grid, and the time-tag clock runs on through "
     "off periods.",
+    "The response of the output at the micro-vibration frequencies (tens to hundreds of Hz, "
+    "above the output band) is not generated: sampling it on the internal grid would alias "
+    "it. A field step or a change of position acts at once, with no transient.",
+    "The alignment ageing is a constant drift rate of each misalignment projection with the "
+    "record's date; it stands for settling over the life, not for launch shifts (those are "
+    "the environment repeatability draws).",
 )
 
 CONSTRAINTS: tuple[str, ...] = (
@@ -295,14 +315,17 @@ def _value_text(value: Any) -> tuple[str, str, str]:
     return str(value), "-", "-"
 
 
-def _rows(model: BaseModel, prefix: str) -> list[ParameterRow]:
+def _rows(model: BaseModel, prefix: str, of: str = "") -> list[ParameterRow]:
     rows = []
     for name, field in type(model).model_fields.items():
         value = getattr(model, name)
+        if isinstance(value, BaseModel) and not isinstance(value, Parameter):
+            # a vector of parameters (the environment sensitivities): one row per component
+            rows += _rows(value, f"{prefix}{name}.", field.description or "")
+            continue
         nominal, worst, spread = _value_text(value)
-        rows.append(
-            ParameterRow(f"{prefix}{name}", nominal, worst, spread, field.description or "")
-        )
+        description = f"{of} ({name.upper()} component)" if of else field.description or ""
+        rows.append(ParameterRow(f"{prefix}{name}", nominal, worst, spread, description))
     return rows
 
 
