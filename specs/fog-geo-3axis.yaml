@@ -176,9 +176,7 @@ requirements:
   - id: GYR-BIAS-120
     metric: bias.specific-force-sensitivity
     limit: 0.005 deg/h/g0
-    # in orbit the specific force of a GEO platform (apogee engine, station keeping) stays
-    # under 1 g0; the unit is off during launch
-    acceleration_range: 1 g0
+    acceleration_range: 1 g0   # GEO in orbit: thrusters give under 1 g0; off at launch
     verification: [test, analysis]
   - id: GYR-BIAS-130
     metric: bias.microvibration-sensitivity

@@ -126,6 +126,16 @@ class _Segment(_Strict):
         None, description="Micro-vibration applied during the segment; none: quiet."
     )
 
+    @field_validator("magnetic_field", mode="before")
+    @classmethod
+    def _three_components(cls, value: object) -> object:
+        if isinstance(value, list | tuple) and len(value) != 3:
+            raise ValueError(
+                f"magnetic_field has {len(value)} component(s); give X, Y and Z of the "
+                "reference frame, e.g. [1 mT, 0 mT, 0 mT]"
+            )
+        return value
+
 
 class Static(_Segment):
     """The table at rest for a duration (static test at the site, with Earth rate only)."""

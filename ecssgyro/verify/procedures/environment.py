@@ -104,6 +104,8 @@ class _VectorSensitivity(_SegmentBias):
     """Judge: |k| of b = b0 + k . s per unit axis, s the stimulus vector of each segment."""
 
     quantity = ""
+    largest_key = ""
+    """Name of the judgement parameter giving the largest stimulus applied, with its SI unit."""
 
     def applied(self, window: _Window) -> tuple[float, float, float]:
         raise NotImplementedError
@@ -139,7 +141,7 @@ class _VectorSensitivity(_SegmentBias):
             f"weighted least squares over the segments; largest {unit} {axis} ({components})"
         )
         largest = min(fit.largest_applied for _, _, fit in fits)
-        judgement.parameters = {"settle_s": _SETTLE, "largest_applied_SI": largest}
+        judgement.parameters = {"settle_s": _SETTLE, self.largest_key: largest}
         self.check_range(requirement, judgement, largest)
         check_bias_noise(judgement, requirement)
         return judgement
@@ -174,6 +176,7 @@ class MagneticSensitivity(_VectorSensitivity):
     kernel = "environment.vector_sensitivity over field steps"
     role = "magnetic"
     quantity = "magnetic flux density"
+    largest_key = "largest_field_T"
     test = (
         "the test must apply field steps of both signs along the unit's X, Y and Z "
         "(magnetic_field of each segment) with zero-field windows"
@@ -197,6 +200,7 @@ class SpecificForceSensitivity(_VectorSensitivity):
     kernel = "environment.vector_sensitivity over static positions"
     role = "specific-force"
     quantity = "specific force"
+    largest_key = "largest_specific_force_m_s2"
     test = (
         "the test must hold static positions with each of the unit's axes up and then down "
         "(the frame of each segment)"
