@@ -138,7 +138,8 @@ class _VectorSensitivity(_SegmentBias):
         )
         judgement.note = (
             f"magnitude of the sensitivity vector k of b = b0 + k . s per unit axis, by "
-            f"weighted least squares over the segments; largest {unit} {axis} ({components})"
+            f"weighted least squares over the segments; the largest magnitude is {unit} "
+            f"{axis}'s ({components})"
         )
         largest = min(fit.largest_applied for _, _, fit in fits)
         judgement.parameters = {"settle_s": _SETTLE, self.largest_key: largest}
