@@ -12,6 +12,7 @@ from ecssgyro.data.readers import read_record
 from ecssgyro.verify.analyses import (
     bias,
     envelope,
+    environment,
     frequency,
     health,
     noise,
@@ -34,6 +35,7 @@ FAMILIES = (
     thermal,
     timing,
     envelope,
+    environment,
 )
 
 ANALYSES: dict[AnalysisName, Analysis] = {
