@@ -176,13 +176,13 @@ requirements:
   - id: GYR-BIAS-120
     metric: bias.specific-force-sensitivity
     limit: 0.005 deg/h/g0
-    acceleration_range: 10 g0
-    verification: [analysis]
+    acceleration_range: 1 g0   # GEO in orbit: thrusters give under 1 g0; off at launch
+    verification: [test, analysis]
   - id: GYR-BIAS-130
     metric: bias.microvibration-sensitivity
     limit: 0.005 deg/h
     environment: Reaction-wheel micro-vibration spectrum of ICD-MV-3
-    verification: [analysis]
+    verification: [test, analysis]
 
   # --- noise (5.4.3) --------------------------------------------------------------------
   - id: GYR-NOISE-010
@@ -376,6 +376,15 @@ requirements:
     metric: output.bandwidth
     limit: 10 Hz
     output: increment-filtered
+  - id: GYR-BW-020
+    metric: output.bandwidth
+    limit: 10 Hz
+    output: increment-raw
+  - id: GYR-BW-030
+    metric: output.bandwidth
+    limit: 10 Hz
+    output: cumulated
+    rationale: The cumulated increment is the running sum of the raw increments.
   - id: GYR-AA-010
     metric: anti-aliasing.template
     filter_frequency: 12 Hz

@@ -16,6 +16,7 @@ from ecssgyro.core.jsonschema import finish, render
 def schema_makers() -> dict[str, Callable[[], dict[str, Any]]]:
     """File name -> schema maker; one entry per file format the tool reads or writes."""
     from ecssgyro.sim import schema as sim_schema
+    from ecssgyro.spec.candidates import SCHEMA_FILE, CandidateSheet
     from ecssgyro.spec.compliance_statement import SCHEMA as SOC_SCHEMA
     from ecssgyro.spec.compliance_statement import StatementOfCompliance
     from ecssgyro.spec.deviations import SCHEMA as DEVIATIONS_SCHEMA
@@ -35,6 +36,9 @@ def schema_makers() -> dict[str, Callable[[], dict[str, Any]]]:
         ),
         DEVIATIONS_SCHEMA: lambda: finish(
             DeviationRegister.model_json_schema(), "ecssgyro deviation and waiver register"
+        ),
+        SCHEMA_FILE: lambda: finish(
+            CandidateSheet.model_json_schema(), "ecssgyro candidate data sheet (Annex B)"
         ),
         **sim_schema.schemas(),
     }

@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 import re
 import sys
+from concurrent.futures import Executor
+from contextlib import AbstractContextManager, nullcontext
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Literal
 
@@ -14,6 +16,7 @@ from ecssgyro.cli._output import STDOUT, check_writable, say, write_output
 from ecssgyro.core.errors import UsageError, printable
 
 if TYPE_CHECKING:
+    from ecssgyro.core.cluster import Scheduler
     from ecssgyro.verify.results import Results, Signature
     from ecssgyro.verify.tasks import Outcome, RecordTask
 
@@ -76,6 +79,14 @@ def verify_command(
         list[str] | None, typer.Option("--only", help="Verify only this requirement id (repeat).")
     ] = None,
     jobs: Annotated[int, typer.Option("--jobs", help="Records analysed in parallel.")] = 1,
+    scheduler: Annotated[
+        str | None,
+        typer.Option(
+            "--scheduler",
+            help="Run the record analyses on a Dask cluster: tcp://HOST:8786 for a running "
+            "scheduler, local:N for N local worker processes.",
+        ),
+    ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite the results file.")] = False,
     quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress on stderr.")] = False,
     soc: Annotated[
@@ -103,6 +114,16 @@ def verify_command(
     compliant with an accepted waiver."""
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
+    if jobs > 1 and scheduler is not None:
+        raise UsageError(
+            "--jobs and --scheduler both say where the analyses run",
+            hint="give --scheduler local:N for N local processes on a cluster, or --jobs alone",
+        )
+    where = None
+    if scheduler is not None:
+        from ecssgyro.core.cluster import parse_scheduler
+
+        where = parse_scheduler(scheduler)
     signers: tuple[tuple[Role, str, str | None], ...] = (
         ("prepared", "--prepared-by", prepared_by),
         ("checked", "--checked-by", checked_by),
@@ -126,15 +147,17 @@ def verify_command(
     loaded = load_spec(spec)
     if statement is not None:
         check_answers(statement, loaded.spec)
-    results = verify(
-        loaded,
-        campaign,
-        only=tuple(only or ()),
-        jobs=jobs,
-        progress=None if quiet else _progress,
-        statement=statement,
-        register=register,
-    )
+    with _executor(where) as executor:
+        results = verify(
+            loaded,
+            campaign,
+            only=tuple(only or ()),
+            jobs=jobs,
+            executor=executor,
+            progress=None if quiet else _progress,
+            statement=statement,
+            register=register,
+        )
     results = signed(results, signatures)
     write_output(
         output,
@@ -147,6 +170,15 @@ def verify_command(
     closed = ("compliant", "not-applicable", "compliant-with-waiver")
     passed = all(r.verdict in closed for r in results.requirements)
     return 0 if passed else 1
+
+
+def _executor(where: Scheduler | None) -> AbstractContextManager[Executor | None]:
+    """The cluster's executor for `--scheduler`; none (the local pool) without it."""
+    if where is None:
+        return nullcontext(None)
+    from ecssgyro.core.cluster import cluster_executor
+
+    return cluster_executor(where)
 
 
 Role = Literal["prepared", "checked", "approved"]

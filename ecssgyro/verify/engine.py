@@ -26,7 +26,8 @@ from ecssgyro.core.units import from_si, parse_quantity, to_si
 from ecssgyro.core.version import __version__
 from ecssgyro.data.campaign import CampaignRecord, load_campaign
 from ecssgyro.data.declared import Declared, declared_of
-from ecssgyro.data.digest import sha256_of
+from ecssgyro.data.digest import record_sha256, sha256_of
+from ecssgyro.data.remote import is_url
 from ecssgyro.spec.compliance_statement import LoadedStatement
 from ecssgyro.spec.deviations import LoadedRegister
 from ecssgyro.spec.loader import LoadedSpec
@@ -41,6 +42,7 @@ from ecssgyro.verify.procurement import roll_up, with_statement_documents
 from ecssgyro.verify.registry import PROCEDURES
 from ecssgyro.verify.results import (
     VERDICT_ORDER,
+    AxisResult,
     ClauseStatus,
     DocumentEvidence,
     Measured,
@@ -118,7 +120,7 @@ def verify(
         make = PROCEDURES[requirement.metric]
         procedure = make()
         try:
-            plan = procedure.plan(requirement, context)
+            plan = procedure.plan(requirement, _for_axes(requirement, context))
         except NotVerifiable as reason:
             results[requirement.id] = _by_documents(requirement, context, str(reason), tested=True)
             continue
@@ -140,6 +142,8 @@ def verify(
             )
             continue
         result = _evaluate(item, judgement, context, pairs, hashes)
+        if item.procedure.per_axis and len({record.axis for record, _ in pairs}) > 1:
+            result = _worst_axis(item, result, context, pairs, hashes)
         results[item.requirement.id] = _with_missing_evidence(result, pairs)
     ordered = [results[r.id] for r in chosen]
     verified = Results(
@@ -163,6 +167,70 @@ def verify(
     return roll_up(verified, spec, statement, register)
 
 
+def _for_axes(requirement: Requirement, context: Context) -> Context:
+    """The context a requirement is planned in: the campaign's records of its axes only."""
+    axes = context.spec.effective(requirement).axes
+    return context if axes is None else dataclasses.replace(context, axes=frozenset(axes))
+
+
+def _worst_axis(
+    item: _Pending,
+    pooled: RequirementResult,
+    context: Context,
+    pairs: Sequence[tuple[CampaignRecord, Outcome]],
+    hashes: dict[str, str],
+) -> RequirementResult:
+    """Each sensing axis judged on its own records (5.4.1: the error equation holds for each
+    axis), the worst deciding: values of different axes are never pooled into one sample.
+    The evidence, the plot and each unit's value (its worst over the axes) stay those of
+    every axis."""
+    per_axis: list[tuple[AxisResult, RequirementResult]] = []
+    for axis in sorted({record.axis for record, _ in pairs}):
+        mine = [(record, outcome) for record, outcome in pairs if record.axis == axis]
+        try:
+            judgement = item.procedure.judge(item.requirement, context, mine)
+        except NotVerifiable as reason:
+            result = _by_documents(item.requirement, context, str(reason), tested=True)
+        else:
+            result = _evaluate(item, judgement, context, mine, hashes)
+        result = _with_missing_evidence(result, mine)
+        summary = AxisResult(
+            axis=axis,
+            verdict=result.verdict,
+            measured=result.measured,
+            margin_percent=result.margin_percent,
+            worst_unit=result.worst_unit,
+            justification=result.justification,
+        )
+        per_axis.append((summary, result))
+    lower = item.requirement.metric_info.bound == "lower"
+    summary, deciding = min(per_axis, key=lambda pair: _severity(pair[0], lower))
+    axes = ", ".join(s.axis for s, _ in per_axis)
+    return deciding.model_copy(
+        update={
+            "justification": f"axis {summary.axis} decides (the worst of {axes}, each judged "
+            f"on its own records, 5.4.1): {deciding.justification}",
+            "records": pooled.records,
+            "plot": pooled.plot,
+            "per_unit": pooled.per_unit,
+            "per_axis": [s for s, _ in per_axis],
+            "deciding_axis": summary.axis,
+        }
+    )
+
+
+def _severity(result: AxisResult, lower: bool) -> tuple[int, float, float]:
+    """Worst first: the verdict's rank, then the smaller margin, then the value furthest
+    beyond the limit's side (the largest for an upper bound, the smallest for a lower); an
+    axis without a value comes last among those of its verdict."""
+    margin = math.inf if result.margin_percent is None else result.margin_percent
+    if result.measured is None or not math.isfinite(result.measured.si):
+        value = math.inf
+    else:
+        value = result.measured.si if lower else -abs(result.measured.si)
+    return VERDICT_ORDER.index(result.verdict), margin, value
+
+
 def _check_files_exist(pending: list[_Pending], campaign_path: Path) -> None:
     """Every record the plan needs is there, before any analysis starts."""
     missing = sorted(
@@ -170,7 +238,7 @@ def _check_files_exist(pending: list[_Pending], campaign_path: Path) -> None:
             record.file
             for item in pending
             for record, task in item.plan
-            if not Path(task.path).is_file()
+            if not is_url(task.path) and not Path(task.path).is_file()
         }
     )
     if missing:
@@ -774,7 +842,7 @@ def _record_evidence(
         if outcome.sha256 is not None:
             hashes[key] = outcome.sha256
         elif key not in hashes:
-            hashes[key] = sha256_of(path)
+            hashes[key] = record_sha256(key)
         parameters: dict[str, Any] = dict(outcome.task.parameters)
         parameters.update(judgement.parameters)
         evidence.append(
