@@ -130,6 +130,10 @@ requirements:
   - {id: GYR-WARM-030, compliance: C}
   # Measured output bandwidth (5.4.9.1a)
   - {id: GYR-BW-010, compliance: C}
+  # Measured output bandwidth (5.4.9.1a)
+  - {id: GYR-BW-020, compliance: C}
+  # Measured output bandwidth (5.4.9.1a)
+  - {id: GYR-BW-030, compliance: C}
   # Anti-aliasing filter frequency template (5.4.10.2a)
   - {id: GYR-AA-010, compliance: NC, comment: "The filter's attenuation at 6.25 Fr misses the template by 0.3 %", requests: [RFW-004]}
   # Data quantisation (one LSB) (5.4.11.1a)

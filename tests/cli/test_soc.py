@@ -62,8 +62,8 @@ def test_soc_init_writes_every_item_open_and_check_accepts_it(
     assert [a.id for a in statement.requirements] == [i.id for i in requirement_items(spec)]
     assert [a.id for a in statement.clauses] == [i.id for i in clause_items(spec)]
     assert {a.compliance for a in (*statement.requirements, *statement.clauses)} == {"open"}
-    # the 64 requirements and the supplier's clauses (unit, supplier, both; no alternatives)
-    assert len(statement.requirements) == 64
+    # every requirement (none of the GEO spec's is tailored out) and the supplier's clauses
+    assert len(statement.requirements) == len(spec.requirements)
     capsys.readouterr()
     assert main(["check", str(GEO), "--soc", str(target)]) == 0
     out = capsys.readouterr().out
