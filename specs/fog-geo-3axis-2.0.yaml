@@ -185,13 +185,13 @@ requirements:
   - id: GYR-BIAS-120
     metric: bias.specific-force-sensitivity
     limit: 0.005 deg/h/g0
-    acceleration_range: 10 g0
-    verification: [analysis]
+    acceleration_range: 1 g0   # GEO in orbit: thrusters give under 1 g0; off at launch
+    verification: [test, analysis]
   - id: GYR-BIAS-130
     metric: bias.microvibration-sensitivity
     limit: 0.005 deg/h
     environment: Reaction-wheel micro-vibration spectrum of ICD-MV-3
-    verification: [analysis]
+    verification: [test, analysis]
 
   # --- noise (5.4.3) --------------------------------------------------------------------
   - id: GYR-NOISE-010
