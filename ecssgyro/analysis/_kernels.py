@@ -40,6 +40,7 @@ def _blocked_sum(
     x3: npt.NDArray[np.float64],
     order: int,
 ) -> float:
+    """The sum on strided views (non-overlapping estimators), loads gathered."""
     count = x0.shape[0]
     total = 0.0
     for start in range(0, count, _BLOCK):
@@ -58,6 +59,40 @@ def _blocked_sum(
 
 
 @numba.njit(cache=True, fastmath=_FAST, nogil=True)
+def _contiguous_sum(
+    x0: npt.NDArray[np.float64],
+    x1: npt.NDArray[np.float64],
+    x2: npt.NDArray[np.float64],
+    x3: npt.NDArray[np.float64],
+    order: int,
+) -> float:
+    """The sum on contiguous views (overlapping estimators), with unsigned indices.
+
+    numba wraps a negative signed index around, and that select turns each load of the
+    vectorised loop into a gather: 0.9 ns per sample instead of 0.16 from cache. Unsigned
+    indices keep plain vector loads and the same lanes and order of summation, so the sums
+    are the same to the last bit (the strided loop of `_blocked_sum` keeps signed indices:
+    unsigned ones would change how it is vectorised, and so its last bits).
+    """
+    count = x0.shape[0]
+    total = 0.0
+    for start in range(0, count, _BLOCK):
+        stop = min(start + _BLOCK, count)
+        block = 0.0
+        first, last = numba.uint64(start), numba.uint64(stop)
+        if order == 2:
+            for i in range(first, last):
+                d = x2[i] - 2.0 * x1[i] + x0[i]
+                block += d * d
+        else:
+            for i in range(first, last):
+                d = x3[i] - 3.0 * x2[i] + 3.0 * x1[i] - x0[i]
+                block += d * d
+        total += block
+    return total
+
+
+@numba.njit(cache=True, fastmath=_FAST, nogil=True)
 def sum_difference_squared(x: npt.NDArray[np.float64], m: int, stride: int, order: int) -> float:
     """sum over i = 0, stride, 2 stride, ... of the squared order-th difference at spacing m.
 
@@ -68,7 +103,7 @@ def sum_difference_squared(x: npt.NDArray[np.float64], m: int, stride: int, orde
     count = (x.shape[0] - order * m - 1) // stride + 1
     last = order * m if order == 3 else 0
     if stride == 1:
-        return _blocked_sum(
+        return _contiguous_sum(
             x[:count], x[m : m + count], x[2 * m : 2 * m + count], x[last : last + count], order
         )
     span = (count - 1) * stride + 1

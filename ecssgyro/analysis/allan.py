@@ -18,15 +18,17 @@ Units: rate in rad/s, times in s, deviations in rad/s. SI in, SI out.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from enum import StrEnum
 
 import numpy as np
 import numpy.typing as npt
-from scipy import special, stats
+from scipy import special
 
 from ecssgyro.analysis import _kernels
+from ecssgyro.analysis.quantiles import chi2_ppf
 from ecssgyro.analysis.tau_grid import TauGrid as TauGrid  # re-exported: callers import it here
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
@@ -165,13 +167,15 @@ def allan_deviation(
     max_tau: float | None = None,
     factors: IntArray | None = None,
     progress: Progress | None = None,
+    workers: int = 1,
 ) -> AllanDeviation:
     """The Allan-family deviation (rad/s) of a series sampled every `sample_interval` s.
 
     `data` is the rate (rad/s) when `of` is ``'rate'``, or the angle (rad, n + 1 points for
     n rates) when `of` is ``'angle'``. `max_tau` defaults to T/9 (T the record length); give a
     larger one to see further with wider confidence intervals. `factors` overrides the grid
-    with explicit m values.
+    with explicit m values. `workers` threads share the taus (the compiled sums release the
+    GIL); each tau is still one sum in one order, so the result does not depend on it.
     """
     if data.shape[0] < 3:
         raise AnalysisError(f"{data.shape[0]} samples are too few for an Allan deviation")
@@ -202,8 +206,10 @@ def allan_deviation(
             )
     deviation = np.empty(factors.size, dtype=np.float64)
     terms = np.empty(factors.size, dtype=np.int64)
-    for index, m in enumerate(factors.tolist()):
-        deviation[index], terms[index] = _one_tau(x, m, sample_interval, variant)
+    for index, (value, count) in enumerate(
+        _each_tau(x, factors.tolist(), float(sample_interval), variant, workers)
+    ):
+        deviation[index], terms[index] = value, count
         if progress is not None:
             progress(index + 1, factors.size)
     return AllanDeviation(
@@ -215,6 +221,17 @@ def allan_deviation(
         sample_interval=float(sample_interval),
         n_phase=n_phase,
     )
+
+
+def _each_tau(
+    x: FloatArray, factors: list[int], dt: float, variant: Variant, workers: int
+) -> Iterator[tuple[float, int]]:
+    """(deviation, terms) of each factor in order, computed by `workers` threads."""
+    if workers <= 1 or len(factors) < 2:
+        yield from (_one_tau(x, m, dt, variant) for m in factors)
+        return
+    with ThreadPoolExecutor(min(workers, len(factors))) as pool:
+        yield from pool.map(lambda m: _one_tau(x, m, dt, variant), factors)
 
 
 def _one_tau(x: FloatArray, m: int, dt: float, variant: Variant) -> tuple[float, int]:
@@ -351,8 +368,8 @@ def confidence_band(
         raise AnalysisError(f"confidence level {level} is not between 0 and 1")
     edf = edf_of(result, alphas)
     tail = (1.0 - level) / 2.0
-    low = result.deviation * np.sqrt(edf / stats.chi2.ppf(1.0 - tail, edf))
-    high = result.deviation * np.sqrt(edf / stats.chi2.ppf(tail, edf))
+    low = result.deviation * np.sqrt(edf / chi2_ppf(1.0 - tail, edf))
+    high = result.deviation * np.sqrt(edf / chi2_ppf(tail, edf))
     alpha_values = np.broadcast_to(np.asarray(alphas, dtype=np.int64), result.factor.shape).copy()
     return ConfidenceBand(level, low, high, edf, alpha_values)
 

@@ -105,6 +105,7 @@ def analyse_noise(
     level: float = 0.683,
     noise_identification: str = "model",
     progress: Progress | None = None,
+    workers: int = 1,
 ) -> NoiseAnalysis:
     """Overlapping ADEV, fitted Q N B K R, and the confidence band of one record.
 
@@ -114,7 +115,8 @@ def analyse_noise(
     stops flattening the curve (`filter_free_start`), or at 10 samples for a rate output
     whose curve does not show it, and ends at the curve's end.
     The Allan variance needs one uninterrupted record: when samples are flagged invalid, the
-    longest valid run is analysed (never bridged) and the result says which.
+    longest valid run is analysed (never bridged) and the result says which. `workers`
+    threads share the taus (`allan_deviation`); the result does not depend on it.
     """
     whole = record.size
     first, stop = 0, whole
@@ -136,6 +138,7 @@ def analyse_noise(
         per_decade=per_decade,
         max_tau=max_tau,
         progress=progress,
+        workers=workers,
     )
     del angle
     lowest = fit_range[0]

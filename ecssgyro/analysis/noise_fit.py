@@ -27,10 +27,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from enum import StrEnum
+from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
-from scipy import optimize, stats
+from scipy import optimize
 
 from ecssgyro.analysis.allan import (
     ALPHA_OF_TERM,
@@ -38,9 +39,12 @@ from ecssgyro.analysis.allan import (
     ConfidenceBand,
     edf_of,
 )
-from ecssgyro.analysis.psd import RatePsd, band_edf, chi_square_interval, log_bands
+from ecssgyro.analysis.quantiles import norm_ppf
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
+
+if TYPE_CHECKING:
+    from ecssgyro.analysis.psd import RatePsd
 
 TERMS = ("Q", "N", "B", "K", "R")
 #: SI unit of each coefficient.
@@ -181,7 +185,7 @@ def fit_noise_model(
         spread = np.maximum(parts.sum(axis=1), 1e-6 * measured)  # EDF below 2e12
     covariance = np.zeros((len(TERMS), len(TERMS)))
     covariance[np.ix_(active, active)] = _sandwich_covariance(design[:, active], parts, spread, t)
-    z = float(stats.norm.ppf(0.5 + level / 2.0))
+    z = norm_ppf(0.5 + level / 2.0)
     slopes = slope_method(sub)
     coefficients: dict[str, Coefficient] = {}
     for k, name in enumerate(TERMS):
@@ -414,6 +418,8 @@ def check_psd_template(
     (5.4.3.1a): a FAIL then means the PSD exceeds the template somewhere with that
     confidence for the whole curve, a PASS that it lies under it everywhere.
     """
+    from ecssgyro.analysis.psd import band_edf, chi_square_interval, log_bands  # scipy.signal
+
     if result.two_sided:
         raise AnalysisError(
             "the PSD template of 5.4.3.2a.1 is one-sided", hint="use a one-sided PSD"

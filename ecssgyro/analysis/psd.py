@@ -17,8 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
-from scipy import integrate, signal, stats
+from scipy import integrate, signal
 
+from ecssgyro.analysis.quantiles import chi2_ppf
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
 
@@ -53,8 +54,8 @@ def chi_square_interval(
 ) -> tuple[FloatArray, FloatArray]:
     """Two-sided interval of a power estimate distributed as chi-square with `edf` degrees."""
     tail = (1.0 - level) / 2.0
-    low = estimate * edf / stats.chi2.ppf(1.0 - tail, edf)
-    high = estimate * edf / stats.chi2.ppf(tail, edf)
+    low = estimate * edf / chi2_ppf(1.0 - tail, edf)
+    high = estimate * edf / chi2_ppf(tail, edf)
     return np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
 
 

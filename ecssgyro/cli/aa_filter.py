@@ -17,7 +17,6 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from ecssgyro.core.errors import AnalysisError, Location, SpecError, UnitError, UsageError
-from ecssgyro.core.yaml import read_yaml
 
 if TYPE_CHECKING:
     from ecssgyro.analysis.frequency import (
@@ -45,6 +44,8 @@ class _Document:
     """The filter declaration, read by the one YAML reader, with the position of each value."""
 
     def __init__(self, path: Path) -> None:
+        from ecssgyro.core.yaml import read_yaml  # pydantic and PyYAML: not for --help
+
         document = read_yaml(path)
         self.data = document.data
         self.source = document.source

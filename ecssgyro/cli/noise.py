@@ -10,6 +10,7 @@ from __future__ import annotations
 import io
 import json
 import math
+import os
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -371,6 +372,7 @@ def noise(
         level=level,
         noise_identification=noise_id,
         progress=progress,
+        workers=_usable_cores(),
     )
     check = (
         check_adev_template(analysis.adev, analysis.band, *template)
@@ -406,6 +408,14 @@ def noise(
     if plot is not None:
         plot_noise(analysis, plot, template, f"{record_path.name} ({record.column})", replace=force)
     return 1 if check is not None and check.verdict is Verdict.FAIL else 0
+
+
+def _usable_cores() -> int:
+    """The cores this process may run on: one record on its own gets all of them."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
 
 
 def register(app: typer.Typer) -> None:

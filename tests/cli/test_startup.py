@@ -95,3 +95,19 @@ def test_every_help_loads_nothing_heavy() -> None:
         ).stdout
         line = next(text for text in out.splitlines() if text.startswith("LOADED"))
         assert line.split()[1:-2] == [], (argv, line)
+
+
+def test_noise_run_loads_no_statistics_or_campaign_model(tmp_path: Path) -> None:
+    """`ecssgyro noise` needs the Allan kernels and a few special functions, not scipy.stats
+    (half a second), scipy.signal, the campaign model or matplotlib without --plot."""
+    import numpy as np
+
+    record = tmp_path / "rate.npy"
+    np.save(record, np.random.default_rng(0).normal(size=20_000))
+    argv = ("noise", str(record), "--sample-rate", "10Hz", "--unit", "deg/h", "--format", "json")
+    probe = PROBE.replace(repr(HEAVY), repr((*HEAVY, "ecssgyro.data.campaign")))
+    out = subprocess.run(
+        [sys.executable, "-c", probe, *argv], capture_output=True, text=True, cwd=ROOT, check=True
+    ).stdout
+    line = next(text for text in out.splitlines() if text.startswith("LOADED"))
+    assert line.split()[1:] == ["numba", "scipy.optimize", "EXIT", "0"], line

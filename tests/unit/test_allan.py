@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from ecssgyro.analysis import _kernels
 from ecssgyro.analysis.allan import (
     Variant,
     allan_deviation,
@@ -124,3 +125,22 @@ def test_hadamard_ignores_a_rate_ramp() -> None:
     plain = allan_deviation(rate, 1.0, variant=Variant.HADAMARD, grid="octave")
     ramped = allan_deviation(ramp, 1.0, variant=Variant.HADAMARD, grid="octave")
     np.testing.assert_allclose(ramped.deviation, plain.deviation, rtol=1e-6)
+
+
+@pytest.mark.parametrize("variant", list(Variant))
+def test_threads_share_the_taus_without_changing_a_bit(variant: Variant) -> None:
+    """Each tau is one compiled sum in one order, whichever thread runs it."""
+    rate = np.random.default_rng(11).normal(size=50_001) + 3e-5
+    alone = allan_deviation(rate, 0.01, variant=variant, grid="dense", per_decade=20)
+    shared = allan_deviation(rate, 0.01, variant=variant, grid="dense", per_decade=20, workers=3)
+    np.testing.assert_array_equal(shared.deviation, alone.deviation)
+    np.testing.assert_array_equal(shared.terms, alone.terms)
+
+
+def test_contiguous_sum_spans_block_edges() -> None:
+    """The overlapping sum across several 4096-sample blocks equals the plain sum."""
+    x = np.cumsum(np.random.default_rng(12).normal(size=3 * 4096 + 17))
+    for m in (1, 7, 4095, 4096, 4097):
+        d = x[2 * m :] - 2.0 * x[m:-m] + x[: -2 * m]
+        expected = float(np.sum(d * d))
+        assert _kernels.sum_difference_squared(x, m, 1, 2) == pytest.approx(expected, rel=1e-12)
