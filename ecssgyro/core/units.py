@@ -9,11 +9,16 @@ caught at the boundary. Inside the package quantities are SI floats (rad, s, K).
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import hashlib
 import importlib.resources
 import math
+import os
+import pickle
 import re
 from dataclasses import dataclass
+from pathlib import Path
 from tokenize import TokenError
 from typing import Any
 
@@ -36,8 +41,45 @@ def _definitions() -> list[str]:
     return lines
 
 
+def cache_folder() -> Path:
+    """Where ecssgyro keeps what it builds once per installation (``ECSSGYRO_CACHE_DIR``,
+    else the user's cache folder)."""
+    chosen = os.environ.get("ECSSGYRO_CACHE_DIR")
+    if chosen:
+        return Path(chosen)
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "ecssgyro"
+
+
+def _load_definitions(registry: pint.UnitRegistry[Any], lines: list[str]) -> None:
+    """Load the definitions, parsed once per pint version and kept as a pickle in the cache.
+
+    Parsing pint's definition text costs about 0.12 s of every run that touches a unit; the
+    parsed definitions are what `load_definitions` adds, so the registry is the same. A
+    cache that cannot be read or written is parsed again, never an error.
+    """
+    text = "\n".join(lines)
+    key = hashlib.sha256(f"{pint.__version__}\n{text}".encode()).hexdigest()[:20]
+    path = cache_folder() / f"units-{key}.pickle"
+    parser = registry._def_parser
+    if parser is None:  # not a text-defined registry: nothing to cache
+        registry.load_definitions(lines)
+        return
+    try:
+        parsed = pickle.loads(path.read_bytes())
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError):
+        parsed = parser.parse_string(text)
+        with contextlib.suppress(OSError, pickle.PicklingError):
+            path.parent.mkdir(parents=True, exist_ok=True)
+            temporary = path.with_name(f".{path.name}.{os.getpid()}")
+            temporary.write_bytes(pickle.dumps(parsed, protocol=pickle.HIGHEST_PROTOCOL))
+            os.replace(temporary, path)  # whole or not at all, for a process reading it
+    for definition in parser.iter_parsed_project(parsed):
+        registry._helper_dispatch_adder(definition)
+
+
 ureg: pint.UnitRegistry[Any] = pint.UnitRegistry(None, autoconvert_offset_to_baseunit=False)
-ureg.load_definitions(_definitions())
+_load_definitions(ureg, _definitions())
 # pint's plain base units take the gram for mass; the mks system makes SI mean kg, so that
 # tesla, watt and volt come out in SI too.
 ureg.default_system = "mks"

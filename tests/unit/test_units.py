@@ -2,8 +2,14 @@
 
 from __future__ import annotations
 
+import json
 import math
+import os
 import re
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -120,3 +126,48 @@ def test_unit_patterns_do_not_depend_on_what_was_parsed_before() -> None:
         parse_quantity(text, "time")  # pint caches the prefixed units it meets
     unit_pattern.cache_clear()
     assert unit_pattern("time") == before
+
+
+_REGISTRY_PROBE = """
+import json
+from ecssgyro.core.units import DIMENSIONS, si_value, ureg
+print(json.dumps({
+    "units": sorted(ureg._units), "prefixes": sorted(ureg._prefixes),
+    "si": [si_value(d.example, d.name) for d in DIMENSIONS.values()],
+}))
+"""
+
+
+def _registry_in_fresh_process(cache: Path) -> dict[str, object]:
+    env = {**os.environ, "ECSSGYRO_CACHE_DIR": str(cache)}
+    out = subprocess.run(
+        [sys.executable, "-c", _REGISTRY_PROBE], env=env, capture_output=True, text=True, check=True
+    ).stdout
+    return dict(json.loads(out))
+
+
+def test_cached_definitions_build_the_registry_pint_builds(tmp_path: Path) -> None:
+    """The parsed definitions are kept once and give the registry of pint's own loading,
+    whether the cache is missing, present, corrupt or cannot be written."""
+    import pint
+
+    from ecssgyro.core.units import _definitions
+
+    plain: pint.UnitRegistry[Any] = pint.UnitRegistry(None, autoconvert_offset_to_baseunit=False)
+    plain.load_definitions(_definitions())
+    plain.default_system = "mks"
+    plain.define("LSB = [data_count] = lsb")
+    expected = {
+        "units": sorted(plain._units),
+        "prefixes": sorted(plain._prefixes),
+        "si": [si_value(d.example, d.name) for d in DIMENSIONS.values()],
+    }
+    cache = tmp_path / "cache"
+    assert _registry_in_fresh_process(cache) == expected  # parsed, then written
+    (kept,) = cache.glob("units-*.pickle")
+    assert _registry_in_fresh_process(cache) == expected  # read back
+    kept.write_bytes(b"not a pickle")
+    assert _registry_in_fresh_process(cache) == expected
+    blocked = tmp_path / "file"
+    blocked.write_text("a file where the cache folder would be", encoding="utf-8")
+    assert _registry_in_fresh_process(blocked / "cache") == expected
