@@ -411,7 +411,8 @@ class _Runner:
         n = t.size
         rate = noise.white_rate(n, dt, abs(params.arw), state.arw)
         if state.flicker is not None:
-            rate += np.repeat(state.flicker.next(n // m), m)
+            flicker = state.flicker.next(n // m)
+            rate += flicker if m == 1 else np.repeat(flicker, m)
         if params.rrw:
             steps = state.rrw.standard_normal(n) * (abs(params.rrw) * math.sqrt(dt))
             walk = np.cumsum(np.concatenate(([state.rrw_last], steps)))[1:]
@@ -572,6 +573,13 @@ def _stimulation(profile: Profile, axis: str, t: FloatArray, mode: IntArray) -> 
     return total
 
 
+def _in_modes(mode: IntArray, wanted: tuple[Mode, ...]) -> BoolArray:
+    """Whether each sample's mode is one of `wanted`: a table lookup (np.isin sorts)."""
+    table = np.zeros(max(int(m) for m in Mode) + 1, dtype=np.bool_)
+    table[[int(m) for m in wanted]] = True
+    return np.asarray(table[mode], dtype=np.bool_)
+
+
 def _output(
     run: _Runner,
     chunk: _Chunk,
@@ -587,7 +595,7 @@ def _output(
     t_out, segment_first, first = chunk.t_out, chunk.segment_first, chunk.first
     count = t_out.size
     mode = modes.mode
-    delivering = np.isin(mode, [int(v) for v in DELIVERING_MODES])
+    delivering = _in_modes(mode, DELIVERING_MODES)
     starting = mode == Mode.START_UP
     if model.start_up.start_up_output == "transient":
         s = modes.since_init / max(model.start_up.start_up_duration.si, 1e-12)
@@ -642,8 +650,8 @@ def _output(
     if "invalid" in kinds:
         increments = np.where(corrupted, words, increments)
         cumulated = np.where(corrupted, cumulated + words, cumulated)
-    valid_in = [int(v) for v in valid_modes(model.start_up.test_output_valid)]
-    valid = np.isin(mode, valid_in) & ((health & int(INVALIDATING)) == 0)
+    valid_in = valid_modes(model.start_up.test_output_valid)
+    valid = _in_modes(mode, valid_in) & ((health & int(INVALIDATING)) == 0)
     return AxisOutput(
         axis=axis,
         path=path,
