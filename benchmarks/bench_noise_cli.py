@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -52,8 +53,9 @@ def cli_command(record: Path) -> list[str]:
     ]
 
 
-def run_cli(arguments: list[str], source: Path | None) -> tuple[float, str]:
-    """Wall time of one fresh ecssgyro process and its standard output."""
+def run_cli(arguments: list[str], source: Path | None) -> tuple[float, float, str]:
+    """Wall and CPU time (user + system, every thread) of one fresh ecssgyro process, and
+    its standard output."""
     env = dict(os.environ)
     if source is None:
         command = [sys.executable, "-m", "ecssgyro", *arguments]
@@ -61,11 +63,15 @@ def run_cli(arguments: list[str], source: Path | None) -> tuple[float, str]:
         env.update(PYTHONPATH=str(source), PYTHONDONTWRITEBYTECODE="1")
         entry = "import sys; from ecssgyro.cli.app import main; sys.exit(main())"
         command = [sys.executable, "-c", entry, *arguments]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     done = subprocess.run(
         command, cwd=source or ROOT, env=env, capture_output=True, text=True, check=True
     )
-    return time.perf_counter() - start, done.stdout
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, done.stdout
 
 
 def _runs(times: list[float]) -> str:
@@ -88,44 +94,48 @@ def main() -> None:
     arguments = cli_command(record)
     baseline = options.baseline.resolve() if options.baseline else None
 
-    ours: list[float] = []
-    before: list[float] = []
-    peer: list[float] = []
+    wall: dict[str, list[float]] = {"ours": [], "before": [], "peer": []}
+    cpu: dict[str, list[float]] = {"ours": [], "before": [], "peer": []}
     output = ""
     for _ in range(options.repeat):
-        seconds, output = run_cli(arguments, None)
-        ours.append(seconds)
+        seconds, used, output = run_cli(arguments, None)
+        wall["ours"].append(seconds)
+        cpu["ours"].append(used)
         if baseline is not None:
-            seconds, old_output = run_cli(arguments, baseline)
-            before.append(seconds)
+            seconds, used, old_output = run_cli(arguments, baseline)
+            wall["before"].append(seconds)
+            cpu["before"].append(used)
             if old_output != output:
                 raise SystemExit("the baseline's JSON differs from this tree's")
         taus = np.asarray(json.loads(output)["tau_s"])
-        start = time.perf_counter()
+        start, used = time.perf_counter(), time.process_time()
         _, devs, _, _ = allantools.oadev(rate, rate=RATE_HZ, data_type="freq", taus=taus)
-        peer.append(time.perf_counter() - start)
+        wall["peer"].append(time.perf_counter() - start)
+        cpu["peer"].append(time.process_time() - used)
     document = json.loads(output)
     worst = float(np.max(np.abs(np.asarray(document["adev"]) / devs - 1.0)))
     if worst > 1e-9:
         raise SystemExit(f"ecssgyro and allantools differ by {worst:.1e}")
 
-    best_ours, best_peer = min(ours), min(peer)
     print(
         f"{options.samples} samples at {RATE_HZ:g} Hz, {taus.size} taus, best of {options.repeat}"
     )
-    print("| | best | runs | allantools oadev / this |")
-    print("|---|---|---|---|")
-    print(f"| allantools `oadev` call (data loaded) | {best_peer:.2f} s | {_runs(peer)} | 1.0x |")
-    print(
-        f"| `ecssgyro noise` whole run | {best_ours:.2f} s | {_runs(ours)} |"
-        f" **{best_peer / best_ours:.1f}x** |"
-    )
-    if before:
+    print("| | wall, best | wall runs | CPU, best | allantools / this: wall | CPU |")
+    print("|---|---|---|---|---|---|")
+    rows = [("peer", "allantools `oadev` call (data loaded)"), ("ours", "`ecssgyro noise` run")]
+    if baseline is not None:
+        rows.append(("before", f"`ecssgyro noise` of {baseline}"))
+    for key, label in rows:
+        best_wall, best_cpu = min(wall[key]), min(cpu[key])
         print(
-            f"| `ecssgyro noise` of {baseline} | {min(before):.2f} s | {_runs(before)} |"
-            f" {best_peer / min(before):.1f}x |"
+            f"| {label} | {best_wall:.2f} s | {_runs(wall[key])} | {best_cpu:.2f} s |"
+            f" {min(wall['peer']) / best_wall:.1f}x | {min(cpu['peer']) / best_cpu:.1f}x |"
         )
-        print(f"baseline / this: {min(before) / best_ours:.2f}x; the JSON outputs are identical")
+    if baseline is not None:
+        print(
+            f"baseline / this: wall {min(wall['before']) / min(wall['ours']):.2f}x,"
+            f" CPU {min(cpu['before']) / min(cpu['ours']):.2f}x; the JSON outputs are identical"
+        )
     print(f"largest relative difference of the deviations: {worst:.1e}")
     if options.keep:
         print(f"record kept in {workdir}")
