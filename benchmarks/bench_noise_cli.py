@@ -60,7 +60,7 @@ def run_cli(arguments: list[str], source: Path | None) -> tuple[float, float, st
     if source is None:
         command = [sys.executable, "-m", "ecssgyro", *arguments]
     else:
-        env.update(PYTHONPATH=str(source), PYTHONDONTWRITEBYTECODE="1")
+        env.update(PYTHONPATH=str(source))
         entry = "import sys; from ecssgyro.cli.app import main; sys.exit(main())"
         command = [sys.executable, "-c", entry, *arguments]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)

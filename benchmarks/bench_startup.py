@@ -3,8 +3,8 @@
 Side by side in one run: the interpreter alone, the import of typer (the floor every typer
 command pays), check-jsonschema's --help (a click command line from the same environment)
 and ecssgyro; with ``--baseline DIR`` also the ecssgyro of another source tree (run with this
-interpreter, its folder first on PYTHONPATH), for a before/after ratio. Each command runs in
-a fresh process, best of `--runs`.
+interpreter, its folder first on PYTHONPATH), for a before/after ratio, its runs interleaved
+with this tree's. Each command runs in a fresh process, best of `--runs`.
 
     git archive main | tar -x -C /tmp/base
     .venv/bin/python benchmarks/bench_startup.py --runs 5 --baseline /tmp/base
@@ -23,17 +23,14 @@ ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
 
-def best_of(command: list[str], runs: int, source: Path | None = None) -> tuple[float, list[float]]:
-    """Best and all wall times; `source` puts another ecssgyro tree first on the path."""
+def one_run(command: list[str], source: Path | None = None) -> float:
+    """Wall time of one fresh process; `source` puts another ecssgyro tree first on the path."""
     env = dict(os.environ)
     if source is not None:
-        env.update(PYTHONPATH=str(source), PYTHONDONTWRITEBYTECODE="1")
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        subprocess.run(command, cwd=source or ROOT, stdout=subprocess.DEVNULL, env=env, check=True)
-        times.append(time.perf_counter() - start)
-    return min(times), times
+        env.update(PYTHONPATH=str(source))
+    start = time.perf_counter()
+    subprocess.run(command, cwd=source or ROOT, stdout=subprocess.DEVNULL, env=env, check=True)
+    return time.perf_counter() - start
 
 
 def main() -> None:
@@ -61,17 +58,22 @@ def main() -> None:
     extra = " | baseline | baseline / this" if args.baseline else ""
     print(f"| command | best of {args.runs} | runs | / typer floor{extra} |")
     print("|---|---|---|---|" + ("---|---|" if args.baseline else ""))
+    entry = [sys.executable, "-c", "import sys; from ecssgyro.cli.app import main; main()"]
     for label, command in cases:
-        best, times = best_of(command, args.runs)
+        compared = args.baseline is not None and label.startswith("ecssgyro")
+        times, before = [], []
+        for _ in range(args.runs):  # interleaved, so that the load falls on both alike
+            times.append(one_run(command))
+            if compared:
+                before.append(one_run(entry + command[3:], args.baseline.resolve()))
+        best = min(times)
         if label.endswith("(floor)"):
             floor = best
         ratio = f"{best / floor:.2f}" if floor else "-"
         runs = ", ".join(f"{t:.2f}" for t in times)
         row = f"| {label} | {best:.3f} s | {runs} | {ratio} |"
-        if args.baseline and label.startswith("ecssgyro"):
-            entry = [sys.executable, "-c", "import sys; from ecssgyro.cli.app import main; main()"]
-            before, _ = best_of(entry + command[3:], args.runs, args.baseline.resolve())
-            row += f" {before:.3f} s | {before / best:.1f}x |"
+        if compared:
+            row += f" {min(before):.3f} s | {min(before) / best:.1f}x |"
         elif args.baseline:
             row += " | |"
         print(row, flush=True)

@@ -67,7 +67,7 @@ def run_once(hours: float, rate: float, oversampling: int) -> dict[str, float | 
 
 def in_fresh_process(source: Path, hours: float, rate: float, oversampling: int) -> dict[str, Any]:
     """`run_once` in a new interpreter whose ecssgyro comes from `source`."""
-    env = dict(os.environ, PYTHONPATH=str(source), PYTHONDONTWRITEBYTECODE="1")
+    env = dict(os.environ, PYTHONPATH=str(source))
     out = subprocess.run(
         [sys.executable, __file__, str(hours), str(rate), str(oversampling), "--json"],
         cwd=source,
