@@ -26,7 +26,9 @@ from ecssgyro.analysis.misalignment import axis_projection
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.data.campaign import CampaignRecord
 from ecssgyro.spec.model import Requirement
+from ecssgyro.verify.analyses.scale_factor import RateRuns
 from ecssgyro.verify.judging import Judgement, add_value
+from ecssgyro.verify.plot_data import AxisDirection, MisalignmentPlot
 from ecssgyro.verify.procedures.base import (
     ENVIRONMENT_WORDS,
     Context,
@@ -220,12 +222,12 @@ class AlignmentProcedure(Procedure):
         data: dict[tuple[str, str, str], tuple[list[Vector], list[float], list[float]]] = {}
         nominal: dict[tuple[str, str, str], Vector] = {}
         files: dict[str, list[str]] = {}
-        for record, values in usable(outcomes):
+        for record, values in usable(outcomes, RateRuns):
             mounting = mounting_of(record)
             assert mounting is not None
             key = self._key(record)
             try:
-                projection = axis_projection(values["runs"])
+                projection = axis_projection(values.runs)
             except EcssGyroError as error:
                 raise NotVerifiable(f"{record.file}: {error}") from None
             axes, found, sigmas = data.setdefault(key, ([], [], []))
@@ -250,21 +252,21 @@ class AbsoluteMisalignment(AlignmentProcedure):
     def judge(self, requirement: Requirement, context: Context, outcomes: Outcomes) -> Judgement:
         estimates, files = self.estimates(outcomes)
         judgement = Judgement({}, kernel=self.kernel, records=files)
-        plot: dict[str, Any] = {"kind": "misalignment", "axes": []}
+        axes: list[AxisDirection] = []
         for (unit, axis, phase), estimate in sorted(estimates.items()):
             add_value(judgement, unit, estimate.half_cone, estimate.half_cone_uncertainty)
-            plot["axes"].append(
-                {
-                    "unit": unit,
-                    "axis": axis,
-                    "phase": phase or None,
-                    "misalignment_vector": estimate.vector.tolist(),
-                    "estimated_axis": estimate.axis.tolist(),
-                    "half_cone": estimate.half_cone,
-                    "half_cone_uncertainty": estimate.half_cone_uncertainty,
-                }
+            axes.append(
+                AxisDirection(
+                    unit=unit,
+                    axis=axis,
+                    phase=phase or None,
+                    misalignment_vector=estimate.vector.tolist(),
+                    estimated_axis=estimate.axis.tolist(),
+                    half_cone=estimate.half_cone,
+                    half_cone_uncertainty=estimate.half_cone_uncertainty,
+                )
             )
-        judgement.plot = plot
+        judgement.plot = MisalignmentPlot(axes=axes)
         judgement.note = "half-cone angle of each axis from its nominal, in the unit frame"
         return judgement
 
