@@ -13,18 +13,39 @@ import contextlib
 import functools
 import hashlib
 import importlib.resources
+import importlib.util
 import math
 import os
 import pickle
 import re
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from tokenize import TokenError
 from typing import Any
 
-import pint
-
 from ecssgyro.core.errors import UnitError
+
+
+@contextlib.contextmanager
+def _dask_hidden() -> Iterator[None]:
+    """pint imports `dask.base` whenever dask is installed (for dask arrays of quantities,
+    which ecssgyro never makes), and with it jinja2: a tenth of a second on every command.
+    Dask is here for `--scheduler` alone, so pint's look for it finds nothing."""
+    real = importlib.util.find_spec
+
+    def find_spec(name: str, package: str | None = None) -> Any:
+        return None if name == "dask" else real(name, package)
+
+    importlib.util.find_spec = find_spec
+    try:
+        yield
+    finally:
+        importlib.util.find_spec = real
+
+
+with _dask_hidden():
+    import pint
 
 
 def _definitions() -> list[str]:
@@ -124,6 +145,7 @@ DIMENSIONS: dict[str, Dimension] = {
         Dimension("rate per temperature rate", "rad/K", "0.01 deg/h/(delta_degC/min)"),
         Dimension("rate per flux density", "rad/s/T", "0.01 deg/h/mT"),
         Dimension("rate per acceleration", "rad/s/(m/s**2)", "0.01 deg/h/g0"),
+        Dimension("rate per acceleration squared", "rad/s/(m/s**2)**2", "0.001 deg/h/g0**2"),
         Dimension("ratio per temperature", "1/K", "1 ppm/delta_degC"),
         Dimension("angle per temperature", "rad/K", "1 arcsec/delta_degC"),
         Dimension("radiation dose", "Gy", "100 Gy"),
