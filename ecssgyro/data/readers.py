@@ -412,7 +412,7 @@ def _npz_table(path: _Source) -> _Table:
         _check_npz_member(archive, name, path)
         try:
             return np.asarray(archive[name])
-        except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as error:
+        except _ZIP_ERRORS as error:
             raise _unreadable(path, f"array {excerpt(name)}", error) from None
 
     def close() -> None:
@@ -431,6 +431,19 @@ def _npz_table(path: _Source) -> _Table:
         raise
 
 
+#: What zipfile raises on a damaged entry: a flipped flag bit reads as encryption
+#: (RuntimeError) or as an unsupported compression (NotImplementedError).
+_ZIP_ERRORS = (
+    OSError,
+    ValueError,
+    EOFError,
+    KeyError,
+    zipfile.BadZipFile,
+    RuntimeError,
+    NotImplementedError,
+)
+
+
 def _check_npz_member(archive: Any, name: str, path: _Source) -> None:
     """Refuse an array whose header claims more data than its entry holds, or Python objects,
     before numpy allocates what the header claims (a header can claim terabytes)."""
@@ -445,7 +458,7 @@ def _check_npz_member(archive: Any, name: str, path: _Source) -> None:
             )
             shape, _, dtype = read(member)
             header = member.tell()
-    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as error:
+    except _ZIP_ERRORS as error:
         raise _unreadable(path, f"array {excerpt(name)}", error) from None
     if dtype.hasobject:
         raise RecordError(
