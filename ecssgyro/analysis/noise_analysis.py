@@ -26,7 +26,14 @@ from ecssgyro.analysis.allan import (
     detrend_angle,
     identified_alphas,
 )
-from ecssgyro.analysis.noise_fit import NoiseModel, fit_noise_model
+from ecssgyro.analysis.long_tau import (
+    LONG_TAU_TERMS,
+    LongTauFit,
+    coarse_angle,
+    extend_fit,
+    needs_long_tau,
+)
+from ecssgyro.analysis.noise_fit import Coefficient, NoiseModel, fit_noise_model
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import RecordError
 from ecssgyro.data.record import OutputKind, Record
@@ -47,6 +54,22 @@ class NoiseAnalysis:
     first_sample: int = 0
     samples: int = 0
     left_out: int = 0
+    long_tau: LongTauFit | None = None
+    """The fit extended by Theo1 past the Allan curve, when the Allan fit leaves K or R
+    unobservable (`analysis.long_tau`); it decides those terms."""
+
+    def decided(self, term: str) -> tuple[Coefficient, str, NoiseModel]:
+        """A coefficient, the estimator that decided it ('oadev' or 'oadev+theo1'), and the
+        model it comes from: the extended fit decides K and R only where the Allan fit
+        cannot show them."""
+        own = self.model.coefficients[term]
+        if self.long_tau is not None and term in LONG_TAU_TERMS and not own.observable:
+            return (
+                self.long_tau.model.coefficients[term],
+                self.long_tau.estimator,
+                self.long_tau.model,
+            )
+        return own, "oadev", self.model
 
 
 #: Shortest tau of the default fit for a rate output, in samples, when the curve does not
@@ -137,6 +160,7 @@ def analyse_noise(
         max_tau=max_tau,
         progress=progress,
     )
+    coarse, decimation = coarse_angle(angle)
     del angle
     lowest = fit_range[0]
     if lowest is None:
@@ -153,6 +177,16 @@ def analyse_noise(
     else:
         raise ValueError(f"unknown noise identification '{noise_identification}'")
     band = confidence_band(adev, alphas, level)
+    long_tau = None
+    if fit_range[1] is None and needs_long_tau(model):
+        long_tau = extend_fit(coarse, decimation, record.sample_interval, adev, model, level)
     return NoiseAnalysis(
-        adev, band, model, noise_identification, first, stop - first, whole - (stop - first)
+        adev,
+        band,
+        model,
+        noise_identification,
+        first,
+        stop - first,
+        whole - (stop - first),
+        long_tau,
     )

@@ -47,6 +47,9 @@ TERMS = ("Q", "N", "B", "K", "R")
 SI_UNITS = {"Q": "rad", "N": "rad/s**0.5", "B": "rad/s", "K": "rad/s**1.5", "R": "rad/s**2"}
 #: Slope of each term on the log-log ADEV plot.
 SLOPES = {"Q": -1.0, "N": -0.5, "B": 0.0, "K": 0.5, "R": 1.0}
+#: The terms that are noise, whose share of a point scatters as a chi-square; the rate ramp
+#: R is deterministic (IEEE 952), its share does not scatter of itself.
+RANDOM_TERMS = ("Q", "N", "B", "K")
 FLICKER_FLOOR = math.sqrt(2.0 * math.log(2.0) / math.pi)  # 0.664: ADEV floor / B
 
 
@@ -133,6 +136,24 @@ class NoiseModel:
         )
 
 
+@dataclass(frozen=True)
+class ExtraPoints:
+    """Points of another estimator of the Allan variance, appended to the curve for the fit.
+
+    `design` holds the expected value of the estimator for each term with unit coefficient
+    (columns Q, N, B, K, R) and `term_edf` its EDF when that term alone is present, so a
+    biased estimator (Theo1) is fitted as it is, without a bias correction.
+    """
+
+    estimator: str
+    tau: FloatArray
+    variance: FloatArray
+    design: FloatArray
+    term_edf: FloatArray
+    correlation_tau: FloatArray
+    """The Allan tau each point correlates with best, for the covariance model."""
+
+
 def fit_noise_model(
     result: AllanDeviation,
     *,
@@ -141,11 +162,14 @@ def fit_noise_model(
     level: float = 0.683,
     terms: tuple[str, ...] = TERMS,
     iterations: int = 4,
+    extra: ExtraPoints | None = None,
 ) -> NoiseModel:
     """Fit Q, N, B, K, R to an Allan deviation curve over [tau_min, tau_max].
 
     The default range is the whole curve (which `allan_deviation` limits to T/9). `terms`
     restricts the model (the others are fixed at zero and reported as not observable).
+    `extra` appends the points of a long-tau estimator (`long_tau`), weighted by their own
+    EDF and correlated with the rest by the same model; the fit then ends at its last tau.
     """
     tau = result.tau
     low = tau[0] if tau_min is None else tau_min
@@ -164,13 +188,21 @@ def fit_noise_model(
             hint="check that the output column is not constant or saturated",
         )
     design = basis(t)
-    active = np.array([name in terms for name in TERMS])
     sub = _subset(result, inside)
     # EDF of each point as if one term alone were present (Greenhall-Riley, per noise type).
     edf_by_alpha = {a: edf_of(sub, a) for a in sorted(set(ALPHA_OF_TERM.values()))}
     term_edf = np.column_stack([edf_by_alpha[ALPHA_OF_TERM[name]] for name in TERMS])
+    correlated_tau, joined = t, None
+    if extra is not None:
+        joined = np.arange(t.size + extra.tau.size) >= t.size
+        correlated_tau = np.concatenate([t, extra.correlation_tau])
+        t = np.concatenate([t, extra.tau])
+        measured = np.concatenate([measured, extra.variance])
+        design = np.vstack([design, extra.design])
+        term_edf = np.vstack([term_edf, extra.term_edf])
+    active = np.array([name in terms for name in TERMS])
     squared = np.zeros(len(TERMS))
-    spread = measured * np.sqrt(2.0 / edf_by_alpha[0])
+    spread = measured * np.sqrt(2.0 / term_edf[:, TERMS.index("N")])
     for _ in range(iterations):
         whitened = design[:, active] / spread[:, None]
         column_scale = 1.0 / np.linalg.norm(whitened, axis=0)  # terms span many decades
@@ -180,7 +212,9 @@ def fit_noise_model(
         parts = _term_spreads(design, squared, term_edf)
         spread = np.maximum(parts.sum(axis=1), 1e-6 * measured)  # EDF below 2e12
     covariance = np.zeros((len(TERMS), len(TERMS)))
-    covariance[np.ix_(active, active)] = _sandwich_covariance(design[:, active], parts, spread, t)
+    covariance[np.ix_(active, active)] = _sandwich_covariance(
+        design[:, active], parts, spread, correlated_tau, joined
+    )
     z = float(stats.norm.ppf(0.5 + level / 2.0))
     slopes = slope_method(sub)
     coefficients: dict[str, Coefficient] = {}
@@ -192,13 +226,19 @@ def fit_noise_model(
         upper = c + z * sigma
         lower = c - z * sigma
         slope_value = slopes.get(name)
+        if extra is not None and lower <= 0.0 and math.isfinite(upper) and name in RANDOM_TERMS:
+            upper = _bound_at_bound(
+                k, squared, design, term_edf, spread, level, correlated_tau, joined, active
+            )
         if lower > 0.0 and math.isfinite(upper):
             coefficients[name] = Coefficient(
                 name, math.sqrt(c), math.sqrt(lower), math.sqrt(upper), True, level, slope_value
             )
         else:
             bound = (
-                math.sqrt(upper) if math.isfinite(upper) else _bound_from_curve(name, t, measured)
+                math.sqrt(upper)
+                if math.isfinite(upper)
+                else _bound_from_curve(name, design, measured)
             )
             coefficients[name] = Coefficient(name, bound, 0.0, bound, False, level, slope_value)
     return NoiseModel(
@@ -222,13 +262,18 @@ def _term_spreads(design: FloatArray, squared: FloatArray, term_edf: FloatArray)
     return np.asarray(design * squared * np.sqrt(2.0 / term_edf), dtype=np.float64)
 
 
-def _covariance_of_points(parts: FloatArray, tau: FloatArray) -> FloatArray:
+def _covariance_of_points(
+    parts: FloatArray, tau: FloatArray, joined: npt.NDArray[np.bool_] | None = None
+) -> FloatArray:
     """Model covariance of the Allan variance points from the per-term spreads.
 
     C_ij = sum_a sum_b u_ia u_jb sqrt(rho_a rho_b), rho_a the correlation of term a across
-    taus (_CORRELATION_GAMMA); clipped to the nearest positive semi-definite matrix.
+    taus (_CORRELATION_GAMMA); clipped to the nearest positive semi-definite matrix. Points
+    flagged `joined` (another estimator's) are taken as fully correlated with each other.
     """
     distance = np.abs(np.log(tau)[:, None] - np.log(tau)[None, :])
+    if joined is not None:
+        distance[np.ix_(joined, joined)] = 0.0
     root = np.empty((len(TERMS), tau.size, tau.size))
     for k in range(len(TERMS)):
         if k == 0:
@@ -243,7 +288,11 @@ def _covariance_of_points(parts: FloatArray, tau: FloatArray) -> FloatArray:
 
 
 def _sandwich_covariance(
-    design: FloatArray, parts: FloatArray, spread: FloatArray, tau: FloatArray
+    design: FloatArray,
+    parts: FloatArray,
+    spread: FloatArray,
+    tau: FloatArray,
+    joined: npt.NDArray[np.bool_] | None = None,
 ) -> FloatArray:
     """Covariance of the weighted least-squares solution when the points are correlated.
 
@@ -255,16 +304,59 @@ def _sandwich_covariance(
     whitened = design / spread[:, None]
     scale = 1.0 / np.linalg.norm(whitened, axis=0)
     scaled = whitened * scale
-    correlation = _covariance_of_points(parts, tau) / np.outer(spread, spread)
+    correlation = _covariance_of_points(parts, tau, joined) / np.outer(spread, spread)
     bread = np.linalg.inv(scaled.T @ scaled)
     covariance = bread @ (scaled.T @ correlation @ scaled) @ bread
     return np.asarray(covariance * scale[:, None] * scale[None, :], dtype=np.float64)
 
 
-def _bound_from_curve(name: str, tau: FloatArray, variance: FloatArray) -> float:
+def _bound_at_bound(
+    k: int,
+    squared: FloatArray,
+    full_design: FloatArray,
+    term_edf: FloatArray,
+    spread: FloatArray,
+    level: float,
+    tau: FloatArray,
+    joined: npt.NDArray[np.bool_] | None,
+    active: npt.NDArray[np.bool_],
+) -> float:
+    """Upper bound of a term the fit cannot show, with its own spread taken at the bound.
+
+    The spread of each point is modelled from the fitted terms, so a term fitted near zero
+    gets no spread of its own and the bound c + z sigma is too tight where that term carries
+    the long taus (the truth then lies above it more often than the level says). The
+    standard deviation of the term's estimate is sigma0 (the other terms' noise, the term at
+    zero) plus alpha u at a true value u (its own share, relative spread alpha, as a
+    chi-square of 2 / alpha**2 degrees); the bound is the u that the fitted c reaches at the
+    one-sided level: (c + z sigma0) nu / chi2_nu(tail), which is c + z sigma when alpha is
+    small and stays finite when it is not (a Gaussian fixed point would not).
+    """
+    position = int(np.count_nonzero(active[:k]))
+
+    def sigma(value: float) -> float:
+        trial = squared.copy()
+        trial[k] = value
+        parts = _term_spreads(full_design, trial, term_edf)
+        covariance = _sandwich_covariance(full_design[:, active], parts, spread, tau, joined)
+        return math.sqrt(max(float(covariance[position, position]), 0.0))
+
+    c = float(squared[k])
+    tail = 0.5 - level / 2.0
+    z = float(stats.norm.ppf(1.0 - tail))
+    base = sigma(0.0)
+    scale = max(c + z * sigma(c), base, 1e-300) * 10.0
+    alpha = (sigma(2.0 * scale) - sigma(scale)) / scale
+    if alpha <= 0.0:
+        return c + z * base
+    nu = 2.0 / alpha**2
+    return float((c + z * base) * nu / stats.chi2.ppf(tail, nu))
+
+
+def _bound_from_curve(name: str, design: FloatArray, variance: FloatArray) -> float:
     """A term left out of the model cannot exceed what the whole curve allows."""
     k = TERMS.index(name)
-    return float(np.sqrt(np.min(variance / basis(tau)[:, k])))
+    return float(np.sqrt(np.min(variance / design[:, k])))
 
 
 def _subset(result: AllanDeviation, keep: npt.NDArray[np.bool_]) -> AllanDeviation:

@@ -23,20 +23,27 @@ def _noise(record: Record, task: RecordTask) -> dict[str, Any]:
     standard uncertainty (from the fit's covariance of the squared coefficient)."""
     level = task.parameter("level") if task.parameters else 0.683
     result = analyse_noise(record, level=level)
-    variances = dict(zip(TERMS, np.diag(result.model.covariance), strict=True))
+    coefficients: dict[str, dict[str, Any]] = {}
+    for name in TERMS:
+        # K and R come from the fit extended by Theo1 when the Allan curve cannot show them
+        c, estimator, model = result.decided(name)
+        variance = float(model.covariance[TERMS.index(name), TERMS.index(name)])
+        coefficients[name] = {
+            "value": c.value,
+            "low": c.low,
+            "high": c.high,
+            "observable": c.observable,
+            "sigma": math.sqrt(max(variance, 0.0)) / (2.0 * c.value)
+            if c.observable and c.value > 0
+            else None,
+            "estimator": estimator,
+        }
+    long_tau = result.long_tau
     return {
-        "coefficients": {
-            name: {
-                "value": c.value,
-                "low": c.low,
-                "high": c.high,
-                "observable": c.observable,
-                "sigma": math.sqrt(max(float(variances[name]), 0.0)) / (2.0 * c.value)
-                if c.observable and c.value > 0
-                else None,
-            }
-            for name, c in result.model.coefficients.items()
-        },
+        "coefficients": coefficients,
+        "long_tau_range": None
+        if long_tau is None
+        else [long_tau.model.tau_min, long_tau.model.tau_max],
         "sample_interval": record.sample_interval,
         "duration": record.duration,
         "tau": result.adev.tau.tolist(),

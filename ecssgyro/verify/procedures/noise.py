@@ -90,8 +90,11 @@ class NoiseCoefficient(Procedure):
         hidden: list[str] = []
         hidden_over: list[float] = []
         observed_over = False
+        reach: list[float] = []  # how far Theo1 took the fit, where it decided the term
         for record, values in usable(outcomes):
             coefficient = values["coefficients"][term]
+            if coefficient.get("estimator", "oadev") != "oadev":
+                reach.append(values["long_tau_range"][1])
             scale = 1.0
             if requirement.metric == "noise.awn":
                 fs = _sampling_frequency(requirement)
@@ -117,17 +120,28 @@ class NoiseCoefficient(Procedure):
                 if value > limit:
                     hidden_over.append(value)
             judgement.parameters = {"tau_range_s": values["tau_range"], "level": values["level"]}
+        extended = ""
+        if reach:
+            judgement.kernel = f"{self.kernel}, extended by total_deviation.theo1"
+            judgement.parameters["theo1_tau_max_s"] = min(reach)
+            extended = (
+                f"the overlapping ADEV alone could not show {term}: the fit is extended by "
+                f"Theo1 to tau = {min(reach):.4g} s"
+            )
         if hidden_over and not observed_over:
             raise NotVerifiable(
                 f"{term} is not observable in the static records (too short, or no region of "
-                f"its slope): its upper bound {show_value(requirement, max(hidden_over))} exceeds "
-                "the "
+                f"its slope{', even with Theo1 to ' + f'{min(reach):.4g} s' if reach else ''}): "
+                f"its upper bound {show_value(requirement, max(hidden_over))} exceeds the "
                 f"limit {requirement.limit}; a longer static record is needed (5.4.3.3c)"
             )
+        notes = [extended] if extended else []
         if hidden:
-            judgement.note = (
+            notes.append(
                 f"{term} is not observable in {len(hidden)} record(s): the value is an upper bound"
             )
+        if notes:
+            judgement.note = "; ".join(notes)
         return judgement
 
 
