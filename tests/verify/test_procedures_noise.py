@@ -30,6 +30,7 @@ requirements:
       - {frequency: 1 Hz, psd: 0.005 (deg/h)^2/Hz}
   - {id: IPSD, metric: noise.integrated-psd, limit: 1 deg/h, band: [0.1 Hz, 1 Hz]}
   - {id: INT, metric: noise.integrated, limit: 1 arcsec, period: 10 s}
+  - {id: RRW, metric: noise.rrw, limit: 5 deg/h/sqrt(h)}
 """
 
 
@@ -74,6 +75,20 @@ def test_integrated_psd_and_angle_noise_match_the_closed_forms(
         for unit in found.per_unit:
             expected = closed_form(_arw(campaign, unit.unit))
             assert unit.value.si == pytest.approx(expected, rel=tolerance)
+
+
+def test_a_k_the_adev_cannot_show_is_bounded_with_theo1_and_the_verdict_says_so(
+    results: Results,
+) -> None:
+    """20 min static: the ADEV to T/9 cannot show the model's RRW; the fit extended by Theo1
+    bounds it, and the verdict names the estimator and how far it read."""
+    found = results.requirement("RRW")
+    assert found.verdict == "compliant"
+    assert "extended by Theo1 to tau = " in found.justification
+    for record in found.records:
+        assert record.kernel.endswith("extended by total_deviation.theo1")
+        reach = record.parameters["theo1_tau_max_s"]
+        assert reach > 2.5 * record.parameters["tau_range_s"][1]
 
 
 def test_without_static_records_the_noise_is_not_verified(tmp_path: Path) -> None:
