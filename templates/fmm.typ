@@ -32,6 +32,9 @@
 *Assumptions and constraints.*
 #for line in data.assumptions [- #line
 ]
+*Validation status (5.5c, 5.5i).*
+#for line in data.validation [- #line
+]
 *Status and limitations.*
 #for line in data.limitations [- #line
 ]

@@ -25,4 +25,5 @@ COMMANDS: dict[str, str] = {
     "aa-filter": "aa_filter",
     "report": "report",
     "fmm-doc": "fmm_doc",
+    "validate-model": "validate_model",
 }

@@ -32,6 +32,10 @@ def fmm_doc(
         str | None, typer.Option("--document-id", help="Document id; default FMM-<model name>.")
     ] = None,
     issue: Annotated[str, typer.Option("--issue", help="Document issue.")] = "1",
+    validation: Annotated[
+        Path | None,
+        typer.Option("--validation", help="The JSON of validate-model: the validation status."),
+    ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Describe an FMM as the DRD of Annex A asks, with its expected outputs simulated."""
@@ -40,9 +44,11 @@ def fmm_doc(
     chosen = FMM_DESCRIPTION.choose(format, output)
     if seed < 0:
         raise UsageError(f"--seed {seed}: the seed is a non-negative integer")
-    check_writable(output, force, inputs=(model,) + ((profile,) if profile is not None else ()))
+    inputs = (model, *(p for p in (profile, validation) if p is not None))
+    check_writable(output, force, inputs=inputs)
     from ecssgyro.report.fmm_doc import fmm_doc_view
     from ecssgyro.sim.run import load_gyro_model, load_profile
+    from ecssgyro.validation.results import read_validation
 
     view = fmm_doc_view(
         load_gyro_model(model),
@@ -52,6 +58,7 @@ def fmm_doc(
         seed=seed,
         document_id=document_id,
         issue=issue,
+        validation=read_validation(validation) if validation is not None else None,
     )
     write_output(output, chosen.render(view), replace=force)
     announce_written(output)

@@ -30,6 +30,9 @@ from ecssgyro.report.tables import (
     traceability_table,
     vcd_table,
 )
+from ecssgyro.report.validation import validation_view
+from ecssgyro.validation.model_check import ModelValidation
+from ecssgyro.validation.results import validation_json
 
 View = TypeVar("View")
 
@@ -109,3 +112,15 @@ DATASHEET: Formats[DatasheetView] = Formats(
 FMM_DESCRIPTION: Formats[FmmDocView] = Formats(
     "FMM description", Format("html", _html("fmm.html.j2")), Format("pdf", _pdf("fmm.typ"))
 )
+
+VALIDATION: Formats[ModelValidation] = Formats(
+    "model validation",
+    Format("json", lambda validation: validation_json(validation).encode("utf-8")),
+    Format(
+        "html",
+        lambda validation: render_html("validation.html.j2", validation_view(validation)).encode(
+            "utf-8"
+        ),
+    ),
+)
+"""A validation as its JSON (the data, which fmm-doc reads) or as HTML (its view)."""

@@ -23,17 +23,20 @@ import numpy as np
 from pydantic import BaseModel
 
 import ecssgyro.sim
+from ecssgyro.core.errors import UsageError
 from ecssgyro.core.quantities import Quantity
 from ecssgyro.core.units import from_si
 from ecssgyro.core.version import __version__
 from ecssgyro.data.digest import sha256_of
 from ecssgyro.report.plots import Figure, figure_from_plot
+from ecssgyro.report.validation import status_lines
 from ecssgyro.report.views import Entry, Header
 from ecssgyro.sim.expected import adev_closed_form, expected_outputs, static_profile
 from ecssgyro.sim.parameters import VARIABLES, GyroModel
 from ecssgyro.sim.profiles import Profile
 from ecssgyro.sim.quantities import Parameter
 from ecssgyro.standard import glossary
+from ecssgyro.validation.model_check import ModelValidation
 
 #: The chain of 5.5f, in the order the model applies it: clause, stage, what the model does,
 #: and the parameter groups of the model file that feed the stage.
@@ -179,6 +182,11 @@ LIMITATIONS: tuple[str, ...] = (
     "off periods.",
 )
 
+NOT_VALIDATED: tuple[str, ...] = (
+    "Not validated against test data: compare the model with a campaign with "
+    "`ecssgyro validate-model` and give its JSON to this document (5.5c, 5.5i).",
+)
+
 CONSTRAINTS: tuple[str, ...] = (
     "The internal grid is the output rate times the oversampling factor: motion above half "
     "the internal rate is not represented, and aliasing is only as faithful as that grid.",
@@ -275,6 +283,8 @@ class FmmDocView:
     figures: tuple[Figure, ...]
     tools: tuple[Entry, ...]
     files: tuple[FileRow, ...]
+    validation: tuple[str, ...] = NOT_VALIDATED
+    """The validation status and its open issues (A.2.1<1>, 5.5c, 5.5i)."""
 
 
 # --- parameters ------------------------------------------------------------------------------
@@ -420,8 +430,10 @@ def fmm_doc_view(
     seed: int = 1,
     document_id: str | None = None,
     issue: str = "1",
+    validation: ModelValidation | None = None,
 ) -> FmmDocView:
-    """The FMM description of `model` (read from `model_path`), with its expected outputs."""
+    """The FMM description of `model` (read from `model_path`), with its expected outputs
+    and, given a validation of the model against a campaign, its validation status."""
     profile = profile or static_profile()
     plot, table = expected_plot_and_table(model, profile, seed)
     figure = figure_from_plot(plot, "expected-adev", f"Expected ADEV, profile {profile.name}")
@@ -471,4 +483,14 @@ def fmm_doc_view(
         figures=(figure,) if figure is not None else (),
         tools=_tools(),
         files=_files(model_path, profile_paths),
+        validation=NOT_VALIDATED if validation is None else _validation_status(model, validation),
     )
+
+
+def _validation_status(model: GyroModel, validation: ModelValidation) -> tuple[str, ...]:
+    if validation.model != model.name:
+        raise UsageError(
+            f"the validation is of the model '{validation.model}', not of '{model.name}'",
+            hint="give the JSON that validate-model wrote for this model",
+        )
+    return status_lines(validation)
