@@ -14,16 +14,25 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
 
 from ecssgyro.core.errors import EcssGyroError, Location, RecordError, excerpt
 from ecssgyro.core.files import confined
-from ecssgyro.core.quantities import AngleQ, FrequencyQ, RateQ, TemperatureQ, TimeQ
+from ecssgyro.core.quantities import (
+    AngleQ,
+    Dimension,
+    FrequencyQ,
+    Quantity,
+    RateQ,
+    TemperatureQ,
+    TimeQ,
+)
 from ecssgyro.core.units import si_value
 from ecssgyro.core.yaml import load_model
+from ecssgyro.data.remote import is_url
 
 #: What a record serves to verify; the FMM's profiles carry the same roles.
 Role = Literal[
@@ -39,7 +48,15 @@ Role = Literal[
     "timing",
     "stimulation",
     "failure",
+    "magnetic",
+    "specific-force",
+    "micro-vibration",
+    "alignment",
 ]
+
+
+FluxQ = Annotated[Quantity, Dimension("magnetic flux density")]
+LinearAccelerationQ = Annotated[Quantity, Dimension("acceleration")]
 
 
 class _Strict(BaseModel):
@@ -110,6 +127,17 @@ class SegmentSummary(_Strict):
         description="The unit reference frame's X, Y and Z axes in ENU at table angle zero "
         "during the segment; none: the record's orientation.frame.",
     )
+    magnetic_field: tuple[FluxQ, FluxQ, FluxQ] | None = Field(
+        None,
+        description="Flux density applied during the segment along the unit reference "
+        "frame's X, Y and Z (Helmholtz coil, 5.4.2.2.6a); none: no field applied.",
+    )
+    microvibration: str | None = Field(
+        None, description="Micro-vibration environment applied during the segment (5.4.2.2.6c)."
+    )
+    vibration_rms: LinearAccelerationQ | None = Field(
+        None, description="Root mean square acceleration of that micro-vibration."
+    )
 
 
 class Conditions(_Strict):
@@ -135,7 +163,10 @@ class Conditions(_Strict):
 class CampaignRecord(_Strict):
     """One record file and how it was taken."""
 
-    file: str = Field(description="Record file, relative to the campaign file.")
+    file: str = Field(
+        description="Record file, relative to the campaign file; or an fsspec URL "
+        "(s3://bucket/key.npz, file:///shared/x.npz) read in blocks where the records are read."
+    )
     format: Literal["csv", "npz", "npy", "hdf5"] = Field(description="File format.")
     alternates: list[str] = Field(
         default_factory=list, description="Other files holding the same data (other formats)."
@@ -169,6 +200,8 @@ class CampaignRecord(_Strict):
     @field_validator("file")
     @classmethod
     def _relative_inside(cls, name: str) -> str:
+        if is_url(name):
+            return name  # named in full by its storage: not confined to the campaign's folder
         if Path(name).is_absolute() or ".." in Path(name).parts:
             raise ValueError(
                 f"record file {excerpt(name)} is not a path inside the campaign's folder "
@@ -297,13 +330,14 @@ class Campaign(_Strict):
         return records
 
     def files(self, campaign_file: Path) -> list[Path]:
-        """Every file the campaign names (records and their alternates): inputs to protect."""
+        """Every local file the campaign names (records and their alternates): inputs to
+        protect."""
         names = [n for record in self.records for n in (record.file, *record.alternates)]
-        return [_resolve(name, campaign_file) for name in names]
+        return [_resolve(name, campaign_file) for name in names if not is_url(name)]
 
-    def record_path(self, record: CampaignRecord, campaign_file: Path) -> Path:
-        """A record's file, resolved against the campaign file's folder."""
-        return _resolve(record.file, campaign_file)
+    def record_path(self, record: CampaignRecord, campaign_file: Path) -> str:
+        """A record's file, resolved against the campaign file's folder; a URL as written."""
+        return record.file if is_url(record.file) else str(_resolve(record.file, campaign_file))
 
 
 def _resolve(name: str, campaign_file: Path) -> Path:

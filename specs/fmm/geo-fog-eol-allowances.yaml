@@ -17,6 +17,10 @@ eol_allowances:
   - {metric: bias.repeatability.*, kind: ageing, value: 0 deg/h, analysis: "AN-GYR-012 section 4.2, assumed"}
   - {metric: bias.thermal-sensitivity, kind: ageing, value: 0 deg/h, analysis: "AN-GYR-012 section 4.3, assumed"}
   - {metric: bias.thermal-gradient-sensitivity, kind: ageing, value: 0 deg/h/(degC/min), analysis: "AN-GYR-012 section 4.3, assumed"}
+  # environment sensitivities: the shield and the coil mounts keep their properties
+  - {metric: bias.magnetic-sensitivity, kind: ageing, value: 0 deg/h/mT, analysis: "AN-GYR-012 section 4.7, assumed"}
+  - {metric: bias.specific-force-sensitivity, kind: ageing, value: 0 deg/h/g0, analysis: "AN-GYR-012 section 4.7, assumed"}
+  - {metric: bias.microvibration-sensitivity, kind: ageing, value: 0 deg/h, analysis: "AN-GYR-012 section 4.7, assumed"}
   # noise: radiation-induced attenuation raises the white noise and the flicker floor
   - {metric: noise.arw, kind: radiation, value: 0.0002 deg/sqrt(h), analysis: "AN-GYR-012 section 5.3, assumed"}
   - {metric: noise.bias-instability, kind: radiation, value: 0.0002 deg/h, analysis: "AN-GYR-012 section 5.3, assumed"}
@@ -39,6 +43,9 @@ eol_allowances:
   - {metric: misalignment.relative, kind: ageing, value: 0.02 mrad, analysis: "AN-GYR-012 section 4.5, assumed"}
   - {metric: misalignment.repeatability.*, kind: ageing, value: 0 arcsec, analysis: "AN-GYR-012 section 4.5, assumed"}
   - {metric: misalignment.thermal-sensitivity.*, kind: ageing, value: 0 arcsec, analysis: "AN-GYR-012 section 4.5, assumed"}
+  # alignment knowledge over the life (5.4.5.2.2a): what moves the axes after delivery
+  - {metric: misalignment.knowledge.absolute, kind: ageing, value: 4 arcsec, analysis: "AN-GYR-012 section 4.5, assumed"}
+  - {metric: misalignment.knowledge.absolute, kind: other, value: 3 arcsec, analysis: "AN-GYR-012 section 7, assumed: launch shift, micro-gravity, outgassing and moisture release"}
   # timing: oscillator ageing
   - {metric: datation.scale-factor-error, kind: ageing, value: 1 ppm, analysis: "AN-GYR-012 section 4.6, assumed"}
   # functions the analysis finds unaffected by ageing and dose

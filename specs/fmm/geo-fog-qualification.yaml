@@ -48,6 +48,8 @@ alignment:
   # over the spec's 80 K range
   temperature_sensitivity_x: {nominal: 0 arcsec/delta_degC, spread: 0.01 arcsec/delta_degC}
   temperature_sensitivity_y: {nominal: 0 arcsec/delta_degC, spread: 0.01 arcsec/delta_degC}
+  # ageing of the alignment over the life is the supplier's declared allowance
+  # (geo-fog-eol-allowances.yaml), not drawn here: a month of dated measurements cannot show it
 scale_factor:
   error: {nominal: 0 ppm, spread: 300 ppm, worst_case: 1000 ppm}
   compensated_error: {nominal: 0 ppm, spread: 25 ppm, worst_case: 75 ppm}
@@ -64,6 +66,15 @@ bias:
   temperature_gradient_sensitivity: {nominal: 0 deg/h/(degC/min), spread: 0.002 deg/h/(degC/min)}
   switch_on_repeatability: 0.001 deg/h                                     # assumed
   environment_repeatability: 0.0015 deg/h                                  # assumed
+environment:
+  # assumed: a mu-metal shielded coil (about 0.0002 deg/h per gauss and axis) and a slight
+  # vibration rectification; a fibre coil has no first-order g-sensitivity, so the specific
+  # force terms are left at zero (the positions test then reads the noise alone)
+  magnetic_sensitivity:
+    x: {nominal: 0 deg/h/mT, spread: 0.002 deg/h/mT}
+    y: {nominal: 0 deg/h/mT, spread: 0.002 deg/h/mT}
+    z: {nominal: 0 deg/h/mT, spread: 0.002 deg/h/mT}
+  microvibration_rectification: {nominal: 0.5 deg/h/g0**2, spread: 0.2 deg/h/g0**2}
 compensation:
   enabled: true
 noise:
