@@ -32,8 +32,7 @@ from ecssgyro.analysis.runs import rate_and_time, valid_mask
 from ecssgyro.core.errors import EcssGyroError
 from ecssgyro.core.tolerance import normal_quantile
 from ecssgyro.data.campaign import CampaignRecord, load_campaign
-from ecssgyro.data.declared import check_bytes, check_contents, declared_of
-from ecssgyro.data.readers import read_record
+from ecssgyro.data.declared import declared_of, read_declared
 from ecssgyro.data.record import Record
 from ecssgyro.sim.parameters import GyroModel
 from ecssgyro.sim.quantities import Parameter
@@ -240,10 +239,7 @@ def validate_model(model: GyroModel, campaign_path: Path, level: float) -> Model
             continue
         path = campaign_path.parent / entry.file
         try:
-            declared = declared_of(entry, campaign_path)
-            check_bytes(path, declared)
-            record = read_record(path)
-            check_contents(record, declared)
+            record, _ = read_declared(str(path), declared_of(entry, campaign_path))
             comparisons.extend(_noise(model, entry, record, level, z))
             reason = _bias_usable(entry)
             if reason is None:
