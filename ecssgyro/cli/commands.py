@@ -28,4 +28,5 @@ COMMANDS: dict[str, str] = {
     "compare": "compare",
     "fmm-doc": "fmm_doc",
     "validate-model": "validate_model",
+    "soc": "soc",
 }
