@@ -27,5 +27,6 @@ COMMANDS: dict[str, str] = {
     "diff": "diff",
     "compare": "compare",
     "fmm-doc": "fmm_doc",
+    "validate-model": "validate_model",
     "soc": "soc",
 }

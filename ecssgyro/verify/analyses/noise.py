@@ -29,6 +29,9 @@ class FittedCoefficient:
     """False where the records hold no region of its slope: `value` is then an upper bound."""
     sigma: float | None
     """Standard uncertainty of an observable coefficient, from the fit's covariance."""
+    estimator: str = "oadev"
+    """What decided it: 'oadev', or 'oadev+theo1' where the ADEV alone could not show K or R
+    and the fit was extended by Theo1 (`analysis.long_tau`)."""
 
 
 @dataclass(frozen=True)
@@ -48,6 +51,8 @@ class NoiseFit(Values):
     level: float
     tau_range: list[float]
     """The tau span the fit used, [min, max]."""
+    long_tau_range: list[float] | None = None
+    """The tau span of the fit extended by Theo1, where it decided a term."""
 
 
 def _noise(record: Record, task: RecordTask) -> NoiseFit:
@@ -56,20 +61,24 @@ def _noise(record: Record, task: RecordTask) -> NoiseFit:
     standard uncertainty (from the fit's covariance of the squared coefficient)."""
     level = task.parameter("level") if task.parameters else 0.683
     result = analyse_noise(record, level=level)
-    variances = dict(zip(TERMS, np.diag(result.model.covariance), strict=True))
+    coefficients = {}
+    for name in TERMS:
+        # K and R come from the fit extended by Theo1 where the Allan curve cannot show them
+        c, estimator, model = result.decided(name)
+        variance = float(model.covariance[TERMS.index(name), TERMS.index(name)])
+        coefficients[name] = FittedCoefficient(
+            value=c.value,
+            low=c.low,
+            high=c.high,
+            observable=c.observable,
+            sigma=math.sqrt(max(variance, 0.0)) / (2.0 * c.value)
+            if c.observable and c.value > 0
+            else None,
+            estimator=estimator,
+        )
+    long_tau = result.long_tau
     return NoiseFit(
-        coefficients={
-            name: FittedCoefficient(
-                value=c.value,
-                low=c.low,
-                high=c.high,
-                observable=c.observable,
-                sigma=math.sqrt(max(float(variances[name]), 0.0)) / (2.0 * c.value)
-                if c.observable and c.value > 0
-                else None,
-            )
-            for name, c in result.model.coefficients.items()
-        },
+        coefficients=coefficients,
         sample_interval=record.sample_interval,
         duration=record.duration,
         tau=result.adev.tau.tolist(),
@@ -79,6 +88,9 @@ def _noise(record: Record, task: RecordTask) -> NoiseFit:
         model=result.model.allan_deviation(result.adev.tau).tolist(),
         level=level,
         tau_range=[result.model.tau_min, result.model.tau_max],
+        long_tau_range=None
+        if long_tau is None
+        else [long_tau.model.tau_min, long_tau.model.tau_max],
     )
 
 
