@@ -21,6 +21,7 @@ from ecssgyro.report.datasheet import DatasheetView
 from ecssgyro.report.fmm_doc import FmmDocView
 from ecssgyro.report.matrix import MatrixView
 from ecssgyro.report.tables import (
+    identification,
     identified,
     matrix_table,
     open_items_table,
@@ -90,7 +91,9 @@ def _workbook(view: MatrixView) -> bytes:
         open_items_table(view),
         sources_table(view),
     )
-    return render_xlsx(identified(view, tables))
+    return render_xlsx(
+        identified(view, tables), title=identification(view), date=view.header.date or None
+    )
 
 
 COMPLIANCE: Formats[MatrixView] = Formats(

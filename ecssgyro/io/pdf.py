@@ -19,6 +19,7 @@ from typing import Any
 
 import typst
 
+from ecssgyro.core.dates import document_moment
 from ecssgyro.core.errors import SpecError
 from ecssgyro.core.resources import resource_dir
 from ecssgyro.report.views import Header, images_of, plain_data
@@ -31,12 +32,7 @@ def view_json(view: Any) -> str:
 
 def _timestamp(header: Header | None) -> dt.datetime:
     """The document date as the PDF creation date, so that reports are reproducible."""
-    if header is not None:
-        try:
-            return dt.datetime.fromisoformat(header.date).replace(tzinfo=dt.UTC)
-        except ValueError:
-            pass
-    return dt.datetime(2000, 1, 1, tzinfo=dt.UTC)
+    return document_moment(header.date if header is not None else None)
 
 
 def render_pdf(template: str, view: Any) -> bytes:

@@ -24,6 +24,7 @@ from ecssgyro.report.texts import (
     value_with_uncertainty,
     verdict_words,
 )
+from ecssgyro.report.values import ValueCells, value_cells
 from ecssgyro.report.views import Entry, Header
 from ecssgyro.standard import catalogue
 from ecssgyro.standard.model import Catalogue
@@ -141,6 +142,8 @@ class RequirementRow:
     evidence: tuple[Evidence, ...]
     compliance: str
     close_out: str
+    #: The value, uncertainty, limit and margin as numbers, for the spreadsheets.
+    values: ValueCells
 
     @property
     def evidence_text(self) -> str:
@@ -331,6 +334,7 @@ def requirement_row(result: RequirementResult, standard: Catalogue) -> Requireme
         evidence=_evidence(result),
         compliance=COMPLIANCE[result.verdict],
         close_out="closed" if result.verdict in ("compliant", "not-applicable") else "open",
+        values=value_cells(result),
     )
 
 
@@ -389,7 +393,7 @@ def _header(results: Results) -> Header:
         issue=results.spec.issue or "-",
         title=f"campaign {results.campaign.id or results.campaign.path}",
         customer="",
-        date="",
+        date=results.spec.date or "",
         report_title="Compliance matrix",
         generator=f"ecssgyro {__version__}",
     )

@@ -1,7 +1,8 @@
 """The compliance matrix as plain tables (columns and rows of text) for CSV, XLSX and Markdown.
 
-Three tables: the matrix (clause, tailoring, requirement, method, measured, limit, margin,
-verdict, justification, evidence), the VCD of ECSS-E-ST-10-02 (per requirement: methods,
+Three tables: the matrix (clause, tailoring, requirement, method, the value, its uncertainty,
+the limit and the margin as numbers beside their unit, the limit as specified, verdict,
+justification, evidence), the VCD of ECSS-E-ST-10-02 (per requirement: methods,
 compliance, close-out) and the traceability (clause -> requirement -> method -> evidence ->
 verdict, with the requirements that trace to no clause and the customer-specified clauses
 that no requirement covers flagged).
@@ -13,8 +14,9 @@ import dataclasses
 from dataclasses import dataclass
 
 from ecssgyro.report.matrix import ClauseRow, MatrixView, RequirementRow
+from ecssgyro.verify.results import VERDICT_ABBREVIATIONS
 
-#: A cell: text, a number (a count, the margin in percent) or empty.
+#: A cell: text, a number (a count, a value in the row's unit, the margin in percent) or empty.
 Cell = str | int | float | None
 
 FLAG_ORPHAN = "requirement traces to no clause of the standard"
@@ -23,12 +25,14 @@ FLAG_UNCOVERED = "customer-specified clause with no requirement"
 
 @dataclass(frozen=True)
 class Column:
-    """A column: its heading and a width in characters (a hint for XLSX)."""
+    """A column: its heading and a width in characters (a hint for XLSX); `choices` are the
+    values a spreadsheet offers and accepts in it (the verdicts), empty for any value."""
 
     name: str
     width: int = 14
     wrap: bool = False
     number_format: str | None = None
+    choices: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -50,21 +54,34 @@ class Table:
         return self.header.index(name)
 
 
-_LIMIT_COLUMNS = (
-    Column("Limit", 18, wrap=True),
-    Column("Margin", 20, wrap=True),
-    Column("Margin [%]", 10, number_format="+0.0;-0.0;0.0"),
-)
+#: The verdicts a verdict cell may hold (the list a spreadsheet offers), compliant first.
+VERDICTS = tuple(VERDICT_ABBREVIATIONS.values())
+#: A clause's status: a verdict, or "-" when no requirement traces to the clause.
+CLAUSE_STATUSES = (*VERDICTS, "-")
+#: The heading part that says a number is in the row's unit (the "Unit" column).
+IN_UNIT = "[Unit]"
 
 
 def _value_columns(heading: str) -> tuple[Column, ...]:
-    """The values of a requirement, shared by the matrix and the requirement list; the value
-    column is headed as the view says (Measured, Simulated (FMM), Measured or simulated)."""
-    return (Column("Method", 16), Column(heading, 24, wrap=True), *_LIMIT_COLUMNS)
+    """The values of a requirement, shared by the matrix and the requirement list: the
+    limit as the spec wrote it (with its bound), numbers in the row's unit (rows differ in
+    unit, so the headings point at the Unit column), the margin in percent, and what the
+    value is. The value column is headed as the view says (Measured, Simulated (FMM), ...)."""
+    return (
+        Column("Method", 16),
+        Column("Limit as specified", 18, wrap=True),
+        Column(f"{heading} {IN_UNIT}", 12),
+        Column(f"Uncertainty {IN_UNIT}", 12),
+        Column(f"Limit {IN_UNIT}", 10),
+        Column(f"Margin {IN_UNIT}", 11),
+        Column("Unit", 14, wrap=True),
+        Column("Margin [%]", 10, number_format="+0.0;-0.0;0.0"),
+        Column(f"{heading}: what it is", 24, wrap=True),
+    )
 
 
 _VERDICT_COLUMNS = (
-    Column("Verdict", 8),
+    Column("Verdict", 8, choices=VERDICTS),
     Column("Justification", 60, wrap=True),
     Column("Evidence", 60, wrap=True),
 )
@@ -76,7 +93,7 @@ def matrix_columns(heading: str) -> tuple[Column, ...]:
         Column("Clause", 11),
         Column("Clause title", 34, wrap=True),
         Column("Tailoring", 14, wrap=True),
-        Column("Clause status", 9),
+        Column("Clause status", 9, choices=CLAUSE_STATUSES),
         Column("Requirement", 15),
         Column("Requirement title", 34, wrap=True),
         *_value_columns(heading),
@@ -106,7 +123,7 @@ VCD_COLUMNS = (
     Column("Inspection", 8),
     Column("Compliance", 11),
     Column("Close-out", 10),
-    Column("Verdict", 8),
+    Column("Verdict", 8, choices=VERDICTS),
     Column("Evidence", 50, wrap=True),
     Column("Remark", 60, wrap=True),
 )
@@ -119,7 +136,7 @@ TRACE_COLUMNS = (
     Column("Method", 16),
     Column("Evidence", 44, wrap=True),
     Column("Reference", 14),
-    Column("Verdict", 8),
+    Column("Verdict", 8, choices=VERDICTS),
     Column("Flag", 36, wrap=True),
 )
 
@@ -129,19 +146,28 @@ def _blank(text: str) -> str:
     return "" if text == "-" else text
 
 
-def _requirement_cells(row: RequirementRow) -> tuple[Cell, ...]:
+def _value_cells(row: RequirementRow) -> tuple[Cell, ...]:
+    """The cells under `_value_columns`, in their order."""
+    values = row.values
     return (
-        row.id,
-        row.title,
         _blank(row.methods),
-        _blank(row.measured_with_basis),
         _blank(row.limit),
-        _blank(row.margin),
+        values.value,
+        values.uncertainty,
+        values.limit,
+        values.margin,
+        values.unit,
         None if row.margin_percent is None else round(row.margin_percent, 1),
-        row.abbreviation,
-        row.justification,
-        row.evidence_text,
+        values.basis,
     )
+
+
+def _verdict_cells(row: RequirementRow) -> tuple[Cell, ...]:
+    return (row.abbreviation, row.justification, row.evidence_text)
+
+
+def _requirement_cells(row: RequirementRow) -> tuple[Cell, ...]:
+    return (row.id, row.title, *_value_cells(row), *_verdict_cells(row))
 
 
 def _clause_cells(clause: ClauseRow) -> tuple[Cell, ...]:
@@ -152,26 +178,33 @@ def _clause_cells(clause: ClauseRow) -> tuple[Cell, ...]:
 def matrix_table(view: MatrixView) -> Table:
     """One row per clause, repeated for each requirement tracing to it."""
     rows: list[tuple[Cell, ...]] = []
+    columns = matrix_columns(view.value_heading)
+    empty: tuple[Cell, ...] = (None,) * (len(columns) - 4)
     for clause in view.clauses:
         if not clause.requirements:
-            empty: tuple[Cell, ...] = ("",) * 10
             rows.append((*_clause_cells(clause), *empty))
         for requirement in clause.requirements:
             rows.append((*_clause_cells(clause), *_requirement_cells(requirement)))
     for orphan in view.orphans:
         rows.append((orphan.clause, FLAG_ORPHAN, "", "", *_requirement_cells(orphan)))
-    columns = matrix_columns(view.value_heading)
     return Table("Matrix", "Compliance matrix", columns, tuple(rows))
 
 
 def requirements_table(view: MatrixView) -> Table:
     """One row per requirement (the CSV export): its clause, values, verdict and evidence."""
-    rows = []
-    for row in view.requirements:
-        cells = _requirement_cells(row)
-        rows.append((cells[0], cells[1], row.clause, *cells[2:7], row.statistics, *cells[7:]))
+    rows = tuple(
+        (
+            row.id,
+            row.title,
+            row.clause,
+            *_value_cells(row),
+            row.statistics,
+            *_verdict_cells(row),
+        )
+        for row in view.requirements
+    )
     columns = requirement_columns(view.value_heading)
-    return Table("Requirements", "Requirements", columns, tuple(rows))
+    return Table("Requirements", "Requirements", columns, rows)
 
 
 def _mark(row: RequirementRow, method: str) -> str:
@@ -251,7 +284,7 @@ def open_items_table(view: MatrixView) -> Table:
         for row in view.open_items
     )
     columns = (
-        Column("Verdict", 8),
+        Column("Verdict", 8, choices=VERDICTS),
         Column("Requirement", 15),
         Column("Title", 34, wrap=True),
         Column("Clause", 11),
@@ -271,7 +304,12 @@ def sources_table(view: MatrixView) -> Table:
     return Table("Sources", "Sources", columns, rows)
 
 
+def identification(view: MatrixView) -> str:
+    """The document and the report, as printed pages and the workbook's title name them."""
+    return f"{view.header.document_id} issue {view.header.issue}: {view.header.report_title}"
+
+
 def identified(view: MatrixView, tables: tuple[Table, ...]) -> tuple[Table, ...]:
     """The tables with the document identification their printed pages carry."""
-    text = f"{view.header.document_id} issue {view.header.issue}: {view.header.report_title}"
+    text = identification(view)
     return tuple(dataclasses.replace(table, identification=text) for table in tables)

@@ -69,6 +69,15 @@ def two_significant(value: float, *, always_written_out: bool = False) -> str:
     return format(Decimal(text), "f") if always_written_out else plain_number(text)
 
 
+def number_and_unit(text: str) -> tuple[float, str] | None:
+    """A printed value split into its number and unit: ``-0.00085 deg/h`` -> (-0.00085,
+    'deg/h'); None for text that does not start with a number (``template of 5 points``)."""
+    match = _VALUE_AND_UNIT.match(text)
+    if match is None:
+        return None
+    return float(match.group(1)), match.group(2)
+
+
 def value_with_uncertainty(text: str, uncertainty: str | None) -> str:
     """``0.002022 ± 0.000015 deg/sqrt(h)``: the value as the engine printed it, the standard
     uncertainty to two significant digits, the unit once. Texts in different units (or that

@@ -141,6 +141,7 @@ def verify(
             sha256=sha256_of(loaded.path),
             id=spec.document.id,
             issue=spec.document.issue,
+            date=spec.document.date,
         ),
         campaign=Source(
             path=str(campaign_path), sha256=sha256_of(campaign_path), id=campaign.campaign

@@ -233,6 +233,9 @@ class Source(ResultModel):
     sha256: str = Field(description="SHA-256 of its bytes.")
     id: str | None = Field(None, description="Document id or campaign name.")
     issue: str | None = Field(None, description="Document issue.")
+    date: str | None = Field(
+        None, description="Date of the document's issue as it gives it (the reports' date)."
+    )
 
 
 class Results(ResultModel):

@@ -71,6 +71,6 @@ def test_the_aa_filter_declaration_goes_through_the_same_reader(
 
 def test_the_same_tables_give_the_same_workbook_bytes_whatever_the_clock() -> None:
     tables = [Table("matrix", "Matrix", (Column("Verdict"),), (("C",), ("=1+1",)))]
-    first = render_xlsx(tables)
+    first = render_xlsx(tables, title="matrix", date="2026-12-01")
     time.sleep(2.1)  # zip entry times have a 2 s resolution
-    assert render_xlsx(tables) == first
+    assert render_xlsx(tables, title="matrix", date="2026-12-01") == first

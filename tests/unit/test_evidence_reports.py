@@ -149,11 +149,14 @@ def test_pdf_matrix_shows_the_banners_and_marks_each_value(tmp_path: Path) -> No
 def test_spreadsheets_and_markdown_mark_each_value(tmp_path: Path) -> None:
     view = matrix_view(evidence_results())
     rows = list(csv.reader(io.StringIO(render(view, "csv").decode("utf-8"))))
-    measured = rows[0].index("Simulated (FMM)")
-    assert "Measured" not in rows[0]
+    measured = rows[0].index("Simulated (FMM) [Unit]")
+    basis = rows[0].index("Simulated (FMM): what it is")
+    unit = rows[0].index("Unit")
+    assert not [name for name in rows[0] if name.startswith("Measured")]
     by_id = {row[0]: row for row in rows[1:]}
-    assert by_id["R-ARW"][measured].endswith(SIMULATED_EOL)
-    assert by_id["R-NV"][measured] == f"0.004 deg/h; {SIMULATED_BOL}"
+    assert by_id["R-ARW"][basis].endswith(SIMULATED_EOL)
+    nv = by_id["R-NV"]
+    assert (nv[measured], nv[unit], nv[basis]) == ("0.004", "deg/h", SIMULATED_BOL)
     path = tmp_path / "m.xlsx"
     path.write_bytes(render(view, "xlsx"))
     book = openpyxl.load_workbook(path)

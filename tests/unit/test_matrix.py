@@ -175,7 +175,7 @@ def test_xlsx_sheets_read_back(view: MatrixView, tmp_path: Path) -> None:
     expected_rows = sum(max(1, len(c.requirements)) for c in view.clauses) + len(view.orphans)
     assert matrix.max_row == expected_rows + 1
     assert matrix.freeze_panes == "A2"
-    assert matrix.auto_filter.ref == f"A1:N{expected_rows + 1}"
+    assert matrix.auto_filter.ref == f"A1:R{expected_rows + 1}"
     assert [cell.value for cell in matrix[1]][:5] == [
         "Clause",
         "Clause title",

@@ -10,13 +10,12 @@ schema validates it (tests/unit/test_reqif.py).
 from __future__ import annotations
 
 import json
-import os
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from datetime import UTC, datetime
 from typing import Any
 
+from ecssgyro.core.dates import document_date as dated
 from ecssgyro.core.quantities import TBS, is_given
 from ecssgyro.core.version import __version__
 from ecssgyro.io.reqif import model as names
@@ -73,11 +72,7 @@ def document_date(spec: Spec) -> str:
     A spec with a date always exports the same file; one without is dated when it is
     exported, never with a placeholder.
     """
-    if spec.document.date:
-        return spec.document.date[:10]
-    epoch = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
-    moment = datetime.fromtimestamp(int(epoch), tz=UTC) if epoch.isdigit() else datetime.now(tz=UTC)
-    return moment.date().isoformat()
+    return dated(spec.document.date).isoformat()
 
 
 def last_change(spec: Spec) -> str:
