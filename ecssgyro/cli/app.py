@@ -24,7 +24,7 @@ app = typer.Typer(
     name="ecssgyro",
     help="ECSS-E-ST-60-21C gyro specifications: check, verify, report.",
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,
     pretty_exceptions_enable=False,
     context_settings={"help_option_names": ["-h", "--help"]},
     # Plain help: rich's formatter costs a quarter of a second to import on every --help.
