@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from ecssgyro.cli._output import STDOUT, check_writable, say, write_output
+from ecssgyro.cli._progress import Progress
 from ecssgyro.core.errors import UsageError, printable
 
 if TYPE_CHECKING:
@@ -17,11 +18,19 @@ if TYPE_CHECKING:
     from ecssgyro.verify.tasks import Outcome, RecordTask
 
 
-def _progress(index: int, total: int, task: RecordTask, outcome: Outcome) -> None:
-    status = "ok" if outcome.problem is None else f"problem: {outcome.problem}"
-    name = Path(task.path).name
-    sys.stderr.write(f"[{index:>4}/{total}] {task.analysis:<12} {name}: {status}\n")
-    sys.stderr.flush()
+class _Analysed:
+    """The engine's progress (one call per record analysis) as a progress bar with an ETA on
+    a terminal, one line per analysis in a log; a record's problem is always printed."""
+
+    def __init__(self, progress: Progress) -> None:
+        self.progress = progress
+
+    def __call__(self, index: int, total: int, task: RecordTask, outcome: Outcome) -> None:
+        path = Path(task.path)
+        name = f"{path.parent.name}/{path.name}"  # the unit's folder tells two units apart
+        self.progress(index, total, f"{task.analysis} {name}")
+        if outcome.problem is not None:
+            self.progress.note(f"{task.analysis} {name}: problem: {outcome.problem}")
 
 
 def _limit_cell(limit: str | None, bound: str | None) -> str:
@@ -88,8 +97,9 @@ def verify_command(
 
     check_writable(output, force, inputs=load_campaign(campaign).files(campaign))
     loaded = load_spec(spec)
+    progress = _Analysed(Progress(sys.stderr, "verify", "analyses", every_step=True))
     results = verify(
-        loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else _progress
+        loaded, campaign, only=tuple(only or ()), jobs=jobs, progress=None if quiet else progress
     )
     write_output(
         output,

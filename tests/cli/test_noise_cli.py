@@ -182,7 +182,7 @@ def test_progress_reports_on_a_stream() -> None:
     for done in range(1, 41):
         progress(done, 40)
     lines = stream.getvalue().splitlines()
-    assert lines[0].startswith("Allan deviation: 1/40") and lines[-1].endswith("(100 %)")
+    assert lines[0].startswith("Allan deviation: 1/40") and "(100 %)" in lines[-1]
     assert len(lines) == 5
 
 
