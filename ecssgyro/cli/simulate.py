@@ -11,7 +11,20 @@ from typing import Literal, cast
 import typer
 
 from ecssgyro.core.errors import UsageError
+from ecssgyro.core.resources import ExampleKind, example_path, examples
 from ecssgyro.core.version import __version__
+
+
+def _names(kind: ExampleKind) -> Callable[[str], list[str]]:
+    """Tab completion of the packaged examples of one kind whose name starts as typed."""
+
+    def complete(typed: str) -> list[str]:
+        return [example.name for example in examples(kind) if example.name.startswith(typed)]
+
+    return complete
+
+
+_MODELS, _PROFILES, _ALLOWANCES = _names("model"), _names("profile"), _names("eol-allowances")
 
 
 def register(app: typer.Typer) -> None:
@@ -19,9 +32,18 @@ def register(app: typer.Typer) -> None:
 
     @app.command("simulate")
     def simulate_command(
-        model: Path = typer.Argument(..., help="FMM model YAML (see specs/fmm/)."),
+        model: Path = typer.Argument(
+            ...,
+            help="FMM model YAML, or the name of a packaged one (astrix120-fog, stim300-mems).",
+            autocompletion=_MODELS,
+        ),
         profile: list[Path] = typer.Option(
-            ..., "--profile", "-p", help="Input profile YAML; repeat for several records."
+            ...,
+            "--profile",
+            "-p",
+            help="Input profile YAML or packaged name (static-1h, geo-qualification/static-28h);"
+            " repeat for several records.",
+            autocompletion=_PROFILES,
         ),
         out: Path = typer.Option(..., "-o", "--output", help="Output folder."),
         units: int = typer.Option(1, "--units", "-n", help="Units drawn from the ensemble."),
@@ -43,7 +65,8 @@ def register(app: typer.Typer) -> None:
             None,
             "--eol-allowances",
             help="YAML of the supplier's declared EOL allowances (eol_allowances: [...]) "
-            "for the campaign to carry (5.1.2c).",
+            "for the campaign to carry (5.1.2c), or a packaged one's name.",
+            autocompletion=_ALLOWANCES,
         ),
     ) -> None:
         """Simulate N units through the profiles: records (CSV, NPZ) and campaign.yaml."""
@@ -51,6 +74,10 @@ def register(app: typer.Typer) -> None:
         from ecssgyro.data.campaign import load_allowances
         from ecssgyro.sim.run import FORMATS, simulate_campaign
 
+        model = example_path(model, "model")
+        profile = [example_path(path, "profile") for path in profile]
+        if eol_allowances is not None:
+            eol_allowances = example_path(eol_allowances, "eol-allowances")
         if case not in ("ensemble", "nominal", "worst-case"):
             raise UsageError(f"--case {case}", hint="use ensemble, nominal or worst-case")
         chosen = tuple(part.strip() for part in formats.split(",") if part.strip())

@@ -69,6 +69,12 @@ def test_show_completion_prints_a_script_bash_completes_with(tmp_path: Path) -> 
     assert {"check", "simulate", "verify", "report"} <= set(commands)
     assert "--seed" in _complete(bash, script, tmp_path, "ecssgyro", "simulate", "--se")
     assert _complete(bash, script, tmp_path, "ecssgyro", "verify", "--jo") == ["--jobs"]
+    # the packaged FMM examples complete by name, wherever the wheel put them
+    assert _complete(bash, script, tmp_path, "ecssgyro", "simulate", "astr") == ["astrix120-fog"]
+    profiles = _complete(
+        bash, script, tmp_path, "ecssgyro", "simulate", "x", "-p", "geo-qualification/static"
+    )
+    assert profiles == ["geo-qualification/static-28h"]
 
 
 def test_install_completion_writes_the_script_and_sources_it_from_bashrc(tmp_path: Path) -> None:
