@@ -27,6 +27,7 @@ import numpy.typing as npt
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import Location, RecordError, UnitError, excerpt
 from ecssgyro.core.units import DIMENSIONS, parse_unit, si_value, ureg
+from ecssgyro.data.hdf5_check import check_hdf5_structure
 from ecssgyro.data.record import (
     OutputKind,
     Record,
@@ -413,6 +414,7 @@ def _hdf5_table(path: Path) -> _Table:
             where=Location(str(path)),
             hint="pip install 'ecssgyro[hdf5]'",
         ) from None
+    check_hdf5_structure(path)  # damaged structure can hang or crash libhdf5: a child reads first
     try:
         handle = h5py.File(path, "r")
     except OSError as exc:
