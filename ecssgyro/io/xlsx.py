@@ -135,9 +135,13 @@ def text_width(text: str) -> float:
     )
 
 
+#: Where a line may break inside a word: after a hyphen (record paths break there).
+_PIECES = re.compile(r"[^-]*-|[^-]+")
+
+
 def text_lines(text: str, width: float) -> int:
     """How many lines `text` takes wrapped in a column `width` digits wide, as a spreadsheet
-    wraps it: at spaces, an over-long word broken where it reaches the edge.
+    wraps it: at spaces and after hyphens, an over-long piece broken where it reaches the edge.
 
     An estimate on the safe side (a row a little high is better than wrapped lines drawn over
     the next row): characters are as wide as in the wider of the usual fonts, and a line
@@ -150,15 +154,18 @@ def text_lines(text: str, width: float) -> int:
         lines += 1
         used = 0.0
         for word in paragraph.split(" "):
-            size = text_width(word)
-            if used and used + space + size <= capacity:
-                used += space + size
-                continue
-            if used:
-                lines += 1
-            extra = max(0, math.ceil(size / capacity) - 1)
-            lines += extra
-            used = size - extra * capacity
+            gap = space if used else 0.0
+            for piece in _PIECES.findall(word) or [""]:
+                size = text_width(piece)
+                if used + gap + size <= capacity:
+                    used += gap + size
+                else:
+                    if used:
+                        lines += 1
+                    extra = max(0, math.ceil(size / capacity) - 1)
+                    lines += extra
+                    used = size - extra * capacity
+                gap = 0.0
     return lines
 
 

@@ -83,7 +83,7 @@ def _value_columns(heading: str) -> tuple[Column, ...]:
 _VERDICT_COLUMNS = (
     Column("Verdict", 8, choices=VERDICTS),
     Column("Justification", 60, wrap=True),
-    Column("Evidence", 60, wrap=True),
+    Column("Evidence", 72, wrap=True),  # a record path and its hash on one line
 )
 
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 import csv
 import datetime as dt
 import io
+import re
 from pathlib import Path
 from typing import Any
 
@@ -175,27 +176,31 @@ def test_every_verdict_column_offers_and_enforces_the_verdict_list(
 
 
 def _font_lines(font: Any, text: str, width: float) -> int:
-    """Lines of `text` wrapped at spaces with the font's own glyph widths, in a column
-    `width` digits of that font wide (the reference the estimate must never fall below)."""
+    """Lines of `text` wrapped at spaces and after hyphens with the font's own glyph widths,
+    in a column `width` digits of that font wide (as LibreOffice breaks record paths; the
+    reference the estimate must never fall below)."""
     capacity = width * font.getlength("0")
     lines = 0
     for paragraph in text.split("\n"):
         lines += 1
         line = ""
-        for word in paragraph.split(" "):
-            candidate = f"{line} {word}" if line else word
-            if line and font.getlength(candidate) > capacity:
-                lines += 1
-                candidate = word
-            while font.getlength(candidate) > capacity:  # a word longer than the line
-                cut = next(
-                    i
-                    for i in range(len(candidate), 0, -1)
-                    if font.getlength(candidate[:i]) <= capacity
-                )
-                candidate = candidate[cut:]
-                lines += 1
-            line = candidate
+        for index, word in enumerate(paragraph.split(" ")):
+            pieces = re.findall(r"[^-]*-|[^-]+", word) or [""]
+            for number, piece in enumerate(pieces):
+                joiner = " " if number == 0 and index > 0 else ""
+                candidate = line + joiner + piece
+                if line and font.getlength(candidate) > capacity:
+                    lines += 1
+                    candidate = piece
+                while font.getlength(candidate) > capacity:  # a piece longer than the line
+                    cut = next(
+                        i
+                        for i in range(len(candidate), 0, -1)
+                        if font.getlength(candidate[:i]) <= capacity
+                    )
+                    candidate = candidate[cut:]
+                    lines += 1
+                line = candidate
     return lines
 
 
