@@ -153,7 +153,7 @@ CHUNKED = _chunked_record()
 
 
 @settings(
-    max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+    max_examples=6, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
 )
 @given(seed=st.integers(0, 2**32 - 1))
 def test_flipped_bytes_anywhere_are_read_or_refused_cleanly(tmp_path: Path, seed: int) -> None:

@@ -101,6 +101,12 @@ def view() -> MatrixView:
     return matrix_view(_results("2026-12-01"))
 
 
+@pytest.fixture(scope="module")
+def book(view: MatrixView, tmp_path_factory: pytest.TempPathFactory) -> openpyxl.Workbook:
+    """The workbook of `view`, rendered and read back once for the tests that only read it."""
+    return _book(view, tmp_path_factory.mktemp("book"))
+
+
 def _book(view: MatrixView, tmp_path: Path) -> openpyxl.Workbook:
     path = tmp_path / "matrix.xlsx"
     path.write_bytes(COMPLIANCE.by_name["xlsx"].render(view))
@@ -118,10 +124,7 @@ def _rows(sheet: Any) -> dict[str, dict[str, Any]]:
     }
 
 
-def test_values_limits_and_margins_are_numbers_beside_their_unit(
-    view: MatrixView, tmp_path: Path
-) -> None:
-    book = _book(view, tmp_path)
+def test_values_limits_and_margins_are_numbers_beside_their_unit(book: openpyxl.Workbook) -> None:
     for name in ("Matrix", "Requirements"):
         rows = _rows(book[name])
         arw = rows["R-ARW"]
@@ -147,9 +150,8 @@ def test_values_limits_and_margins_are_numbers_beside_their_unit(
 
 
 def test_every_verdict_column_offers_and_enforces_the_verdict_list(
-    view: MatrixView, tmp_path: Path
+    book: openpyxl.Workbook,
 ) -> None:
-    book = _book(view, tmp_path)
     for name in ("Matrix", "VCD", "Traceability", "Requirements", "Open items"):
         sheet = book[name]
         header = [cell.value for cell in sheet[1]]
@@ -204,7 +206,7 @@ def _font_lines(font: Any, text: str, width: float) -> int:
     return lines
 
 
-def test_rows_are_as_high_as_their_wrapped_text(view: MatrixView, tmp_path: Path) -> None:
+def test_rows_are_as_high_as_their_wrapped_text(book: openpyxl.Workbook, tmp_path: Path) -> None:
     """Every wrapped cell of every sheet fits its row with DejaVu Sans' own glyph widths (the
     font LibreOffice draws with where Calibri and Carlito are missing; matplotlib ships it)."""
     import matplotlib
@@ -213,29 +215,26 @@ def test_rows_are_as_high_as_their_wrapped_text(view: MatrixView, tmp_path: Path
     font = ImageFont.truetype(
         str(Path(matplotlib.__file__).parent / "mpl-data/fonts/ttf/DejaVuSans.ttf"), 100
     )
-    book = _book(matrix_view(make_results()), tmp_path)
     checked = 0
-    for sheet in book.worksheets:
-        for row in sheet.iter_rows(min_row=2):
-            height = sheet.row_dimensions[row[0].row].height
-            for cell in row:
-                if not (isinstance(cell.value, str) and cell.alignment.wrap_text):
-                    continue
-                width = sheet.column_dimensions[cell.column_letter].width
-                needed = _font_lines(font, cell.value, width)
-                assert height >= 15.0 * min(needed, 27), (sheet.title, cell.coordinate)
-                checked += 1
+    for workbook in (book, _book(matrix_view(make_results()), tmp_path)):
+        for sheet in workbook.worksheets:
+            for row in sheet.iter_rows(min_row=2):
+                height = sheet.row_dimensions[row[0].row].height
+                for cell in row:
+                    if not (isinstance(cell.value, str) and cell.alignment.wrap_text):
+                        continue
+                    width = sheet.column_dimensions[cell.column_letter].width
+                    needed = _font_lines(font, cell.value, width)
+                    assert height >= 15.0 * min(needed, 27), (sheet.title, cell.coordinate)
+                    checked += 1
     assert checked > 300
-    # a one-line row keeps the default height; the wrapped header gets the height it needs
+    # the long justification takes several lines; a one-line row keeps the default height;
+    # the wrapped header gets the height it needs
     sheet = book["Requirements"]
+    rows = _rows(sheet)
+    assert sheet.row_dimensions[rows["R-ARW"]["Justification"].row].height >= 3 * 15.0
+    assert sheet.row_dimensions[rows["R-TBS"]["Requirement"].row].height == 15.0
     assert sheet.row_dimensions[1].height >= 30.0
-    requirements = _rows(_book(view, tmp_path)["Requirements"])
-    assert (
-        requirements["R-TBS"]["Requirement"]
-        .parent.row_dimensions[requirements["R-TBS"]["Requirement"].row]
-        .height
-        == 15.0
-    )
 
 
 def test_text_lines_wraps_at_spaces_and_breaks_long_words() -> None:
@@ -247,8 +246,7 @@ def test_text_lines_wraps_at_spaces_and_breaks_long_words() -> None:
     assert text_lines("MMMM MMMM", 10) == 2  # capitals are wider than digits
 
 
-def test_workbook_carries_the_documents_title_and_date(view: MatrixView, tmp_path: Path) -> None:
-    book = _book(view, tmp_path)
+def test_workbook_carries_the_documents_title_and_date(book: openpyxl.Workbook) -> None:
     assert book.properties.title == "DOC-1 issue 2: Compliance matrix"
     assert book.properties.created == dt.datetime(2026, 12, 1)
     assert book.properties.modified == dt.datetime(2026, 12, 1)
