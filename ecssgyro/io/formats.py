@@ -7,6 +7,7 @@ the file. So the names a command accepts and the renderers it runs are one list.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,21 +17,27 @@ from ecssgyro.core.errors import UsageError
 from ecssgyro.io.html import render_html
 from ecssgyro.io.markdown import render_markdown
 from ecssgyro.io.pdf import render_pdf
+from ecssgyro.io.text import render_diff_text
 from ecssgyro.io.xlsx import render_csv, render_xlsx
+from ecssgyro.report.compare import ComparisonView, workbook_tables
 from ecssgyro.report.datasheet import DatasheetView
+from ecssgyro.report.diff import DiffView
 from ecssgyro.report.fmm_doc import FmmDocView
 from ecssgyro.report.matrix import MatrixView
 from ecssgyro.report.tables import (
+    Table,
     identification,
     identified,
     matrix_table,
     open_items_table,
+    per_axis_table,
     requirements_table,
     sources_table,
     summary_table,
     traceability_table,
     vcd_table,
 )
+from ecssgyro.report.views import Header, plain_data
 
 View = TypeVar("View")
 
@@ -87,13 +94,17 @@ def _workbook(view: MatrixView) -> bytes:
         vcd_table(view),
         traceability_table(view),
         requirements_table(view),
+        per_axis_table(view),
         summary_table(view),
         open_items_table(view),
         sources_table(view),
     )
-    return render_xlsx(
-        identified(view, tables), title=identification(view), date=view.header.date or None
-    )
+    return _workbook_of(identified(view, tables), view.header)
+
+
+def _workbook_of(tables: tuple[Table, ...], header: Header) -> bytes:
+    """The workbook titled and dated as the document its header names."""
+    return render_xlsx(tables, title=identification(header), date=header.date or None)
 
 
 COMPLIANCE: Formats[MatrixView] = Formats(
@@ -111,4 +122,22 @@ DATASHEET: Formats[DatasheetView] = Formats(
 
 FMM_DESCRIPTION: Formats[FmmDocView] = Formats(
     "FMM description", Format("html", _html("fmm.html.j2")), Format("pdf", _pdf("fmm.typ"))
+)
+
+
+def _json(view: object) -> bytes:
+    return (json.dumps(plain_data(view), indent=1, ensure_ascii=False) + "\n").encode("utf-8")
+
+
+SPEC_DIFF: Formats[DiffView] = Formats(
+    "comparison of spec issues",
+    Format("text", lambda view: render_diff_text(view).encode("utf-8"), aliases=("txt",)),
+    Format("json", _json),
+    Format("html", _html("diff.html.j2"), aliases=("htm",)),
+)
+
+CANDIDATES: Formats[ComparisonView] = Formats(
+    "comparison of candidates",
+    Format("html", _html("compare.html.j2"), aliases=("htm",)),
+    Format("xlsx", lambda view: _workbook_of(workbook_tables(view), view.header)),
 )

@@ -14,6 +14,7 @@ import dataclasses
 from dataclasses import dataclass
 
 from ecssgyro.report.matrix import ClauseRow, MatrixView, RequirementRow
+from ecssgyro.report.views import Header
 from ecssgyro.verify.results import VERDICT_ABBREVIATIONS
 
 #: A cell: text, a number (a count, a value in the row's unit, the margin in percent) or empty.
@@ -259,6 +260,34 @@ def _trace_rows(
     ]
 
 
+def per_axis_table(view: MatrixView) -> Table:
+    """One row per axis of each requirement judged axis by axis (5.4.1): the axis' verdict
+    and value, and which axis decided."""
+    rows = tuple(
+        (
+            row.id,
+            row.title,
+            axis.axis,
+            axis.abbreviation,
+            _blank(axis.measured),
+            _blank(axis.margin),
+            "yes" if axis.deciding else "",
+        )
+        for row in view.requirements
+        for axis in row.axes
+    )
+    columns = (
+        Column("Requirement", 15),
+        Column("Title", 34, wrap=True),
+        Column("Axis", 6),
+        Column("Verdict", 8, choices=VERDICTS),
+        Column("Value (worst unit)", 36, wrap=True),
+        Column("Margin", 12),
+        Column("Decides", 8),
+    )
+    return Table("Per axis", "Verdicts per axis", columns, rows)
+
+
 def summary_table(view: MatrixView) -> Table:
     """Number of requirements and of clauses per verdict."""
     by_clause = {count.verdict: count.count for count in view.clause_counts}
@@ -304,12 +333,12 @@ def sources_table(view: MatrixView) -> Table:
     return Table("Sources", "Sources", columns, rows)
 
 
-def identification(view: MatrixView) -> str:
-    """The document and the report, as printed pages and the workbook's title name them."""
-    return f"{view.header.document_id} issue {view.header.issue}: {view.header.report_title}"
+def identification(header: Header) -> str:
+    """The document and the report, as printed pages and a workbook's title name them."""
+    return f"{header.document_id} issue {header.issue}: {header.report_title}"
 
 
 def identified(view: MatrixView, tables: tuple[Table, ...]) -> tuple[Table, ...]:
     """The tables with the document identification their printed pages carry."""
-    text = identification(view)
+    text = identification(view.header)
     return tuple(dataclasses.replace(table, identification=text) for table in tables)
