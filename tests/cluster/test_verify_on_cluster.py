@@ -65,7 +65,7 @@ def test_a_worker_killed_mid_run_has_its_tasks_rerun_and_the_results_are_the_sam
     ) as run:
         assert run.stderr is not None
         first = run.stderr.readline()  # the first analysis is back: the run is under way
-        assert "[   1/" in first, first
+        assert first.startswith("verify: 1/"), first
         killed_mid_run = run.poll() is None
         os.kill(victim, signal.SIGKILL)
         rest = run.stderr.read()
@@ -127,7 +127,7 @@ def test_the_scheduler_gone_mid_run_is_one_error_in_bounded_time_and_nothing_wri
         ) as run:
             assert run.stderr is not None
             first = run.stderr.readline()
-            assert "[   1/" in first, first
+            assert first.startswith("verify: 1/"), first
             os.kill(processes.scheduler.pid, signal.SIGKILL)
             gone = time.monotonic()
             rest = run.stderr.read()
