@@ -27,4 +27,5 @@ COMMANDS: dict[str, str] = {
     "diff": "diff",
     "compare": "compare",
     "fmm-doc": "fmm_doc",
+    "soc": "soc",
 }

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import json
+import re
 import sys
 from concurrent.futures import Executor
 from contextlib import AbstractContextManager, nullcontext
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Literal
 
 import typer
 
@@ -17,7 +18,7 @@ from ecssgyro.core.errors import UsageError, printable
 
 if TYPE_CHECKING:
     from ecssgyro.core.cluster import Scheduler
-    from ecssgyro.verify.results import Results
+    from ecssgyro.verify.results import Results, Signature
     from ecssgyro.verify.tasks import Outcome, RecordTask
 
 
@@ -97,8 +98,29 @@ def verify_command(
     ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite the results file.")] = False,
     quiet: Annotated[bool, typer.Option("-q", "--quiet", help="No progress on stderr.")] = False,
+    soc: Annotated[
+        Path | None,
+        typer.Option(
+            "--soc",
+            help="The supplier's statement of compliance: its answers, documents and the "
+            "waivers of the register it names are rolled up over the verdicts.",
+        ),
+    ] = None,
+    prepared_by: Annotated[
+        str | None,
+        typer.Option("--prepared-by", help="Who prepared the results: 'Name[, YYYY-MM-DD]'."),
+    ] = None,
+    checked_by: Annotated[
+        str | None,
+        typer.Option("--checked-by", help="Who checked them: 'Name[, YYYY-MM-DD]'."),
+    ] = None,
+    approved_by: Annotated[
+        str | None,
+        typer.Option("--approved-by", help="Who approved them: 'Name[, YYYY-MM-DD]'."),
+    ] = None,
 ) -> int:
-    """Verify a spec against a campaign; exit 1 unless every requirement is compliant or NA."""
+    """Verify a spec against a campaign; exit 1 unless every requirement is compliant, NA or
+    compliant with an accepted waiver."""
     if jobs < 1:
         raise UsageError(f"--jobs {jobs} is not a number of processes", hint="use --jobs 1 or more")
     if jobs > 1 and scheduler is not None:
@@ -111,13 +133,29 @@ def verify_command(
         from ecssgyro.core.cluster import parse_scheduler
 
         where = parse_scheduler(scheduler)
-    check_writable(output, force, inputs=(spec, campaign))
+    signers: tuple[tuple[Role, str, str | None], ...] = (
+        ("prepared", "--prepared-by", prepared_by),
+        ("checked", "--checked-by", checked_by),
+        ("approved", "--approved-by", approved_by),
+    )
+    signatures = [_signature(r, flag, text) for r, flag, text in signers if text is not None]
+    check_writable(output, force, inputs=(spec, campaign, *((soc,) if soc else ())))
     from ecssgyro.data.campaign import load_campaign
+    from ecssgyro.spec.compliance_statement import check_answers, load_statement
+    from ecssgyro.spec.deviations import load_register
     from ecssgyro.spec.loader import load_spec
     from ecssgyro.verify.engine import verify
+    from ecssgyro.verify.signoff import signed
 
     check_writable(output, force, inputs=load_campaign(campaign).files(campaign))
+    statement = load_statement(soc) if soc is not None else None
+    register_path = statement.register_path() if statement is not None else None
+    register = load_register(register_path) if register_path is not None else None
+    if register_path is not None:
+        check_writable(output, force, inputs=(register_path,))
     loaded = load_spec(spec)
+    if statement is not None:
+        check_answers(statement, loaded.spec)
     progress = _Analysed(Progress(sys.stderr, "verify", "analyses", every_step=True))
     with _executor(where) as executor:
         results = verify(
@@ -127,7 +165,10 @@ def verify_command(
             jobs=jobs,
             executor=executor,
             progress=None if quiet else progress,
+            statement=statement,
+            register=register,
         )
+    results = signed(results, signatures)
     write_output(
         output,
         json.dumps(results.model_dump(mode="json"), indent=1, sort_keys=True) + "\n",
@@ -136,7 +177,8 @@ def verify_command(
     say(printable(summary_table(results)), output)
     if output != STDOUT:
         typer.echo(f"results: {output}")
-    passed = all(r.verdict in ("compliant", "not-applicable") for r in results.requirements)
+    closed = ("compliant", "not-applicable", "compliant-with-waiver")
+    passed = all(r.verdict in closed for r in results.requirements)
     return 0 if passed else 1
 
 
@@ -147,6 +189,22 @@ def _executor(where: Scheduler | None) -> AbstractContextManager[Executor | None
     from ecssgyro.core.cluster import cluster_executor
 
     return cluster_executor(where)
+
+
+Role = Literal["prepared", "checked", "approved"]
+_SIGNATURE = re.compile(r"^(?P<name>.*?)(?:,\s*(?P<date>\d{4}-\d{2}-\d{2}))?\s*$")
+
+
+def _signature(role: Role, flag: str, text: str) -> Signature:
+    """'A. Engineer (EGS), 2026-12-15' -> a signature with its date; the date is optional."""
+    from ecssgyro.verify.results import Signature
+
+    match = _SIGNATURE.match(text)
+    name = match["name"].strip() if match else ""
+    if not name:
+        raise UsageError(f"{flag} '{text}' names nobody", hint=f"write {flag} 'Name, YYYY-MM-DD'")
+    assert match is not None
+    return Signature(role=role, name=name, date=match["date"])
 
 
 def register(app: typer.Typer) -> None:

@@ -22,7 +22,7 @@ from ecssgyro.verify.results import Measured, RequirementResult, Results, Source
 from tests.unit.matrix_helpers import clause_statuses, make_results
 
 LONG = "the bias stays within the limit after the first window, " * 6
-VERDICT_LIST = '"C,PC,NC,NA,NV,TBS"'
+VERDICT_LIST = '"C,PC,NC,NA,NV,TBS,CW"'
 
 
 def _result(identifier: str, clause: str, verdict: str, **fields: Any) -> RequirementResult:
@@ -170,7 +170,7 @@ def test_every_verdict_column_offers_and_enforces_the_verdict_list(
     matrix = book["Matrix"]
     header = [cell.value for cell in matrix[1]]
     statuses = [v for v in matrix.data_validations.dataValidation if v.formula1 != VERDICT_LIST]
-    assert [v.formula1 for v in statuses] == ['"C,PC,NC,NA,NV,TBS,-"']
+    assert [v.formula1 for v in statuses] == ['"C,PC,NC,NA,NV,TBS,CW,-"']
     status_column = header.index("Clause status")
     assert {row[status_column].value for row in matrix.iter_rows(min_row=2)} >= {"-", "C"}
     # the summary counts verdicts: its "-" row is not an edit to refuse
