@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Annotated, Literal
 import typer
 
 from ecssgyro.cli._output import STDOUT, check_writable, say, write_output
+from ecssgyro.cli._progress import Progress
 from ecssgyro.core.errors import UsageError, printable
 
 if TYPE_CHECKING:
@@ -21,11 +22,19 @@ if TYPE_CHECKING:
     from ecssgyro.verify.tasks import Outcome, RecordTask
 
 
-def _progress(index: int, total: int, task: RecordTask, outcome: Outcome) -> None:
-    status = "ok" if outcome.problem is None else f"problem: {outcome.problem}"
-    name = Path(task.path).name
-    sys.stderr.write(f"[{index:>4}/{total}] {task.analysis:<12} {name}: {status}\n")
-    sys.stderr.flush()
+class _Analysed:
+    """The engine's progress (one call per record analysis) as a progress bar with an ETA on
+    a terminal, one line per analysis in a log; a record's problem is always printed."""
+
+    def __init__(self, progress: Progress) -> None:
+        self.progress = progress
+
+    def __call__(self, index: int, total: int, task: RecordTask, outcome: Outcome) -> None:
+        path = Path(task.path)
+        name = f"{path.parent.name}/{path.name}"  # the unit's folder tells two units apart
+        self.progress(index, total, f"{task.analysis} {name}")
+        if outcome.problem is not None:
+            self.progress.note(f"{task.analysis} {name}: problem: {outcome.problem}")
 
 
 def _limit_cell(limit: str | None, bound: str | None) -> str:
@@ -147,6 +156,7 @@ def verify_command(
     loaded = load_spec(spec)
     if statement is not None:
         check_answers(statement, loaded.spec)
+    progress = _Analysed(Progress(sys.stderr, "verify", "analyses", every_step=True))
     with _executor(where) as executor:
         results = verify(
             loaded,
@@ -154,7 +164,7 @@ def verify_command(
             only=tuple(only or ()),
             jobs=jobs,
             executor=executor,
-            progress=None if quiet else _progress,
+            progress=None if quiet else progress,
             statement=statement,
             register=register,
         )

@@ -30,6 +30,7 @@ from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import Location, RecordError, UnitError, excerpt
 from ecssgyro.core.units import DIMENSIONS, parse_unit, si_value, ureg
 from ecssgyro.data.digest import sha256_of
+from ecssgyro.data.hdf5_check import check_hdf5_structure
 from ecssgyro.data.record import (
     OutputKind,
     Record,
@@ -494,6 +495,8 @@ def _hdf5_table(path: _Source) -> _Table:
             where=Location(str(path)),
             hint="pip install 'ecssgyro[hdf5]'",
         ) from None
+    if path.local is not None:  # damaged structure can hang or crash libhdf5: a child reads first
+        check_hdf5_structure(path.local)
     try:
         handle = h5py.File(path.local or path.open("rb"), "r")
     except OSError as exc:

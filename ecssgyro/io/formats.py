@@ -25,6 +25,8 @@ from ecssgyro.report.diff import DiffView
 from ecssgyro.report.fmm_doc import FmmDocView
 from ecssgyro.report.matrix import MatrixView
 from ecssgyro.report.tables import (
+    Table,
+    identification,
     identified,
     matrix_table,
     open_items_table,
@@ -36,7 +38,7 @@ from ecssgyro.report.tables import (
     vcd_table,
 )
 from ecssgyro.report.validation import validation_view
-from ecssgyro.report.views import plain_data
+from ecssgyro.report.views import Header, plain_data
 from ecssgyro.validation.model_check import ModelValidation
 from ecssgyro.validation.results import validation_json
 
@@ -100,7 +102,12 @@ def _workbook(view: MatrixView) -> bytes:
         open_items_table(view),
         sources_table(view),
     )
-    return render_xlsx(identified(view, tables))
+    return _workbook_of(identified(view, tables), view.header)
+
+
+def _workbook_of(tables: tuple[Table, ...], header: Header) -> bytes:
+    """The workbook titled and dated as the document its header names."""
+    return render_xlsx(tables, title=identification(header), date=header.date or None)
 
 
 COMPLIANCE: Formats[MatrixView] = Formats(
@@ -147,5 +154,5 @@ SPEC_DIFF: Formats[DiffView] = Formats(
 CANDIDATES: Formats[ComparisonView] = Formats(
     "comparison of candidates",
     Format("html", _html("compare.html.j2"), aliases=("htm",)),
-    Format("xlsx", lambda view: render_xlsx(workbook_tables(view))),
+    Format("xlsx", lambda view: _workbook_of(workbook_tables(view), view.header)),
 )

@@ -31,6 +31,7 @@ from ecssgyro.report.texts import (
     value_with_uncertainty,
     verdict_words,
 )
+from ecssgyro.report.values import ValueCells, value_cells
 from ecssgyro.report.views import Entry, Header
 from ecssgyro.standard import catalogue
 from ecssgyro.standard.model import Catalogue
@@ -168,6 +169,8 @@ class RequirementRow:
     evidence: tuple[Evidence, ...]
     compliance: str
     close_out: str
+    #: The value, uncertainty, limit and margin as numbers, for the spreadsheets.
+    values: ValueCells
     declared: DeclaredCell | None = None
     """The supplier's answer, when the results read a statement of compliance."""
     waiver: str = ""
@@ -382,6 +385,7 @@ def requirement_row(result: RequirementResult, standard: Catalogue) -> Requireme
         evidence=_evidence(result),
         compliance=COMPLIANCE[result.verdict],
         close_out="closed" if result.verdict in CLOSED else "open",
+        values=value_cells(result),
         declared=declared_cell(result.declared),
         waiver=result.waiver.id if result.waiver is not None else "",
         axes=_axis_rows(result),
@@ -472,7 +476,7 @@ def _header(results: Results) -> Header:
         issue=results.spec.issue or "-",
         title=f"campaign {results.campaign.id or results.campaign.path}",
         customer="",
-        date="",
+        date=results.spec.date or "",
         report_title="Compliance matrix",
         generator=f"ecssgyro {__version__}",
     )
