@@ -39,7 +39,7 @@ from ecssgyro.analysis.allan import (
     ConfidenceBand,
     edf_of,
 )
-from ecssgyro.analysis.quantiles import chi2_ppf, norm_ppf
+from ecssgyro.analysis.quantiles import chi2_ppf, chi_square_interval, norm_ppf
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
 
@@ -510,7 +510,7 @@ def check_psd_template(
     (5.4.3.1a): a FAIL then means the PSD exceeds the template somewhere with that
     confidence for the whole curve, a PASS that it lies under it everywhere.
     """
-    from ecssgyro.analysis.psd import band_edf, chi_square_interval, log_bands  # scipy.signal
+    from ecssgyro.analysis.psd import band_edf, log_bands  # scipy.signal
 
     if result.two_sided:
         raise AnalysisError(

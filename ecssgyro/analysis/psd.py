@@ -19,7 +19,7 @@ import numpy as np
 import numpy.typing as npt
 from scipy import integrate, signal
 
-from ecssgyro.analysis.quantiles import chi2_ppf
+from ecssgyro.analysis.quantiles import chi_square_interval
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
 
@@ -47,16 +47,6 @@ class RatePsd:
     def confidence(self, level: float = 0.683) -> tuple[FloatArray, FloatArray]:
         """Two-sided chi-square interval of each PSD value at the given level."""
         return chi_square_interval(self.psd, np.full_like(self.psd, self.edf), level)
-
-
-def chi_square_interval(
-    estimate: FloatArray, edf: FloatArray, level: float
-) -> tuple[FloatArray, FloatArray]:
-    """Two-sided interval of a power estimate distributed as chi-square with `edf` degrees."""
-    tail = (1.0 - level) / 2.0
-    low = estimate * edf / chi2_ppf(1.0 - tail, edf)
-    high = estimate * edf / chi2_ppf(tail, edf)
-    return np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
 
 
 def default_segment_length(n: int) -> int:

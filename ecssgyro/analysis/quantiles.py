@@ -34,3 +34,13 @@ def chi2_ppf(probability: float | FloatArray, dof: float | FloatArray) -> FloatA
 def norm_ppf(probability: float) -> float:
     """The `probability` quantile of the standard normal law (`scipy.stats.norm.ppf`)."""
     return float(special.ndtri(probability))
+
+
+def chi_square_interval(
+    estimate: FloatArray, edf: FloatArray, level: float
+) -> tuple[FloatArray, FloatArray]:
+    """Two-sided interval of a power estimate distributed as chi-square with `edf` degrees."""
+    tail = (1.0 - level) / 2.0
+    low = estimate * edf / chi2_ppf(1.0 - tail, edf)
+    high = estimate * edf / chi2_ppf(tail, edf)
+    return np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)

@@ -32,7 +32,7 @@ import numpy.typing as npt
 
 from ecssgyro.analysis import _kernels
 from ecssgyro.analysis.allan import ConfidenceBand, greenhall_edf
-from ecssgyro.analysis.psd import chi_square_interval
+from ecssgyro.analysis.quantiles import chi_square_interval
 from ecssgyro.core.arrays import FloatArray
 from ecssgyro.core.errors import AnalysisError
 

@@ -413,8 +413,7 @@ def _spread(
         raise OutputError(
             f"the workers wrote {unseen[0]} ({len(unseen)} records in all) where this machine "
             "does not see it",
-            hint="simulate into a folder that the workers and this machine share at the same "
-            "path",
+            hint="simulate into a folder that the workers and this machine share at the same path",
         )
     per_unit = len(profile_paths)
     results = []
