@@ -20,7 +20,7 @@
   let fill = mark-fill.at(why, default: none)
   box(fill: fill, stroke: if fill == none { 0.4pt + luma(120) } else { none },
     inset: (x: 2pt, y: 1pt), radius: 1.5pt,
-    text(6.5pt, weight: "bold", fill: if fill == none { luma(60) } else { white }, words))
+    text(5.5pt, weight: "bold", tracking: -0.1pt, fill: if fill == none { luma(60) } else { white }, words))
 }
 // The supplier's declared answer: its badge, and a mark where it needs a look.
 #let declared(cell) = if cell == none { muted[-] } else [
@@ -118,7 +118,7 @@
 == Compliance matrix by clause
 #let with-soc = soc != none
 #let matrix-columns = if with-soc {
-  (46mm, 14mm, 29mm, 9mm, 23mm, 17mm, 20mm, 13mm, 12mm, 1fr, 38mm)
+  (44mm, 14mm, 29mm, 9mm, 23mm, 17mm, 20mm, 15mm, 12mm, 1fr, 38mm)
 } else { (52mm, 15mm, 31mm, 10mm, 25mm, 18mm, 22mm, 12mm, 1fr, 42mm) }
 #let width = matrix-columns.len()
 #table(
