@@ -6,9 +6,6 @@ Each family module of `procedures/` lists the metrics it verifies; this table im
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from typing import Any
-
 from ecssgyro.verify.procedures import (
     alignment,
     bias,
@@ -24,7 +21,7 @@ from ecssgyro.verify.procedures import (
     thermal,
     timing,
 )
-from ecssgyro.verify.procedures.base import Procedure
+from ecssgyro.verify.procedures.base import ProcedureTable
 
 FAMILIES = (
     noise,
@@ -43,8 +40,8 @@ FAMILIES = (
 )
 
 
-def _merged(tables: list[Mapping[str, Any]]) -> dict[str, Callable[[], Procedure]]:
-    merged: dict[str, Callable[[], Procedure]] = {}
+def _merged(tables: list[ProcedureTable]) -> ProcedureTable:
+    merged: ProcedureTable = {}
     for table in tables:
         for metric, factory in table.items():
             if metric in merged:
@@ -53,4 +50,4 @@ def _merged(tables: list[Mapping[str, Any]]) -> dict[str, Callable[[], Procedure
     return merged
 
 
-PROCEDURES: dict[str, Callable[[], Procedure]] = _merged([f.PROCEDURES for f in FAMILIES])
+PROCEDURES: ProcedureTable = _merged([f.PROCEDURES for f in FAMILIES])

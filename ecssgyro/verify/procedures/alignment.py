@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from functools import partial
 
 import numpy as np
 import numpy.typing as npt
@@ -36,6 +36,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     article,
     confidence_level,
     turns_whole_revolutions,
@@ -475,8 +476,8 @@ class AlignmentKnowledge(AlignmentProcedure):
         return judgement
 
 
-def _procedures() -> dict[str, Any]:
-    table: dict[str, Any] = {
+def _procedures() -> ProcedureTable:
+    table: ProcedureTable = {
         "misalignment.absolute": AbsoluteMisalignment,
         "misalignment.relative": RelativeMisalignment,
         "misalignment.knowledge.absolute": lambda: AlignmentKnowledge(over_life=True),
@@ -484,10 +485,10 @@ def _procedures() -> dict[str, Any]:
     }
     for environment in ("mechanical", "thermal-vacuum"):
         for kind in ("absolute", "relative"):
-            table[f"misalignment.repeatability.{kind}.{environment}"] = (
-                lambda e=environment, k=kind: MisalignmentRepeatability(e, k == "relative")
+            table[f"misalignment.repeatability.{kind}.{environment}"] = partial(
+                MisalignmentRepeatability, environment, kind == "relative"
             )
     return table
 
 
-PROCEDURES: dict[str, Any] = _procedures()
+PROCEDURES: ProcedureTable = _procedures()

@@ -73,6 +73,9 @@ class Context:
 
 Plan = list[tuple[CampaignRecord, RecordTask]]
 
+#: A family's procedures by metric: a class or a factory making one per requirement.
+ProcedureTable = dict[str, Callable[[], "Procedure"]]
+
 Outcomes = Sequence[tuple[CampaignRecord, Outcome]]
 
 

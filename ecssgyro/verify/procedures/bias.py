@@ -5,7 +5,7 @@ is in `stability`, with the other periodic estimates).
 
 from __future__ import annotations
 
-from typing import Any
+from functools import partial
 
 import numpy as np
 
@@ -22,6 +22,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     bias_tasks,
     usable,
 )
@@ -197,11 +198,11 @@ class PhaseAwareBias(Procedure):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "bias.compensated": lambda: PhaseAwareBias(True),
     "bias.uncompensated": lambda: PhaseAwareBias(False),
     **{
-        f"bias.repeatability.{environment}": (lambda e=environment: BiasRepeatabilityEnvironment(e))
+        f"bias.repeatability.{environment}": partial(BiasRepeatabilityEnvironment, environment)
         for environment in ("mechanical", "thermal-vacuum", "irradiation")
     },
 }

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Any
 
 import numpy as np
 
@@ -45,6 +44,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     along_table_axis,
     confidence_level,
     limit_si,
@@ -286,7 +286,7 @@ class DegradedEnvelope(Procedure):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "scale-factor.deadband": Deadband,
     "failure-detection.degraded-envelope": DegradedEnvelope,
 }

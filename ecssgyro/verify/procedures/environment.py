@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Any
 
 from ecssgyro.analysis.earth import earth_rate_on_axis
 from ecssgyro.analysis.environment import VectorSensitivity, bias_change, vector_sensitivity
@@ -45,6 +44,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     show_value,
     usable,
 )
@@ -297,7 +297,7 @@ class MicrovibrationSensitivity(_SegmentBias):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "bias.magnetic-sensitivity": MagneticSensitivity,
     "bias.specific-force-sensitivity": SpecificForceSensitivity,
     "bias.microvibration-sensitivity": MicrovibrationSensitivity,

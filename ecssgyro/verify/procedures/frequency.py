@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -44,6 +43,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     along_table_axis,
     collect_value,
     limit_si,
@@ -350,7 +350,7 @@ class AntiAliasingTemplate(Bandwidth):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "output.bandwidth": Bandwidth,
     "anti-aliasing.template": AntiAliasingTemplate,
 }

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Any
 
 from ecssgyro.analysis.output_health import binomial_lower, binomial_upper
 from ecssgyro.core.errors import EcssGyroError
@@ -37,6 +36,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     confidence_level,
     usable,
 )
@@ -221,7 +221,7 @@ class Stimulation(Procedure):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "failure-detection.false-alarm": FalseAlarms,
     "failure-detection.coverage": Coverage,
     "stimulation.resolution": lambda: Stimulation(resolution=True),

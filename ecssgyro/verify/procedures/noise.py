@@ -11,7 +11,7 @@ over a period.
 from __future__ import annotations
 
 import math
-from typing import Any, TypeVar
+from typing import TypeVar
 
 import numpy as np
 
@@ -43,6 +43,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     confidence_level,
     limit_si,
     show_value,
@@ -389,7 +390,7 @@ class IntegratedNoise(Procedure):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     **{metric: NoiseCoefficient for metric in TERM_OF_METRIC},
     "noise.adev-template": AdevTemplate,
     "noise.psd-template": PsdTemplate,

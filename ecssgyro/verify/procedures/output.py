@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.analyses.output import Quantisation
 from ecssgyro.verify.judging import Judgement
@@ -12,6 +10,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     collect_value,
     named_output_records,
     usable,
@@ -36,4 +35,4 @@ class DataQuantisation(Procedure):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {"output.quantisation": DataQuantisation}
+PROCEDURES: ProcedureTable = {"output.quantisation": DataQuantisation}

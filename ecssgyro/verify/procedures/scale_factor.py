@@ -9,6 +9,7 @@ least-squares scale factor error per unit axis; the value is after minus before.
 from __future__ import annotations
 
 import math
+from functools import partial
 from typing import Any
 
 from ecssgyro.analysis.scale_factor import fit_scale_factor, nonlinearity_over
@@ -26,6 +27,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     along_table_axis,
     article,
     run_tasks,
@@ -167,15 +169,13 @@ class ScaleFactorRepeatability(Procedure):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "scale-factor.compensated": lambda: ScaleFactor(True),
     "scale-factor.uncompensated": lambda: ScaleFactor(False),
     "scale-factor.non-linearity": lambda: ScaleFactor(None, non_linearity=True),
     "scale-factor.low-rate-non-linearity": lambda: ScaleFactor(None, non_linearity=True),
     **{
-        f"scale-factor.repeatability.{environment}": (
-            lambda e=environment: ScaleFactorRepeatability(e)
-        )
+        f"scale-factor.repeatability.{environment}": partial(ScaleFactorRepeatability, environment)
         for environment in ("mechanical", "thermal-vacuum", "irradiation")
     },
 }

@@ -29,7 +29,6 @@
 from __future__ import annotations
 
 import math
-from typing import Any
 
 import numpy as np
 
@@ -53,6 +52,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     along_table_axis,
     bias_tasks,
     run_tasks,
@@ -578,7 +578,7 @@ class BiasMaxOverLife(Procedure):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "bias.stability": BiasStability,
     "scale-factor.stability": ScaleFactorStability,
     "misalignment.stability.absolute": lambda: AlignmentStability(relative=False),

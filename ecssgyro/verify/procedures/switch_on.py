@@ -14,7 +14,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from itertools import pairwise
-from typing import Any
 
 from ecssgyro.core.quantities import Quantity, Range
 from ecssgyro.core.units import from_si
@@ -40,6 +39,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     along_table_axis,
     table_earth_rate,
     usable,
@@ -581,7 +581,7 @@ class SwitchOnRepeatability(Procedure):
         return judgement
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "start-up.duration": lambda: StartUp(rate_error=False),
     "start-up.rate-error": lambda: StartUp(rate_error=True),
     "warm-up.duration": lambda: WarmUp(drift=False),

@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any, TypeVar
+from typing import TypeVar
 
 import numpy as np
 
@@ -39,6 +39,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     along_table_axis,
     table_earth_rate,
     usable,
@@ -331,7 +332,7 @@ def _by_temperature(runs: list[RunMean]) -> list[list[RunMean]]:
     return groups
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "bias.thermal-sensitivity": BiasThermalSensitivity,
     "bias.thermal-gradient-sensitivity": BiasGradientSensitivity,
     "scale-factor.thermal-sensitivity": ScaleFactorThermalSensitivity,

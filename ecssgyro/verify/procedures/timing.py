@@ -12,8 +12,6 @@ is missing.
 
 from __future__ import annotations
 
-from typing import Any
-
 from ecssgyro.spec.model import Requirement
 from ecssgyro.verify.analyses.timing import TimeTagErrors
 from ecssgyro.verify.judging import Judgement, add_value
@@ -23,6 +21,7 @@ from ecssgyro.verify.procedures.base import (
     Outcomes,
     Plan,
     Procedure,
+    ProcedureTable,
     usable,
 )
 from ecssgyro.verify.tasks import RecordTask
@@ -87,7 +86,7 @@ class EventDelay(Procedure):
         raise NotImplementedError
 
 
-PROCEDURES: dict[str, Any] = {
+PROCEDURES: ProcedureTable = {
     "datation.quantisation": lambda: Datation("quantum"),
     "datation.scale-factor-error": lambda: Datation("scale_factor_error"),
     "datation.jitter": lambda: Datation("jitter"),
