@@ -41,6 +41,7 @@ from ecssgyro.verify.results import (
     VERIFICATION_VERDICTS,
     ClauseStatus,
     DocumentEvidence,
+    Measured,
     RequirementResult,
     Results,
 )
@@ -283,13 +284,15 @@ class MatrixView:
 
 
 def _measured_text(result: RequirementResult) -> str:
-    measured = result.measured
+    return _value_text(result.measured, result.worst_unit, "worst unit ")
+
+
+def _value_text(measured: Measured | None, worst_unit: str | None, label: str) -> str:
+    """'0.0021 ± 0.0001 deg/h (worst unit A)', or '-' without a value."""
     if measured is None:
         return "-"
     text = value_with_uncertainty(measured.text, measured.uncertainty_text)
-    if result.worst_unit:
-        text += f" (worst unit {result.worst_unit})"
-    return text
+    return f"{text} ({label}{worst_unit})" if worst_unit else text
 
 
 def _limit_text(result: RequirementResult) -> str:
@@ -396,11 +399,7 @@ def _axis_rows(result: RequirementResult) -> tuple[AxisRow, ...]:
     """One row per axis, the deciding one marked."""
     rows = []
     for axis in result.per_axis:
-        measured = "-"
-        if axis.measured is not None:
-            measured = value_with_uncertainty(axis.measured.text, axis.measured.uncertainty_text)
-            if axis.worst_unit:
-                measured += f" ({axis.worst_unit})"
+        measured = _value_text(axis.measured, axis.worst_unit, "")
         rows.append(
             AxisRow(
                 axis=axis.axis,

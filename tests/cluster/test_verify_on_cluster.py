@@ -23,6 +23,25 @@ from tests.cluster.conftest import (
 )
 
 
+def _verify_in_background(tiny: Tiny, output: Path, address: str) -> subprocess.Popen[str]:
+    """`verify --scheduler` running, its progress lines readable on stderr."""
+    return subprocess.Popen(
+        [
+            str(ECSSGYRO),
+            "verify",
+            str(tiny.spec),
+            str(tiny.campaign),
+            "-o",
+            str(output),
+            "--scheduler",
+            address,
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+
 def test_a_two_worker_local_cluster_gives_the_local_results_byte_for_byte(
     tiny: Tiny, tmp_path: Path
 ) -> None:
@@ -48,21 +67,7 @@ def test_a_worker_killed_mid_run_has_its_tasks_rerun_and_the_results_are_the_sam
     before = dask_processes.worker_pids()
     victim = sorted(before.values())[0]
     output = tmp_path / "results.json"
-    with subprocess.Popen(
-        [
-            str(ECSSGYRO),
-            "verify",
-            str(tiny.spec),
-            str(tiny.campaign),
-            "-o",
-            str(output),
-            "--scheduler",
-            dask_processes.address,
-        ],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-        text=True,
-    ) as run:
+    with _verify_in_background(tiny, output, dask_processes.address) as run:
         assert run.stderr is not None
         first = run.stderr.readline()  # the first analysis is back: the run is under way
         assert first.startswith("verify: 1/"), first
@@ -110,21 +115,7 @@ def test_the_scheduler_gone_mid_run_is_one_error_in_bounded_time_and_nothing_wri
     processes = start_dask(tmp_path)
     try:
         output = tmp_path / "results.json"
-        with subprocess.Popen(
-            [
-                str(ECSSGYRO),
-                "verify",
-                str(tiny.spec),
-                str(tiny.campaign),
-                "-o",
-                str(output),
-                "--scheduler",
-                processes.address,
-            ],
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.PIPE,
-            text=True,
-        ) as run:
+        with _verify_in_background(tiny, output, processes.address) as run:
             assert run.stderr is not None
             first = run.stderr.readline()
             assert first.startswith("verify: 1/"), first

@@ -401,9 +401,10 @@ class AlignmentKnowledge(AlignmentProcedure):
     vector from their mean, 2 (n - 1) degrees of freedom over n measurements, give the error
     per component, never less than the analysis' own noise. The knowledge is the half-cone
     angle that error stays under with the requirement's probability (Rayleigh quantile).
-    Over the life (5.4.5.2.2a) the launch, micro-gravity, outgassing, moisture release and
-    thermo-elastic effects are the supplier's declared EOL allowances, which the engine
-    adds (the metric holds over the life); a month of ground measurements cannot show them.
+    Over the life (5.4.5.2.2a) what the flight does to the mounting (launch loads, weightless
+    relaxation, the structure drying out in vacuum, temperature gradients) enters through the
+    supplier's declared EOL allowances, which the engine adds (the metric holds over the
+    life); a month of ground measurements cannot show it.
     """
 
     clause = "5.4.5.2.2"
@@ -470,8 +471,9 @@ class AlignmentKnowledge(AlignmentProcedure):
         )
         if self.over_life:
             judgement.note += (
-                "; launch, micro-gravity, outgassing, moisture release and thermo-elastic "
-                "effects over the life are the declared EOL allowances"
+                "; what the flight does to the mounting over the life (launch loads, "
+                "relaxation in weightlessness, drying out in vacuum, temperature gradients) "
+                "enters as the declared EOL allowances"
             )
         return judgement
 
